@@ -1,0 +1,38 @@
+//! The exact engine of `lie`: rational arithmetic that never overflows, polynomials, Lie algebras
+//! given by structure constants, 2-cocycles, second cohomology and central extensions.
+//!
+//! ```
+//! use lie_core::{families, TwoForm};
+//! // se(2) has H² of dimension 1, spanned by Vx*∧Vy*; extending by it gives the oscillator algebra.
+//! let se2 = families::se2();
+//! let h2 = se2.second_cohomology();
+//! assert_eq!(h2.dim(), 1);
+//! let osc = se2.central_extension(&["A"], &h2.basis).unwrap();
+//! assert!(!osc.is_split());
+//! assert_eq!(osc.algebra.dim(), 4);
+//! ```
+//!
+//! Architecture invariant: nothing in this crate uses floating point for exact work; `f64` appears
+//! only in explicit conversions for numerics (`Rational::to_f64`, `Polynomial::eval_f64`).
+#![warn(missing_docs)]
+
+mod algebra;
+mod cocycle;
+mod cohomology;
+mod extension;
+pub mod families;
+pub mod linalg;
+mod poly;
+mod rational;
+mod structure;
+
+pub use algebra::{is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure};
+pub use cocycle::{
+    check_cocycle, coboundary, coboundary_potential, format_dual, pair_index, pairs, Cocycle,
+    CocycleError, TwoForm,
+};
+pub use cohomology::SecondCohomology;
+pub use extension::{CentralExtension, ExtensionError};
+pub use linalg::{Matrix, SparseVec};
+pub use poly::{Monomial, PolyDisplay, Polynomial, Symbols};
+pub use rational::{ParseRationalError, Rational};
