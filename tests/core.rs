@@ -73,7 +73,12 @@ fn se2_has_one_dimensional_h2_spanned_by_vx_vy() {
 
 #[test]
 fn semisimple_algebras_have_trivial_h2() {
-    for g in [families::so3(), families::sl2(), families::sl(3), families::so(4)] {
+    for g in [
+        families::so3(),
+        families::sl2(),
+        families::sl(3),
+        families::so(4),
+    ] {
         assert_eq!(g.second_cohomology().dim(), 0, "{g}");
         assert_eq!(h2_dim_by_ranks(&g), 0);
         assert!(g.is_semisimple());
@@ -85,7 +90,11 @@ fn heisenberg_cohomology() {
     let h3 = families::h3();
     let h = h3.second_cohomology();
     assert_eq!(h.dim(), 2);
-    let printed: Vec<String> = h.basis.iter().map(|c| c.display_wedges(h3.names())).collect();
+    let printed: Vec<String> = h
+        .basis
+        .iter()
+        .map(|c| c.display_wedges(h3.names()))
+        .collect();
     assert_eq!(printed, ["X*∧Z*", "Y*∧Z*"]);
     // dim H²(h_{2k+1}) = C(2k, 2) - 1 for k ≥ 2.
     assert_eq!(families::heisenberg(2).second_cohomology().dim(), 5);
@@ -150,7 +159,10 @@ fn oscillator_is_the_nonsplit_extension_of_se2() {
     let osc = &ext.algebra;
     assert_eq!(*osc, families::oscillator());
     assert!(osc.check_jacobi().is_empty());
-    assert_eq!(osc.to_string(), "basis Omega, Vx, Vy, A;\n[Omega, Vx] = Vy;\n[Omega, Vy] = -Vx;\n[Vx, Vy] = A;\n");
+    assert_eq!(
+        osc.to_string(),
+        "basis Omega, Vx, Vy, A;\n[Omega, Vx] = Vy;\n[Omega, Vy] = -Vx;\n[Vx, Vy] = A;\n"
+    );
     // The centre of the oscillator algebra is spanned by A; se(2) has none.
     assert_eq!(osc.center(), vec![vec![(3, q(1))]]);
     assert!(se2.center().is_empty());
@@ -164,7 +176,9 @@ fn extension_by_a_coboundary_is_split() {
     // λ = Vy*: δλ(Omega, Vx) = λ([Omega, Vx]) = 1.
     let form = coboundary(&se2, &[q(0), q(0), q(1)]);
     assert_eq!(form.display_wedges(se2.names()), "Omega*∧Vx*");
-    let ext = se2.central_extension(&["c"], &[form.clone()]).unwrap();
+    let ext = se2
+        .central_extension(&["c"], std::slice::from_ref(&form))
+        .unwrap();
     assert!(ext.is_split());
     let lambda = ext.potentials[0].clone().unwrap();
     assert_eq!(coboundary(&se2, &lambda), form);
@@ -207,10 +221,7 @@ fn jacobi_failure_names_the_triple_and_residual() {
     // Second way: the residual from the bracket of the unchecked algebra.
     let raw = Algebra::from_brackets_unchecked(
         vec!["a".into(), "b".into(), "c".into()],
-        vec![
-            (0, 1, vec![(2, q(1))]),
-            (1, 2, vec![(1, q(1))]),
-        ],
+        vec![(0, 1, vec![(2, q(1))]), (1, 2, vec![(1, q(1))])],
     );
     let e = |i: usize| {
         let mut v = vec![q(0); 3];
@@ -280,11 +291,21 @@ fn bad_declarations_report_every_mistake() {
 fn matrices_that_do_not_close_are_rejected() {
     let e12 = Matrix::from_i64(&[&[0, 1], &[0, 0]]).unwrap();
     let e21 = Matrix::from_i64(&[&[0, 0], &[1, 0]]).unwrap();
-    let err = Algebra::from_matrices(vec!["E".into(), "F".into()], &[e12.clone(), e21]).unwrap_err();
-    assert_eq!(err.errors(), [AlgebraError::NotClosed { a: "E".into(), b: "F".into() }]);
+    let err =
+        Algebra::from_matrices(vec!["E".into(), "F".into()], &[e12.clone(), e21]).unwrap_err();
+    assert_eq!(
+        err.errors(),
+        [AlgebraError::NotClosed {
+            a: "E".into(),
+            b: "F".into()
+        }]
+    );
     let two = Matrix::from_i64(&[&[0, 2], &[0, 0]]).unwrap();
     let err = Algebra::from_matrices(vec!["E".into(), "G".into()], &[e12, two]).unwrap_err();
-    assert_eq!(err.errors(), [AlgebraError::LinearlyDependent { name: "G".into() }]);
+    assert_eq!(
+        err.errors(),
+        [AlgebraError::LinearlyDependent { name: "G".into() }]
+    );
 }
 
 #[test]
@@ -306,9 +327,15 @@ fn families_have_the_expected_structure() {
     assert!(families::so(5).is_semisimple());
     // so(3) and the hat basis: [e1, e2] = e3.
     let so3 = families::so3();
-    assert_eq!(so3.to_string(), "basis e1, e2, e3;\n[e1, e2] = e3;\n[e1, e3] = -e2;\n[e2, e3] = e1;\n");
+    assert_eq!(
+        so3.to_string(),
+        "basis e1, e2, e3;\n[e1, e2] = e3;\n[e1, e3] = -e2;\n[e2, e3] = e1;\n"
+    );
     // Killing form of so(3) is -2 I, of sl(2) is [[8,0,0],[0,0,4],[0,4,0]].
-    assert_eq!(so3.killing_form(), Matrix::from_i64(&[&[-2, 0, 0], &[0, -2, 0], &[0, 0, -2]]).unwrap());
+    assert_eq!(
+        so3.killing_form(),
+        Matrix::from_i64(&[&[-2, 0, 0], &[0, -2, 0], &[0, 0, -2]]).unwrap()
+    );
     assert_eq!(
         families::sl2().killing_form(),
         Matrix::from_i64(&[&[8, 0, 0], &[0, 0, 4], &[0, 4, 0]]).unwrap()
@@ -370,7 +397,9 @@ fn computations_that_overflow_i64_stay_exact() {
     assert!(h.check_jacobi().is_empty());
     assert!(h.is_semisimple());
     assert_eq!(h.second_cohomology().dim(), 0);
-    let back = h.change_basis(["H", "E", "F"], &p.inverse().unwrap()).unwrap();
+    let back = h
+        .change_basis(["H", "E", "F"], &p.inverse().unwrap())
+        .unwrap();
     assert_eq!(back, sl2);
 }
 

@@ -248,11 +248,14 @@ pub(crate) fn format_sparse(v: &[(usize, Rational)], names: &[String]) -> String
     s
 }
 
+/// `[a, b] = Σ c * e` as declared: the two names and the `(name, coefficient)` terms.
+type DeclaredBracket = (String, String, Vec<(String, Rational)>);
+
 /// A declaration of an algebra by its brackets, checked when built (see [`Algebra::builder`]).
 #[derive(Clone, Debug)]
 pub struct AlgebraBuilder {
     names: Vec<String>,
-    brackets: Vec<(String, String, Vec<(String, Rational)>)>,
+    brackets: Vec<DeclaredBracket>,
 }
 
 impl AlgebraBuilder {
@@ -339,7 +342,12 @@ impl Algebra {
                 errs.push(AlgebraError::Shape {
                     what: "a bracket index".to_string(),
                     expected: n,
-                    found: [i, j].into_iter().chain(v.iter().map(|e| e.0)).max().unwrap_or(0) + 1,
+                    found: [i, j]
+                        .into_iter()
+                        .chain(v.iter().map(|e| e.0))
+                        .max()
+                        .unwrap_or(0)
+                        + 1,
                 });
                 continue;
             }
@@ -384,7 +392,10 @@ impl Algebra {
     ) -> Result<Algebra, AlgebraErrors> {
         let n = names.len();
         let mut errs = check_names(&names);
-        if c.len() != n || c.iter().any(|r| r.len() != n || r.iter().any(|v| v.len() != n)) {
+        if c.len() != n
+            || c.iter()
+                .any(|r| r.len() != n || r.iter().any(|v| v.len() != n))
+        {
             errs.push(AlgebraError::Shape {
                 what: "the structure-constant array".to_string(),
                 expected: n,

@@ -138,7 +138,11 @@ impl TwoForm {
                 }
                 continue;
             }
-            let (key, val) = if i < j { ((i, j), v.clone()) } else { ((j, i), -v) };
+            let (key, val) = if i < j {
+                ((i, j), v.clone())
+            } else {
+                ((j, i), -v)
+            };
             if let Some(old) = seen.get(&key) {
                 if *old != val {
                     let (first, second) = if i < j {
@@ -211,9 +215,7 @@ impl TwoForm {
     pub fn get(&self, i: usize, j: usize) -> Rational {
         match i.cmp(&j) {
             std::cmp::Ordering::Less => self.values.get(&(i, j)).cloned().unwrap_or_default(),
-            std::cmp::Ordering::Greater => {
-                -self.values.get(&(j, i)).cloned().unwrap_or_default()
-            }
+            std::cmp::Ordering::Greater => -self.values.get(&(j, i)).cloned().unwrap_or_default(),
             std::cmp::Ordering::Equal => Rational::ZERO,
         }
     }

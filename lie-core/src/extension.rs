@@ -114,12 +114,12 @@ impl Algebra {
                     central: name.to_string(),
                     error,
                 }),
-                Ok(fails) => errs.extend(fails.into_iter().map(|error| {
-                    ExtensionError::NotCocycle {
+                Ok(fails) => {
+                    errs.extend(fails.into_iter().map(|error| ExtensionError::NotCocycle {
                         central: name.to_string(),
                         error,
-                    }
-                })),
+                    }))
+                }
             }
         }
         if !errs.is_empty() {

@@ -26,7 +26,9 @@ mod poly;
 mod rational;
 mod structure;
 
-pub use algebra::{is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure};
+pub use algebra::{
+    is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,
+};
 pub use cocycle::{
     check_cocycle, coboundary, coboundary_potential, format_dual, pair_index, pairs, Cocycle,
     CocycleError, TwoForm,

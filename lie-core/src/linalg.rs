@@ -168,7 +168,10 @@ impl Echelon {
     /// Writes `v` as a combination of the inserted vectors (requires tracking), or `None` when `v`
     /// is not in the span. The combination is sparse, indexed by insertion order.
     pub fn coordinates(&self, v: &[(usize, Rational)]) -> Option<SparseVec> {
-        assert!(self.tracking, "coordinates need an Echelon built with tracking");
+        assert!(
+            self.tracking,
+            "coordinates need an Echelon built with tracking"
+        );
         let (rem, comb) = self.reduce_impl(v.to_vec(), false);
         rem.is_empty().then_some(comb)
     }

@@ -35,7 +35,7 @@ enum Repr {
     /// Lowest terms, denominator > 0, numerator > i64::MIN (so negation is always safe).
     Small(i64, i64),
     /// Lowest terms; never representable as `Small`.
-    Big(BigRational),
+    Big(Box<BigRational>),
 }
 
 /// Why a string could not be read as a rational number.
@@ -119,7 +119,7 @@ impl Rational {
         if neg {
             bn = -bn;
         }
-        Rational(Repr::Big(Ratio::new_raw(bn, BigInt::from(du))))
+        Rational(Repr::Big(Box::new(Ratio::new_raw(bn, BigInt::from(du)))))
     }
 
     fn from_big(r: BigRational) -> Rational {
@@ -129,13 +129,13 @@ impl Rational {
                 return Rational(Repr::Small(n, d));
             }
         }
-        Rational(Repr::Big(r))
+        Rational(Repr::Big(Box::new(r)))
     }
 
     fn to_big(&self) -> BigRational {
         match &self.0 {
             Repr::Small(n, d) => Ratio::new_raw(BigInt::from(*n), BigInt::from(*d)),
-            Repr::Big(r) => r.clone(),
+            Repr::Big(r) => (**r).clone(),
         }
     }
 
@@ -372,7 +372,9 @@ impl FromStr for Rational {
         };
         let int = |x: &str, signed: bool| -> Option<BigInt> {
             let digits = if signed {
-                x.strip_prefix('-').or_else(|| x.strip_prefix('+')).unwrap_or(x)
+                x.strip_prefix('-')
+                    .or_else(|| x.strip_prefix('+'))
+                    .unwrap_or(x)
             } else {
                 x
             };
@@ -428,7 +430,7 @@ fn neg_impl(a: &Rational) -> Rational {
     match &a.0 {
         // Safe: the numerator is never i64::MIN.
         Repr::Small(n, d) => Rational(Repr::Small(-n, *d)),
-        Repr::Big(r) => Rational::from_big(-r.clone()),
+        Repr::Big(r) => Rational::from_big(-(**r).clone()),
     }
 }
 
