@@ -12,9 +12,11 @@
 
 pub use lie_core::{
     check_cocycle, coboundary, coboundary_potential, families, format_dual, is_identifier, linalg,
-    pair_index, pairs, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, CentralExtension,
-    Cocycle, CocycleError, ExtensionError, JacobiFailure, Matrix, Monomial, ParseRationalError,
-    PolyDisplay, Polynomial, Rational, SecondCohomology, SparseVec, Symbols, TwoForm,
+    monomial_count, pair_index, pairs, primitive, Algebra, AlgebraBuilder, AlgebraError,
+    AlgebraErrors, CasimirError, CentralExtension, CentralValue, Cocycle, CocycleError,
+    Coordinates, Equations, ExtensionError, Hamiltonian, JacobiFailure, Magnetic, MassError,
+    Matrix, Monomial, ParseRationalError, PoissonTensor, PolyDisplay, Polynomial, Rational,
+    SchoutenFailure, SecondCohomology, Sign, SparseVec, Symbols, TwoForm, MAX_CASIMIR_UNKNOWNS,
 };
 
 /// Paths that generated code names; not part of the public API.

@@ -17,11 +17,14 @@
 #![warn(missing_docs)]
 
 mod algebra;
+mod casimirs;
 mod cocycle;
 mod cohomology;
+mod equations;
 mod extension;
 pub mod families;
 pub mod linalg;
+mod poisson;
 mod poly;
 mod rational;
 mod structure;
@@ -29,12 +32,17 @@ mod structure;
 pub use algebra::{
     is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,
 };
+pub use casimirs::{primitive, CasimirError, MAX_CASIMIR_UNKNOWNS};
 pub use cocycle::{
     check_cocycle, coboundary, coboundary_potential, format_dual, pair_index, pairs, Cocycle,
     CocycleError, TwoForm,
 };
 pub use cohomology::SecondCohomology;
+pub use equations::{Equations, Hamiltonian, MassError};
 pub use extension::{CentralExtension, ExtensionError};
 pub use linalg::{Matrix, SparseVec};
+pub use poisson::{
+    monomial_count, CentralValue, Coordinates, Magnetic, PoissonTensor, SchoutenFailure, Sign,
+};
 pub use poly::{Monomial, PolyDisplay, Polynomial, Symbols};
 pub use rational::{ParseRationalError, Rational};

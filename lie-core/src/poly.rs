@@ -94,7 +94,7 @@ impl Monomial {
 
     /// True when the largest variable index is below `n`.
     pub fn vars_below(&self, n: usize) -> bool {
-        self.0.last().map_or(true, |(v, _)| *v < n)
+        self.0.last().is_none_or(|(v, _)| *v < n)
     }
 }
 

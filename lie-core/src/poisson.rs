@@ -1,0 +1,440 @@
+//! Lie–Poisson tensors on g*, with magnetic terms whose coefficients may be parameters.
+//!
+//! Coordinates on g* are `μ_0, …, μ_{n-1}` (dual to the basis), parameters `p_0, …` (for instance
+//! the circulation Γ) and, for equations written in the gradient, the components
+//! `∂H/∂μ_j`, named after the basis. Every polynomial in this module lives in the variable layout
+//! of [`Coordinates`]: `μ` first, then the parameters, then the gradient components.
+//!
+//! The minus tensor is `Λ_ij(μ) = −Σ_k c_ij^k μ_k`, the plus tensor its negative, and a magnetic
+//! term `B` (an antisymmetric form whose values are affine in the parameters) adds `−B_ij`.
+
+use std::collections::BTreeMap;
+use std::fmt;
+
+use crate::cocycle::{check_cocycle, TwoForm};
+use crate::poly::{Monomial, Polynomial, Symbols};
+use crate::{Algebra, Rational};
+
+/// Which Lie–Poisson bracket: `{F, G}(μ) = ∓⟨μ, [δF/δμ, δG/δμ]⟩`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Sign {
+    /// The minus bracket (the default, right-invariant reduction): `Λ_ij = −Σ_k c_ij^k μ_k`.
+    Minus,
+    /// The plus bracket: `Λ_ij = +Σ_k c_ij^k μ_k`.
+    Plus,
+}
+
+/// The names of the variables of a Poisson tensor's polynomials, and their layout.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Coordinates {
+    /// The dual coordinates `μ_i` (for se(2): `Pi, Px, Py`).
+    pub dual: Vec<String>,
+    /// The parameters (for circulation: `Gamma`).
+    pub parameters: Vec<String>,
+    /// The gradient components `∂H/∂μ_j`, named after the basis (for se(2): `Omega, Vx, Vy`).
+    pub gradient: Vec<String>,
+}
+
+impl Coordinates {
+    /// The variable index of the dual coordinate `μ_i`.
+    pub fn mu(&self, i: usize) -> usize {
+        i
+    }
+
+    /// The variable index of parameter `r`.
+    pub fn param(&self, r: usize) -> usize {
+        self.dual.len() + r
+    }
+
+    /// The variable index of the gradient component `∂H/∂μ_j`.
+    pub fn grad(&self, j: usize) -> usize {
+        self.dual.len() + self.parameters.len() + j
+    }
+
+    /// The names of all variables, in layout order, for printing.
+    pub fn symbols(&self) -> Symbols {
+        Symbols::new(
+            self.dual
+                .iter()
+                .chain(&self.parameters)
+                .chain(&self.gradient)
+                .cloned(),
+        )
+    }
+}
+
+/// A magnetic term `B = Σ_r p_r C_r + C_0`: one two-form per parameter and a constant one.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Magnetic {
+    /// `C_r` for each parameter `p_r`, in parameter order.
+    pub per_parameter: Vec<TwoForm>,
+    /// The constant part `C_0`.
+    pub constant: TwoForm,
+}
+
+impl Magnetic {
+    /// `B_ij` as a polynomial in the parameters (layout of [`Coordinates`]).
+    fn entry(&self, coords: &Coordinates, i: usize, j: usize) -> Polynomial {
+        let mut p = Polynomial::constant(self.constant.get(i, j));
+        for (r, form) in self.per_parameter.iter().enumerate() {
+            let c = form.get(i, j);
+            if !c.is_zero() {
+                p.add_term(Monomial::var(coords.param(r)), &c);
+            }
+        }
+        p
+    }
+
+    /// True when the term vanishes.
+    pub fn is_zero(&self) -> bool {
+        self.constant.is_zero() && self.per_parameter.iter().all(TwoForm::is_zero)
+    }
+}
+
+/// A failing component of the Jacobi identity of a Poisson tensor.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SchoutenFailure {
+    /// The three coordinates `(i, j, k)`, `i < j < k`, by name.
+    pub triple: [String; 3],
+    /// `Σ_l (Λ_il ∂_l Λ_jk + Λ_jl ∂_l Λ_ki + Λ_kl ∂_l Λ_ij)`, printed.
+    pub residual: String,
+}
+
+impl fmt::Display for SchoutenFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [a, b, c] = &self.triple;
+        write!(
+            f,
+            "the Poisson tensor fails the Jacobi identity: [Λ, Λ] at ({a}, {b}, {c}) is {} (it must be 0)",
+            self.residual
+        )
+    }
+}
+
+/// A Poisson tensor on g*: the Lie–Poisson tensor of an algebra, with an optional magnetic term.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PoissonTensor {
+    algebra: Algebra,
+    sign: Sign,
+    coords: Coordinates,
+    magnetic: Magnetic,
+}
+
+impl PoissonTensor {
+    /// The Lie–Poisson tensor of `algebra` with the given sign and dual coordinate names. The
+    /// gradient components are named after the basis.
+    pub fn lie_poisson(algebra: &Algebra, sign: Sign, dual: Vec<String>) -> PoissonTensor {
+        let n = algebra.dim();
+        PoissonTensor {
+            coords: Coordinates {
+                dual,
+                parameters: Vec::new(),
+                gradient: algebra.names().to_vec(),
+            },
+            algebra: algebra.clone(),
+            sign,
+            magnetic: Magnetic {
+                per_parameter: Vec::new(),
+                constant: TwoForm::zero(n),
+            },
+        }
+    }
+
+    /// Adds the magnetic term `B = Σ_r p_r C_r + C_0` with the named parameters. The tensor is
+    /// Poisson for every value of the parameters exactly when each form is a 2-cocycle; that is not
+    /// required here, so that [`PoissonTensor::check_jacobi`] can report what fails.
+    pub fn with_magnetic(
+        mut self,
+        parameters: Vec<String>,
+        per_parameter: Vec<TwoForm>,
+        constant: TwoForm,
+    ) -> PoissonTensor {
+        self.coords.parameters = parameters;
+        self.magnetic = Magnetic {
+            per_parameter,
+            constant,
+        };
+        self
+    }
+
+    /// The algebra.
+    pub fn algebra(&self) -> &Algebra {
+        &self.algebra
+    }
+
+    /// The sign of the bracket.
+    pub fn sign(&self) -> Sign {
+        self.sign
+    }
+
+    /// The variable names and layout.
+    pub fn coordinates(&self) -> &Coordinates {
+        &self.coords
+    }
+
+    /// The magnetic term.
+    pub fn magnetic(&self) -> &Magnetic {
+        &self.magnetic
+    }
+
+    /// The dimension of g*.
+    pub fn dim(&self) -> usize {
+        self.algebra.dim()
+    }
+
+    /// The Lie–Poisson part `∓Σ_k c_ij^k μ_k` of `Λ_ij`.
+    pub fn lie_poisson_entry(&self, i: usize, j: usize) -> Polynomial {
+        let s = match self.sign {
+            Sign::Minus => Rational::from(-1),
+            Sign::Plus => Rational::ONE,
+        };
+        let mut p = Polynomial::zero();
+        for (k, c) in self.algebra.bracket_basis(i, j) {
+            p.add_term(Monomial::var(self.coords.mu(*k)), &(&s * c));
+        }
+        p
+    }
+
+    /// The magnetic part `−B_ij` of `Λ_ij`.
+    pub fn magnetic_entry(&self, i: usize, j: usize) -> Polynomial {
+        -self.magnetic.entry(&self.coords, i, j)
+    }
+
+    /// `Λ_ij(μ)`, a polynomial in the dual coordinates and the parameters.
+    pub fn entry(&self, i: usize, j: usize) -> Polynomial {
+        &self.lie_poisson_entry(i, j) + &self.magnetic_entry(i, j)
+    }
+
+    /// The whole matrix `Λ(μ)`.
+    pub fn matrix(&self) -> Vec<Vec<Polynomial>> {
+        let n = self.dim();
+        (0..n)
+            .map(|i| (0..n).map(|j| self.entry(i, j)).collect())
+            .collect()
+    }
+
+    /// `Λ(μ)` at a point, with parameter values, in floating point; `None` when a length is wrong.
+    pub fn eval_f64(&self, mu: &[f64], params: &[f64]) -> Option<Vec<Vec<f64>>> {
+        let n = self.dim();
+        if mu.len() != n || params.len() != self.coords.parameters.len() {
+            return None;
+        }
+        let mut point = mu.to_vec();
+        point.extend_from_slice(params);
+        point.extend(std::iter::repeat_n(0.0, n));
+        (0..n)
+            .map(|i| (0..n).map(|j| self.entry(i, j).eval_f64(&point)).collect())
+            .collect()
+    }
+
+    /// The Poisson bracket `{F, G} = ∇Fᵀ Λ ∇G` of two polynomials in the layout's variables
+    /// (derivatives are taken in the dual coordinates).
+    pub fn bracket(&self, f: &Polynomial, g: &Polynomial) -> Polynomial {
+        let n = self.dim();
+        let df: Vec<Polynomial> = (0..n).map(|i| f.derivative(self.coords.mu(i))).collect();
+        let dg: Vec<Polynomial> = (0..n).map(|i| g.derivative(self.coords.mu(i))).collect();
+        let mut s = Polynomial::zero();
+        for (i, fi) in df.iter().enumerate() {
+            if fi.is_zero() {
+                continue;
+            }
+            for (j, gj) in dg.iter().enumerate() {
+                if gj.is_zero() || i == j {
+                    continue;
+                }
+                let l = self.entry(i, j);
+                if !l.is_zero() {
+                    s = &s + &(&(fi * &l) * gj);
+                }
+            }
+        }
+        s
+    }
+
+    /// The Jacobi identity of the tensor, checked symbolically as the vanishing of the Schouten
+    /// bracket `[Λ, Λ]`: every component `(i, j, k)`, `i < j < k`, of
+    /// `Σ_l (Λ_il ∂_l Λ_jk + Λ_jl ∂_l Λ_ki + Λ_kl ∂_l Λ_ij)` must be zero. Returns the failing
+    /// components; for a magnetic term that is not a cocycle they name where it fails.
+    pub fn check_jacobi(&self) -> Vec<SchoutenFailure> {
+        let n = self.dim();
+        let lam = self.matrix();
+        let dl: Vec<Vec<Vec<Polynomial>>> = (0..n)
+            .map(|l| {
+                (0..n)
+                    .map(|i| {
+                        (0..n)
+                            .map(|j| lam[i][j].derivative(self.coords.mu(l)))
+                            .collect()
+                    })
+                    .collect()
+            })
+            .collect();
+        let names = self.coords.symbols();
+        let mut fails = Vec::new();
+        for i in 0..n {
+            for j in i + 1..n {
+                for k in j + 1..n {
+                    let mut s = Polynomial::zero();
+                    for l in 0..n {
+                        for (a, b, c) in [(i, j, k), (j, k, i), (k, i, j)] {
+                            if !lam[a][l].is_zero() && !dl[l][b][c].is_zero() {
+                                s = &s + &(&lam[a][l] * &dl[l][b][c]);
+                            }
+                        }
+                    }
+                    if !s.is_zero() {
+                        fails.push(SchoutenFailure {
+                            triple: [
+                                self.coords.dual[i].clone(),
+                                self.coords.dual[j].clone(),
+                                self.coords.dual[k].clone(),
+                            ],
+                            residual: s.display(&names).to_string(),
+                        });
+                    }
+                }
+            }
+        }
+        fails
+    }
+
+    /// The central extension that carries the magnetic term as central coordinates: one central
+    /// element per parameter and, when the constant part is non-zero, one more whose coordinate is
+    /// fixed at 1. The magnetic tensor is the Lie–Poisson tensor of this extension restricted to the
+    /// hyperplane where the central coordinates equal the parameters. `None` when a form is not a
+    /// cocycle (then no such extension exists).
+    pub fn central_extension(&self) -> Option<(Algebra, Vec<CentralValue>)> {
+        let mut names = Vec::new();
+        let mut forms = Vec::new();
+        let mut values = Vec::new();
+        let taken = |s: &str| self.algebra.names().iter().any(|n| n == s);
+        let fresh = |base: &str| {
+            let mut s = format!("z_{base}");
+            while taken(&s) {
+                s.push('_');
+            }
+            s
+        };
+        // Sign: the extension's minus tensor has −C_ij z, and −B_ij = −Σ p_r C_r − C_0.
+        let sign = match self.sign {
+            Sign::Minus => Rational::ONE,
+            Sign::Plus => Rational::from(-1),
+        };
+        for (r, f) in self.magnetic.per_parameter.iter().enumerate() {
+            if f.is_zero() {
+                continue;
+            }
+            names.push(fresh(&self.coords.parameters[r]));
+            forms.push(TwoForm::zero(f.dim()).add_scaled(&sign, f));
+            values.push(CentralValue::Parameter(r));
+        }
+        if !self.magnetic.constant.is_zero() {
+            names.push(fresh("one"));
+            forms.push(TwoForm::zero(self.dim()).add_scaled(&sign, &self.magnetic.constant));
+            values.push(CentralValue::One);
+        }
+        for f in &forms {
+            if !check_cocycle(&self.algebra, f).ok()?.is_empty() {
+                return None;
+            }
+        }
+        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+        let ext = self.algebra.central_extension(&refs, &forms).ok()?;
+        Some((ext.algebra, values))
+    }
+}
+
+/// What a central coordinate of [`PoissonTensor::central_extension`] stands for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CentralValue {
+    /// The parameter with this index.
+    Parameter(usize),
+    /// The constant 1.
+    One,
+}
+
+/// Monomials of total degree `1..=d` in `n` variables, in the canonical monomial order.
+pub(crate) fn monomials_up_to(n: usize, d: u32) -> Vec<Monomial> {
+    let mut out = Vec::new();
+    fn rec(
+        start: usize,
+        n: usize,
+        left: u32,
+        cur: &mut Vec<(usize, u32)>,
+        out: &mut Vec<Monomial>,
+    ) {
+        if !cur.is_empty() {
+            out.push(Monomial::from_pairs(cur.iter().copied()));
+        }
+        if left == 0 {
+            return;
+        }
+        for v in start..n {
+            for e in 1..=left {
+                cur.push((v, e));
+                rec(v + 1, n, left - e, cur, out);
+                cur.pop();
+            }
+        }
+    }
+    rec(0, n, d, &mut Vec::new(), &mut out);
+    out.sort();
+    out
+}
+
+/// Count of monomials of degree `1..=d` in `n` variables: `C(n + d, d) − 1`, or `None` on
+/// overflow.
+pub fn monomial_count(n: usize, d: u32) -> Option<u128> {
+    let mut c: u128 = 1;
+    for k in 1..=d as u128 {
+        c = c.checked_mul(n as u128 + k)? / k;
+    }
+    Some(c - 1)
+}
+
+/// The polynomials `C` of degree `1..=d` in the variables `0..n` with `Σ_i ∂_i C Λ_ij = 0` for
+/// every `j`, where `lam(i, j)` gives `Λ_ij` as a polynomial in the same variables (and possibly
+/// others, treated as independent symbols). A basis of that space, from the kernel of the linear
+/// system on the coefficients.
+pub(crate) fn casimir_kernel(
+    n: usize,
+    d: u32,
+    lam: &dyn Fn(usize, usize) -> Polynomial,
+) -> Vec<Polynomial> {
+    let monos = monomials_up_to(n, d);
+    let lams: Vec<Vec<Polynomial>> = (0..n)
+        .map(|i| (0..n).map(|j| lam(i, j)).collect())
+        .collect();
+    // Rows keyed by (j, monomial of the product), columns by unknown monomial.
+    let mut rows: BTreeMap<(usize, Monomial), Vec<(usize, Rational)>> = BTreeMap::new();
+    for (col, m) in monos.iter().enumerate() {
+        let mp = Polynomial::term(Rational::ONE, m.clone());
+        for (i, row) in lams.iter().enumerate() {
+            let di = mp.derivative(i);
+            if di.is_zero() {
+                continue;
+            }
+            for (j, l) in row.iter().enumerate() {
+                if l.is_zero() {
+                    continue;
+                }
+                for (mono, c) in (&di * l).terms() {
+                    rows.entry((j, mono.clone()))
+                        .or_default()
+                        .push((col, c.clone()));
+                }
+            }
+        }
+    }
+    let mut e = crate::linalg::Echelon::new(monos.len());
+    for (_, r) in rows {
+        let r = crate::linalg::canonicalize(r);
+        if !r.is_empty() {
+            e.insert(r);
+        }
+    }
+    e.kernel()
+        .into_iter()
+        .map(|v| Polynomial::from_terms(v.into_iter().map(|(c, x)| (monos[c].clone(), x))))
+        .collect()
+}

@@ -1,0 +1,198 @@
+//! Poisson tensors, equations of motion and Casimirs, with known answers; each Casimir is checked
+//! a second way by bracketing it with every coordinate.
+
+use lie::{
+    families, Algebra, CasimirError, Equations, Hamiltonian, MassError, Matrix, PoissonTensor,
+    Polynomial, Rational, Sign, TwoForm,
+};
+
+fn names(v: &[&str]) -> Vec<String> {
+    v.iter().map(|s| s.to_string()).collect()
+}
+
+fn circulation() -> PoissonTensor {
+    let se2 = families::se2();
+    PoissonTensor::lie_poisson(&se2, Sign::Minus, names(&["Pi", "Px", "Py"])).with_magnetic(
+        names(&["Gamma"]),
+        vec![TwoForm::wedge(3, 1, 2)],
+        TwoForm::zero(3),
+    )
+}
+
+/// Second way: a Casimir brackets to zero with every coordinate function.
+fn assert_casimir(t: &PoissonTensor, c: &Polynomial) {
+    for j in 0..t.dim() {
+        let mu = Polynomial::var(t.coordinates().mu(j));
+        assert!(t.bracket(c, &mu).is_zero(), "{{C, mu_{j}}} != 0 for {c:?}");
+    }
+}
+
+fn show(t: &PoissonTensor, ps: &[Polynomial]) -> Vec<String> {
+    let s = t.coordinates().symbols();
+    ps.iter().map(|p| p.display(&s).to_string()).collect()
+}
+
+#[test]
+fn se2_casimir_is_p_squared() {
+    let t = PoissonTensor::lie_poisson(&families::se2(), Sign::Minus, names(&["Pi", "Px", "Py"]));
+    assert!(t.check_jacobi().is_empty());
+    let c = t.casimirs(2).unwrap();
+    assert_eq!(show(&t, &c), ["Px^2 + Py^2"]);
+    assert_eq!(
+        show(&t, &t.casimirs(4).unwrap()),
+        ["Px^4 + 2*Px^2*Py^2 + Py^4", "Px^2 + Py^2"]
+    );
+    for x in t.casimirs(4).unwrap() {
+        assert_casimir(&t, &x);
+    }
+}
+
+#[test]
+fn so3_and_sl2_casimirs() {
+    let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, names(&["m1", "m2", "m3"]));
+    assert_eq!(show(&t, &t.casimirs(2).unwrap()), ["m1^2 + m2^2 + m3^2"]);
+    let t = PoissonTensor::lie_poisson(&families::sl2(), Sign::Minus, names(&["h", "e", "f"]));
+    let c = t.casimirs(3).unwrap();
+    assert_eq!(show(&t, &c), ["h^2 + 4*e*f"]);
+    assert_casimir(&t, &c[0]);
+    // The plus bracket has the same Casimirs.
+    let t = PoissonTensor::lie_poisson(&families::sl2(), Sign::Plus, names(&["h", "e", "f"]));
+    assert_eq!(show(&t, &t.casimirs(2).unwrap()), ["h^2 + 4*e*f"]);
+}
+
+#[test]
+fn heisenberg_and_oscillator_casimirs() {
+    let t = PoissonTensor::lie_poisson(&families::h3(), Sign::Minus, names(&["x", "y", "z"]));
+    assert_eq!(show(&t, &t.casimirs(2).unwrap()), ["z^2", "z"]);
+    let osc = families::oscillator();
+    let t = PoissonTensor::lie_poisson(&osc, Sign::Minus, names(&["Pi", "Px", "Py", "p"]));
+    assert!(t.check_jacobi().is_empty());
+    let c = t.casimirs(2).unwrap();
+    assert_eq!(show(&t, &c), ["2*Pi*p + Px^2 + Py^2", "p^2", "p"]);
+    for x in &c {
+        assert_casimir(&t, x);
+    }
+}
+
+#[test]
+fn circulation_casimir_depends_on_gamma() {
+    let t = circulation();
+    assert!(t.check_jacobi().is_empty());
+    let c = t.casimirs(2).unwrap();
+    assert_eq!(show(&t, &c), ["2*Pi*Gamma + Px^2 + Py^2"]);
+    assert_casimir(&t, &c[0]);
+    // The tensor is the paper's (poissosc) with p = Γ.
+    let m: Vec<Vec<String>> = t
+        .matrix()
+        .iter()
+        .map(|r| {
+            r.iter()
+                .map(|p| p.display(&t.coordinates().symbols()).to_string())
+                .collect()
+        })
+        .collect();
+    assert_eq!(
+        m,
+        [
+            ["0", "-Py", "Px"],
+            ["Py", "0", "-Gamma"],
+            ["-Px", "Gamma", "0"]
+        ]
+    );
+    let v = t.eval_f64(&[1.0, 2.0, 3.0], &[0.5]).unwrap();
+    assert_eq!(v[1][2], -0.5);
+    assert_eq!(v[0][1], -3.0);
+}
+
+#[test]
+fn circulation_equations_split_into_lie_poisson_and_kutta_zhukowski() {
+    let t = circulation();
+    let eq = Equations::derive(&t, &Hamiltonian::Kinetic);
+    assert_eq!(
+        eq.to_text(),
+        "Pi' = Px*Vy - Py*Vx\nPx' = Py*Omega - Gamma*Vy\nPy' = -Px*Omega + Gamma*Vx\n"
+    );
+    let s = t.coordinates().symbols();
+    let mag: Vec<String> = (0..3)
+        .map(|i| eq.magnetic_part(i).display(&s).to_string())
+        .collect();
+    // Γ b₃ × V = Γ (−V_y, V_x).
+    assert_eq!(mag, ["0", "-Gamma*Vy", "Gamma*Vx"]);
+    let lp: Vec<String> = (0..3)
+        .map(|i| eq.lie_poisson_part(i).display(&s).to_string())
+        .collect();
+    assert_eq!(lp, ["Px*Vy - Py*Vx", "Py*Omega", "-Px*Omega"]);
+    assert!(eq.energy_rate().is_zero());
+    // dC/dt is zero for the Casimir whatever the gradient.
+    let c = &t.casimirs(2).unwrap()[0];
+    assert!(eq.time_derivative(c).is_zero());
+    // A function that is not a Casimir is not conserved.
+    assert!(!eq.time_derivative(&Polynomial::var(0)).is_zero());
+}
+
+#[test]
+fn free_rigid_body_gives_euler_equations() {
+    // H = ½ (m1²/1 + m2²/2 + m3²/3).
+    let mass = Matrix::from_i64(&[&[1, 0, 0], &[0, 2, 0], &[0, 0, 3]]).unwrap();
+    let h = Hamiltonian::kinetic_polynomial(&mass, 3).unwrap();
+    let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, names(&["m1", "m2", "m3"]));
+    let eq = Equations::derive(&t, &Hamiltonian::Polynomial(h.clone()));
+    // ṁ = m × ω with ω_i = m_i / I_i: ṁ1 = (1/I3 − 1/I2) m2 m3 = −1/6 m2 m3, etc.
+    assert_eq!(
+        eq.to_text(),
+        "m1' = -1/6*m2*m3\nm2' = 2/3*m1*m3\nm3' = -1/2*m1*m2\n"
+    );
+    assert!(eq.energy_rate().is_zero());
+    assert!(eq.time_derivative(&h).is_zero());
+    let c = &t.casimirs(2).unwrap()[0];
+    assert!(eq.time_derivative(c).is_zero());
+}
+
+#[test]
+fn magnetic_term_that_is_not_a_cocycle_breaks_jacobi() {
+    let g = families::se2()
+        .direct_sum(&Algebra::abelian(["t"]).unwrap())
+        .unwrap();
+    let t = PoissonTensor::lie_poisson(&g, Sign::Minus, names(&["Pi", "Px", "Py", "s"]))
+        .with_magnetic(
+            names(&["k"]),
+            vec![TwoForm::wedge(4, 1, 3)],
+            TwoForm::zero(4),
+        );
+    let fails = t.check_jacobi();
+    assert_eq!(fails.len(), 1);
+    assert_eq!(fails[0].triple, ["Pi", "Py", "s"]);
+    // Second way: for Λ = Λ_LP − B with constant B the Schouten component is minus the cocycle
+    // residual of B: δB(Omega, Vy, t) = B([Omega, Vy], t) = B(−Vx, t) = −k, so [Λ,Λ] = k.
+    assert_eq!(fails[0].residual, "k");
+    assert_eq!(t.casimirs(2), Err(CasimirError::NotPoisson));
+}
+
+#[test]
+fn bad_mass_matrices_and_oversized_searches_are_refused() {
+    let singular = Matrix::from_i64(&[&[1, 1], &[1, 1]]).unwrap();
+    assert_eq!(
+        Hamiltonian::kinetic_polynomial(&singular, 2),
+        Err(MassError::NotPositiveDefinite {
+            order: 2,
+            minor: Rational::ZERO
+        })
+    );
+    let indefinite = Matrix::from_i64(&[&[1, 0], &[0, -1]]).unwrap();
+    assert!(matches!(
+        Hamiltonian::kinetic_polynomial(&indefinite, 2),
+        Err(MassError::NotPositiveDefinite { order: 2, .. })
+    ));
+    let asym = Matrix::from_i64(&[&[1, 2], &[0, 1]]).unwrap();
+    assert_eq!(
+        Hamiltonian::kinetic_polynomial(&asym, 2)
+            .unwrap_err()
+            .to_string(),
+        "the mass matrix is not symmetric: entry (1, 2) differs from (2, 1)"
+    );
+    let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, names(&["a", "b", "c"]));
+    let e = t.casimirs(200).unwrap_err();
+    assert!(e
+        .to_string()
+        .starts_with("degree 200 in 3 variables needs 1373700 unknown coefficients"));
+}
