@@ -10,6 +10,7 @@
 #![doc = include_str!("../examples/tour.md")]
 #![warn(missing_docs)]
 
+pub use lie_core::render;
 pub use lie_core::{
     check_cocycle, coboundary, coboundary_potential, families, format_dual, is_identifier, linalg,
     monomial_count, pair_index, pairs, primitive, Algebra, AlgebraBuilder, AlgebraError,

@@ -1,1 +1,396 @@
-fn main() {}
+//! The `lie` command: check spec files, derive equations of motion, find Casimirs, compute second
+//! cohomology and print central extensions.
+//!
+//! Exit codes: 0 on success, 1 when the input is a valid file describing something invalid (say,
+//! the Jacobi identity fails), 2 when the input cannot be read or parsed.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use lie::render::{json_string, render_casimirs, Format};
+use lie_spec::{LoadError, Model, SystemModel};
+
+/// Geometric mechanics on Lie algebras, exactly.
+#[derive(Parser, Debug)]
+#[command(name = "lie", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum OutFormat {
+    /// Plain text with Unicode names (Π, Ω, Γ).
+    Text,
+    /// LaTeX (\dot{\Pi} = …).
+    Latex,
+    /// A Python module building the expressions with SymPy.
+    Sympy,
+    /// JSON, expressions in SymPy syntax.
+    Json,
+    /// Rust source for a right-hand-side function.
+    Rust,
+}
+
+impl From<OutFormat> for Format {
+    fn from(f: OutFormat) -> Format {
+        match f {
+            OutFormat::Text => Format::Text,
+            OutFormat::Latex => Format::Latex,
+            OutFormat::Sympy => Format::Sympy,
+            OutFormat::Json => Format::Json,
+            OutFormat::Rust => Format::Rust,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum CohomologyFormat {
+    /// Plain text.
+    Text,
+    /// JSON: {"dim_h2": N, "basis": [{"a,b": "value", ..}, ..]}.
+    Json,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Validate every item of a spec file: names, antisymmetry, the Jacobi identity, cocycle
+    /// conditions, magnetic terms and Hamiltonians. Names the failing pair or triple and the
+    /// residual.
+    Check {
+        /// The spec file.
+        file: String,
+    },
+    /// Derive the equations of motion of every system in the file (an algebra alone means its
+    /// plain Lie–Poisson system with the kinetic Hamiltonian).
+    Derive {
+        /// The spec file.
+        file: String,
+        /// Only this system (or the plain system of this algebra).
+        #[arg(long)]
+        system: Option<String>,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: OutFormat,
+    },
+    /// A basis of the polynomial Casimirs of degree at most D with zero constant term.
+    Casimirs {
+        /// The spec file.
+        file: String,
+        /// Only this system (or the plain system of this algebra).
+        #[arg(long)]
+        system: Option<String>,
+        /// The largest total degree (in the coordinates and the parameters).
+        #[arg(long)]
+        degree: u32,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: OutFormat,
+    },
+    /// The second cohomology H²(g, ℝ): its dimension and a basis of cocycle classes.
+    Cohomology {
+        /// The spec file.
+        file: String,
+        /// Only this algebra.
+        #[arg(long)]
+        algebra: Option<String>,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: CohomologyFormat,
+    },
+    /// Print an algebra (typically an extension) as spec text that parses again.
+    Extend {
+        /// The spec file.
+        file: String,
+        /// The algebra to print.
+        #[arg(long)]
+        algebra: String,
+    },
+}
+
+/// A failure with its exit code; the message is already formatted.
+struct Failure {
+    code: u8,
+    message: String,
+}
+
+fn load(file: &str) -> Result<Model, Failure> {
+    let meta = std::fs::metadata(file).map_err(|e| Failure {
+        code: 2,
+        message: format!("error: cannot read `{file}`: {e}\n"),
+    })?;
+    if meta.len() > lie_spec::MAX_SPEC_BYTES as u64 {
+        return Err(Failure {
+            code: 2,
+            message: format!(
+                "error: `{file}` is {} bytes long; the limit for a spec file is {} bytes\n",
+                meta.len(),
+                lie_spec::MAX_SPEC_BYTES
+            ),
+        });
+    }
+    let bytes = std::fs::read(file).map_err(|e| Failure {
+        code: 2,
+        message: format!("error: cannot read `{file}`: {e}\n"),
+    })?;
+    let text = String::from_utf8(bytes).map_err(|e| Failure {
+        code: 2,
+        message: format!(
+            "error: `{file}` is not UTF-8 text (invalid byte at offset {})\n",
+            e.utf8_error().valid_up_to()
+        ),
+    })?;
+    lie_spec::load(&text).map_err(|e| {
+        let code = match e {
+            LoadError::Parse(_) => 2,
+            LoadError::Invalid(_) => 1,
+        };
+        let mut message = String::new();
+        for err in e.errors() {
+            message.push_str(&lie_spec::diag::render(file, &text, err.span, &err.message));
+        }
+        let n = e.errors().len();
+        message.push_str(&format!(
+            "{n} error{} in {file}\n",
+            if n == 1 { "" } else { "s" }
+        ));
+        Failure { code, message }
+    })
+}
+
+fn pick_systems(model: &Model, name: Option<&str>) -> Result<Vec<SystemModel>, Failure> {
+    match name {
+        None => {
+            let s = model.default_systems();
+            if s.is_empty() {
+                return Err(Failure {
+                    code: 1,
+                    message: "error: the file declares no algebra or system\n".into(),
+                });
+            }
+            Ok(s)
+        }
+        Some(n) => model.system(n).map(|s| vec![s]).ok_or_else(|| {
+            let mut known: Vec<String> = model.systems.iter().map(|s| s.name.clone()).collect();
+            known.extend(model.algebras.iter().map(|a| a.name.clone()));
+            Failure {
+                code: 1,
+                message: format!(
+                    "error: no system or algebra named `{n}`; the file declares {}\n",
+                    known.join(", ")
+                ),
+            }
+        }),
+    }
+}
+
+fn check(model: &Model) -> String {
+    let mut out = String::new();
+    for a in &model.algebras {
+        match &a.extension {
+            None => out.push_str(&format!(
+                "algebra {}: dimension {}, antisymmetric, Jacobi identity holds\n",
+                a.name,
+                a.algebra.dim()
+            )),
+            Some(e) => {
+                let central = &a.algebra.names()[a.algebra.dim() - e.cocycles.len()..];
+                out.push_str(&format!(
+                    "algebra {} = extend {} by {}: dimension {}, cocycle condition holds, {}\n",
+                    a.name,
+                    e.base,
+                    central.join(", "),
+                    a.algebra.dim(),
+                    if e.split {
+                        "split (every cocycle is a coboundary)"
+                    } else {
+                        "not split (a non-zero class in H²)"
+                    }
+                ));
+            }
+        }
+    }
+    for s in &model.systems {
+        let c = s.tensor.coordinates();
+        let sign = match s.tensor.sign() {
+            lie::Sign::Minus => "minus",
+            lie::Sign::Plus => "plus",
+        };
+        let mag = if s.tensor.magnetic().is_zero() {
+            String::new()
+        } else {
+            let names = s.tensor.algebra().names();
+            let mut parts: Vec<String> = Vec::new();
+            for (r, f) in s.tensor.magnetic().per_parameter.iter().enumerate() {
+                if !f.is_zero() {
+                    parts.push(format!("{}·({})", c.parameters[r], f.display_wedges(names)));
+                }
+            }
+            if !s.tensor.magnetic().constant.is_zero() {
+                parts.push(s.tensor.magnetic().constant.display_wedges(names));
+            }
+            format!(", magnetic term {}", parts.join(" + "))
+        };
+        let ham = match &s.hamiltonian {
+            lie::Hamiltonian::Kinetic => "kinetic Hamiltonian".to_string(),
+            lie::Hamiltonian::Polynomial(p) => {
+                format!("Hamiltonian {}", p.display(&c.symbols()))
+            }
+        };
+        out.push_str(&format!(
+            "system {} on {}: {sign} bracket{mag}, Poisson (Schouten bracket [Λ, Λ] = 0), {ham}\n",
+            s.name, s.on
+        ));
+    }
+    let n = model.algebras.len() + model.systems.len();
+    out.push_str(&format!(
+        "{n} item{} checked, all valid\n",
+        if n == 1 { "" } else { "s" }
+    ));
+    out
+}
+
+fn run(cli: Cli) -> Result<String, Failure> {
+    match cli.command {
+        Command::Check { file } => Ok(check(&load(&file)?)),
+        Command::Derive {
+            file,
+            system,
+            format,
+        } => {
+            let model = load(&file)?;
+            let systems = pick_systems(&model, system.as_deref())?;
+            let parts: Vec<String> = systems
+                .iter()
+                .map(|s| s.equations().render(&s.name, format.into()))
+                .collect();
+            Ok(parts.join(if matches!(format, OutFormat::Json) {
+                ""
+            } else {
+                "\n"
+            }))
+        }
+        Command::Casimirs {
+            file,
+            system,
+            degree,
+            format,
+        } => {
+            let model = load(&file)?;
+            let systems = pick_systems(&model, system.as_deref())?;
+            let mut parts = Vec::new();
+            for s in &systems {
+                let c = s.tensor.casimirs(degree).map_err(|e| Failure {
+                    code: 1,
+                    message: format!("error: in `{}`: {e}\n", s.name),
+                })?;
+                parts.push(render_casimirs(
+                    &s.name,
+                    s.tensor.coordinates(),
+                    degree,
+                    &c,
+                    format.into(),
+                ));
+            }
+            Ok(parts.join(if matches!(format, OutFormat::Json) {
+                ""
+            } else {
+                "\n"
+            }))
+        }
+        Command::Cohomology {
+            file,
+            algebra,
+            format,
+        } => {
+            let model = load(&file)?;
+            let algebras: Vec<&lie_spec::AlgebraModel> = match &algebra {
+                None => model.algebras.iter().collect(),
+                Some(n) => vec![model.algebra(n).ok_or_else(|| Failure {
+                    code: 1,
+                    message: format!(
+                        "error: no algebra named `{n}`; the file declares {}\n",
+                        model
+                            .algebras
+                            .iter()
+                            .map(|a| a.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                })?],
+            };
+            let mut out = String::new();
+            for a in algebras {
+                let h = a.algebra.second_cohomology();
+                let names = a.algebra.names();
+                match format {
+                    CohomologyFormat::Text => {
+                        out.push_str(&format!(
+                            "{}: dim H² = {} (dim Z² = {}, dim B² = {})\n",
+                            a.name,
+                            h.dim(),
+                            h.dim_cocycles,
+                            h.dim_coboundaries
+                        ));
+                        for c in &h.basis {
+                            out.push_str(&format!("  {}\n", c.display_wedges(names)));
+                        }
+                    }
+                    CohomologyFormat::Json => {
+                        let basis: Vec<String> = h
+                            .basis
+                            .iter()
+                            .map(|c| {
+                                let entries: Vec<String> = c
+                                    .values()
+                                    .map(|(i, j, v)| {
+                                        format!(
+                                            "{}: {}",
+                                            json_string(&format!("{},{}", names[i], names[j])),
+                                            json_string(&v.to_string())
+                                        )
+                                    })
+                                    .collect();
+                                format!("{{{}}}", entries.join(", "))
+                            })
+                            .collect();
+                        out.push_str(&format!(
+                            "{{\"algebra\": {}, \"dim_h2\": {}, \"basis\": [{}]}}\n",
+                            json_string(&a.name),
+                            h.dim(),
+                            basis.join(", ")
+                        ));
+                    }
+                }
+            }
+            Ok(out)
+        }
+        Command::Extend { file, algebra } => {
+            let model = load(&file)?;
+            let a = model.algebra(&algebra).ok_or_else(|| Failure {
+                code: 1,
+                message: format!("error: no algebra named `{algebra}` in `{file}`\n"),
+            })?;
+            Ok(lie_spec::print_algebra(
+                &a.name,
+                &a.algebra,
+                &a.dual,
+                &a.docs,
+            ))
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(out) => {
+            print!("{out}");
+            ExitCode::SUCCESS
+        }
+        Err(f) => {
+            eprint!("{}", f.message);
+            ExitCode::from(f.code)
+        }
+    }
+}

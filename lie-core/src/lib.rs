@@ -26,6 +26,7 @@ pub mod families;
 pub mod linalg;
 mod poisson;
 mod poly;
+pub mod render;
 mod rational;
 mod structure;
 

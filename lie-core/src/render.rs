@@ -1,0 +1,533 @@
+//! Renderers: equations and Casimirs as plain text (Unicode names), LaTeX, SymPy, JSON and Rust.
+//!
+//! Every renderer is deterministic byte for byte: terms come in the canonical order of
+//! [`Polynomial`], variables in the layout of [`Coordinates`], and nothing depends on hashing.
+//!
+//! Names carry a display form derived from their spelling: a Greek letter's name becomes the letter
+//! (`Pi` → `Π` in text, `\Pi` in LaTeX), and in LaTeX a short tail becomes a subscript
+//! (`Px` → `P_{x}`, `mu_Omega` → `\mu_{\Omega}`).
+
+use std::fmt::Write as _;
+
+use crate::equations::Equations;
+use crate::poisson::Coordinates;
+use crate::{Polynomial, Rational};
+
+/// An output style for expressions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Style {
+    /// Unicode names, `·` for products, superscript powers, `−` for minus.
+    Text,
+    /// LaTeX math.
+    Latex,
+    /// SymPy-parsable: `*`, `**`, rationals as `p/q`.
+    Sympy,
+    /// Rust `f64` expressions.
+    Rust,
+}
+
+/// An output format for whole documents.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Format {
+    /// Plain text with Unicode names.
+    Text,
+    /// LaTeX (`\dot{\Pi} = …`).
+    Latex,
+    /// A Python module that builds the expressions with SymPy.
+    Sympy,
+    /// JSON with expressions in SymPy syntax.
+    Json,
+    /// Rust source for a right-hand-side function.
+    Rust,
+}
+
+impl Format {
+    /// Parses `text`, `latex`, `sympy`, `json` or `rust`.
+    pub fn parse(s: &str) -> Option<Format> {
+        Some(match s {
+            "text" => Format::Text,
+            "latex" => Format::Latex,
+            "sympy" => Format::Sympy,
+            "json" => Format::Json,
+            "rust" => Format::Rust,
+            _ => return None,
+        })
+    }
+}
+
+const GREEK: [(&str, &str, &str); 35] = [
+    ("alpha", "α", "\\alpha"),
+    ("beta", "β", "\\beta"),
+    ("gamma", "γ", "\\gamma"),
+    ("delta", "δ", "\\delta"),
+    ("epsilon", "ε", "\\epsilon"),
+    ("zeta", "ζ", "\\zeta"),
+    ("eta", "η", "\\eta"),
+    ("theta", "θ", "\\theta"),
+    ("iota", "ι", "\\iota"),
+    ("kappa", "κ", "\\kappa"),
+    ("lambda", "λ", "\\lambda"),
+    ("mu", "μ", "\\mu"),
+    ("nu", "ν", "\\nu"),
+    ("xi", "ξ", "\\xi"),
+    ("pi", "π", "\\pi"),
+    ("rho", "ρ", "\\rho"),
+    ("sigma", "σ", "\\sigma"),
+    ("tau", "τ", "\\tau"),
+    ("upsilon", "υ", "\\upsilon"),
+    ("phi", "φ", "\\phi"),
+    ("chi", "χ", "\\chi"),
+    ("psi", "ψ", "\\psi"),
+    ("omega", "ω", "\\omega"),
+    ("Gamma", "Γ", "\\Gamma"),
+    ("Delta", "Δ", "\\Delta"),
+    ("Theta", "Θ", "\\Theta"),
+    ("Lambda", "Λ", "\\Lambda"),
+    ("Xi", "Ξ", "\\Xi"),
+    ("Pi", "Π", "\\Pi"),
+    ("Sigma", "Σ", "\\Sigma"),
+    ("Upsilon", "Υ", "\\Upsilon"),
+    ("Phi", "Φ", "\\Phi"),
+    ("Psi", "Ψ", "\\Psi"),
+    ("Omega", "Ω", "\\Omega"),
+    ("Chi", "Χ", "\\Chi"),
+];
+
+/// Splits a name into a Greek letter (when it starts with one, followed by nothing, a digit or
+/// `_`) and the rest.
+fn split_greek(name: &str) -> Option<(&'static str, &'static str, &str)> {
+    let mut best: Option<(&'static str, &'static str, &str)> = None;
+    for (word, uni, tex) in GREEK {
+        if let Some(rest) = name.strip_prefix(word) {
+            let ok = rest.is_empty()
+                || rest.starts_with('_')
+                || rest.starts_with(|c: char| c.is_ascii_digit());
+            let longer = best.is_none_or(|(_, _, r)| rest.len() < r.len());
+            if ok && longer {
+                best = Some((uni, tex, rest));
+            }
+        }
+    }
+    best
+}
+
+/// The display form of a variable or basis name in a style.
+///
+/// ```
+/// use lie_core::render::{display_name, Style};
+/// assert_eq!(display_name("Pi", Style::Text), "Π");
+/// assert_eq!(display_name("Pi", Style::Latex), "\\Pi");
+/// assert_eq!(display_name("Px", Style::Latex), "P_{x}");
+/// assert_eq!(display_name("mu_Omega", Style::Latex), "\\mu_{\\Omega}");
+/// assert_eq!(display_name("Gamma", Style::Sympy), "Gamma");
+/// ```
+pub fn display_name(name: &str, style: Style) -> String {
+    match style {
+        Style::Sympy | Style::Rust => name.to_string(),
+        Style::Text => match split_greek(name) {
+            Some((uni, _, rest)) => {
+                let rest = rest.strip_prefix('_').map_or(rest.to_string(), |r| {
+                    format!("_{}", display_name(r, Style::Text))
+                });
+                format!("{uni}{rest}")
+            }
+            None => match name.split_once('_') {
+                Some((a, b)) if !a.is_empty() && !b.is_empty() => {
+                    format!("{a}_{}", display_name(b, Style::Text))
+                }
+                _ => name.to_string(),
+            },
+        },
+        Style::Latex => {
+            let (head, rest) = match split_greek(name) {
+                Some((_, tex, rest)) => (tex.to_string(), rest),
+                None => {
+                    let mut it = name.char_indices();
+                    let first_len = it.next().map_or(0, |(_, c)| c.len_utf8());
+                    let (h, r) = name.split_at(first_len);
+                    let r_clean = r.strip_prefix('_').unwrap_or(r);
+                    if r.starts_with('_') || r_clean.chars().count() <= 2 {
+                        (h.to_string(), r)
+                    } else {
+                        return format!("\\mathrm{{{}}}", name.replace('_', "\\_"));
+                    }
+                }
+            };
+            let rest = rest.strip_prefix('_').unwrap_or(rest);
+            if rest.is_empty() {
+                head
+            } else {
+                format!("{head}_{{{}}}", display_name(rest, Style::Latex))
+            }
+        }
+    }
+}
+
+/// `\dot{P}_{x}` for `P_{x}`: the dot goes on the head of a subscripted name.
+fn latex_dot(name: &str) -> String {
+    match name.split_once("_{") {
+        Some((head, sub)) => format!("\\dot{{{head}}}_{{{sub}"),
+        None => format!("\\dot{{{name}}}"),
+    }
+}
+
+fn superscript(e: u32) -> String {
+    const D: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    e.to_string()
+        .chars()
+        .map(|c| D[c.to_digit(10).unwrap_or(0) as usize])
+        .collect()
+}
+
+fn rust_number(c: &Rational) -> String {
+    if c.is_integer() {
+        format!("{}.0", c.numer_string())
+    } else {
+        format!("({}.0 / {}.0)", c.numer_string(), c.denom_string())
+    }
+}
+
+/// Renders a polynomial in a style; `vars[i]` is the already-styled name of variable `i`.
+pub fn render_polynomial(p: &Polynomial, style: Style, vars: &[String]) -> String {
+    if p.is_zero() {
+        return match style {
+            Style::Rust => "0.0".to_string(),
+            _ => "0".to_string(),
+        };
+    }
+    let (plus, minus, lead_minus) = match style {
+        Style::Text => (" + ", " − ", "−"),
+        Style::Rust => (" + ", " - ", "-"),
+        _ => (" + ", " - ", "-"),
+    };
+    let mut out = String::new();
+    for (k, (m, c)) in p.terms().enumerate() {
+        out.push_str(match (k, c.is_negative()) {
+            (0, true) => lead_minus,
+            (0, false) => "",
+            (_, true) => minus,
+            (_, false) => plus,
+        });
+        let a = c.abs();
+        let mut factors: Vec<String> = Vec::new();
+        let constant = m.factors().is_empty();
+        if !a.is_one() || constant {
+            factors.push(match style {
+                Style::Latex if !a.is_integer() => {
+                    format!("\\frac{{{}}}{{{}}}", a.numer_string(), a.denom_string())
+                }
+                Style::Rust => rust_number(&a),
+                _ => a.to_string(),
+            });
+        }
+        for (v, e) in m.factors() {
+            let name = vars.get(*v).cloned().unwrap_or_else(|| format!("x{v}"));
+            factors.push(match (style, *e) {
+                (_, 1) => name,
+                (Style::Text, e) => format!("{name}{}", superscript(e)),
+                (Style::Latex, e) => format!("{name}^{{{e}}}"),
+                (Style::Sympy, e) => format!("{name}**{e}"),
+                (Style::Rust, 2) => format!("{name} * {name}"),
+                (Style::Rust, e) => format!("{name}.powi({e})"),
+            });
+        }
+        let sep = match style {
+            Style::Text => "·",
+            Style::Latex => " ",
+            Style::Sympy => "*",
+            Style::Rust => " * ",
+        };
+        out.push_str(&factors.join(sep));
+    }
+    out
+}
+
+/// Styled names of all variables of a layout.
+pub fn styled_vars(coords: &Coordinates, style: Style) -> Vec<String> {
+    match style {
+        Style::Rust => (0..coords.dual.len())
+            .map(|i| format!("mu[{i}]"))
+            .chain((0..coords.parameters.len()).map(|r| format!("params[{r}]")))
+            .chain((0..coords.gradient.len()).map(|j| format!("grad[{j}]")))
+            .collect(),
+        _ => coords
+            .symbols()
+            .names()
+            .iter()
+            .map(|n| display_name(n, style))
+            .collect(),
+    }
+}
+
+/// A JSON string literal.
+pub fn json_string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\t' => out.push_str("\\t"),
+            '\r' => out.push_str("\\r"),
+            c if (c as u32) < 0x20 => {
+                let _ = write!(out, "\\u{:04x}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn json_list(items: &[String]) -> String {
+    let v: Vec<String> = items.iter().map(|s| json_string(s)).collect();
+    format!("[{}]", v.join(", "))
+}
+
+/// `snake_case` of a CamelCase name, for Rust function names.
+pub fn snake_case(name: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in name.chars().enumerate() {
+        if c.is_uppercase() {
+            if i > 0 && !out.ends_with('_') {
+                out.push('_');
+            }
+            out.extend(c.to_lowercase());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+impl Equations {
+    /// Renders the equations of the system `name` in a format.
+    pub fn render(&self, name: &str, format: Format) -> String {
+        let c = self.coordinates();
+        let n = self.len();
+        let expr = |p: &Polynomial, style: Style| render_polynomial(p, style, &styled_vars(c, style));
+        let mut out = String::new();
+        match format {
+            Format::Text => {
+                let dual: Vec<String> = c.dual.iter().map(|d| display_name(d, Style::Text)).collect();
+                let _ = writeln!(out, "system {name}");
+                let _ = writeln!(out, "  coordinates: {}", dual.join(", "));
+                if self.in_gradient() {
+                    let grad: Vec<String> =
+                        c.gradient.iter().map(|d| display_name(d, Style::Text)).collect();
+                    let _ = writeln!(out, "  gradient: {} (= ∂H/∂{})", grad.join(", "), dual.join(", ∂H/∂"));
+                }
+                if !c.parameters.is_empty() {
+                    let ps: Vec<String> =
+                        c.parameters.iter().map(|d| display_name(d, Style::Text)).collect();
+                    let _ = writeln!(out, "  parameters: {}", ps.join(", "));
+                }
+                for i in 0..n {
+                    let _ = writeln!(out, "d{}/dt = {}", dual[i], expr(&self.rhs(i), Style::Text));
+                }
+                if (0..n).any(|i| !self.magnetic_part(i).is_zero()) {
+                    let _ = writeln!(out, "magnetic part:");
+                    for i in 0..n {
+                        let m = self.magnetic_part(i);
+                        if !m.is_zero() {
+                            let _ = writeln!(out, "  d{}/dt ⊃ {}", dual[i], expr(m, Style::Text));
+                        }
+                    }
+                }
+            }
+            Format::Latex => {
+                let _ = writeln!(out, "% {name}");
+                let _ = writeln!(out, "\\begin{{aligned}}");
+                for i in 0..n {
+                    let end = if i + 1 < n { " \\\\" } else { "" };
+                    let _ = writeln!(
+                        out,
+                        "  {} &= {}{end}",
+                        latex_dot(&display_name(&c.dual[i], Style::Latex)),
+                        expr(&self.rhs(i), Style::Latex)
+                    );
+                }
+                let _ = writeln!(out, "\\end{{aligned}}");
+            }
+            Format::Sympy => {
+                let all = c.symbols();
+                let _ = writeln!(out, "# {name}: the equations of motion, exact, for SymPy.");
+                let _ = writeln!(out, "from sympy import Rational, symbols");
+                let _ = writeln!(out);
+                let used: Vec<&String> = if self.in_gradient() {
+                    all.names().iter().collect()
+                } else {
+                    all.names()[..c.dual.len() + c.parameters.len()].iter().collect()
+                };
+                let list: Vec<&str> = used.iter().map(|s| s.as_str()).collect();
+                let _ = writeln!(out, "{} = symbols(\"{}\")", list.join(", "), list.join(" "));
+                let _ = writeln!(out);
+                let _ = writeln!(out, "equations = {{");
+                for i in 0..n {
+                    let _ = writeln!(out, "    {}: {},", c.dual[i], sympy_exact(&self.rhs(i), c));
+                }
+                let _ = writeln!(out, "}}");
+            }
+            Format::Json => {
+                let _ = write!(out, "{{\"system\": {}", json_string(name));
+                let _ = write!(out, ", \"coordinates\": {}", json_list(&c.dual));
+                let _ = write!(out, ", \"gradient\": {}", json_list(&c.gradient));
+                let _ = write!(out, ", \"parameters\": {}", json_list(&c.parameters));
+                let eqs: Vec<String> = (0..n)
+                    .map(|i| format!("{}: {}", json_string(&c.dual[i]), json_string(&expr(&self.rhs(i), Style::Sympy))))
+                    .collect();
+                let _ = write!(out, ", \"equations\": {{{}}}", eqs.join(", "));
+                let mag: Vec<String> = (0..n)
+                    .map(|i| format!("{}: {}", json_string(&c.dual[i]), json_string(&expr(self.magnetic_part(i), Style::Sympy))))
+                    .collect();
+                let _ = write!(out, ", \"magnetic\": {{{}}}", mag.join(", "));
+                let _ = writeln!(out, "}}");
+            }
+            Format::Rust => {
+                let f = snake_case(name);
+                let p = c.parameters.len();
+                let _ = writeln!(out, "/// The right-hand side of the equations of motion of `{name}`.");
+                let _ = writeln!(out, "///");
+                let _ = writeln!(out, "/// `mu` = [{}]", c.dual.join(", "));
+                if p > 0 {
+                    let _ = writeln!(out, "/// `params` = [{}]", c.parameters.join(", "));
+                }
+                if self.in_gradient() {
+                    let _ = writeln!(out, "/// `grad` = [{}] = ∂H/∂mu", c.gradient.join(", "));
+                }
+                let _ = write!(out, "#[allow(unused_variables, clippy::all)]\npub fn {f}_rhs(mu: &[f64; {n}]");
+                if self.in_gradient() {
+                    let _ = write!(out, ", grad: &[f64; {n}]");
+                }
+                let _ = writeln!(out, ", params: &[f64; {p}]) -> [f64; {n}] {{");
+                let _ = writeln!(out, "    [");
+                for i in 0..n {
+                    let _ = writeln!(out, "        {},", expr(&self.rhs(i), Style::Rust));
+                }
+                let _ = writeln!(out, "    ]");
+                let _ = writeln!(out, "}}");
+            }
+        }
+        out
+    }
+}
+
+/// A SymPy expression with exact rationals (`Rational(p, q)`) for use in a Python module.
+fn sympy_exact(p: &Polynomial, c: &Coordinates) -> String {
+    let vars = styled_vars(c, Style::Sympy);
+    if p.is_zero() {
+        return "0".to_string();
+    }
+    let mut out = String::new();
+    for (k, (m, coef)) in p.terms().enumerate() {
+        out.push_str(match (k, coef.is_negative()) {
+            (0, true) => "-",
+            (0, false) => "",
+            (_, true) => " - ",
+            (_, false) => " + ",
+        });
+        let a = coef.abs();
+        let mut factors = Vec::new();
+        if !a.is_one() || m.factors().is_empty() {
+            factors.push(if a.is_integer() {
+                a.to_string()
+            } else {
+                format!("Rational({}, {})", a.numer_string(), a.denom_string())
+            });
+        }
+        for (v, e) in m.factors() {
+            factors.push(if *e == 1 {
+                vars[*v].clone()
+            } else {
+                format!("{}**{e}", vars[*v])
+            });
+        }
+        out.push_str(&factors.join("*"));
+    }
+    out
+}
+
+/// Renders a list of Casimirs (polynomials in the layout of `coords`) in a format.
+pub fn render_casimirs(
+    name: &str,
+    coords: &Coordinates,
+    degree: u32,
+    casimirs: &[Polynomial],
+    format: Format,
+) -> String {
+    let mut out = String::new();
+    let expr = |p: &Polynomial, style: Style| render_polynomial(p, style, &styled_vars(coords, style));
+    match format {
+        Format::Text => {
+            let _ = writeln!(
+                out,
+                "{name}: {} polynomial Casimir{} of degree ≤ {degree}",
+                casimirs.len(),
+                if casimirs.len() == 1 { "" } else { "s" }
+            );
+            for (k, p) in casimirs.iter().enumerate() {
+                let _ = writeln!(out, "C{} = {}", k + 1, expr(p, Style::Text));
+            }
+        }
+        Format::Latex => {
+            let _ = writeln!(out, "% {name}: Casimirs of degree at most {degree}");
+            let _ = writeln!(out, "\\begin{{aligned}}");
+            for (k, p) in casimirs.iter().enumerate() {
+                let end = if k + 1 < casimirs.len() { " \\\\" } else { "" };
+                let _ = writeln!(out, "  C_{{{}}} &= {}{end}", k + 1, expr(p, Style::Latex));
+            }
+            let _ = writeln!(out, "\\end{{aligned}}");
+        }
+        Format::Sympy => {
+            let names = coords.symbols();
+            let list: Vec<&str> = names.names()[..coords.dual.len() + coords.parameters.len()]
+                .iter()
+                .map(|s| s.as_str())
+                .collect();
+            let _ = writeln!(out, "# {name}: polynomial Casimirs of degree at most {degree}, exact, for SymPy.");
+            let _ = writeln!(out, "from sympy import Rational, symbols");
+            let _ = writeln!(out);
+            let _ = writeln!(out, "{} = symbols(\"{}\")", list.join(", "), list.join(" "));
+            let _ = writeln!(out);
+            let _ = writeln!(out, "casimirs = [");
+            for p in casimirs {
+                let _ = writeln!(out, "    {},", sympy_exact(p, coords));
+            }
+            let _ = writeln!(out, "]");
+        }
+        Format::Json => {
+            let v: Vec<String> = casimirs.iter().map(|p| expr(p, Style::Sympy)).collect();
+            let _ = writeln!(
+                out,
+                "{{\"system\": {}, \"degree\": {degree}, \"coordinates\": {}, \"parameters\": {}, \"casimirs\": {}}}",
+                json_string(name),
+                json_list(&coords.dual),
+                json_list(&coords.parameters),
+                json_list(&v)
+            );
+        }
+        Format::Rust => {
+            let f = snake_case(name);
+            let n = coords.dual.len();
+            let p = coords.parameters.len();
+            let _ = writeln!(out, "/// The polynomial Casimirs of `{name}` of degree at most {degree}.");
+            let _ = writeln!(out, "///");
+            let _ = writeln!(out, "/// `mu` = [{}]", coords.dual.join(", "));
+            if p > 0 {
+                let _ = writeln!(out, "/// `params` = [{}]", coords.parameters.join(", "));
+            }
+            let _ = writeln!(
+                out,
+                "#[allow(unused_variables, clippy::all)]\npub fn {f}_casimirs(mu: &[f64; {n}], params: &[f64; {p}]) -> [f64; {}] {{",
+                casimirs.len()
+            );
+            let _ = writeln!(out, "    [");
+            for c in casimirs {
+                let _ = writeln!(out, "        {},", expr(c, Style::Rust));
+            }
+            let _ = writeln!(out, "    ]");
+            let _ = writeln!(out, "}}");
+        }
+    }
+    out
+}

@@ -1,0 +1,620 @@
+//! The typed syntax tree of the spec language, parsed with `syn` so that every name and number
+//! keeps its span (a line and column in a file, or a place in the user's Rust source).
+
+use lie_core::Rational;
+use proc_macro2::Span;
+use syn::ext::IdentExt;
+use syn::parse::{Parse, ParseStream};
+use syn::spanned::Spanned;
+use syn::{braced, bracketed, parenthesized, Ident, LitInt, Token};
+
+mod kw {
+    syn::custom_keyword!(algebra);
+    syn::custom_keyword!(system);
+    syn::custom_keyword!(extend);
+    syn::custom_keyword!(basis);
+    syn::custom_keyword!(dual);
+    syn::custom_keyword!(central);
+    syn::custom_keyword!(cocycle);
+    syn::custom_keyword!(bracket);
+    syn::custom_keyword!(magnetic);
+    syn::custom_keyword!(hamiltonian);
+    syn::custom_keyword!(kinetic);
+    syn::custom_keyword!(minus);
+    syn::custom_keyword!(plus);
+    syn::custom_keyword!(on);
+}
+
+/// A whole spec: a sequence of items.
+#[derive(Clone, Debug)]
+pub struct Spec {
+    /// The items, in source order.
+    pub items: Vec<Item>,
+}
+
+/// One item, with its doc comments and visibility (the visibility matters to the macro only).
+#[derive(Clone, Debug)]
+pub struct Item {
+    /// The text of each `///` doc comment line.
+    pub docs: Vec<String>,
+    /// `pub`, `pub(crate)` or nothing.
+    pub vis: syn::Visibility,
+    /// The item's name.
+    pub name: Ident,
+    /// What the item declares.
+    pub kind: ItemKind,
+}
+
+/// The kinds of item.
+#[derive(Clone, Debug)]
+pub enum ItemKind {
+    /// `algebra NAME { basis …; dual …; [a, b] = …; }`
+    Algebra(AlgebraDecl),
+    /// `algebra NAME = extend BASE { central …; dual …; cocycle (a, b) = …; }`
+    Extend(ExtendDecl),
+    /// `system NAME on ALGEBRA { bracket …; magnetic (a, b) = …; hamiltonian …; }`
+    System(SystemDecl),
+}
+
+/// A list of names after a keyword, with the keyword's span.
+#[derive(Clone, Debug)]
+pub struct NameList {
+    /// The keyword's span.
+    pub span: Span,
+    /// The names.
+    pub names: Vec<Ident>,
+}
+
+/// An algebra given by its basis and brackets.
+#[derive(Clone, Debug)]
+pub struct AlgebraDecl {
+    /// `basis a, b, c;`
+    pub basis: Option<NameList>,
+    /// `dual x, y, z;`
+    pub dual: Option<NameList>,
+    /// The brackets, in source order.
+    pub brackets: Vec<PairDecl>,
+}
+
+/// A central extension of another algebra.
+#[derive(Clone, Debug)]
+pub struct ExtendDecl {
+    /// The algebra extended.
+    pub base: Ident,
+    /// `central z, …;`
+    pub central: Option<NameList>,
+    /// `dual p, …;` (coordinates of the central elements)
+    pub dual: Option<NameList>,
+    /// `cocycle (a, b) = …;`
+    pub cocycles: Vec<PairDecl>,
+}
+
+/// A Lie–Poisson system on an algebra.
+#[derive(Clone, Debug)]
+pub struct SystemDecl {
+    /// The algebra.
+    pub on: Ident,
+    /// `bracket minus;` or `bracket plus;` with its span.
+    pub bracket: Option<(lie_core::Sign, Span)>,
+    /// `magnetic (a, b) = …;`
+    pub magnetic: Vec<PairDecl>,
+    /// `hamiltonian …;`
+    pub hamiltonian: Option<HamiltonianDecl>,
+}
+
+/// `[a, b] = rhs` or `(a, b) = rhs`.
+#[derive(Clone, Debug)]
+pub struct PairDecl {
+    /// The span of the whole left-hand side.
+    pub span: Span,
+    /// First element.
+    pub a: Ident,
+    /// Second element.
+    pub b: Ident,
+    /// The right-hand side.
+    pub rhs: LinComb,
+}
+
+/// A sum of terms `[sign] [coefficient *] name` or `[sign] coefficient`.
+#[derive(Clone, Debug)]
+pub struct LinComb {
+    /// The span of the whole expression.
+    pub span: Span,
+    /// The terms.
+    pub terms: Vec<Term>,
+}
+
+/// One term of a [`LinComb`].
+#[derive(Clone, Debug)]
+pub struct Term {
+    /// The coefficient, sign included.
+    pub coef: Rational,
+    /// The name, or `None` for a constant term.
+    pub name: Option<Ident>,
+    /// The span of the term.
+    pub span: Span,
+}
+
+/// A Hamiltonian.
+#[derive(Clone, Debug)]
+pub enum HamiltonianDecl {
+    /// `hamiltonian kinetic;`
+    Kinetic(Span),
+    /// `hamiltonian <polynomial>;`
+    Polynomial(Expr),
+}
+
+/// A polynomial expression.
+#[derive(Clone, Debug)]
+pub enum Expr {
+    /// A rational number.
+    Num(Rational, Span),
+    /// A coordinate or parameter.
+    Var(Ident),
+    /// `-e`
+    Neg(Box<Expr>),
+    /// `a + b`
+    Add(Box<Expr>, Box<Expr>),
+    /// `a - b`
+    Sub(Box<Expr>, Box<Expr>),
+    /// `a * b`
+    Mul(Box<Expr>, Box<Expr>),
+    /// `a / b`, where `b` must be a non-zero constant.
+    Div(Box<Expr>, Box<Expr>, Span),
+    /// `a ^ n`
+    Pow(Box<Expr>, u32, Span),
+}
+
+impl Expr {
+    /// A span for the expression (its first token).
+    pub fn span(&self) -> Span {
+        match self {
+            Expr::Num(_, s) | Expr::Div(_, _, s) | Expr::Pow(_, _, s) => *s,
+            Expr::Var(i) => i.span(),
+            Expr::Neg(e) => e.span(),
+            Expr::Add(a, _) | Expr::Sub(a, _) | Expr::Mul(a, _) => a.span(),
+        }
+    }
+}
+
+/// Reads an unsigned integer literal exactly, rejecting suffixes and floats with a message that
+/// says what to write instead.
+fn parse_int(input: ParseStream) -> syn::Result<(Rational, Span)> {
+    if input.peek(syn::LitFloat) {
+        let f: syn::LitFloat = input.parse()?;
+        return Err(syn::Error::new(
+            f.span(),
+            format!(
+                "`{f}` is not an exact number; write an integer like `3` or a fraction like `3/2`",
+                f = f.token()
+            ),
+        ));
+    }
+    let lit: LitInt = input.parse().map_err(|e| {
+        syn::Error::new(e.span(), "expected a number (an integer like `3` or a fraction like `3/2`)")
+    })?;
+    if !lit.suffix().is_empty() {
+        let tok = lit.token().to_string();
+        let digits = lit.base10_digits();
+        let hint = if lit.suffix().starts_with(|c: char| c.is_alphabetic()) {
+            format!("; to multiply, write `{digits}*{}`", lit.suffix())
+        } else {
+            String::new()
+        };
+        return Err(syn::Error::new(
+            lit.span(),
+            format!("`{tok}` is not a number{hint}"),
+        ));
+    }
+    let text = lit.token().to_string();
+    if !text.bytes().all(|b| b.is_ascii_digit() || b == b'_') {
+        return Err(syn::Error::new(
+            lit.span(),
+            format!("`{text}` is not a decimal integer; write the number in decimal digits"),
+        ));
+    }
+    let r: Rational = lit
+        .base10_digits()
+        .parse()
+        .map_err(|e| syn::Error::new(lit.span(), format!("{e}")))?;
+    Ok((r, lit.span()))
+}
+
+/// Reads `p` or `p/q` (unsigned).
+fn parse_number(input: ParseStream) -> syn::Result<(Rational, Span)> {
+    let (p, span) = parse_int(input)?;
+    if input.peek(Token![/]) {
+        let slash: Token![/] = input.parse()?;
+        if input.is_empty() || input.peek(Token![;]) {
+            return Err(syn::Error::new(
+                slash.span(),
+                format!("`{p}/` has no denominator; write a fraction like `{p}/2`"),
+            ));
+        }
+        let (q, qspan) = parse_int(input)?;
+        let v = p.checked_div(&q).ok_or_else(|| {
+            syn::Error::new(
+                qspan,
+                format!("`{p}/0` divides by zero; the denominator must be non-zero"),
+            )
+        })?;
+        return Ok((v, span.join(qspan).unwrap_or(span)));
+    }
+    Ok((p, span))
+}
+
+fn parse_name(input: ParseStream) -> syn::Result<Ident> {
+    Ident::parse_any(input)
+}
+
+impl Parse for LinComb {
+    fn parse(input: ParseStream) -> syn::Result<LinComb> {
+        let start = input.span();
+        let mut terms = Vec::new();
+        let mut first = true;
+        loop {
+            if input.is_empty() || input.peek(Token![;]) {
+                if first {
+                    return Err(syn::Error::new(
+                        input.span(),
+                        "expected a right-hand side like `2*e1 - 1/2*e2` or `0`",
+                    ));
+                }
+                break;
+            }
+            let tstart = input.span();
+            let mut sign = Rational::ONE;
+            if input.peek(Token![-]) {
+                input.parse::<Token![-]>()?;
+                sign = -sign;
+            } else if input.peek(Token![+]) {
+                input.parse::<Token![+]>()?;
+            } else if !first {
+                return Err(syn::Error::new(
+                    input.span(),
+                    "expected `+`, `-` or `;` between terms",
+                ));
+            }
+            first = false;
+            if input.is_empty() || input.peek(Token![;]) {
+                return Err(syn::Error::new(
+                    tstart,
+                    "a sign with nothing after it; write a term like `2*e1` after `+` or `-`",
+                ));
+            }
+            if input.peek(Ident::peek_any) {
+                let name = parse_name(input)?;
+                terms.push(Term {
+                    coef: sign,
+                    span: name.span(),
+                    name: Some(name),
+                });
+                continue;
+            }
+            let (c, cspan) = parse_number(input)?;
+            let coef = &sign * &c;
+            if input.peek(Token![*]) {
+                input.parse::<Token![*]>()?;
+                let name = parse_name(input).map_err(|e| {
+                    syn::Error::new(e.span(), "expected a name after `*`, like `2*e1`")
+                })?;
+                let span = cspan.join(name.span()).unwrap_or(cspan);
+                terms.push(Term {
+                    coef,
+                    name: Some(name),
+                    span,
+                });
+            } else {
+                terms.push(Term {
+                    coef,
+                    name: None,
+                    span: cspan,
+                });
+            }
+        }
+        Ok(LinComb {
+            span: start,
+            terms,
+        })
+    }
+}
+
+fn parse_names(input: ParseStream) -> syn::Result<Vec<Ident>> {
+    let mut names = vec![parse_name(input)?];
+    while input.peek(Token![,]) {
+        input.parse::<Token![,]>()?;
+        if input.peek(Token![;]) {
+            break;
+        }
+        names.push(parse_name(input)?);
+    }
+    Ok(names)
+}
+
+fn end(input: ParseStream) -> syn::Result<()> {
+    input
+        .parse::<Token![;]>()
+        .map(|_| ())
+        .map_err(|e| syn::Error::new(e.span(), "expected `;` at the end of the statement"))
+}
+
+fn name_list(input: ParseStream, span: Span, slot: &mut Option<NameList>, what: &str) -> syn::Result<()> {
+    if slot.is_some() {
+        return Err(syn::Error::new(span, format!("`{what}` is given twice; give it once")));
+    }
+    let names = parse_names(input)?;
+    end(input)?;
+    *slot = Some(NameList { span, names });
+    Ok(())
+}
+
+fn pair(input: ParseStream, square: bool) -> syn::Result<PairDecl> {
+    let content;
+    let span = if square {
+        bracketed!(content in input).span.join()
+    } else {
+        parenthesized!(content in input).span.join()
+    };
+    let a = parse_name(&content)?;
+    content.parse::<Token![,]>()?;
+    let b = parse_name(&content)?;
+    if !content.is_empty() {
+        return Err(content.error("expected two names, like `(Vx, Vy)`"));
+    }
+    input
+        .parse::<Token![=]>()
+        .map_err(|e| syn::Error::new(e.span(), "expected `=` after the pair"))?;
+    let rhs: LinComb = input.parse()?;
+    end(input)?;
+    Ok(PairDecl { span, a, b, rhs })
+}
+
+fn parse_expr(input: ParseStream) -> syn::Result<Expr> {
+    let mut lhs = parse_product(input)?;
+    loop {
+        if input.peek(Token![+]) {
+            input.parse::<Token![+]>()?;
+            lhs = Expr::Add(Box::new(lhs), Box::new(parse_product(input)?));
+        } else if input.peek(Token![-]) {
+            input.parse::<Token![-]>()?;
+            lhs = Expr::Sub(Box::new(lhs), Box::new(parse_product(input)?));
+        } else {
+            return Ok(lhs);
+        }
+    }
+}
+
+fn parse_product(input: ParseStream) -> syn::Result<Expr> {
+    let mut lhs = parse_unary(input)?;
+    loop {
+        if input.peek(Token![*]) {
+            input.parse::<Token![*]>()?;
+            lhs = Expr::Mul(Box::new(lhs), Box::new(parse_unary(input)?));
+        } else if input.peek(Token![/]) {
+            let s: Token![/] = input.parse()?;
+            lhs = Expr::Div(Box::new(lhs), Box::new(parse_unary(input)?), s.span());
+        } else {
+            return Ok(lhs);
+        }
+    }
+}
+
+fn parse_unary(input: ParseStream) -> syn::Result<Expr> {
+    if input.peek(Token![-]) {
+        input.parse::<Token![-]>()?;
+        return Ok(Expr::Neg(Box::new(parse_unary(input)?)));
+    }
+    if input.peek(Token![+]) {
+        input.parse::<Token![+]>()?;
+        return parse_unary(input);
+    }
+    let base = parse_atom(input)?;
+    if input.peek(Token![^]) {
+        let caret: Token![^] = input.parse()?;
+        let (e, espan) = parse_int(input)?;
+        let exp = e
+            .numer_string()
+            .parse::<u32>()
+            .ok()
+            .filter(|x| *x <= 64)
+            .ok_or_else(|| {
+                syn::Error::new(espan, "exponents must be integers from 0 to 64")
+            })?;
+        return Ok(Expr::Pow(Box::new(base), exp, caret.span()));
+    }
+    Ok(base)
+}
+
+fn parse_atom(input: ParseStream) -> syn::Result<Expr> {
+    if input.peek(syn::token::Paren) {
+        let content;
+        parenthesized!(content in input);
+        let e = parse_expr(&content)?;
+        if !content.is_empty() {
+            return Err(content.error("expected `)`"));
+        }
+        return Ok(e);
+    }
+    if input.peek(Ident::peek_any) {
+        return Ok(Expr::Var(parse_name(input)?));
+    }
+    if input.is_empty() || input.peek(Token![;]) {
+        return Err(syn::Error::new(
+            input.span(),
+            "expected a term (a number, a coordinate or `(`…`)`)",
+        ));
+    }
+    let (n, s) = parse_int(input)?;
+    Ok(Expr::Num(n, s))
+}
+
+impl Parse for Item {
+    fn parse(input: ParseStream) -> syn::Result<Item> {
+        let attrs = syn::Attribute::parse_outer(input)?;
+        let mut docs = Vec::new();
+        for a in attrs {
+            match &a.meta {
+                syn::Meta::NameValue(nv) if nv.path.is_ident("doc") => {
+                    if let syn::Expr::Lit(syn::ExprLit {
+                        lit: syn::Lit::Str(s),
+                        ..
+                    }) = &nv.value
+                    {
+                        docs.push(s.value());
+                    }
+                }
+                _ => {
+                    return Err(syn::Error::new(
+                        a.span(),
+                        "only doc comments (`/// …`) may stand before an item",
+                    ))
+                }
+            }
+        }
+        let vis: syn::Visibility = input.parse()?;
+        if input.peek(kw::algebra) {
+            input.parse::<kw::algebra>()?;
+            let name = parse_name(input)?;
+            if input.peek(Token![=]) {
+                input.parse::<Token![=]>()?;
+                input.parse::<kw::extend>().map_err(|e| {
+                    syn::Error::new(e.span(), "expected `extend`, as in `algebra Osc = extend Se2 { … }`")
+                })?;
+                let base = parse_name(input)?;
+                let content;
+                braced!(content in input);
+                let mut d = ExtendDecl {
+                    base,
+                    central: None,
+                    dual: None,
+                    cocycles: Vec::new(),
+                };
+                while !content.is_empty() {
+                    let span = content.span();
+                    if content.peek(kw::central) {
+                        content.parse::<kw::central>()?;
+                        name_list(&content, span, &mut d.central, "central")?;
+                    } else if content.peek(kw::dual) {
+                        content.parse::<kw::dual>()?;
+                        name_list(&content, span, &mut d.dual, "dual")?;
+                    } else if content.peek(kw::cocycle) {
+                        content.parse::<kw::cocycle>()?;
+                        d.cocycles.push(pair(&content, false)?);
+                    } else {
+                        return Err(content.error(
+                            "expected `central`, `dual` or `cocycle (a, b) = …;` in an extension",
+                        ));
+                    }
+                }
+                return Ok(Item {
+                    docs,
+                    vis,
+                    name,
+                    kind: ItemKind::Extend(d),
+                });
+            }
+            let content;
+            braced!(content in input);
+            let mut d = AlgebraDecl {
+                basis: None,
+                dual: None,
+                brackets: Vec::new(),
+            };
+            while !content.is_empty() {
+                let span = content.span();
+                if content.peek(kw::basis) {
+                    content.parse::<kw::basis>()?;
+                    name_list(&content, span, &mut d.basis, "basis")?;
+                } else if content.peek(kw::dual) {
+                    content.parse::<kw::dual>()?;
+                    name_list(&content, span, &mut d.dual, "dual")?;
+                } else if content.peek(syn::token::Bracket) {
+                    d.brackets.push(pair(&content, true)?);
+                } else {
+                    return Err(content.error(
+                        "expected `basis`, `dual` or a bracket `[a, b] = …;` in an algebra",
+                    ));
+                }
+            }
+            return Ok(Item {
+                docs,
+                vis,
+                name,
+                kind: ItemKind::Algebra(d),
+            });
+        }
+        if input.peek(kw::system) {
+            input.parse::<kw::system>()?;
+            let name = parse_name(input)?;
+            input.parse::<kw::on>().map_err(|e| {
+                syn::Error::new(e.span(), "expected `on`, as in `system Circulation on Se2 { … }`")
+            })?;
+            let on = parse_name(input)?;
+            let content;
+            braced!(content in input);
+            let mut d = SystemDecl {
+                on,
+                bracket: None,
+                magnetic: Vec::new(),
+                hamiltonian: None,
+            };
+            while !content.is_empty() {
+                let span = content.span();
+                if content.peek(kw::bracket) {
+                    content.parse::<kw::bracket>()?;
+                    if d.bracket.is_some() {
+                        return Err(syn::Error::new(span, "`bracket` is given twice; give it once"));
+                    }
+                    let sign = if content.peek(kw::minus) {
+                        content.parse::<kw::minus>()?;
+                        lie_core::Sign::Minus
+                    } else if content.peek(kw::plus) {
+                        content.parse::<kw::plus>()?;
+                        lie_core::Sign::Plus
+                    } else {
+                        return Err(content.error("expected `minus` or `plus` after `bracket`"));
+                    };
+                    end(&content)?;
+                    d.bracket = Some((sign, span));
+                } else if content.peek(kw::magnetic) {
+                    content.parse::<kw::magnetic>()?;
+                    d.magnetic.push(pair(&content, false)?);
+                } else if content.peek(kw::hamiltonian) {
+                    content.parse::<kw::hamiltonian>()?;
+                    if d.hamiltonian.is_some() {
+                        return Err(syn::Error::new(span, "`hamiltonian` is given twice; give it once"));
+                    }
+                    let h = if content.peek(kw::kinetic) && content.peek2(Token![;]) {
+                        let k: kw::kinetic = content.parse()?;
+                        HamiltonianDecl::Kinetic(k.span)
+                    } else {
+                        HamiltonianDecl::Polynomial(parse_expr(&content)?)
+                    };
+                    end(&content)?;
+                    d.hamiltonian = Some(h);
+                } else {
+                    return Err(content.error(
+                        "expected `bracket`, `magnetic (a, b) = …;` or `hamiltonian` in a system",
+                    ));
+                }
+            }
+            return Ok(Item {
+                docs,
+                vis,
+                name,
+                kind: ItemKind::System(d),
+            });
+        }
+        Err(input.error("expected an item: `algebra NAME { … }`, `algebra NAME = extend BASE { … }` or `system NAME on ALGEBRA { … }`"))
+    }
+}
+
+impl Parse for Spec {
+    fn parse(input: ParseStream) -> syn::Result<Spec> {
+        let mut items = Vec::new();
+        while !input.is_empty() {
+            items.push(input.parse()?);
+        }
+        Ok(Spec { items })
+    }
+}

@@ -1,0 +1,720 @@
+//! From the syntax tree to lie-core objects: every name resolved, every algebra, cocycle and
+//! system checked, and every mistake reported with the span of the token it is about. Errors are
+//! gathered, so a declaration with three wrong brackets shows three errors.
+
+use std::collections::BTreeMap;
+
+use lie_core::{
+    check_cocycle, Algebra, AlgebraError, Equations, Hamiltonian, Monomial, PoissonTensor,
+    Polynomial, Rational, Sign, TwoForm,
+};
+use proc_macro2::Span;
+use syn::Ident;
+
+use crate::ast::{
+    AlgebraDecl, ExtendDecl, Expr, HamiltonianDecl, Item, ItemKind, PairDecl, Spec,
+    SystemDecl,
+};
+
+/// A mistake in a spec, at a place.
+#[derive(Clone, Debug)]
+pub struct SpecError {
+    /// Where.
+    pub span: Span,
+    /// What is wrong and what would be right.
+    pub message: String,
+}
+
+impl SpecError {
+    fn new(span: Span, message: impl Into<String>) -> SpecError {
+        SpecError {
+            span,
+            message: message.into(),
+        }
+    }
+}
+
+/// A checked algebra of a spec.
+#[derive(Clone, Debug)]
+pub struct AlgebraModel {
+    /// The item's name.
+    pub name: String,
+    /// Doc comments.
+    pub docs: Vec<String>,
+    /// The algebra.
+    pub algebra: Algebra,
+    /// The names of the dual coordinates.
+    pub dual: Vec<String>,
+    /// For an extension: the base, the cocycles (one per central element) and whether it splits.
+    pub extension: Option<ExtensionModel>,
+}
+
+/// How an extension item was built.
+#[derive(Clone, Debug)]
+pub struct ExtensionModel {
+    /// The name of the base algebra item.
+    pub base: String,
+    /// The cocycle of each central element, on the base.
+    pub cocycles: Vec<TwoForm>,
+    /// True when every cocycle is a coboundary.
+    pub split: bool,
+}
+
+/// A checked system of a spec.
+#[derive(Clone, Debug)]
+pub struct SystemModel {
+    /// The item's name (the algebra's name for the implicit system of an algebra).
+    pub name: String,
+    /// Doc comments.
+    pub docs: Vec<String>,
+    /// The algebra item it lives on.
+    pub on: String,
+    /// The Poisson tensor, with its magnetic term.
+    pub tensor: PoissonTensor,
+    /// The Hamiltonian.
+    pub hamiltonian: Hamiltonian,
+}
+
+impl SystemModel {
+    /// The equations of motion.
+    pub fn equations(&self) -> Equations {
+        Equations::derive(&self.tensor, &self.hamiltonian)
+    }
+}
+
+/// Everything a spec declares, checked.
+#[derive(Clone, Debug, Default)]
+pub struct Model {
+    /// The algebras, in source order.
+    pub algebras: Vec<AlgebraModel>,
+    /// The systems, in source order.
+    pub systems: Vec<SystemModel>,
+}
+
+impl Model {
+    /// The algebra item with this name.
+    pub fn algebra(&self, name: &str) -> Option<&AlgebraModel> {
+        self.algebras.iter().find(|a| a.name == name)
+    }
+
+    /// The system with this name; an algebra's name gives its plain Lie–Poisson system with the
+    /// kinetic Hamiltonian.
+    pub fn system(&self, name: &str) -> Option<SystemModel> {
+        if let Some(s) = self.systems.iter().find(|s| s.name == name) {
+            return Some(s.clone());
+        }
+        self.algebra(name).map(implicit_system)
+    }
+
+    /// The systems to derive when none is named: the declared ones, or, in a file with no
+    /// system, the plain system of every algebra.
+    pub fn default_systems(&self) -> Vec<SystemModel> {
+        if self.systems.is_empty() {
+            self.algebras.iter().map(implicit_system).collect()
+        } else {
+            self.systems.clone()
+        }
+    }
+}
+
+/// The plain Lie–Poisson system (minus bracket, kinetic Hamiltonian) of an algebra.
+pub fn implicit_system(a: &AlgebraModel) -> SystemModel {
+    SystemModel {
+        name: a.name.clone(),
+        docs: a.docs.clone(),
+        on: a.name.clone(),
+        tensor: PoissonTensor::lie_poisson(&a.algebra, Sign::Minus, a.dual.clone()),
+        hamiltonian: Hamiltonian::Kinetic,
+    }
+}
+
+fn names_of(v: &[Ident]) -> Vec<String> {
+    v.iter().map(|i| i.to_string()).collect()
+}
+
+fn check_unique(ids: &[&Ident], what: &str, errs: &mut Vec<SpecError>) {
+    for (k, id) in ids.iter().enumerate() {
+        if ids[..k].iter().any(|o| *o == *id) {
+            errs.push(SpecError::new(
+                id.span(),
+                format!("`{id}` is used twice as a {what} name; names must be distinct"),
+            ));
+        }
+    }
+}
+
+fn dual_names(
+    basis: &[String],
+    dual: Option<&crate::ast::NameList>,
+    errs: &mut Vec<SpecError>,
+) -> Vec<String> {
+    match dual {
+        None => basis.iter().map(|b| format!("mu_{b}")).collect(),
+        Some(d) => {
+            if d.names.len() != basis.len() {
+                errs.push(SpecError::new(
+                    d.span,
+                    format!(
+                        "`dual` names {} coordinates but the basis has {} elements ({}); give one dual name per basis element",
+                        d.names.len(),
+                        basis.len(),
+                        basis.join(", ")
+                    ),
+                ));
+            }
+            for n in &d.names {
+                if basis.iter().any(|b| n == b) {
+                    errs.push(SpecError::new(
+                        n.span(),
+                        format!(
+                            "the dual coordinate `{n}` has the name of a basis element; the gradient components are named after the basis, so use another name (say `mu_{n}`)"
+                        ),
+                    ));
+                }
+            }
+            names_of(&d.names)
+        }
+    }
+}
+
+/// A span for an algebra error: a declaration among `pairs` whose two names are both in `among`,
+/// else `fallback`.
+fn span_for(pairs: &[PairDecl], among: &[&str], fallback: Span) -> Span {
+    pairs
+        .iter()
+        .find(|p| among.contains(&p.a.to_string().as_str()) && among.contains(&p.b.to_string().as_str()))
+        .map_or(fallback, |p| p.span)
+}
+
+fn resolve_pairs_to_vectors(
+    decls: &[PairDecl],
+    basis: &[String],
+    rhs_names: &[String],
+    rhs_what: &str,
+    errs: &mut Vec<SpecError>,
+) -> Vec<(usize, usize, Vec<(usize, Rational)>, usize)> {
+    let mut out = Vec::new();
+    for (k, d) in decls.iter().enumerate() {
+        let mut ok = true;
+        let mut idx = |id: &Ident| {
+            let s = id.to_string();
+            let i = basis.iter().position(|b| *b == s);
+            if i.is_none() {
+                ok = false;
+                errs.push(SpecError::new(
+                    id.span(),
+                    format!("`{s}` is not a basis element; the basis is {}", basis.join(", ")),
+                ));
+            }
+            i
+        };
+        let (i, j) = (idx(&d.a), idx(&d.b));
+        let mut terms = Vec::new();
+        for t in &d.rhs.terms {
+            match &t.name {
+                Some(n) => {
+                    let s = n.to_string();
+                    match rhs_names.iter().position(|b| *b == s) {
+                        Some(p) => terms.push((p, t.coef.clone())),
+                        None => {
+                            ok = false;
+                            errs.push(SpecError::new(
+                                n.span(),
+                                format!("`{s}` is not {rhs_what}; {rhs_what} is one of {}", rhs_names.join(", ")),
+                            ))
+                        }
+                    }
+                }
+                None if t.coef.is_zero() => {}
+                None => {
+                    ok = false;
+                    errs.push(SpecError::new(
+                        t.span,
+                        format!(
+                            "a bracket is an element of the algebra, not a number; write the right-hand side as a combination of {} like `2*{}`",
+                            rhs_names.join(", "),
+                            rhs_names.first().map_or("e1", |s| s.as_str())
+                        ),
+                    ))
+                }
+            }
+        }
+        if let (Some(i), Some(j), true) = (i, j, ok) {
+            out.push((i, j, lie_core::linalg::canonicalize(terms), k));
+        }
+    }
+    out
+}
+
+fn resolve_algebra(item: &Item, d: &AlgebraDecl, errs: &mut Vec<SpecError>) -> Option<AlgebraModel> {
+    let Some(basis_list) = &d.basis else {
+        errs.push(SpecError::new(
+            item.name.span(),
+            format!("the algebra `{}` has no `basis`; declare one like `basis e1, e2, e3;`", item.name),
+        ));
+        return None;
+    };
+    let before = errs.len();
+    let ids: Vec<&Ident> = basis_list.names.iter().collect();
+    check_unique(&ids, "basis", errs);
+    let basis = names_of(&basis_list.names);
+    let dual = dual_names(&basis, d.dual.as_ref(), errs);
+    if let Some(dl) = &d.dual {
+        let ids: Vec<&Ident> = dl.names.iter().collect();
+        check_unique(&ids, "dual", errs);
+    }
+    let vecs = resolve_pairs_to_vectors(&d.brackets, &basis, &basis, "a basis element", errs);
+    // Self brackets and contradicting repeats, with the span of the offending declaration.
+    let mut seen: BTreeMap<(usize, usize), (Vec<(usize, Rational)>, usize)> = BTreeMap::new();
+    let mut brackets = Vec::new();
+    for (i, j, v, k) in vecs {
+        let decl = &d.brackets[k];
+        if i == j {
+            if !v.is_empty() {
+                errs.push(SpecError::new(
+                    decl.span,
+                    format!("[{0}, {0}] must be 0: the bracket of an element with itself vanishes", basis[i]),
+                ));
+            }
+            continue;
+        }
+        let (key, val) = if i < j {
+            ((i, j), v.clone())
+        } else {
+            ((j, i), v.iter().map(|(a, c)| (*a, -c)).collect())
+        };
+        if let Some((old, _)) = seen.get(&key) {
+            if *old != val {
+                let show = |w: &[(usize, Rational)]| {
+                    let a = Algebra::from_brackets_unchecked(basis.clone(), Vec::new());
+                    let s = a.display_element(w).to_string();
+                    s
+                };
+                errs.push(SpecError::new(
+                    decl.span,
+                    format!(
+                        "[{}, {}] is given twice with different values: {} before and {} here (remember [b, a] = -[a, b])",
+                        basis[key.0],
+                        basis[key.1],
+                        show(old),
+                        show(&val)
+                    ),
+                ));
+            }
+            continue;
+        }
+        seen.insert(key, (val, k));
+        brackets.push((i, j, v));
+    }
+    if errs.len() > before {
+        return None;
+    }
+    match Algebra::from_brackets(basis.clone(), brackets) {
+        Ok(algebra) => Some(AlgebraModel {
+            name: item.name.to_string(),
+            docs: item.docs.clone(),
+            algebra,
+            dual,
+            extension: None,
+        }),
+        Err(e) => {
+            for err in e.errors() {
+                let span = match err {
+                    AlgebraError::Jacobi(j) => {
+                        let among: Vec<&str> = j.triple.iter().map(String::as_str).collect();
+                        span_for(&d.brackets, &among, item.name.span())
+                    }
+                    _ => item.name.span(),
+                };
+                let msg = match err {
+                    AlgebraError::Jacobi(j) => format!("in `{}`: {j}; fix the brackets among {}", item.name, j.triple.join(", ")),
+                    other => format!("in `{}`: {other}", item.name),
+                };
+                errs.push(SpecError::new(span, msg));
+            }
+            None
+        }
+    }
+}
+
+fn resolve_extend(
+    item: &Item,
+    d: &ExtendDecl,
+    known: &[AlgebraModel],
+    errs: &mut Vec<SpecError>,
+) -> Option<AlgebraModel> {
+    let base_name = d.base.to_string();
+    let Some(base) = known.iter().find(|a| a.name == base_name) else {
+        let names: Vec<&str> = known.iter().map(|a| a.name.as_str()).collect();
+        errs.push(SpecError::new(
+            d.base.span(),
+            if names.is_empty() {
+                format!("`{base_name}` is not an algebra declared before this item; declare it first")
+            } else {
+                format!("`{base_name}` is not an algebra declared before this item; the algebras are {}", names.join(", "))
+            },
+        ));
+        return None;
+    };
+    let Some(central) = &d.central else {
+        errs.push(SpecError::new(
+            item.name.span(),
+            format!("the extension `{}` has no `central` element; declare one like `central A;`", item.name),
+        ));
+        return None;
+    };
+    let before = errs.len();
+    let cnames = names_of(&central.names);
+    let mut all: Vec<&Ident> = central.names.iter().collect();
+    all.dedup();
+    check_unique(&all, "central", errs);
+    for c in &central.names {
+        if base.algebra.index(&c.to_string()).is_some() {
+            errs.push(SpecError::new(
+                c.span(),
+                format!("`{c}` is already a basis element of `{base_name}`; a central element needs a new name"),
+            ));
+        }
+    }
+    let cdual = dual_names(&cnames, d.dual.as_ref(), errs);
+    let basis = base.algebra.names().to_vec();
+    // Cocycle values: a number (one central element) or a combination of central names.
+    let m = cnames.len();
+    let mut forms = vec![TwoForm::zero(basis.len()); m];
+    let mut seen: BTreeMap<(usize, usize), Vec<Rational>> = BTreeMap::new();
+    for decl in &d.cocycles {
+        let (a, b) = (decl.a.to_string(), decl.b.to_string());
+        let ia = base.algebra.index(&a);
+        let ib = base.algebra.index(&b);
+        for (id, i) in [(&decl.a, ia), (&decl.b, ib)] {
+            if i.is_none() {
+                errs.push(SpecError::new(
+                    id.span(),
+                    format!("`{id}` is not a basis element of `{base_name}`; the basis is {}", basis.join(", ")),
+                ));
+            }
+        }
+        let mut vals = vec![Rational::ZERO; m];
+        let mut ok = true;
+        for t in &decl.rhs.terms {
+            match &t.name {
+                None if m == 1 => vals[0] += &t.coef,
+                None => {
+                    ok = false;
+                    errs.push(SpecError::new(
+                        t.span,
+                        format!("with several central elements, give the value as a combination of them, like `2*{}`", cnames[0]),
+                    ));
+                }
+                Some(n) => match cnames.iter().position(|c| *c == n.to_string()) {
+                    Some(r) => vals[r] += &t.coef,
+                    None => {
+                        ok = false;
+                        errs.push(SpecError::new(
+                            n.span(),
+                            format!("`{n}` is not a central element; the central elements are {}", cnames.join(", ")),
+                        ));
+                    }
+                },
+            }
+        }
+        let (Some(i), Some(j), true) = (ia, ib, ok) else {
+            continue;
+        };
+        if i == j {
+            if vals.iter().any(|v| !v.is_zero()) {
+                errs.push(SpecError::new(decl.span, format!("({a}, {a}) must be 0: a cocycle is antisymmetric")));
+            }
+            continue;
+        }
+        let (key, vals) = if i < j { ((i, j), vals) } else { ((j, i), vals.iter().map(|v| -v).collect()) };
+        if let Some(old) = seen.get(&key) {
+            if *old != vals {
+                errs.push(SpecError::new(
+                    decl.span,
+                    format!("({}, {}) is given twice with different values", basis[key.0], basis[key.1]),
+                ));
+            }
+            continue;
+        }
+        for (r, v) in vals.iter().enumerate() {
+            forms[r].set(key.0, key.1, v.clone());
+        }
+        seen.insert(key, vals);
+    }
+    if errs.len() > before {
+        return None;
+    }
+    for (r, f) in forms.iter().enumerate() {
+        let fails = check_cocycle(&base.algebra, f).unwrap_or_default();
+        for e in fails {
+            let among: Vec<&str> = match &e {
+                lie_core::CocycleError::NotCocycle { triple, .. } => triple.iter().map(String::as_str).collect(),
+                _ => Vec::new(),
+            };
+            errs.push(SpecError::new(
+                span_for(&d.cocycles, &among, central.names[r].span()),
+                format!(
+                    "in `{}`: the cocycle of `{}` is {}; only a 2-cocycle extends to a Lie algebra",
+                    item.name, cnames[r], e
+                ),
+            ));
+        }
+    }
+    if errs.len() > before {
+        return None;
+    }
+    let refs: Vec<&str> = cnames.iter().map(String::as_str).collect();
+    match base.algebra.central_extension(&refs, &forms) {
+        Ok(ext) => {
+            let mut dual = base.dual.clone();
+            dual.extend(cdual);
+            Some(AlgebraModel {
+                name: item.name.to_string(),
+                docs: item.docs.clone(),
+                algebra: ext.algebra.clone(),
+                dual,
+                extension: Some(ExtensionModel {
+                    base: base_name,
+                    cocycles: forms,
+                    split: ext.is_split(),
+                }),
+            })
+        }
+        Err(es) => {
+            for e in es {
+                errs.push(SpecError::new(item.name.span(), format!("in `{}`: {e}", item.name)));
+            }
+            None
+        }
+    }
+}
+
+fn poly_of(
+    e: &Expr,
+    vars: &BTreeMap<String, usize>,
+    listing: &str,
+    errs: &mut Vec<SpecError>,
+) -> Option<Polynomial> {
+    Some(match e {
+        Expr::Num(r, _) => Polynomial::constant(r.clone()),
+        Expr::Var(id) => match vars.get(&id.to_string()) {
+            Some(v) => Polynomial::var(*v),
+            None => {
+                errs.push(SpecError::new(
+                    id.span(),
+                    format!("`{id}` is not a coordinate of this system; a Hamiltonian is a polynomial in {listing}"),
+                ));
+                return None;
+            }
+        },
+        Expr::Neg(a) => -poly_of(a, vars, listing, errs)?,
+        Expr::Add(a, b) => {
+            let (x, y) = (poly_of(a, vars, listing, errs), poly_of(b, vars, listing, errs));
+            &x? + &y?
+        }
+        Expr::Sub(a, b) => {
+            let (x, y) = (poly_of(a, vars, listing, errs), poly_of(b, vars, listing, errs));
+            &x? - &y?
+        }
+        Expr::Mul(a, b) => {
+            let (x, y) = (poly_of(a, vars, listing, errs), poly_of(b, vars, listing, errs));
+            &x? * &y?
+        }
+        Expr::Div(a, b, span) => {
+            let (x, y) = (poly_of(a, vars, listing, errs), poly_of(b, vars, listing, errs));
+            let (x, y) = (x?, y?);
+            let c = match y.degree() {
+                Some(0) => y.coefficient(&Monomial::one()),
+                None => {
+                    errs.push(SpecError::new(*span, "division by zero; divide by a non-zero number"));
+                    return None;
+                }
+                Some(_) => {
+                    errs.push(SpecError::new(
+                        *span,
+                        "a Hamiltonian is a polynomial: divide only by numbers, like `x^2/2`",
+                    ));
+                    return None;
+                }
+            };
+            x.scale(&c.recip().expect("non-zero constant"))
+        }
+        Expr::Pow(a, n, span) => {
+            let x = poly_of(a, vars, listing, errs)?;
+            let mut p = Polynomial::constant(Rational::ONE);
+            for _ in 0..*n {
+                p = &p * &x;
+                if p.len() > 100_000 {
+                    errs.push(SpecError::new(*span, "this power expands to more than 100000 terms; write a smaller Hamiltonian"));
+                    return None;
+                }
+            }
+            p
+        }
+    })
+}
+
+fn resolve_system(
+    item: &Item,
+    d: &SystemDecl,
+    known: &[AlgebraModel],
+    errs: &mut Vec<SpecError>,
+) -> Option<SystemModel> {
+    let on = d.on.to_string();
+    let Some(alg) = known.iter().find(|a| a.name == on) else {
+        let names: Vec<&str> = known.iter().map(|a| a.name.as_str()).collect();
+        errs.push(SpecError::new(
+            d.on.span(),
+            if names.is_empty() {
+                format!("`{on}` is not an algebra declared before this system; declare it first")
+            } else {
+                format!("`{on}` is not an algebra declared before this system; the algebras are {}", names.join(", "))
+            },
+        ));
+        return None;
+    };
+    let before = errs.len();
+    let sign = d.bracket.map_or(Sign::Minus, |(s, _)| s);
+    let basis = alg.algebra.names().to_vec();
+    let n = basis.len();
+    // Parameters: names in magnetic right-hand sides, in order of first appearance.
+    let mut params: Vec<String> = Vec::new();
+    for decl in &d.magnetic {
+        for t in &decl.rhs.terms {
+            if let Some(id) = &t.name {
+                let s = id.to_string();
+                if basis.contains(&s) || alg.dual.contains(&s) {
+                    errs.push(SpecError::new(
+                        id.span(),
+                        format!("`{s}` is a basis or coordinate name; a magnetic term's value is a number or a parameter like `Gamma`"),
+                    ));
+                } else if !params.contains(&s) {
+                    params.push(s);
+                }
+            }
+        }
+    }
+    let mut per_param = vec![TwoForm::zero(n); params.len()];
+    let mut constant = TwoForm::zero(n);
+    let mut seen: BTreeMap<(usize, usize), usize> = BTreeMap::new();
+    for (k, decl) in d.magnetic.iter().enumerate() {
+        let ia = alg.algebra.index(&decl.a.to_string());
+        let ib = alg.algebra.index(&decl.b.to_string());
+        for (id, i) in [(&decl.a, ia), (&decl.b, ib)] {
+            if i.is_none() {
+                errs.push(SpecError::new(
+                    id.span(),
+                    format!("`{id}` is not a basis element of `{on}`; the basis is {}", basis.join(", ")),
+                ));
+            }
+        }
+        let (Some(i), Some(j)) = (ia, ib) else { continue };
+        if i == j {
+            errs.push(SpecError::new(decl.span, format!("({0}, {0}) must not be given: a magnetic term is antisymmetric", basis[i])));
+            continue;
+        }
+        let key = (i.min(j), i.max(j));
+        if seen.insert(key, k).is_some() {
+            errs.push(SpecError::new(
+                decl.span,
+                format!("the magnetic term on ({}, {}) is given twice; give each pair once", basis[key.0], basis[key.1]),
+            ));
+            continue;
+        }
+        for t in &decl.rhs.terms {
+            let target = match &t.name {
+                None => &mut constant,
+                Some(id) => match params.iter().position(|p| *p == id.to_string()) {
+                    Some(r) => &mut per_param[r],
+                    None => continue,
+                },
+            };
+            let cur = target.get(i, j);
+            target.set(i, j, &cur + &t.coef);
+        }
+    }
+    let tensor = PoissonTensor::lie_poisson(&alg.algebra, sign, alg.dual.clone())
+        .with_magnetic(params.clone(), per_param, constant);
+    let hamiltonian = match &d.hamiltonian {
+        None | Some(HamiltonianDecl::Kinetic(_)) => Hamiltonian::Kinetic,
+        Some(HamiltonianDecl::Polynomial(e)) => {
+            let coords = tensor.coordinates();
+            let mut vars = BTreeMap::new();
+            for (i, name) in coords.dual.iter().enumerate() {
+                vars.insert(name.clone(), coords.mu(i));
+            }
+            for (r, name) in coords.parameters.iter().enumerate() {
+                vars.insert(name.clone(), coords.param(r));
+            }
+            let mut listing = coords.dual.join(", ");
+            if !coords.parameters.is_empty() {
+                listing.push_str(&format!(" (and the parameters {})", coords.parameters.join(", ")));
+            }
+            match poly_of(e, &vars, &listing, errs) {
+                Some(p) => Hamiltonian::Polynomial(p),
+                None => return None,
+            }
+        }
+    };
+    if errs.len() > before {
+        return None;
+    }
+    let fails = tensor.check_jacobi();
+    if !fails.is_empty() {
+        for f in &fails {
+            let span = d.magnetic.first().map_or(item.name.span(), |m| m.span);
+            errs.push(SpecError::new(
+                span,
+                format!("in `{}`: {f}; the magnetic term must be a 2-cocycle of `{on}`", item.name),
+            ));
+        }
+        return None;
+    }
+    Some(SystemModel {
+        name: item.name.to_string(),
+        docs: item.docs.clone(),
+        on,
+        tensor,
+        hamiltonian,
+    })
+}
+
+/// Checks a parsed spec and builds its model, or returns every error found.
+pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
+    let mut errs = Vec::new();
+    let mut model = Model::default();
+    let mut names: Vec<&Ident> = Vec::new();
+    for item in &spec.items {
+        if names.iter().any(|n| **n == item.name) {
+            errs.push(SpecError::new(
+                item.name.span(),
+                format!("an item named `{}` is declared twice; item names must be distinct", item.name),
+            ));
+            continue;
+        }
+        names.push(&item.name);
+        match &item.kind {
+            ItemKind::Algebra(d) => {
+                if let Some(a) = resolve_algebra(item, d, &mut errs) {
+                    model.algebras.push(a);
+                }
+            }
+            ItemKind::Extend(d) => {
+                if let Some(a) = resolve_extend(item, d, &model.algebras, &mut errs) {
+                    model.algebras.push(a);
+                }
+            }
+            ItemKind::System(d) => {
+                if let Some(s) = resolve_system(item, d, &model.algebras, &mut errs) {
+                    model.systems.push(s);
+                }
+            }
+        }
+    }
+    if errs.is_empty() {
+        Ok(model)
+    } else {
+        Err(errs)
+    }
+}
