@@ -372,10 +372,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 message: format!("error: no algebra named `{algebra}` in `{file}`\n"),
             })?;
             Ok(lie_spec::print_algebra(
-                &a.name,
-                &a.algebra,
-                &a.dual,
-                &a.docs,
+                &a.name, &a.algebra, &a.dual, &a.docs,
             ))
         }
     }

@@ -75,32 +75,79 @@ pub fn primitive(p: &Polynomial) -> Polynomial {
     p.scale(&Rational::from(f))
 }
 
-/// Keeps the polynomials that are linearly independent of the ones before them.
-fn independent(polys: Vec<Polynomial>) -> Vec<Polynomial> {
-    let mut monos: Vec<Monomial> = polys
-        .iter()
-        .flat_map(|p| p.terms().map(|(m, _)| m.clone()))
+/// Keeps the polynomials that are not combinations of the ones kept before them times
+/// monomials in the parameters (variables `params`), within total degree `degree`: for fixed
+/// parameter values, `Γ·C` is the same Casimir as `C`. Candidates are considered in increasing
+/// degree and returned in their original order.
+fn independent_over_parameters(
+    polys: Vec<Polynomial>,
+    params: &[usize],
+    degree: u32,
+) -> Vec<Polynomial> {
+    let param_monos: Vec<Monomial> = std::iter::once(Monomial::one())
+        .chain(
+            crate::poisson::monomials_up_to(params.len(), degree)
+                .into_iter()
+                .map(|m| Monomial::from_pairs(m.factors().iter().map(|(v, e)| (params[*v], *e)))),
+        )
         .collect();
-    monos.sort();
-    monos.dedup();
-    let mut e = Echelon::new(monos.len());
+    let mut order: Vec<usize> = (0..polys.len()).collect();
+    order.sort_by_key(|i| (polys[*i].degree(), *i));
+    let mut monos: Vec<Monomial> = Vec::new();
+    let mut rows: Vec<Vec<(Monomial, Rational)>> = Vec::new();
+    let mut keep = vec![false; polys.len()];
+    for &i in &order {
+        let p = &polys[i];
+        // Is p in the span of the rows so far?
+        let mut all: Vec<Monomial> = monos.clone();
+        all.extend(p.terms().map(|(m, _)| m.clone()));
+        all.sort();
+        all.dedup();
+        let vec_of = |terms: &[(Monomial, Rational)]| {
+            canonicalize(
+                terms
+                    .iter()
+                    .map(|(m, c)| (all.binary_search(m).expect("collected"), c.clone()))
+                    .collect(),
+            )
+        };
+        let mut e = Echelon::new(all.len());
+        for r in &rows {
+            e.insert(vec_of(r));
+        }
+        let pv: Vec<(Monomial, Rational)> =
+            p.terms().map(|(m, c)| (m.clone(), c.clone())).collect();
+        if e.contains(&vec_of(&pv)) {
+            continue;
+        }
+        keep[i] = true;
+        let d = p.degree().unwrap_or(0);
+        for pm in &param_monos {
+            if pm.degree() + d > degree {
+                continue;
+            }
+            let q = &Polynomial::term(Rational::ONE, pm.clone()) * p;
+            let terms: Vec<(Monomial, Rational)> =
+                q.terms().map(|(m, c)| (m.clone(), c.clone())).collect();
+            monos.extend(terms.iter().map(|(m, _)| m.clone()));
+            rows.push(terms);
+        }
+        monos.sort();
+        monos.dedup();
+    }
     polys
         .into_iter()
-        .filter(|p| {
-            let v = canonicalize(
-                p.terms()
-                    .map(|(m, c)| (monos.binary_search(m).expect("collected"), c.clone()))
-                    .collect(),
-            );
-            e.insert(v)
-        })
+        .zip(keep)
+        .filter_map(|(p, k)| k.then_some(p))
         .collect()
 }
 
 impl PoissonTensor {
     /// A basis of the polynomial Casimirs of total degree at most `degree` with zero constant
     /// term. Without a magnetic term the degree counts the dual coordinates; with one it counts
-    /// the dual coordinates and the parameters together (the central coordinates of the extension).
+    /// the dual coordinates and the parameters together (the central coordinates of the extension),
+    /// and a Casimir times a function of the parameters alone is not listed again (for fixed
+    /// parameters it is the same Casimir).
     ///
     /// ```
     /// use lie_core::{families, PoissonTensor, Sign, Symbols};
@@ -158,7 +205,10 @@ impl PoissonTensor {
             .filter(|p| p.variables().iter().any(|v| *v < n))
             .map(|p| primitive(&p))
             .collect();
-        Ok(independent(back))
+        let params: Vec<usize> = (0..coords.parameters.len())
+            .map(|r| coords.param(r))
+            .collect();
+        Ok(independent_over_parameters(back, &params, degree))
     }
 }
 

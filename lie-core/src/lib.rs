@@ -26,8 +26,8 @@ pub mod families;
 pub mod linalg;
 mod poisson;
 mod poly;
-pub mod render;
 mod rational;
+pub mod render;
 mod structure;
 
 pub use algebra::{

@@ -305,32 +305,48 @@ impl Equations {
     pub fn render(&self, name: &str, format: Format) -> String {
         let c = self.coordinates();
         let n = self.len();
-        let expr = |p: &Polynomial, style: Style| render_polynomial(p, style, &styled_vars(c, style));
+        let expr =
+            |p: &Polynomial, style: Style| render_polynomial(p, style, &styled_vars(c, style));
         let mut out = String::new();
         match format {
             Format::Text => {
-                let dual: Vec<String> = c.dual.iter().map(|d| display_name(d, Style::Text)).collect();
+                let dual: Vec<String> = c
+                    .dual
+                    .iter()
+                    .map(|d| display_name(d, Style::Text))
+                    .collect();
                 let _ = writeln!(out, "system {name}");
                 let _ = writeln!(out, "  coordinates: {}", dual.join(", "));
                 if self.in_gradient() {
-                    let grad: Vec<String> =
-                        c.gradient.iter().map(|d| display_name(d, Style::Text)).collect();
-                    let _ = writeln!(out, "  gradient: {} (= ∂H/∂{})", grad.join(", "), dual.join(", ∂H/∂"));
+                    let grad: Vec<String> = c
+                        .gradient
+                        .iter()
+                        .map(|d| display_name(d, Style::Text))
+                        .collect();
+                    let _ = writeln!(
+                        out,
+                        "  gradient: {} (= ∂H/∂{})",
+                        grad.join(", "),
+                        dual.join(", ∂H/∂")
+                    );
                 }
                 if !c.parameters.is_empty() {
-                    let ps: Vec<String> =
-                        c.parameters.iter().map(|d| display_name(d, Style::Text)).collect();
+                    let ps: Vec<String> = c
+                        .parameters
+                        .iter()
+                        .map(|d| display_name(d, Style::Text))
+                        .collect();
                     let _ = writeln!(out, "  parameters: {}", ps.join(", "));
                 }
-                for i in 0..n {
-                    let _ = writeln!(out, "d{}/dt = {}", dual[i], expr(&self.rhs(i), Style::Text));
+                for (i, d) in dual.iter().enumerate() {
+                    let _ = writeln!(out, "d{d}/dt = {}", expr(&self.rhs(i), Style::Text));
                 }
                 if (0..n).any(|i| !self.magnetic_part(i).is_zero()) {
                     let _ = writeln!(out, "magnetic part:");
-                    for i in 0..n {
+                    for (i, d) in dual.iter().enumerate() {
                         let m = self.magnetic_part(i);
                         if !m.is_zero() {
-                            let _ = writeln!(out, "  d{}/dt ⊃ {}", dual[i], expr(m, Style::Text));
+                            let _ = writeln!(out, "  d{d}/dt ⊃ {}", expr(m, Style::Text));
                         }
                     }
                 }
@@ -357,7 +373,9 @@ impl Equations {
                 let used: Vec<&String> = if self.in_gradient() {
                     all.names().iter().collect()
                 } else {
-                    all.names()[..c.dual.len() + c.parameters.len()].iter().collect()
+                    all.names()[..c.dual.len() + c.parameters.len()]
+                        .iter()
+                        .collect()
                 };
                 let list: Vec<&str> = used.iter().map(|s| s.as_str()).collect();
                 let _ = writeln!(out, "{} = symbols(\"{}\")", list.join(", "), list.join(" "));
@@ -374,11 +392,23 @@ impl Equations {
                 let _ = write!(out, ", \"gradient\": {}", json_list(&c.gradient));
                 let _ = write!(out, ", \"parameters\": {}", json_list(&c.parameters));
                 let eqs: Vec<String> = (0..n)
-                    .map(|i| format!("{}: {}", json_string(&c.dual[i]), json_string(&expr(&self.rhs(i), Style::Sympy))))
+                    .map(|i| {
+                        format!(
+                            "{}: {}",
+                            json_string(&c.dual[i]),
+                            json_string(&expr(&self.rhs(i), Style::Sympy))
+                        )
+                    })
                     .collect();
                 let _ = write!(out, ", \"equations\": {{{}}}", eqs.join(", "));
                 let mag: Vec<String> = (0..n)
-                    .map(|i| format!("{}: {}", json_string(&c.dual[i]), json_string(&expr(self.magnetic_part(i), Style::Sympy))))
+                    .map(|i| {
+                        format!(
+                            "{}: {}",
+                            json_string(&c.dual[i]),
+                            json_string(&expr(self.magnetic_part(i), Style::Sympy))
+                        )
+                    })
                     .collect();
                 let _ = write!(out, ", \"magnetic\": {{{}}}", mag.join(", "));
                 let _ = writeln!(out, "}}");
@@ -386,7 +416,10 @@ impl Equations {
             Format::Rust => {
                 let f = snake_case(name);
                 let p = c.parameters.len();
-                let _ = writeln!(out, "/// The right-hand side of the equations of motion of `{name}`.");
+                let _ = writeln!(
+                    out,
+                    "/// The right-hand side of the equations of motion of `{name}`."
+                );
                 let _ = writeln!(out, "///");
                 let _ = writeln!(out, "/// `mu` = [{}]", c.dual.join(", "));
                 if p > 0 {
@@ -395,7 +428,10 @@ impl Equations {
                 if self.in_gradient() {
                     let _ = writeln!(out, "/// `grad` = [{}] = ∂H/∂mu", c.gradient.join(", "));
                 }
-                let _ = write!(out, "#[allow(unused_variables, clippy::all)]\npub fn {f}_rhs(mu: &[f64; {n}]");
+                let _ = write!(
+                    out,
+                    "#[allow(unused_variables, clippy::all)]\npub fn {f}_rhs(mu: &[f64; {n}]"
+                );
                 if self.in_gradient() {
                     let _ = write!(out, ", grad: &[f64; {n}]");
                 }
@@ -456,7 +492,8 @@ pub fn render_casimirs(
     format: Format,
 ) -> String {
     let mut out = String::new();
-    let expr = |p: &Polynomial, style: Style| render_polynomial(p, style, &styled_vars(coords, style));
+    let expr =
+        |p: &Polynomial, style: Style| render_polynomial(p, style, &styled_vars(coords, style));
     match format {
         Format::Text => {
             let _ = writeln!(
@@ -484,7 +521,10 @@ pub fn render_casimirs(
                 .iter()
                 .map(|s| s.as_str())
                 .collect();
-            let _ = writeln!(out, "# {name}: polynomial Casimirs of degree at most {degree}, exact, for SymPy.");
+            let _ = writeln!(
+                out,
+                "# {name}: polynomial Casimirs of degree at most {degree}, exact, for SymPy."
+            );
             let _ = writeln!(out, "from sympy import Rational, symbols");
             let _ = writeln!(out);
             let _ = writeln!(out, "{} = symbols(\"{}\")", list.join(", "), list.join(" "));
@@ -510,7 +550,10 @@ pub fn render_casimirs(
             let f = snake_case(name);
             let n = coords.dual.len();
             let p = coords.parameters.len();
-            let _ = writeln!(out, "/// The polynomial Casimirs of `{name}` of degree at most {degree}.");
+            let _ = writeln!(
+                out,
+                "/// The polynomial Casimirs of `{name}` of degree at most {degree}."
+            );
             let _ = writeln!(out, "///");
             let _ = writeln!(out, "/// `mu` = [{}]", coords.dual.join(", "));
             if p > 0 {

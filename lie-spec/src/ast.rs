@@ -191,7 +191,10 @@ fn parse_int(input: ParseStream) -> syn::Result<(Rational, Span)> {
         ));
     }
     let lit: LitInt = input.parse().map_err(|e| {
-        syn::Error::new(e.span(), "expected a number (an integer like `3` or a fraction like `3/2`)")
+        syn::Error::new(
+            e.span(),
+            "expected a number (an integer like `3` or a fraction like `3/2`)",
+        )
     })?;
     if !lit.suffix().is_empty() {
         let tok = lit.token().to_string();
@@ -312,10 +315,7 @@ impl Parse for LinComb {
                 });
             }
         }
-        Ok(LinComb {
-            span: start,
-            terms,
-        })
+        Ok(LinComb { span: start, terms })
     }
 }
 
@@ -338,9 +338,17 @@ fn end(input: ParseStream) -> syn::Result<()> {
         .map_err(|e| syn::Error::new(e.span(), "expected `;` at the end of the statement"))
 }
 
-fn name_list(input: ParseStream, span: Span, slot: &mut Option<NameList>, what: &str) -> syn::Result<()> {
+fn name_list(
+    input: ParseStream,
+    span: Span,
+    slot: &mut Option<NameList>,
+    what: &str,
+) -> syn::Result<()> {
     if slot.is_some() {
-        return Err(syn::Error::new(span, format!("`{what}` is given twice; give it once")));
+        return Err(syn::Error::new(
+            span,
+            format!("`{what}` is given twice; give it once"),
+        ));
     }
     let names = parse_names(input)?;
     end(input)?;
@@ -417,9 +425,7 @@ fn parse_unary(input: ParseStream) -> syn::Result<Expr> {
             .parse::<u32>()
             .ok()
             .filter(|x| *x <= 64)
-            .ok_or_else(|| {
-                syn::Error::new(espan, "exponents must be integers from 0 to 64")
-            })?;
+            .ok_or_else(|| syn::Error::new(espan, "exponents must be integers from 0 to 64"))?;
         return Ok(Expr::Pow(Box::new(base), exp, caret.span()));
     }
     Ok(base)
@@ -478,7 +484,10 @@ impl Parse for Item {
             if input.peek(Token![=]) {
                 input.parse::<Token![=]>()?;
                 input.parse::<kw::extend>().map_err(|e| {
-                    syn::Error::new(e.span(), "expected `extend`, as in `algebra Osc = extend Se2 { … }`")
+                    syn::Error::new(
+                        e.span(),
+                        "expected `extend`, as in `algebra Osc = extend Se2 { … }`",
+                    )
                 })?;
                 let base = parse_name(input)?;
                 let content;
@@ -547,7 +556,10 @@ impl Parse for Item {
             input.parse::<kw::system>()?;
             let name = parse_name(input)?;
             input.parse::<kw::on>().map_err(|e| {
-                syn::Error::new(e.span(), "expected `on`, as in `system Circulation on Se2 { … }`")
+                syn::Error::new(
+                    e.span(),
+                    "expected `on`, as in `system Circulation on Se2 { … }`",
+                )
             })?;
             let on = parse_name(input)?;
             let content;
@@ -563,7 +575,10 @@ impl Parse for Item {
                 if content.peek(kw::bracket) {
                     content.parse::<kw::bracket>()?;
                     if d.bracket.is_some() {
-                        return Err(syn::Error::new(span, "`bracket` is given twice; give it once"));
+                        return Err(syn::Error::new(
+                            span,
+                            "`bracket` is given twice; give it once",
+                        ));
                     }
                     let sign = if content.peek(kw::minus) {
                         content.parse::<kw::minus>()?;
@@ -582,7 +597,10 @@ impl Parse for Item {
                 } else if content.peek(kw::hamiltonian) {
                     content.parse::<kw::hamiltonian>()?;
                     if d.hamiltonian.is_some() {
-                        return Err(syn::Error::new(span, "`hamiltonian` is given twice; give it once"));
+                        return Err(syn::Error::new(
+                            span,
+                            "`hamiltonian` is given twice; give it once",
+                        ));
                     }
                     let h = if content.peek(kw::kinetic) && content.peek2(Token![;]) {
                         let k: kw::kinetic = content.parse()?;

@@ -6,14 +6,13 @@ use std::collections::BTreeMap;
 
 use lie_core::{
     check_cocycle, Algebra, AlgebraError, Equations, Hamiltonian, Monomial, PoissonTensor,
-    Polynomial, Rational, Sign, TwoForm,
+    Polynomial, Rational, Sign, SparseVec, TwoForm,
 };
 use proc_macro2::Span;
 use syn::Ident;
 
 use crate::ast::{
-    AlgebraDecl, ExtendDecl, Expr, HamiltonianDecl, Item, ItemKind, PairDecl, Spec,
-    SystemDecl,
+    AlgebraDecl, Expr, ExtendDecl, HamiltonianDecl, Item, ItemKind, PairDecl, Spec, SystemDecl,
 };
 
 /// A mistake in a spec, at a place.
@@ -134,7 +133,7 @@ fn names_of(v: &[Ident]) -> Vec<String> {
 
 fn check_unique(ids: &[&Ident], what: &str, errs: &mut Vec<SpecError>) {
     for (k, id) in ids.iter().enumerate() {
-        if ids[..k].iter().any(|o| *o == *id) {
+        if ids[..k].contains(id) {
             errs.push(SpecError::new(
                 id.span(),
                 format!("`{id}` is used twice as a {what} name; names must be distinct"),
@@ -182,9 +181,14 @@ fn dual_names(
 fn span_for(pairs: &[PairDecl], among: &[&str], fallback: Span) -> Span {
     pairs
         .iter()
-        .find(|p| among.contains(&p.a.to_string().as_str()) && among.contains(&p.b.to_string().as_str()))
+        .find(|p| {
+            among.contains(&p.a.to_string().as_str()) && among.contains(&p.b.to_string().as_str())
+        })
         .map_or(fallback, |p| p.span)
 }
+
+/// A resolved pair declaration: the two indices, the right-hand side, and the declaration's index.
+type ResolvedPair = (usize, usize, SparseVec, usize);
 
 fn resolve_pairs_to_vectors(
     decls: &[PairDecl],
@@ -192,7 +196,7 @@ fn resolve_pairs_to_vectors(
     rhs_names: &[String],
     rhs_what: &str,
     errs: &mut Vec<SpecError>,
-) -> Vec<(usize, usize, Vec<(usize, Rational)>, usize)> {
+) -> Vec<ResolvedPair> {
     let mut out = Vec::new();
     for (k, d) in decls.iter().enumerate() {
         let mut ok = true;
@@ -203,7 +207,10 @@ fn resolve_pairs_to_vectors(
                 ok = false;
                 errs.push(SpecError::new(
                     id.span(),
-                    format!("`{s}` is not a basis element; the basis is {}", basis.join(", ")),
+                    format!(
+                        "`{s}` is not a basis element; the basis is {}",
+                        basis.join(", ")
+                    ),
                 ));
             }
             i
@@ -220,7 +227,10 @@ fn resolve_pairs_to_vectors(
                             ok = false;
                             errs.push(SpecError::new(
                                 n.span(),
-                                format!("`{s}` is not {rhs_what}; {rhs_what} is one of {}", rhs_names.join(", ")),
+                                format!(
+                                    "`{s}` is not {rhs_what}; {rhs_what} is one of {}",
+                                    rhs_names.join(", ")
+                                ),
                             ))
                         }
                     }
@@ -246,11 +256,18 @@ fn resolve_pairs_to_vectors(
     out
 }
 
-fn resolve_algebra(item: &Item, d: &AlgebraDecl, errs: &mut Vec<SpecError>) -> Option<AlgebraModel> {
+fn resolve_algebra(
+    item: &Item,
+    d: &AlgebraDecl,
+    errs: &mut Vec<SpecError>,
+) -> Option<AlgebraModel> {
     let Some(basis_list) = &d.basis else {
         errs.push(SpecError::new(
             item.name.span(),
-            format!("the algebra `{}` has no `basis`; declare one like `basis e1, e2, e3;`", item.name),
+            format!(
+                "the algebra `{}` has no `basis`; declare one like `basis e1, e2, e3;`",
+                item.name
+            ),
         ));
         return None;
     };
@@ -265,7 +282,7 @@ fn resolve_algebra(item: &Item, d: &AlgebraDecl, errs: &mut Vec<SpecError>) -> O
     }
     let vecs = resolve_pairs_to_vectors(&d.brackets, &basis, &basis, "a basis element", errs);
     // Self brackets and contradicting repeats, with the span of the offending declaration.
-    let mut seen: BTreeMap<(usize, usize), (Vec<(usize, Rational)>, usize)> = BTreeMap::new();
+    let mut seen: BTreeMap<(usize, usize), (SparseVec, usize)> = BTreeMap::new();
     let mut brackets = Vec::new();
     for (i, j, v, k) in vecs {
         let decl = &d.brackets[k];
@@ -273,7 +290,10 @@ fn resolve_algebra(item: &Item, d: &AlgebraDecl, errs: &mut Vec<SpecError>) -> O
             if !v.is_empty() {
                 errs.push(SpecError::new(
                     decl.span,
-                    format!("[{0}, {0}] must be 0: the bracket of an element with itself vanishes", basis[i]),
+                    format!(
+                        "[{0}, {0}] must be 0: the bracket of an element with itself vanishes",
+                        basis[i]
+                    ),
                 ));
             }
             continue;
@@ -327,7 +347,11 @@ fn resolve_algebra(item: &Item, d: &AlgebraDecl, errs: &mut Vec<SpecError>) -> O
                     _ => item.name.span(),
                 };
                 let msg = match err {
-                    AlgebraError::Jacobi(j) => format!("in `{}`: {j}; fix the brackets among {}", item.name, j.triple.join(", ")),
+                    AlgebraError::Jacobi(j) => format!(
+                        "in `{}`: {j}; fix the brackets among {}",
+                        item.name,
+                        j.triple.join(", ")
+                    ),
                     other => format!("in `{}`: {other}", item.name),
                 };
                 errs.push(SpecError::new(span, msg));
@@ -359,7 +383,10 @@ fn resolve_extend(
     let Some(central) = &d.central else {
         errs.push(SpecError::new(
             item.name.span(),
-            format!("the extension `{}` has no `central` element; declare one like `central A;`", item.name),
+            format!(
+                "the extension `{}` has no `central` element; declare one like `central A;`",
+                item.name
+            ),
         ));
         return None;
     };
@@ -390,7 +417,10 @@ fn resolve_extend(
             if i.is_none() {
                 errs.push(SpecError::new(
                     id.span(),
-                    format!("`{id}` is not a basis element of `{base_name}`; the basis is {}", basis.join(", ")),
+                    format!(
+                        "`{id}` is not a basis element of `{base_name}`; the basis is {}",
+                        basis.join(", ")
+                    ),
                 ));
             }
         }
@@ -406,13 +436,16 @@ fn resolve_extend(
                         format!("with several central elements, give the value as a combination of them, like `2*{}`", cnames[0]),
                     ));
                 }
-                Some(n) => match cnames.iter().position(|c| *c == n.to_string()) {
+                Some(n) => match cnames.iter().position(|c| n == c) {
                     Some(r) => vals[r] += &t.coef,
                     None => {
                         ok = false;
                         errs.push(SpecError::new(
                             n.span(),
-                            format!("`{n}` is not a central element; the central elements are {}", cnames.join(", ")),
+                            format!(
+                                "`{n}` is not a central element; the central elements are {}",
+                                cnames.join(", ")
+                            ),
                         ));
                     }
                 },
@@ -423,16 +456,26 @@ fn resolve_extend(
         };
         if i == j {
             if vals.iter().any(|v| !v.is_zero()) {
-                errs.push(SpecError::new(decl.span, format!("({a}, {a}) must be 0: a cocycle is antisymmetric")));
+                errs.push(SpecError::new(
+                    decl.span,
+                    format!("({a}, {a}) must be 0: a cocycle is antisymmetric"),
+                ));
             }
             continue;
         }
-        let (key, vals) = if i < j { ((i, j), vals) } else { ((j, i), vals.iter().map(|v| -v).collect()) };
+        let (key, vals) = if i < j {
+            ((i, j), vals)
+        } else {
+            ((j, i), vals.iter().map(|v| -v).collect())
+        };
         if let Some(old) = seen.get(&key) {
             if *old != vals {
                 errs.push(SpecError::new(
                     decl.span,
-                    format!("({}, {}) is given twice with different values", basis[key.0], basis[key.1]),
+                    format!(
+                        "({}, {}) is given twice with different values",
+                        basis[key.0], basis[key.1]
+                    ),
                 ));
             }
             continue;
@@ -449,13 +492,15 @@ fn resolve_extend(
         let fails = check_cocycle(&base.algebra, f).unwrap_or_default();
         for e in fails {
             let among: Vec<&str> = match &e {
-                lie_core::CocycleError::NotCocycle { triple, .. } => triple.iter().map(String::as_str).collect(),
+                lie_core::CocycleError::NotCocycle { triple, .. } => {
+                    triple.iter().map(String::as_str).collect()
+                }
                 _ => Vec::new(),
             };
             errs.push(SpecError::new(
                 span_for(&d.cocycles, &among, central.names[r].span()),
                 format!(
-                    "in `{}`: the cocycle of `{}` is {}; only a 2-cocycle extends to a Lie algebra",
+                    "in `{}`, for `{}`: {}; only a 2-cocycle extends to a Lie algebra",
                     item.name, cnames[r], e
                 ),
             ));
@@ -483,7 +528,10 @@ fn resolve_extend(
         }
         Err(es) => {
             for e in es {
-                errs.push(SpecError::new(item.name.span(), format!("in `{}`: {e}", item.name)));
+                errs.push(SpecError::new(
+                    item.name.span(),
+                    format!("in `{}`: {e}", item.name),
+                ));
             }
             None
         }
@@ -510,24 +558,39 @@ fn poly_of(
         },
         Expr::Neg(a) => -poly_of(a, vars, listing, errs)?,
         Expr::Add(a, b) => {
-            let (x, y) = (poly_of(a, vars, listing, errs), poly_of(b, vars, listing, errs));
+            let (x, y) = (
+                poly_of(a, vars, listing, errs),
+                poly_of(b, vars, listing, errs),
+            );
             &x? + &y?
         }
         Expr::Sub(a, b) => {
-            let (x, y) = (poly_of(a, vars, listing, errs), poly_of(b, vars, listing, errs));
+            let (x, y) = (
+                poly_of(a, vars, listing, errs),
+                poly_of(b, vars, listing, errs),
+            );
             &x? - &y?
         }
         Expr::Mul(a, b) => {
-            let (x, y) = (poly_of(a, vars, listing, errs), poly_of(b, vars, listing, errs));
+            let (x, y) = (
+                poly_of(a, vars, listing, errs),
+                poly_of(b, vars, listing, errs),
+            );
             &x? * &y?
         }
         Expr::Div(a, b, span) => {
-            let (x, y) = (poly_of(a, vars, listing, errs), poly_of(b, vars, listing, errs));
+            let (x, y) = (
+                poly_of(a, vars, listing, errs),
+                poly_of(b, vars, listing, errs),
+            );
             let (x, y) = (x?, y?);
             let c = match y.degree() {
                 Some(0) => y.coefficient(&Monomial::one()),
                 None => {
-                    errs.push(SpecError::new(*span, "division by zero; divide by a non-zero number"));
+                    errs.push(SpecError::new(
+                        *span,
+                        "division by zero; divide by a non-zero number",
+                    ));
                     return None;
                 }
                 Some(_) => {
@@ -546,7 +609,10 @@ fn poly_of(
             for _ in 0..*n {
                 p = &p * &x;
                 if p.len() > 100_000 {
-                    errs.push(SpecError::new(*span, "this power expands to more than 100000 terms; write a smaller Hamiltonian"));
+                    errs.push(SpecError::new(
+                        *span,
+                        "this power expands to more than 100000 terms; write a smaller Hamiltonian",
+                    ));
                     return None;
                 }
             }
@@ -569,7 +635,10 @@ fn resolve_system(
             if names.is_empty() {
                 format!("`{on}` is not an algebra declared before this system; declare it first")
             } else {
-                format!("`{on}` is not an algebra declared before this system; the algebras are {}", names.join(", "))
+                format!(
+                    "`{on}` is not an algebra declared before this system; the algebras are {}",
+                    names.join(", ")
+                )
             },
         ));
         return None;
@@ -605,27 +674,41 @@ fn resolve_system(
             if i.is_none() {
                 errs.push(SpecError::new(
                     id.span(),
-                    format!("`{id}` is not a basis element of `{on}`; the basis is {}", basis.join(", ")),
+                    format!(
+                        "`{id}` is not a basis element of `{on}`; the basis is {}",
+                        basis.join(", ")
+                    ),
                 ));
             }
         }
-        let (Some(i), Some(j)) = (ia, ib) else { continue };
+        let (Some(i), Some(j)) = (ia, ib) else {
+            continue;
+        };
         if i == j {
-            errs.push(SpecError::new(decl.span, format!("({0}, {0}) must not be given: a magnetic term is antisymmetric", basis[i])));
+            errs.push(SpecError::new(
+                decl.span,
+                format!(
+                    "({0}, {0}) must not be given: a magnetic term is antisymmetric",
+                    basis[i]
+                ),
+            ));
             continue;
         }
         let key = (i.min(j), i.max(j));
         if seen.insert(key, k).is_some() {
             errs.push(SpecError::new(
                 decl.span,
-                format!("the magnetic term on ({}, {}) is given twice; give each pair once", basis[key.0], basis[key.1]),
+                format!(
+                    "the magnetic term on ({}, {}) is given twice; give each pair once",
+                    basis[key.0], basis[key.1]
+                ),
             ));
             continue;
         }
         for t in &decl.rhs.terms {
             let target = match &t.name {
                 None => &mut constant,
-                Some(id) => match params.iter().position(|p| *p == id.to_string()) {
+                Some(id) => match params.iter().position(|p| id == p) {
                     Some(r) => &mut per_param[r],
                     None => continue,
                 },
@@ -634,8 +717,11 @@ fn resolve_system(
             target.set(i, j, &cur + &t.coef);
         }
     }
-    let tensor = PoissonTensor::lie_poisson(&alg.algebra, sign, alg.dual.clone())
-        .with_magnetic(params.clone(), per_param, constant);
+    let tensor = PoissonTensor::lie_poisson(&alg.algebra, sign, alg.dual.clone()).with_magnetic(
+        params.clone(),
+        per_param,
+        constant,
+    );
     let hamiltonian = match &d.hamiltonian {
         None | Some(HamiltonianDecl::Kinetic(_)) => Hamiltonian::Kinetic,
         Some(HamiltonianDecl::Polynomial(e)) => {
@@ -649,7 +735,10 @@ fn resolve_system(
             }
             let mut listing = coords.dual.join(", ");
             if !coords.parameters.is_empty() {
-                listing.push_str(&format!(" (and the parameters {})", coords.parameters.join(", ")));
+                listing.push_str(&format!(
+                    " (and the parameters {})",
+                    coords.parameters.join(", ")
+                ));
             }
             match poly_of(e, &vars, &listing, errs) {
                 Some(p) => Hamiltonian::Polynomial(p),
@@ -666,7 +755,10 @@ fn resolve_system(
             let span = d.magnetic.first().map_or(item.name.span(), |m| m.span);
             errs.push(SpecError::new(
                 span,
-                format!("in `{}`: {f}; the magnetic term must be a 2-cocycle of `{on}`", item.name),
+                format!(
+                    "in `{}`: {f}; the magnetic term must be a 2-cocycle of `{on}`",
+                    item.name
+                ),
             ));
         }
         return None;
@@ -689,7 +781,10 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
         if names.iter().any(|n| **n == item.name) {
             errs.push(SpecError::new(
                 item.name.span(),
-                format!("an item named `{}` is declared twice; item names must be distinct", item.name),
+                format!(
+                    "an item named `{}` is declared twice; item names must be distinct",
+                    item.name
+                ),
             ));
             continue;
         }

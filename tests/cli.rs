@@ -1,0 +1,120 @@
+//! The `lie` command as a user runs it: exit codes (0 ok, 1 invalid, 2 unreadable or unparsable)
+//! and the messages for every file in `tests/bad/`.
+
+use std::process::Command;
+
+fn lie(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_lie"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the lie binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn bad_files_get_clear_errors_and_the_right_exit_code() {
+    let mut names: Vec<String> =
+        std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/bad"))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .filter(|n| n.ends_with(".lie"))
+            .collect();
+    names.sort();
+    assert!(names.len() >= 10);
+    for n in names {
+        let path = format!("tests/bad/{n}");
+        let (code, stdout, stderr) = lie(&["check", &path]);
+        assert!(code == 1 || code == 2, "{n}: exit {code}");
+        assert!(stdout.is_empty());
+        assert!(!stderr.contains("panicked"), "{n}: {stderr}");
+        insta::assert_snapshot!(
+            format!("bad_{}", n.trim_end_matches(".lie")),
+            format!("exit {code}\n{stderr}")
+        );
+    }
+}
+
+#[test]
+fn unreadable_files_and_usage_errors_exit_2() {
+    let (code, _, stderr) = lie(&["check", "tests/bad/does-not-exist.lie"]);
+    assert_eq!(code, 2);
+    assert!(stderr.starts_with("error: cannot read `tests/bad/does-not-exist.lie`"));
+    let (code, _, _) = lie(&["derive"]);
+    assert_eq!(code, 2, "a missing argument is a usage error");
+    let (code, _, _) = lie(&["derive", "examples/specs/se2.lie", "--format", "yaml"]);
+    assert_eq!(code, 2);
+}
+
+#[test]
+fn every_subcommand_works_on_the_circulation_file() {
+    let f = "examples/specs/circulation.lie";
+    let runs: [(&str, &[&str]); 6] = [
+        ("check", &["check", f]),
+        ("derive", &["derive", f]),
+        (
+            "derive_json",
+            &["derive", f, "--system", "Circulation", "--format", "json"],
+        ),
+        ("casimirs", &["casimirs", f, "--degree", "2"]),
+        (
+            "cohomology_json",
+            &["cohomology", f, "--algebra", "Se2", "--format", "json"],
+        ),
+        ("extend", &["extend", f, "--algebra", "Osc"]),
+    ];
+    for (name, args) in runs {
+        let (code, stdout, stderr) = lie(args);
+        assert_eq!(code, 0, "{name}: {stderr}");
+        insta::assert_snapshot!(format!("cli_{name}"), stdout);
+    }
+}
+
+#[test]
+fn casimir_search_that_is_too_large_is_refused() {
+    let (code, _, stderr) = lie(&["casimirs", "examples/specs/so3.lie", "--degree", "1000"]);
+    assert_eq!(code, 1);
+    assert!(
+        stderr.contains("unknown coefficients; the limit is 20000"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn unknown_system_is_named() {
+    let (code, _, stderr) = lie(&["derive", "examples/specs/se2.lie", "--system", "Nope"]);
+    assert_eq!(code, 1);
+    assert_eq!(
+        stderr,
+        "error: no system or algebra named `Nope`; the file declares Se2\n"
+    );
+}
+
+#[test]
+fn forty_digit_coefficients_stay_exact() {
+    let (code, stdout, stderr) = lie(&[
+        "derive",
+        "examples/specs/big_coefficients.lie",
+        "--system",
+        "S",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        stdout.contains("1234567890123456789012345678901234567890"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn help_documents_every_subcommand() {
+    let (code, stdout, _) = lie(&["--help"]);
+    assert_eq!(code, 0);
+    for sub in ["check", "derive", "casimirs", "cohomology", "extend"] {
+        assert!(stdout.contains(sub), "{sub} missing from --help");
+    }
+    insta::assert_snapshot!("cli_help", stdout);
+}

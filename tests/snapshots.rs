@@ -1,0 +1,124 @@
+//! Snapshots of every renderer for the systems in `examples/specs/`: equations in every format,
+//! Casimirs, H², and the printed form of every algebra, which must parse back to the same algebra.
+//!
+//! Snapshots are named (`<spec>_<system>_<format>`) and live in `tests/snapshots/`.
+
+use lie::render::{render_casimirs, Format};
+
+const SPECS: [&str; 6] = ["se2", "so3", "sl2", "h3", "osc", "circulation"];
+
+const FORMATS: [(&str, Format); 5] = [
+    ("text", Format::Text),
+    ("latex", Format::Latex),
+    ("sympy", Format::Sympy),
+    ("json", Format::Json),
+    ("rust", Format::Rust),
+];
+
+/// The plain system of every algebra, then the declared systems.
+fn systems(model: &lie_spec::Model) -> Vec<lie_spec::SystemModel> {
+    let mut v: Vec<lie_spec::SystemModel> = model
+        .algebras
+        .iter()
+        .map(lie_spec::implicit_system)
+        .collect();
+    v.extend(model.systems.iter().cloned());
+    v
+}
+
+fn load(spec: &str) -> lie_spec::Model {
+    let path = format!("{}/examples/specs/{spec}.lie", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    match lie_spec::load(&text) {
+        Ok(m) => m,
+        Err(e) => panic!("{path}: {:?}", e.errors()),
+    }
+}
+
+#[test]
+fn equations_in_every_format() {
+    for spec in SPECS {
+        let model = load(spec);
+        for s in systems(&model) {
+            let eq = s.equations();
+            assert!(
+                eq.energy_rate().is_zero(),
+                "{spec}/{}: H not conserved",
+                s.name
+            );
+            for (fname, f) in FORMATS {
+                let out = eq.render(&s.name, f);
+                if f == Format::Json {
+                    let v: serde_json::Value = serde_json::from_str(&out).expect("valid JSON");
+                    assert_eq!(v["system"], s.name.as_str());
+                }
+                insta::assert_snapshot!(format!("{spec}_{}_{fname}", s.name), out);
+            }
+        }
+    }
+}
+
+#[test]
+fn casimirs_in_every_format() {
+    for spec in SPECS {
+        let model = load(spec);
+        for s in systems(&model) {
+            let c = s.tensor.casimirs(3).unwrap();
+            let eq = s.equations();
+            for x in &c {
+                assert!(
+                    eq.time_derivative(x).is_zero(),
+                    "{spec}: a Casimir is not conserved"
+                );
+            }
+            for (fname, f) in FORMATS {
+                let out = render_casimirs(&s.name, s.tensor.coordinates(), 3, &c, f);
+                if f == Format::Json {
+                    let _: serde_json::Value = serde_json::from_str(&out).expect("valid JSON");
+                }
+                insta::assert_snapshot!(format!("{spec}_{}_casimirs_{fname}", s.name), out);
+            }
+        }
+    }
+}
+
+#[test]
+fn cohomology_of_every_algebra() {
+    let mut out = String::new();
+    for spec in SPECS {
+        for a in load(spec).algebras {
+            let h = a.algebra.second_cohomology();
+            let classes: Vec<String> = h
+                .basis
+                .iter()
+                .map(|c| c.display_wedges(a.algebra.names()))
+                .collect();
+            out.push_str(&format!(
+                "{spec}/{}: dim H² = {} [{}]\n",
+                a.name,
+                h.dim(),
+                classes.join(", ")
+            ));
+        }
+    }
+    insta::assert_snapshot!("cohomology", out);
+}
+
+#[test]
+fn printed_algebras_parse_back_to_the_same_algebra() {
+    for spec in SPECS {
+        for a in load(spec).algebras {
+            let text = lie_spec::print_algebra(&a.name, &a.algebra, &a.dual, &a.docs);
+            let again =
+                lie_spec::load(&text).unwrap_or_else(|e| panic!("{text}\n{:?}", e.errors()));
+            let b = &again.algebras[0];
+            assert_eq!(b.algebra, a.algebra, "{text}");
+            assert_eq!(b.dual, a.dual);
+            assert_eq!(b.docs, a.docs);
+            assert_eq!(
+                lie_spec::print_algebra(&b.name, &b.algebra, &b.dual, &b.docs),
+                text
+            );
+        }
+    }
+}
