@@ -4,10 +4,12 @@
 //! scaling exponent of each operation in the dimension (time ∝ dim^k, least squares on log-log).
 
 use std::hint::black_box;
-use std::time::{Duration, Instant};
 
 use criterion::{BenchmarkId, Criterion};
 use lie_core::{families, Algebra};
+
+mod common;
+use common::{fit_exponent, median_time};
 
 type Family = (&'static str, fn(usize) -> Algebra);
 
@@ -59,32 +61,6 @@ fn bench(c: &mut Criterion) {
         }
     }
     g.finish();
-}
-
-fn median_time(mut f: impl FnMut()) -> f64 {
-    let mut times = Vec::new();
-    let start = Instant::now();
-    while times.len() < 5 || (start.elapsed() < Duration::from_millis(300) && times.len() < 50) {
-        let t = Instant::now();
-        f();
-        times.push(t.elapsed().as_secs_f64());
-    }
-    times.sort_by(f64::total_cmp);
-    times[times.len() / 2]
-}
-
-fn fit_exponent(points: &[(f64, f64)]) -> f64 {
-    let n = points.len() as f64;
-    let (sx, sy) = points
-        .iter()
-        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x.ln(), b + y.ln()));
-    let (mx, my) = (sx / n, sy / n);
-    let num: f64 = points
-        .iter()
-        .map(|(x, y)| (x.ln() - mx) * (y.ln() - my))
-        .sum();
-    let den: f64 = points.iter().map(|(x, _)| (x.ln() - mx).powi(2)).sum();
-    num / den
 }
 
 fn scaling() {

@@ -148,14 +148,8 @@ impl Equations {
                 if i == j || g.is_zero() {
                     continue;
                 }
-                let a = tensor.lie_poisson_entry(i, j);
-                if !a.is_zero() {
-                    lp = &lp + &(&a * g);
-                }
-                let b = tensor.magnetic_entry(i, j);
-                if !b.is_zero() {
-                    mg = &mg + &(&b * g);
-                }
+                lp.add_product(&tensor.lie_poisson_entry(i, j), g);
+                mg.add_product(&tensor.magnetic_entry(i, j), g);
             }
             lie_poisson.push(lp);
             magnetic.push(mg);

@@ -246,6 +246,15 @@ impl Polynomial {
         }
     }
 
+    /// Adds `a * b` in place, without building the product first.
+    pub fn add_product(&mut self, a: &Polynomial, b: &Polynomial) {
+        for (ma, ca) in &a.terms {
+            for (mb, cb) in &b.terms {
+                self.add_term(ma.mul(mb), &(ca * cb));
+            }
+        }
+    }
+
     /// True for the zero polynomial.
     pub fn is_zero(&self) -> bool {
         self.terms.is_empty()
