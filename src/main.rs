@@ -284,13 +284,26 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     code: 1,
                     message: format!("error: in `{}`: {e}\n", s.name),
                 })?;
-                parts.push(render_casimirs(
-                    &s.name,
-                    s.tensor.coordinates(),
-                    degree,
-                    &c,
-                    format.into(),
-                ));
+                let mut text =
+                    render_casimirs(&s.name, s.tensor.coordinates(), degree, &c, format.into());
+                if matches!(format, OutFormat::Text) && !c.is_empty() {
+                    // Each Casimir is conserved by the system's Hamiltonian: dC/dt = {C, H} = 0.
+                    let eq = s.equations();
+                    let names = s.tensor.coordinates().symbols();
+                    for (k, x) in c.iter().enumerate() {
+                        let rate = eq.time_derivative(x);
+                        if rate.is_zero() {
+                            text.push_str(&format!("{{C{}, H}} = 0, checked exactly\n", k + 1));
+                        } else {
+                            text.push_str(&format!(
+                                "{{C{}, H}} = {} ≠ 0\n",
+                                k + 1,
+                                rate.display(&names)
+                            ));
+                        }
+                    }
+                }
+                parts.push(text);
             }
             Ok(parts.join(if matches!(format, OutFormat::Json) {
                 ""

@@ -123,6 +123,7 @@ pub struct Equations {
     magnetic: Vec<Polynomial>,
     gradient: Vec<Polynomial>,
     in_gradient: bool,
+    hamiltonian: Hamiltonian,
 }
 
 impl Equations {
@@ -160,7 +161,13 @@ impl Equations {
             magnetic,
             gradient,
             in_gradient,
+            hamiltonian: h.clone(),
         }
+    }
+
+    /// The Hamiltonian the equations were derived from.
+    pub fn hamiltonian(&self) -> &Hamiltonian {
+        &self.hamiltonian
     }
 
     /// The variable names and layout.

@@ -317,6 +317,14 @@ impl Equations {
                     .collect();
                 let _ = writeln!(out, "system {name}");
                 let _ = writeln!(out, "  coordinates: {}", dual.join(", "));
+                match self.hamiltonian() {
+                    crate::Hamiltonian::Kinetic => {
+                        let _ = writeln!(out, "  hamiltonian: kinetic, H = ½ μᵀ M⁻¹ μ");
+                    }
+                    crate::Hamiltonian::Polynomial(h) => {
+                        let _ = writeln!(out, "  hamiltonian: H = {}", expr(h, Style::Text));
+                    }
+                }
                 if self.in_gradient() {
                     let grad: Vec<String> = c
                         .gradient
@@ -340,6 +348,12 @@ impl Equations {
                 }
                 for (i, d) in dual.iter().enumerate() {
                     let _ = writeln!(out, "d{d}/dt = {}", expr(&self.rhs(i), Style::Text));
+                }
+                let rate = self.energy_rate();
+                if rate.is_zero() {
+                    let _ = writeln!(out, "energy: {{H, H}} = 0, checked exactly");
+                } else {
+                    let _ = writeln!(out, "energy: {{H, H}} = {} ≠ 0", expr(&rate, Style::Text));
                 }
                 if (0..n).any(|i| !self.magnetic_part(i).is_zero()) {
                     let _ = writeln!(out, "magnetic part:");
