@@ -15,13 +15,62 @@ pub use lie_core::{
     check_cocycle, coboundary, coboundary_potential, families, format_dual, is_identifier, linalg,
     monomial_count, pair_index, pairs, primitive, Algebra, AlgebraBuilder, AlgebraError,
     AlgebraErrors, CasimirError, CentralExtension, CentralValue, Cocycle, CocycleError,
-    Coordinates, Equations, ExtensionError, Hamiltonian, JacobiFailure, Magnetic, MassError,
-    Matrix, Monomial, ParseRationalError, PoissonTensor, PolyDisplay, Polynomial, Rational,
-    SchoutenFailure, SecondCohomology, Sign, SparseVec, Symbols, TwoForm, MAX_CASIMIR_UNKNOWNS,
+    Coordinates, DeclaredAlgebra, Equations, ExtensionError, Hamiltonian, JacobiFailure, Magnetic,
+    MassError, Matrix, Monomial, ParseRationalError, PoissonTensor, PolyDisplay, Polynomial,
+    Rational, SchoutenFailure, SecondCohomology, Sign, SparseVec, Symbols, TwoForm, VectorField,
+    MAX_CASIMIR_UNKNOWNS,
 };
+
+pub use lie_core::numeric;
+/// The full example:
+///
+/// ```
+/// lie::spec! {
+///     /// se(2), the rigid motions of the plane.
+///     pub algebra Se2 {
+///         basis Omega, Vx, Vy;
+///         dual Pi, Px, Py;
+///         [Omega, Vx] = Vy;
+///         [Omega, Vy] = -Vx;
+///     }
+///
+///     /// The planar rigid body with circulation Γ.
+///     pub system Circulation on Se2 {
+///         magnetic (Vx, Vy) = Gamma;
+///         hamiltonian kinetic;
+///     }
+/// }
+///
+/// // An algebra is a zero-sized type with exact data and a fast bracket.
+/// assert_eq!(Se2::DIM, 3);
+/// assert_eq!(Se2.bracket(&[1.0, 0.0, 0.0], &[0.0, 1.0, 0.0]), [0.0, 0.0, 1.0]);
+/// assert_eq!(Se2::algebra(), lie::families::se2().renamed(["Omega", "Vx", "Vy"]).unwrap());
+///
+/// // A system carries its parameters (and, for a kinetic Hamiltonian, the mass matrix).
+/// let body = Circulation::new(1.0, [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]]).unwrap();
+/// let mu = [0.1, 0.2, 0.3];
+/// let f = body.rhs(&mu);
+/// // Π̇ = Px Vy − Py Vx with V = M⁻¹P.
+/// assert!((f[0] - (0.2 * 0.3 / 3.0 - 0.3 * 0.2 / 2.0)).abs() < 1e-15);
+/// assert_eq!(Circulation::equations().to_text().lines().next(), Some("Pi' = Px*Vy - Py*Vx"));
+/// ```
+///
+/// A wrong declaration is a compile error at the offending token, saying what would be right:
+///
+/// ```compile_fail
+/// lie::spec! {
+///     algebra Bad {
+///         basis a, b, c;
+///         [a, b] = c;
+///         [b, c] = b; // the Jacobi identity fails for (a, b, c)
+///     }
+/// }
+/// ```
+pub use lie_macros::spec;
 
 /// Paths that generated code names; not part of the public API.
 #[doc(hidden)]
 pub mod __private {
     pub use lie_core;
+    pub use nalgebra;
 }

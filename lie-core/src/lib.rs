@@ -20,10 +20,12 @@ mod algebra;
 mod casimirs;
 mod cocycle;
 mod cohomology;
+mod declared;
 mod equations;
 mod extension;
 pub mod families;
 pub mod linalg;
+pub mod numeric;
 mod poisson;
 mod poly;
 mod rational;
@@ -39,6 +41,10 @@ pub use cocycle::{
     CocycleError, TwoForm,
 };
 pub use cohomology::SecondCohomology;
+pub use declared::{
+    algebra_from_constants, polynomial_from_constants, two_form_from_constants, DeclaredAlgebra,
+    VectorField,
+};
 pub use equations::{Equations, Hamiltonian, MassError};
 pub use extension::{CentralExtension, ExtensionError};
 pub use linalg::{Matrix, SparseVec};

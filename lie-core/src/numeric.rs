@@ -1,0 +1,113 @@
+//! Small numeric helpers for generated code: the inverse of a symmetric positive-definite mass
+//! matrix, by Cholesky factorisation (nalgebra).
+
+use std::fmt;
+
+use nalgebra::SMatrix;
+
+/// Why a floating-point mass matrix was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MassMatrixError {
+    /// An entry is NaN or infinite.
+    NotFinite {
+        /// Row.
+        i: usize,
+        /// Column.
+        j: usize,
+    },
+    /// `M_ij ≠ M_ji`.
+    NotSymmetric {
+        /// Row.
+        i: usize,
+        /// Column.
+        j: usize,
+    },
+    /// The Cholesky factorisation failed: the matrix is singular or indefinite.
+    NotPositiveDefinite,
+}
+
+impl fmt::Display for MassMatrixError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MassMatrixError::NotFinite { i, j } => write!(
+                f,
+                "the mass matrix entry ({}, {}) is not a finite number",
+                i + 1,
+                j + 1
+            ),
+            MassMatrixError::NotSymmetric { i, j } => write!(
+                f,
+                "the mass matrix is not symmetric: entry ({}, {}) differs from ({}, {})",
+                i + 1,
+                j + 1,
+                j + 1,
+                i + 1
+            ),
+            MassMatrixError::NotPositiveDefinite => write!(
+                f,
+                "the mass matrix is not positive definite (it is singular or indefinite); a kinetic energy needs M = Mᵀ > 0"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for MassMatrixError {}
+
+/// The inverse of a symmetric positive-definite matrix, checked.
+pub fn spd_inverse<const N: usize>(m: &[[f64; N]; N]) -> Result<[[f64; N]; N], MassMatrixError> {
+    for i in 0..N {
+        for j in 0..N {
+            if !m[i][j].is_finite() {
+                return Err(MassMatrixError::NotFinite { i, j });
+            }
+        }
+    }
+    for i in 0..N {
+        for j in i + 1..N {
+            let scale = m[i][j].abs().max(m[j][i].abs()).max(1.0);
+            if (m[i][j] - m[j][i]).abs() > 1e-12 * scale {
+                return Err(MassMatrixError::NotSymmetric { i, j });
+            }
+        }
+    }
+    let a = SMatrix::<f64, N, N>::from_fn(|i, j| m[i][j]);
+    let chol = a.cholesky().ok_or(MassMatrixError::NotPositiveDefinite)?;
+    let inv = chol.inverse();
+    let mut out = [[0.0; N]; N];
+    for (i, row) in out.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = inv[(i, j)];
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_and_refusals() {
+        let m = [[2.0, 1.0], [1.0, 4.0]];
+        let inv = spd_inverse(&m).unwrap();
+        for i in 0..2 {
+            for j in 0..2 {
+                let p: f64 = (0..2).map(|k| m[i][k] * inv[k][j]).sum();
+                let id = if i == j { 1.0 } else { 0.0 };
+                assert!((p - id).abs() < 1e-14);
+            }
+        }
+        assert_eq!(
+            spd_inverse(&[[1.0, 1.0], [1.0, 1.0]]),
+            Err(MassMatrixError::NotPositiveDefinite)
+        );
+        assert_eq!(
+            spd_inverse(&[[1.0, 2.0], [0.0, 1.0]]),
+            Err(MassMatrixError::NotSymmetric { i: 0, j: 1 })
+        );
+        assert!(matches!(
+            spd_inverse(&[[f64::NAN, 0.0], [0.0, 1.0]]),
+            Err(MassMatrixError::NotFinite { .. })
+        ));
+    }
+}

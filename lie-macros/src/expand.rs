@@ -1,0 +1,482 @@
+//! The expansion of a spec: checked items become types with exact data and straight-line numeric
+//! code. Returns a `proc_macro2::TokenStream`, so it can be tested without a compiler.
+
+use lie_core::{Equations, Hamiltonian, Polynomial, Rational};
+use lie_spec::ast::{ItemKind, Spec};
+use lie_spec::{AlgebraModel, Model, SystemModel};
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+/// Expands macro input: parse, check with lie-core, generate. Errors become `compile_error!`s at
+/// the offending tokens, followed by a stub item per declared name so that no cascade follows.
+pub fn expand(input: TokenStream) -> TokenStream {
+    let spec: Spec = match syn::parse2(input) {
+        Ok(s) => s,
+        Err(e) => return e.to_compile_error(),
+    };
+    match lie_spec::resolve(&spec) {
+        Ok(model) => generate(&spec, &model),
+        Err(errs) => {
+            let mut out = TokenStream::new();
+            for e in errs {
+                out.extend(syn::Error::new(e.span, e.message).to_compile_error());
+            }
+            for item in &spec.items {
+                let name = &item.name;
+                let vis = &item.vis;
+                out.extend(quote! {
+                    #[allow(dead_code)]
+                    #vis struct #name;
+                });
+            }
+            out
+        }
+    }
+}
+
+fn generate(spec: &Spec, model: &Model) -> TokenStream {
+    let mut out = TokenStream::new();
+    for item in &spec.items {
+        let name = item.name.to_string();
+        match &item.kind {
+            ItemKind::Algebra(_) | ItemKind::Extend(_) => {
+                let a = model.algebra(&name).expect("resolved");
+                out.extend(algebra_item(item, a));
+            }
+            ItemKind::System(_) => {
+                let s = model
+                    .systems
+                    .iter()
+                    .find(|s| s.name == name)
+                    .expect("resolved");
+                let a = model.algebra(&s.on).expect("resolved");
+                out.extend(system_item(item, s, a));
+            }
+        }
+    }
+    out
+}
+
+fn f64_lit(c: &Rational) -> TokenStream {
+    let v = c.to_f64();
+    let lit = Literal::f64_unsuffixed(v);
+    quote!(#lit)
+}
+
+fn str_lit(s: &str) -> Literal {
+    Literal::string(s)
+}
+
+fn docs(item: &lie_spec::ast::Item) -> TokenStream {
+    let d = item.docs.iter().map(|s| str_lit(s));
+    quote!(#(#[doc = #d])*)
+}
+
+/// A sum of signed terms, each a coefficient times factors, as an f64 expression.
+fn sum_expr(terms: Vec<(Rational, Vec<TokenStream>)>) -> TokenStream {
+    let mut out = TokenStream::new();
+    let mut first = true;
+    for (c, factors) in terms {
+        if c.is_zero() {
+            continue;
+        }
+        let neg = c.is_negative();
+        let a = c.abs();
+        let mut prod: Vec<TokenStream> = Vec::new();
+        if !a.is_one() || factors.is_empty() {
+            prod.push(f64_lit(&a));
+        }
+        prod.extend(factors);
+        let mut joined = TokenStream::new();
+        for (k, f) in prod.into_iter().enumerate() {
+            if k > 0 {
+                joined.extend(quote!(*));
+            }
+            joined.extend(f);
+        }
+        let prod = joined;
+        match (first, neg) {
+            (true, true) => out.extend(quote!(-#prod)),
+            (true, false) => out.extend(prod),
+            (false, true) => out.extend(quote!(- #prod)),
+            (false, false) => out.extend(quote!(+ #prod)),
+        }
+        first = false;
+    }
+    if first {
+        quote!(0.0)
+    } else {
+        out
+    }
+}
+
+/// A polynomial as an f64 expression; `var(i)` gives the tokens of variable `i`.
+fn poly_expr(p: &Polynomial, var: &dyn Fn(usize) -> TokenStream) -> TokenStream {
+    let terms = p
+        .terms()
+        .map(|(m, c)| {
+            let mut f = Vec::new();
+            for (v, e) in m.factors() {
+                let x = var(*v);
+                match e {
+                    1 => f.push(x),
+                    2 => {
+                        f.push(x.clone());
+                        f.push(x);
+                    }
+                    e => {
+                        let e = *e as i32;
+                        f.push(quote!((#x).powi(#e)));
+                    }
+                }
+            }
+            (c.clone(), f)
+        })
+        .collect();
+    sum_expr(terms)
+}
+
+fn algebra_item(item: &lie_spec::ast::Item, a: &AlgebraModel) -> TokenStream {
+    let vis = &item.vis;
+    let name = &item.name;
+    let doc = docs(item);
+    let alg = &a.algebra;
+    let n = alg.dim();
+    let names = alg.names().iter().map(|s| str_lit(s));
+    let names2 = names.clone();
+    let dual = a.dual.iter().map(|s| str_lit(s));
+    let dual2 = dual.clone();
+    let mut consts = Vec::new();
+    for (i, j, v) in alg.nonzero_brackets() {
+        for (k, c) in v {
+            let c = str_lit(&c.to_string());
+            consts.push(quote!((#i, #j, #k, #c)));
+        }
+    }
+    // [x, y]_k = Σ_{i<j} c_ij^k (x_i y_j − x_j y_i)
+    let mut comps = Vec::new();
+    for k in 0..n {
+        let mut terms = Vec::new();
+        for (i, j, v) in alg.nonzero_brackets() {
+            for (kk, c) in v {
+                if *kk == k {
+                    terms.push((c.clone(), vec![quote!((x[#i] * y[#j] - x[#j] * y[#i]))]));
+                }
+            }
+        }
+        comps.push(sum_expr(terms));
+    }
+    let comps2 = comps.clone();
+    let text = lie_spec::print_algebra(&a.name, alg, &a.dual, &[]);
+    let spec_doc = str_lit(&format!("```text\n{text}```"));
+    quote! {
+        #doc
+        ///
+        /// Declared with `lie::spec!`; checked at compile time. As spec text:
+        ///
+        #[doc = #spec_doc]
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        #vis struct #name;
+
+        #[allow(dead_code, clippy::all)]
+        impl #name {
+            /// The dimension.
+            pub const DIM: usize = #n;
+            /// The basis names.
+            pub const NAMES: [&'static str; #n] = [#(#names),*];
+            /// The dual coordinate names.
+            pub const DUAL: [&'static str; #n] = [#(#dual),*];
+
+            /// The runtime algebra, equal to the one the `lie` command builds from the same text.
+            pub fn algebra() -> ::lie::__private::lie_core::Algebra {
+                <Self as ::lie::__private::lie_core::DeclaredAlgebra>::algebra()
+            }
+
+            /// The bracket `[x, y]` in floating point, as straight-line code.
+            #[inline]
+            pub fn bracket(&self, x: &[f64; #n], y: &[f64; #n]) -> [f64; #n] {
+                [#(#comps),*]
+            }
+
+            /// The bracket `[x, y]` on nalgebra vectors.
+            #[inline]
+            pub fn bracket_vector(
+                &self,
+                x: &::lie::__private::nalgebra::SVector<f64, #n>,
+                y: &::lie::__private::nalgebra::SVector<f64, #n>,
+            ) -> ::lie::__private::nalgebra::SVector<f64, #n> {
+                ::lie::__private::nalgebra::SVector::<f64, #n>::from([#(#comps2),*])
+            }
+        }
+
+        impl ::lie::__private::lie_core::DeclaredAlgebra for #name {
+            const DIM: usize = #n;
+            const NAMES: &'static [&'static str] = &[#(#names2),*];
+            const DUAL: &'static [&'static str] = &[#(#dual2),*];
+            const STRUCTURE_CONSTANTS: &'static [(usize, usize, usize, &'static str)] = &[#(#consts),*];
+
+            fn bracket_into(x: &[f64], y: &[f64], out: &mut [f64]) {
+                let x: &[f64; #n] = x.try_into().expect("x has length DIM");
+                let y: &[f64; #n] = y.try_into().expect("y has length DIM");
+                out.copy_from_slice(&#name.bracket(x, y));
+            }
+        }
+    }
+}
+
+fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) -> TokenStream {
+    let vis = &item.vis;
+    let name = &item.name;
+    let doc = docs(item);
+    let alg_ident = format_ident!("{}", a.name);
+    let coords = s.tensor.coordinates();
+    let n = coords.dual.len();
+    let p = coords.parameters.len();
+    let params: Vec<proc_macro2::Ident> = coords
+        .parameters
+        .iter()
+        .map(|x| format_ident!("{}", x))
+        .collect();
+    let param_names = coords.parameters.iter().map(|x| str_lit(x));
+    let param_names2 = param_names.clone();
+    let kinetic = matches!(s.hamiltonian, Hamiltonian::Kinetic);
+    let eq: Equations = s.equations();
+
+    // Variable tokens in the layout: mu, then parameters, then gradient components g_j.
+    let var = |v: usize| -> TokenStream {
+        if v < n {
+            quote!(mu[#v])
+        } else if v < n + p {
+            let id = &params[v - n];
+            quote!(self.#id)
+        } else {
+            let g = format_ident!("g{}", v - n - p);
+            quote!(#g)
+        }
+    };
+    let grad_lets: Vec<TokenStream> = if kinetic {
+        (0..n)
+            .map(|j| {
+                let g = format_ident!("g{}", j);
+                let terms = (0..n).map(|k| quote!(self.__mass_inv[#j][#k] * mu[#k]));
+                quote!(let #g = #(#terms)+*;)
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let rhs: Vec<TokenStream> = (0..n).map(|i| poly_expr(&eq.rhs(i), &var)).collect();
+    // Jacobian: ∂f_i/∂μ_k, through g = M⁻¹ μ in the kinetic case.
+    let mut jac_rows = Vec::new();
+    for i in 0..n {
+        let f = eq.rhs(i);
+        let mut row = Vec::new();
+        for k in 0..n {
+            let mut e = poly_expr(&f.derivative(coords.mu(k)), &var);
+            if kinetic {
+                for j in 0..n {
+                    let d = f.derivative(coords.grad(j));
+                    if !d.is_zero() {
+                        let de = poly_expr(&d, &var);
+                        e = quote!(#e + (#de) * self.__mass_inv[#j][#k]);
+                    }
+                }
+            }
+            row.push(e);
+        }
+        jac_rows.push(quote!([#(#row),*]));
+    }
+    let grad_exprs: Vec<TokenStream> = (0..n)
+        .map(|j| {
+            if kinetic {
+                let g = format_ident!("g{}", j);
+                quote!(#g)
+            } else {
+                poly_expr(eq.gradient(j), &var)
+            }
+        })
+        .collect();
+    let energy = match &s.hamiltonian {
+        Hamiltonian::Kinetic => {
+            let terms = (0..n).map(|i| {
+                let g = format_ident!("g{}", i);
+                quote!(mu[#i] * #g)
+            });
+            quote!(0.5 * (#(#terms)+*))
+        }
+        Hamiltonian::Polynomial(h) => poly_expr(h, &var),
+    };
+
+    // Exact data for the runtime objects.
+    let dual = coords.dual.iter().map(|x| str_lit(x));
+    let sign = match s.tensor.sign() {
+        lie_core::Sign::Minus => quote!(::lie::__private::lie_core::Sign::Minus),
+        lie_core::Sign::Plus => quote!(::lie::__private::lie_core::Sign::Plus),
+    };
+    let form_tokens = |f: &lie_core::TwoForm| {
+        let vals = f.values().map(|(i, j, c)| {
+            let c = str_lit(&c.to_string());
+            quote!((#i, #j, #c))
+        });
+        quote!(::lie::__private::lie_core::two_form_from_constants(#n, &[#(#vals),*]))
+    };
+    let per_param: Vec<TokenStream> = s
+        .tensor
+        .magnetic()
+        .per_parameter
+        .iter()
+        .map(form_tokens)
+        .collect();
+    let constant = form_tokens(&s.tensor.magnetic().constant);
+    let ham = match &s.hamiltonian {
+        Hamiltonian::Kinetic => quote!(::lie::__private::lie_core::Hamiltonian::Kinetic),
+        Hamiltonian::Polynomial(h) => {
+            let terms = h.terms().map(|(m, c)| {
+                let f = m.factors().iter().map(|(v, e)| quote!((#v, #e)));
+                let c = str_lit(&c.to_string());
+                quote!((&[#(#f),*], #c))
+            });
+            quote!(::lie::__private::lie_core::Hamiltonian::Polynomial(
+                ::lie::__private::lie_core::polynomial_from_constants(&[#(#terms),*])
+            ))
+        }
+    };
+
+    let (fields, ctor, mass_api) = if kinetic {
+        (
+            quote! {
+                #(#[doc = "A parameter of the magnetic term."] pub #params: f64,)*
+                __mass: [[f64; #n]; #n],
+                __mass_inv: [[f64; #n]; #n],
+            },
+            quote! {
+                /// The system with the given parameters and mass matrix `M` (symmetric positive
+                /// definite; `H = ½ μᵀ M⁻¹ μ`).
+                pub fn new(#(#params: f64,)* mass: [[f64; #n]; #n])
+                    -> ::core::result::Result<Self, ::lie::__private::lie_core::numeric::MassMatrixError> {
+                    let inv = ::lie::__private::lie_core::numeric::spd_inverse(&mass)?;
+                    Ok(Self { #(#params,)* __mass: mass, __mass_inv: inv })
+                }
+            },
+            quote! {
+                /// The mass matrix `M`.
+                pub fn mass(&self) -> &[[f64; #n]; #n] {
+                    &self.__mass
+                }
+            },
+        )
+    } else {
+        (
+            quote! {
+                #(#[doc = "A parameter of the magnetic term."] pub #params: f64,)*
+            },
+            quote! {
+                /// The system with the given parameters.
+                pub fn new(#(#params: f64),*) -> Self {
+                    Self { #(#params),* }
+                }
+            },
+            TokenStream::new(),
+        )
+    };
+    let text = eq.render(&s.name, lie_core::render::Format::Text);
+    let eq_doc = str_lit(&format!("```text\n{text}```"));
+    let grad_lets2 = grad_lets.clone();
+    let grad_lets3 = grad_lets.clone();
+    let grad_lets4 = grad_lets.clone();
+    quote! {
+        #doc
+        ///
+        /// Declared with `lie::spec!`; checked at compile time. Its equations:
+        ///
+        #[doc = #eq_doc]
+        #[allow(non_snake_case)]
+        #[derive(Clone, Debug, PartialEq)]
+        #vis struct #name {
+            #fields
+        }
+
+        #[allow(dead_code, non_snake_case, unused_variables, clippy::all)]
+        impl #name {
+            /// The dimension of the phase space g*.
+            pub const DIM: usize = #n;
+            /// The names of the parameters, in the order of `new`.
+            pub const PARAMETERS: [&'static str; #p] = [#(#param_names),*];
+
+            #ctor
+            #mass_api
+
+            /// The exact Poisson tensor, with its magnetic term.
+            pub fn tensor() -> ::lie::__private::lie_core::PoissonTensor {
+                let algebra = <#alg_ident as ::lie::__private::lie_core::DeclaredAlgebra>::algebra();
+                ::lie::__private::lie_core::PoissonTensor::lie_poisson(
+                    &algebra,
+                    #sign,
+                    ::std::vec![#(::std::string::String::from(#dual)),*],
+                )
+                .with_magnetic(
+                    ::std::vec![#(::std::string::String::from(#param_names2)),*],
+                    ::std::vec![#(#per_param),*],
+                    #constant,
+                )
+            }
+
+            /// The exact Hamiltonian.
+            pub fn hamiltonian() -> ::lie::__private::lie_core::Hamiltonian {
+                #ham
+            }
+
+            /// The exact equations of motion.
+            pub fn equations() -> ::lie::__private::lie_core::Equations {
+                ::lie::__private::lie_core::Equations::derive(&Self::tensor(), &Self::hamiltonian())
+            }
+
+            /// A basis of the polynomial Casimirs of degree at most `degree`.
+            pub fn casimirs(degree: u32) -> ::core::result::Result<
+                ::std::vec::Vec<::lie::__private::lie_core::Polynomial>,
+                ::lie::__private::lie_core::CasimirError,
+            > {
+                Self::tensor().casimirs(degree)
+            }
+
+            /// The gradient `∂H/∂μ`.
+            #[inline]
+            pub fn gradient(&self, mu: &[f64; #n]) -> [f64; #n] {
+                #(#grad_lets2)*
+                [#(#grad_exprs),*]
+            }
+
+            /// The energy `H(μ)`.
+            #[inline]
+            pub fn energy(&self, mu: &[f64; #n]) -> f64 {
+                #(#grad_lets3)*
+                #energy
+            }
+
+            /// The right-hand side `μ̇ = Λ(μ) ∇H(μ)`, straight-line code from the exact equations.
+            #[inline]
+            pub fn rhs(&self, mu: &[f64; #n]) -> [f64; #n] {
+                #(#grad_lets)*
+                [#(#rhs),*]
+            }
+
+            /// The Jacobian of the right-hand side, `∂(μ̇_i)/∂μ_k` in row `i`, column `k`.
+            #[inline]
+            pub fn jacobian(&self, mu: &[f64; #n]) -> [[f64; #n]; #n] {
+                #(#grad_lets4)*
+                [#(#jac_rows),*]
+            }
+        }
+
+        impl ::lie::__private::lie_core::VectorField<#n> for #name {
+            #[inline]
+            fn rhs(&self, mu: &[f64; #n]) -> [f64; #n] {
+                #name::rhs(self, mu)
+            }
+            #[inline]
+            fn jacobian(&self, mu: &[f64; #n]) -> [[f64; #n]; #n] {
+                #name::jacobian(self, mu)
+            }
+        }
+    }
+}

@@ -1,0 +1,295 @@
+//! The six macro instances: their equations (snapshots, reviewed against the paper), the generated
+//! `rhs` and Jacobian against the exact equations at pseudo-random points, the generated bracket
+//! against the exact one, and `algebra()` against what the `lie` command builds from spec text.
+
+#[path = "../examples/common/instances.rs"]
+mod instances;
+
+use instances::*;
+use lie::{DeclaredAlgebra, Equations, Rational, VectorField};
+
+/// A small deterministic generator of points in [-1, 1).
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+    fn point<const N: usize>(&mut self) -> [f64; N] {
+        std::array::from_fn(|_| self.next())
+    }
+}
+
+/// A random symmetric positive-definite matrix: AᵀA + N·I.
+fn spd<const N: usize>(rng: &mut Lcg) -> [[f64; N]; N] {
+    let a: [[f64; N]; N] = std::array::from_fn(|_| rng.point());
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let s: f64 = (0..N).map(|k| a[k][i] * a[k][j]).sum();
+            s + if i == j { N as f64 } else { 0.0 }
+        })
+    })
+}
+
+fn inverse<const N: usize>(m: &[[f64; N]; N]) -> [[f64; N]; N] {
+    lie::numeric::spd_inverse(m).unwrap()
+}
+
+/// The exact equations evaluated at μ, with parameters and (kinetic case) gradient M⁻¹μ.
+fn exact_rhs<const N: usize>(
+    eq: &Equations,
+    mu: &[f64; N],
+    params: &[f64],
+    minv: Option<&[[f64; N]; N]>,
+) -> [f64; N] {
+    let mut point: Vec<f64> = mu.to_vec();
+    point.extend_from_slice(params);
+    if let Some(mi) = minv {
+        for row in mi {
+            point.push((0..N).map(|k| row[k] * mu[k]).sum());
+        }
+    }
+    std::array::from_fn(|i| eq.rhs(i).eval_f64(&point).unwrap())
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-11 * (1.0 + a.abs().max(b.abs()))
+}
+
+/// rhs against the exact equations, and the Jacobian against central differences of rhs.
+fn check_field<const N: usize, F: VectorField<N>>(
+    f: &F,
+    eq: &Equations,
+    params: &[f64],
+    minv: Option<&[[f64; N]; N]>,
+    rng: &mut Lcg,
+) {
+    for _ in 0..50 {
+        let mu: [f64; N] = rng.point();
+        let got = f.rhs(&mu);
+        let want = exact_rhs(eq, &mu, params, minv);
+        for i in 0..N {
+            assert!(
+                close(got[i], want[i]),
+                "rhs[{i}]: {} vs {}",
+                got[i],
+                want[i]
+            );
+        }
+        let jac = f.jacobian(&mu);
+        let h = 1e-6;
+        for k in 0..N {
+            let (mut a, mut b) = (mu, mu);
+            a[k] += h;
+            b[k] -= h;
+            let (fa, fb) = (f.rhs(&a), f.rhs(&b));
+            for i in 0..N {
+                let fd = (fa[i] - fb[i]) / (2.0 * h);
+                assert!(
+                    (jac[i][k] - fd).abs() < 1e-7,
+                    "J[{i}][{k}]: {} vs {fd}",
+                    jac[i][k]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn circulation() {
+    let mut rng = Lcg(1);
+    let m = spd::<3>(&mut rng);
+    let body = Circulation::new(0.7, m).unwrap();
+    check_field(
+        &body,
+        &Circulation::equations(),
+        &[0.7],
+        Some(&inverse(&m)),
+        &mut rng,
+    );
+    insta::assert_snapshot!(
+        "macro_circulation",
+        Circulation::equations().render("Circulation", lie::render::Format::Text)
+    );
+    let c = Circulation::casimirs(2).unwrap();
+    let s = Circulation::tensor().coordinates().symbols();
+    assert_eq!(c[0].display(&s).to_string(), "2*Pi*Gamma + Px^2 + Py^2");
+    // Γ → 0 gives Kirchhoff's equations in the plane.
+    let k = Kirchhoff2::new(m).unwrap();
+    let still = Circulation::new(0.0, m).unwrap();
+    for _ in 0..10 {
+        let mu: [f64; 3] = rng.point();
+        assert_eq!(still.rhs(&mu), k.rhs(&mu));
+    }
+    // The energy is conserved along the flow: dH/dt = ∇H · rhs = 0.
+    for _ in 0..10 {
+        let mu: [f64; 3] = rng.point();
+        let g = body.gradient(&mu);
+        let f = body.rhs(&mu);
+        assert!((0..3).map(|i| g[i] * f[i]).sum::<f64>().abs() < 1e-14);
+    }
+}
+
+#[test]
+fn oscillator_geodesics() {
+    let mut rng = Lcg(2);
+    let m = spd::<4>(&mut rng);
+    let s = OscGeodesic::new(m).unwrap();
+    check_field(
+        &s,
+        &OscGeodesic::equations(),
+        &[],
+        Some(&inverse(&m)),
+        &mut rng,
+    );
+    insta::assert_snapshot!(
+        "macro_osc_geodesic",
+        OscGeodesic::equations().render("OscGeodesic", lie::render::Format::Text)
+    );
+}
+
+#[test]
+fn free_rigid_body() {
+    let mut rng = Lcg(3);
+    let inertia = [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]];
+    let b = RigidBody::new(inertia).unwrap();
+    check_field(
+        &b,
+        &RigidBody::equations(),
+        &[],
+        Some(&inverse(&inertia)),
+        &mut rng,
+    );
+    // Euler: ṁ1 = (1/I3 − 1/I2) m2 m3.
+    let mu = [0.3, -0.5, 0.7];
+    assert!(close(b.rhs(&mu)[0], (1.0 / 3.0 - 0.5) * mu[1] * mu[2]));
+    insta::assert_snapshot!(
+        "macro_rigid_body",
+        RigidBody::equations().render("RigidBody", lie::render::Format::Text)
+    );
+}
+
+#[test]
+fn charged_particle_and_kaluza_klein() {
+    let mut rng = Lcg(4);
+    let p = Charged::new(1.5);
+    check_field(&p, &Charged::equations(), &[1.5], None, &mut rng);
+    let kk = ChargedKaluzaKlein::new();
+    check_field(&kk, &ChargedKaluzaKlein::equations(), &[], None, &mut rng);
+    // On the level set e = B the Kaluza–Klein flow is the magnetic one: ṗ has the same form with
+    // the charge coordinate in place of B.
+    let mu = [0.2, -0.4, 1.5];
+    let f = kk.rhs(&mu);
+    let g = p.rhs(&[0.2, -0.4]);
+    assert!(close(f[0], g[0]) && close(f[1], g[1]) && f[2] == 0.0);
+    insta::assert_snapshot!(
+        "macro_charged",
+        Charged::equations().render("Charged", lie::render::Format::Text)
+    );
+    insta::assert_snapshot!(
+        "macro_charged_kk",
+        ChargedKaluzaKlein::equations().render("ChargedKaluzaKlein", lie::render::Format::Text)
+    );
+}
+
+#[test]
+fn kirchhoff_in_three_dimensions() {
+    let mut rng = Lcg(5);
+    let m = spd::<6>(&mut rng);
+    let k = Kirchhoff::new(m).unwrap();
+    check_field(
+        &k,
+        &Kirchhoff::equations(),
+        &[],
+        Some(&inverse(&m)),
+        &mut rng,
+    );
+    // Π̇ = Π × Ω + P × V, Ṗ = P × Ω with (Ω, V) = M⁻¹ (Π, P).
+    let mu: [f64; 6] = rng.point();
+    let w = k.gradient(&mu);
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let (pi, p) = ([mu[0], mu[1], mu[2]], [mu[3], mu[4], mu[5]]);
+    let (om, v) = ([w[0], w[1], w[2]], [w[3], w[4], w[5]]);
+    let (a, b, c) = (cross(pi, om), cross(p, v), cross(p, om));
+    let f = k.rhs(&mu);
+    for i in 0..3 {
+        assert!(close(f[i], a[i] + b[i]));
+        assert!(close(f[3 + i], c[i]));
+    }
+    insta::assert_snapshot!(
+        "macro_kirchhoff",
+        Kirchhoff::equations().render("Kirchhoff", lie::render::Format::Text)
+    );
+}
+
+#[test]
+fn brackets_and_algebras_agree_with_the_command() {
+    let load = |f: &str| {
+        let text =
+            std::fs::read_to_string(format!("{}/examples/specs/{f}", env!("CARGO_MANIFEST_DIR")))
+                .unwrap();
+        lie_spec::load(&text).unwrap()
+    };
+    assert_eq!(
+        Se2::algebra(),
+        load("se2.lie").algebra("Se2").unwrap().algebra
+    );
+    assert_eq!(
+        Osc::algebra(),
+        load("osc.lie").algebra("Osc").unwrap().algebra
+    );
+    assert_eq!(
+        So3::algebra(),
+        load("so3.lie").algebra("So3").unwrap().algebra
+    );
+    assert_eq!(H3::algebra(), load("h3.lie").algebra("H3").unwrap().algebra);
+    assert_eq!(
+        Se3::algebra(),
+        lie::families::se3()
+            .change_basis(
+                ["e1", "e2", "e3", "t1", "t2", "t3"],
+                &lie::Matrix::identity(6)
+            )
+            .unwrap()
+    );
+    assert_eq!(<Se2 as DeclaredAlgebra>::DUAL, &["Pi", "Px", "Py"]);
+    // The numeric bracket against the exact one at pseudo-random points.
+    let mut rng = Lcg(6);
+    let exact = Se3::algebra();
+    for _ in 0..20 {
+        let x: [f64; 6] = rng.point();
+        let y: [f64; 6] = rng.point();
+        // Exact at rational approximations of the points.
+        let q = |v: &[f64; 6]| -> Vec<Rational> {
+            v.iter()
+                .map(|a| Rational::new((a * 1e6).round() as i64, 1_000_000).unwrap())
+                .collect()
+        };
+        let (xq, yq) = (q(&x), q(&y));
+        let xr: [f64; 6] = std::array::from_fn(|i| xq[i].to_f64());
+        let yr: [f64; 6] = std::array::from_fn(|i| yq[i].to_f64());
+        let want = exact.bracket(&xq, &yq).unwrap();
+        let got = Se3.bracket(&xr, &yr);
+        let vec = Se3.bracket_vector(&xr.into(), &yr.into());
+        for i in 0..6 {
+            assert!(close(got[i], want[i].to_f64()));
+            assert_eq!(vec[i], got[i]);
+        }
+    }
+}
+
+#[test]
+fn bad_mass_matrices_are_refused() {
+    assert!(Circulation::new(1.0, [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]).is_err());
+    assert!(RigidBody::new([[1.0, 2.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]).is_err());
+}
