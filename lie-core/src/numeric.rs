@@ -54,6 +54,7 @@ impl fmt::Display for MassMatrixError {
 impl std::error::Error for MassMatrixError {}
 
 /// The inverse of a symmetric positive-definite matrix, checked.
+#[allow(clippy::needless_range_loop)] // (i, j) index two entries at once
 pub fn spd_inverse<const N: usize>(m: &[[f64; N]; N]) -> Result<[[f64; N]; N], MassMatrixError> {
     for i in 0..N {
         for j in 0..N {
@@ -87,6 +88,7 @@ mod tests {
     use super::*;
 
     #[test]
+    #[allow(clippy::needless_range_loop)]
     fn inverse_and_refusals() {
         let m = [[2.0, 1.0], [1.0, 4.0]];
         let inv = spd_inverse(&m).unwrap();
