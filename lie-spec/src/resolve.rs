@@ -228,7 +228,7 @@ fn resolve_pairs_to_vectors(
                             errs.push(SpecError::new(
                                 n.span(),
                                 format!(
-                                    "`{s}` is not {rhs_what}; {rhs_what} is one of {}",
+                                    "`{s}` is not {rhs_what}; the basis is {}",
                                     rhs_names.join(", ")
                                 ),
                             ))
@@ -250,7 +250,20 @@ fn resolve_pairs_to_vectors(
             }
         }
         if let (Some(i), Some(j), true) = (i, j, ok) {
-            out.push((i, j, lie_core::linalg::canonicalize(terms), k));
+            let v = lie_core::linalg::canonicalize(terms);
+            if i == j {
+                if !v.is_empty() {
+                    errs.push(SpecError::new(
+                        d.span,
+                        format!(
+                            "[{0}, {0}] must be 0: the bracket of an element with itself vanishes",
+                            basis[i]
+                        ),
+                    ));
+                }
+                continue;
+            }
+            out.push((i, j, v, k));
         }
     }
     out
@@ -286,18 +299,6 @@ fn resolve_algebra(
     let mut brackets = Vec::new();
     for (i, j, v, k) in vecs {
         let decl = &d.brackets[k];
-        if i == j {
-            if !v.is_empty() {
-                errs.push(SpecError::new(
-                    decl.span,
-                    format!(
-                        "[{0}, {0}] must be 0: the bracket of an element with itself vanishes",
-                        basis[i]
-                    ),
-                ));
-            }
-            continue;
-        }
         let (key, val) = if i < j {
             ((i, j), v.clone())
         } else {

@@ -1,0 +1,12 @@
+lie::spec! {
+    algebra T {
+        basis a, b, c, d;
+        [a, b] = c;
+    }
+    algebra Bad = extend T {
+        central z;
+        cocycle (c, d) = 1;
+    }
+}
+
+fn main() {}

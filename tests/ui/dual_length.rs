@@ -1,0 +1,10 @@
+lie::spec! {
+    algebra Bad {
+        basis Omega, Vx, Vy;
+        dual Pi, Px;
+        [Omega, Vx] = Vy;
+        [Omega, Vy] = -Vx;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,7 @@
+lie::spec! {
+    algebra Bad {
+        basis e1, e2, e1;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,8 @@
+lie::spec! {
+    algebra Bad {
+        basis a, b;
+        [a, b] = 0.5*a;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,9 @@
+lie::spec! {
+    algebra Bad {
+        basis a, b, c;
+        [a, b] = c;
+        [b, c] = b;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,9 @@
+lie::spec! {
+    algebra Bad {
+        basis a, b;
+        [a, b] = a;
+        [b, a] = a;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,8 @@
+lie::spec! {
+    algebra Bad {
+        basis a, b;
+        [a, a] = b;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,10 @@
+lie::spec! {
+    algebra Bad {
+        basis a, b, c;
+        [a, q] = b;
+        [c, c] = a;
+        [b, c] = w;
+    }
+}
+
+fn main() {}

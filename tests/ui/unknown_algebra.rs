@@ -1,0 +1,7 @@
+lie::spec! {
+    system Bad on Se2 {
+        hamiltonian kinetic;
+    }
+}
+
+fn main() {}

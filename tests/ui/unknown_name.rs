@@ -1,0 +1,8 @@
+lie::spec! {
+    algebra Bad {
+        basis Omega, Vx, Vy;
+        [Omega, Vx] = Vz;
+    }
+}
+
+fn main() {}
