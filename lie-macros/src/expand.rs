@@ -272,17 +272,25 @@ fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) ->
         let f = eq.rhs(i);
         let mut row = Vec::new();
         for k in 0..n {
-            let mut e = poly_expr(&f.derivative(coords.mu(k)), &var);
+            let direct = f.derivative(coords.mu(k));
+            let mut parts: Vec<TokenStream> = Vec::new();
+            if !direct.is_zero() {
+                parts.push(poly_expr(&direct, &var));
+            }
             if kinetic {
                 for j in 0..n {
                     let d = f.derivative(coords.grad(j));
                     if !d.is_zero() {
                         let de = poly_expr(&d, &var);
-                        e = quote!(#e + (#de) * self.__mass_inv[#j][#k]);
+                        parts.push(quote!((#de) * self.__mass_inv[#j][#k]));
                     }
                 }
             }
-            row.push(e);
+            row.push(if parts.is_empty() {
+                quote!(0.0)
+            } else {
+                quote!(#(#parts)+*)
+            });
         }
         jac_rows.push(quote!([#(#row),*]));
     }
@@ -478,5 +486,65 @@ fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) ->
                 #name::jacobian(self, mu)
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::expand;
+    use quote::quote;
+
+    fn pretty(ts: proc_macro2::TokenStream) -> String {
+        prettyplease::unparse(&syn::parse2(ts).expect("the expansion is a valid file"))
+    }
+
+    #[test]
+    fn circulation_expansion() {
+        let out = expand(quote! {
+            /// se(2).
+            pub algebra Se2 {
+                basis Omega, Vx, Vy;
+                dual Pi, Px, Py;
+                [Omega, Vx] = Vy;
+                [Omega, Vy] = -Vx;
+            }
+            pub system Circulation on Se2 {
+                magnetic (Vx, Vy) = Gamma;
+                hamiltonian kinetic;
+            }
+        });
+        insta::assert_snapshot!("circulation_expansion", pretty(out));
+    }
+
+    #[test]
+    fn polynomial_hamiltonian_expansion() {
+        let out = expand(quote! {
+            algebra So3 {
+                basis e1, e2, e3;
+                dual m1, m2, m3;
+                [e1, e2] = e3;
+                [e2, e3] = e1;
+                [e3, e1] = e2;
+            }
+            pub(crate) system RigidBody on So3 {
+                hamiltonian 1/2*m1^2 + 1/4*m2^2 + 1/6*m3^2;
+            }
+        });
+        insta::assert_snapshot!("rigid_body_expansion", pretty(out));
+    }
+
+    #[test]
+    fn errors_expand_to_compile_errors_and_stubs() {
+        let out = expand(quote! {
+            algebra Bad {
+                basis a, b, c;
+                [a, b] = c;
+                [b, c] = b;
+            }
+        })
+        .to_string();
+        assert!(out.contains("compile_error"));
+        assert!(out.contains("the Jacobi identity fails for (a, b, c)"));
+        assert!(out.contains("struct Bad"));
     }
 }
