@@ -53,6 +53,7 @@ struct Generic {
     gamma: f64,
 }
 
+#[allow(clippy::needless_range_loop)] // the generic loop is the point of comparison
 impl Generic {
     fn new(minv: [[f64; 3]; 3], gamma: f64) -> Generic {
         let a = <Se2 as lie::DeclaredAlgebra>::algebra();
