@@ -16,6 +16,7 @@
 //! only in explicit conversions for numerics (`Rational::to_f64`, `Polynomial::eval_f64`).
 #![warn(missing_docs)]
 
+mod affine;
 mod algebra;
 mod casimirs;
 mod cocycle;
@@ -24,6 +25,7 @@ mod declared;
 mod equations;
 mod extension;
 pub mod families;
+pub mod groups;
 pub mod linalg;
 pub mod numeric;
 mod poisson;
@@ -32,6 +34,7 @@ mod rational;
 pub mod render;
 mod structure;
 
+pub use affine::{numeric_rank, AffineCoadjoint};
 pub use algebra::{
     is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,
 };
