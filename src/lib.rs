@@ -21,7 +21,8 @@ pub use lie_core::{
     MAX_CASIMIR_UNKNOWNS,
 };
 
-pub use lie_core::numeric;
+pub use lie_core::{groups, numeric};
+pub mod paper;
 /// The full example:
 ///
 /// ```

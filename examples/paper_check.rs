@@ -1,0 +1,8 @@
+//! The machine check of the paper: one line per claim, `LABEL: holds` or `LABEL: FAILS — …`, then
+//! a summary. Exits 0 whatever the verdicts.
+//!
+//! Run with `cargo run --release --example paper_check`.
+
+fn main() {
+    print!("{}", lie::paper::report(&lie::paper::check()));
+}
