@@ -13,12 +13,12 @@
 pub use lie_core::render;
 pub use lie_core::{
     check_cocycle, coboundary, coboundary_potential, families, format_dual, is_identifier, linalg,
-    monomial_count, pair_index, pairs, primitive, Algebra, AlgebraBuilder, AlgebraError,
-    AlgebraErrors, CasimirError, CentralExtension, CentralValue, Cocycle, CocycleError,
-    Coordinates, DeclaredAlgebra, Equations, ExtensionError, Hamiltonian, JacobiFailure, Magnetic,
-    MassError, Matrix, Monomial, ParseRationalError, PoissonTensor, PolyDisplay, Polynomial,
-    Rational, SchoutenFailure, SecondCohomology, Sign, SparseVec, Symbols, TwoForm, VectorField,
-    MAX_CASIMIR_UNKNOWNS,
+    monomial_count, numeric_rank, pair_index, pairs, primitive, AffineCoadjoint, Algebra,
+    AlgebraBuilder, AlgebraError, AlgebraErrors, CasimirError, CentralExtension, CentralValue,
+    Cocycle, CocycleError, Coordinates, DeclaredAlgebra, Equations, ExtensionError, Hamiltonian,
+    JacobiFailure, Magnetic, MassError, Matrix, Monomial, ParseRationalError, PoissonTensor,
+    PolyDisplay, Polynomial, Rational, SchoutenFailure, SecondCohomology, Sign, SparseVec, Symbols,
+    TwoForm, VectorField, MAX_CASIMIR_UNKNOWNS,
 };
 
 pub use lie_core::{groups, numeric};
