@@ -12,10 +12,15 @@ use lie_spec::{LoadError, Model, SystemModel};
 
 /// Geometric mechanics on Lie algebras, exactly.
 #[derive(Parser, Debug)]
-#[command(name = "lie", version, about, long_about = None)]
+#[command(
+    name = "lie",
+    version,
+    about,
+    long_about = "Geometric mechanics on Lie algebras, exactly.\n\nWith no sub-command, runs the main job: the planar rigid body in potential flow with circulation (an elliptic cylinder a = 1, b = 0.5, neutrally buoyant in a fluid of density 1, circulation Γ = 1): its derived equations, Casimir and the machine check of the paper."
+)]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -250,8 +255,80 @@ fn check(model: &Model) -> String {
     out
 }
 
+/// The main job: the circulation case on an embedded default.
+fn main_job() -> Result<String, Failure> {
+    const SPEC: &str = include_str!("../examples/specs/circulation.lie");
+    let model = lie_spec::load(SPEC).map_err(|e| Failure {
+        code: 1,
+        message: format!("error: the embedded spec is invalid: {:?}\n", e.errors()),
+    })?;
+    let sys = model.system("Circulation").ok_or_else(|| Failure {
+        code: 1,
+        message: "error: the embedded spec has no system Circulation\n".into(),
+    })?;
+    let body = lie::body::Ellipse::neutrally_buoyant(1.0, 0.5, 1.0);
+    let m = body.mass_matrix();
+    let gamma = 1.0;
+    // The stated initial velocity: Ω = 0.2, V = (1, 0) in the body frame; μ₀ = M ξ₀.
+    let xi0 = [0.2, 1.0, 0.0];
+    let mu0: [f64; 3] = std::array::from_fn(|i| (0..3).map(|k| m[i][k] * xi0[k]).sum());
+    let mut out = String::new();
+    out.push_str("The planar rigid body in potential flow with circulation\n");
+    out.push_str("=========================================================\n\n");
+    out.push_str(&format!(
+        "body: elliptic cylinder a = {}, b = {}, neutrally buoyant in a fluid of density {}; circulation Γ = {gamma}\n",
+        body.a, body.b, body.fluid_density
+    ));
+    out.push_str("mass matrix M = M_body + M_fluid in the basis (Ω, Vx, Vy):\n");
+    for row in &m {
+        out.push_str(&format!(
+            "  [{:>9.6} {:>9.6} {:>9.6}]\n",
+            row[0], row[1], row[2]
+        ));
+    }
+    out.push_str(&format!(
+        "initial velocity ξ₀ = (Ω, Vx, Vy) = ({}, {}, {}), momentum μ₀ = M ξ₀ = ({:.6}, {:.6}, {:.6})\n\n",
+        xi0[0], xi0[1], xi0[2], mu0[0], mu0[1], mu0[2]
+    ));
+    out.push_str("The equations, derived exactly (lie derive examples/specs/circulation.lie):\n\n");
+    let eq = sys.equations();
+    out.push_str(&eq.render(&sys.name, lie::render::Format::Text));
+    let cas = sys.tensor.casimirs(2).map_err(|e| Failure {
+        code: 1,
+        message: format!("error: {e}\n"),
+    })?;
+    out.push_str("\nThe Casimir (lie casimirs --degree 2):\n");
+    for (k, c) in cas.iter().enumerate() {
+        let conserved = eq.time_derivative(c).is_zero();
+        let value = c
+            .eval_f64(&[mu0[0], mu0[1], mu0[2], gamma, xi0[0], xi0[1], xi0[2]])
+            .unwrap_or(f64::NAN);
+        out.push_str(&format!(
+            "  C{} = {}   ({{C, H}} = 0 {}; C(μ₀) = {value:.6} at Γ = {gamma})\n",
+            k + 1,
+            lie::render::render_polynomial(
+                c,
+                lie::render::Style::Text,
+                &lie::render::styled_vars(sys.tensor.coordinates(), lie::render::Style::Text)
+            ),
+            if conserved { "exactly" } else { "FAILS" },
+        ));
+    }
+    let h0 = 0.5 * (0..3).map(|i| mu0[i] * xi0[i]).sum::<f64>();
+    out.push_str(&format!("  energy H(μ₀) = ½ μ₀·ξ₀ = {h0:.6}\n"));
+    out.push_str("\nThe symplectic leaves are the level sets of the Casimir, paraboloids Π = const − ‖P‖²/(2Γ);\nthey are the orbits of the affine coadjoint action of the oscillator group (lie::AffineCoadjoint).\n");
+    out.push_str(
+        "\nThe machine check of the paper (cargo run --release --example paper_check):\n\n",
+    );
+    out.push_str(&lie::paper::report(&lie::paper::check()));
+    Ok(out)
+}
+
 fn run(cli: Cli) -> Result<String, Failure> {
-    match cli.command {
+    let Some(command) = cli.command else {
+        return main_job();
+    };
+    match command {
         Command::Check { file } => Ok(check(&load(&file)?)),
         Command::Derive {
             file,

@@ -118,3 +118,14 @@ fn help_documents_every_subcommand() {
     }
     insta::assert_snapshot!("cli_help", stdout);
 }
+
+#[test]
+fn the_main_job_runs_with_no_arguments() {
+    let (code, stdout, stderr) = lie(&[]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stdout.contains("dPx/dt = Py·Ω − Γ·Vy"), "{stdout}");
+    assert!(stdout.contains("C1 = 2·Π·Γ + Px² + Py²"));
+    assert!(stdout.contains("EoM: holds"));
+    let last = stdout.lines().last().unwrap();
+    assert_eq!(last, "17 claims checked, 9 hold, 8 fail");
+}

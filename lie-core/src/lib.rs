@@ -18,6 +18,7 @@
 
 mod affine;
 mod algebra;
+pub mod body;
 mod casimirs;
 mod cocycle;
 mod cohomology;
