@@ -293,3 +293,53 @@ fn bad_mass_matrices_are_refused() {
     assert!(Circulation::new(1.0, [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]).is_err());
     assert!(RigidBody::new([[1.0, 2.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]).is_err());
 }
+
+/// The leaves of a Poisson tensor as orbits of the affine coadjoint action: at sample points the
+/// action keeps every Casimir, and its generators span exactly the image of Λ(μ).
+fn check_leaves(t: &lie::PoissonTensor, params: &[f64], seed: u64) {
+    let aff = lie::AffineCoadjoint::for_tensor(t, params).expect("a cocycle");
+    let n = t.dim();
+    let casimirs = t.casimirs(2).unwrap();
+    let mut rng = Lcg(seed);
+    for _ in 0..10 {
+        let mu: Vec<f64> = (0..n).map(|_| rng.next()).collect();
+        let xi: Vec<f64> = (0..n).map(|_| rng.next()).collect();
+        let moved = aff.act(&xi, &mu);
+        let point = |m: &[f64]| {
+            let mut p = m.to_vec();
+            p.extend_from_slice(params);
+            p.extend(std::iter::repeat_n(0.0, n));
+            p
+        };
+        for c in &casimirs {
+            let (a, b) = (
+                c.eval_f64(&point(&mu)).unwrap(),
+                c.eval_f64(&point(&moved)).unwrap(),
+            );
+            assert!(close(a, b), "a Casimir moved along an orbit: {a} vs {b}");
+        }
+        let l = t.eval_f64(&mu, params).unwrap();
+        let image: Vec<Vec<f64>> = (0..n).map(|k| (0..n).map(|i| l[i][k]).collect()).collect();
+        let gens: Vec<Vec<f64>> = (0..n).map(|i| aff.generator(i, &mu)).collect();
+        let r_image = lie::numeric_rank(&image, 1e-9);
+        let r_gens = lie::numeric_rank(&gens, 1e-9);
+        let both: Vec<Vec<f64>> = image.iter().chain(&gens).cloned().collect();
+        assert_eq!(r_image, r_gens);
+        assert_eq!(
+            lie::numeric_rank(&both, 1e-9),
+            r_image,
+            "the orbit leaves the leaf"
+        );
+    }
+}
+
+#[test]
+fn symplectic_leaves_are_affine_orbits() {
+    check_leaves(&Circulation::tensor(), &[0.7], 11);
+    check_leaves(&Circulation::tensor(), &[-2.0], 12);
+    check_leaves(&Kirchhoff2::tensor(), &[], 13);
+    check_leaves(&OscGeodesic::tensor(), &[], 14);
+    check_leaves(&RigidBody::tensor(), &[], 15);
+    check_leaves(&Charged::tensor(), &[1.5], 16);
+    check_leaves(&Kirchhoff::tensor(), &[], 17);
+}
