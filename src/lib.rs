@@ -21,7 +21,7 @@ pub use lie_core::{
     TwoForm, VectorField, MAX_CASIMIR_UNKNOWNS,
 };
 
-pub use lie_core::{body, groups, numeric};
+pub use lie_core::{body, groups, integrate, numeric};
 pub mod paper;
 /// The full example:
 ///

@@ -124,6 +124,26 @@ impl Se2Element {
     }
 }
 
+/// The B-potential of the circulation problem, `ψ(R_θ, x₀) = (−Γ/2 ‖x₀‖², Γ J x₀)`, as the
+/// coadjoint action of the central extension gives it (see [`crate::AffineCoadjoint`]).
+pub fn circulation_psi(gamma: f64, g: &Se2Element) -> [f64; 3] {
+    let x = g.x;
+    let jx = j(x);
+    [
+        -gamma / 2.0 * (x[0] * x[0] + x[1] * x[1]),
+        gamma * jx[0],
+        gamma * jx[1],
+    ]
+}
+
+/// The momentum of the body and fluid in the inertial frame, `Ad*_{g⁻¹} μ + ψ(g)`, conserved
+/// along the motion with circulation Γ (for Γ = 0, the spatial momentum of Kirchhoff's equations).
+pub fn spatial_momentum(gamma: f64, g: &Se2Element, mu: [f64; 3]) -> [f64; 3] {
+    let c = g.coadjoint(mu);
+    let p = circulation_psi(gamma, g);
+    [c[0] + p[0], c[1] + p[1], c[2] + p[2]]
+}
+
 /// A real-valued group 2-cocycle on SE(2), as a function.
 pub type GroupCocycle = fn(&Se2Element, &Se2Element) -> f64;
 

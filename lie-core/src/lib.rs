@@ -27,6 +27,7 @@ mod equations;
 mod extension;
 pub mod families;
 pub mod groups;
+pub mod integrate;
 pub mod linalg;
 pub mod numeric;
 mod poisson;

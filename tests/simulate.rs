@@ -1,0 +1,318 @@
+//! Validation of the integrators and the reconstruction against closed-form motion.
+
+#[path = "../examples/common/instances.rs"]
+mod instances;
+
+use instances::Circulation;
+use lie::groups::{spatial_momentum, Se2Element};
+use lie::integrate::{
+    dopri, dopri_step, integrate_fixed, midpoint_step, rk4_step, CirculationSplitting,
+    DopriOptions, FixedMethod,
+};
+use lie::VectorField;
+
+fn diag(i: f64, m1: f64, m2: f64) -> [[f64; 3]; 3] {
+    [[i, 0.0, 0.0], [0.0, m1, 0.0], [0.0, 0.0, m2]]
+}
+
+fn casimir(gamma: f64, m: &[f64; 3]) -> f64 {
+    2.0 * m[0] * gamma + m[1] * m[1] + m[2] * m[2]
+}
+
+/// Advances μ with `step` and g with the exact exponential of the midpoint velocity.
+fn run(
+    body: &Circulation,
+    mu0: [f64; 3],
+    h: f64,
+    steps: usize,
+    step: impl Fn(&[f64; 3]) -> [f64; 3],
+    mut each: impl FnMut(f64, &[f64; 3], &Se2Element),
+) {
+    let mut mu = mu0;
+    let mut g = Se2Element::IDENTITY;
+    each(0.0, &mu, &g);
+    for k in 1..=steps {
+        let next = step(&mu);
+        let mid = [
+            0.5 * (mu[0] + next[0]),
+            0.5 * (mu[1] + next[1]),
+            0.5 * (mu[2] + next[2]),
+        ];
+        let xi = body.gradient(&mid);
+        g = g.compose(&Se2Element::exp([h * xi[0], h * xi[1], h * xi[2]]));
+        mu = next;
+        each(k as f64 * h, &mu, &g);
+    }
+}
+
+#[test]
+fn a_circular_cylinder_with_circulation_moves_on_a_circle() {
+    // R = 1 in a fluid of density 1, neutrally buoyant: m = π (body) + π (added) = 2π.
+    let body_mass = lie::body::Ellipse::neutrally_buoyant(1.0, 1.0, 1.0).mass_matrix();
+    let m = body_mass[1][1];
+    assert!((m - 2.0 * std::f64::consts::PI).abs() < 1e-12);
+    let gamma = 1.0;
+    let body = Circulation::new(gamma, body_mass).unwrap();
+    let v = 0.5;
+    let mu0 = [0.0, m * v, 0.0];
+    let radius = m * v / gamma;
+    let period = 2.0 * std::f64::consts::PI * m / gamma;
+    let steps = 4000;
+    let h = period / steps as f64;
+    let mut worst_radius = 0.0f64;
+    let mut last = Se2Element::IDENTITY;
+    run(
+        &body,
+        mu0,
+        h,
+        steps,
+        |y| rk4_step(&body, y, h),
+        |_, _, g| {
+            // Centre (0, m v / Γ): V turns counter-clockwise at Γ/m.
+            let d = ((g.x[0]).powi(2) + (g.x[1] - radius).powi(2)).sqrt();
+            worst_radius = worst_radius.max((d - radius).abs());
+            assert!(g.theta.abs() < 1e-12, "a circle with no rotation");
+            last = *g;
+        },
+    );
+    assert!(worst_radius < 1e-5 * radius, "{worst_radius}");
+    // After one period it is back where it started.
+    assert!(
+        last.x[0].abs() < 1e-5 * radius && last.x[1].abs() < 1e-5 * radius,
+        "{last:?}"
+    );
+}
+
+#[test]
+fn without_circulation_an_ellipse_translating_along_an_axis_keeps_doing_so() {
+    let m = lie::body::Ellipse::neutrally_buoyant(1.0, 0.5, 1.0).mass_matrix();
+    let body = Circulation::new(0.0, m).unwrap();
+    let v = 0.8;
+    let mu0 = [0.0, m[1][1] * v, 0.0];
+    let h = 0.01;
+    run(
+        &body,
+        mu0,
+        h,
+        1000,
+        |y| rk4_step(&body, y, h),
+        |t, mu, g| {
+            assert!((g.x[0] - v * t).abs() < 1e-10);
+            assert!(g.x[1].abs() < 1e-14 && g.theta.abs() < 1e-14);
+            assert!((mu[1] - mu0[1]).abs() < 1e-14);
+        },
+    );
+}
+
+#[test]
+fn implicit_midpoint_keeps_energy_and_casimir_to_round_off_over_a_million_steps() {
+    let gamma = 0.7;
+    let m = [[0.9, 0.1, 0.05], [0.1, 2.0, 0.2], [0.05, 0.2, 3.5]];
+    let body = Circulation::new(gamma, m).unwrap();
+    let mu0 = [0.3, 1.0, -0.4];
+    let (h0, c0) = (body.energy(&mu0), casimir(gamma, &mu0));
+    let mut worst_h = 0.0f64;
+    let mut worst_c = 0.0f64;
+    integrate_fixed(
+        &body,
+        FixedMethod::Midpoint,
+        &mu0,
+        0.01,
+        1_000_000,
+        |k, y| {
+            if k % 1000 == 0 {
+                worst_h = worst_h.max(((body.energy(y) - h0) / h0).abs());
+                worst_c = worst_c.max(((casimir(gamma, y) - c0) / c0).abs());
+            }
+        },
+    )
+    .unwrap();
+    assert!(worst_h < 1e-11, "relative energy drift {worst_h:e}");
+    assert!(worst_c < 1e-11, "relative Casimir drift {worst_c:e}");
+}
+
+/// The slope of log(error) against log(h), by least squares.
+fn slope(points: &[(f64, f64)]) -> f64 {
+    let n = points.len() as f64;
+    let mx = points.iter().map(|p| p.0.ln()).sum::<f64>() / n;
+    let my = points.iter().map(|p| p.1.ln()).sum::<f64>() / n;
+    let num: f64 = points
+        .iter()
+        .map(|p| (p.0.ln() - mx) * (p.1.ln() - my))
+        .sum();
+    let den: f64 = points.iter().map(|p| (p.0.ln() - mx).powi(2)).sum();
+    num / den
+}
+
+fn error_at(
+    body: &Circulation,
+    mu0: [f64; 3],
+    t_end: f64,
+    h: f64,
+    step: &dyn Fn(&[f64; 3], f64) -> [f64; 3],
+    reference: [f64; 3],
+) -> f64 {
+    let n = (t_end / h).round() as usize;
+    let mut y = mu0;
+    for _ in 0..n {
+        y = step(&y, h);
+    }
+    let _ = body;
+    (0..3)
+        .map(|i| (y[i] - reference[i]).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn rk4_dopri_midpoint_and_splitting_converge_at_their_orders() {
+    let gamma = 1.0;
+    let m = diag(0.7, 2.4, 4.7);
+    let body = Circulation::new(gamma, m).unwrap();
+    let mu0 = [0.2, 2.0, 0.5];
+    let t_end = 2.0;
+    let reference = dopri(
+        &body,
+        &mu0,
+        0.0,
+        &[t_end],
+        &DopriOptions {
+            atol: 1e-14,
+            rtol: 1e-14,
+            ..DopriOptions::default()
+        },
+    )
+    .unwrap()
+    .states[0];
+    let split = CirculationSplitting {
+        inertia: 0.7,
+        m1: 2.4,
+        m2: 4.7,
+        gamma,
+    };
+    let methods: [(&str, f64, Box<dyn Fn(&[f64; 3], f64) -> [f64; 3]>, [f64; 4]); 4] = [
+        (
+            "rk4",
+            4.0,
+            Box::new(|y, h| rk4_step(&body, y, h)),
+            [0.1, 0.05, 0.025, 0.0125],
+        ),
+        (
+            "dopri5",
+            5.0,
+            Box::new(|y, h| dopri_step(&body, y, h).0),
+            [0.2, 0.1, 0.05, 0.025],
+        ),
+        (
+            "midpoint",
+            2.0,
+            Box::new(|y, h| midpoint_step(&body, y, h, 1e-15).unwrap()),
+            [0.05, 0.025, 0.0125, 0.00625],
+        ),
+        (
+            "splitting",
+            2.0,
+            Box::new(|y, h| split.step(y, h)),
+            [0.05, 0.025, 0.0125, 0.00625],
+        ),
+    ];
+    for (name, order, step, hs) in methods {
+        let pts: Vec<(f64, f64)> = hs
+            .iter()
+            .map(|&h| (h, error_at(&body, mu0, t_end, h, &*step, reference)))
+            .collect();
+        let k = slope(&pts);
+        assert!(
+            (k - order).abs() < 0.3,
+            "{name}: fitted order {k:.2}, expected {order} ({pts:?})"
+        );
+    }
+}
+
+#[test]
+fn the_splitting_keeps_the_casimir_and_the_adaptive_method_meets_its_tolerance() {
+    let gamma = 1.3;
+    let split = CirculationSplitting {
+        inertia: 0.7,
+        m1: 2.4,
+        m2: 4.7,
+        gamma,
+    };
+    let mut y = [0.2, 2.0, 0.5];
+    let c0 = casimir(gamma, &y);
+    for _ in 0..100_000 {
+        y = split.step(&y, 0.01);
+    }
+    assert!(((casimir(gamma, &y) - c0) / c0).abs() < 1e-12);
+
+    let body = Circulation::new(gamma, diag(0.7, 2.4, 4.7)).unwrap();
+    let mu0 = [0.2, 2.0, 0.5];
+    let fine = dopri(
+        &body,
+        &mu0,
+        0.0,
+        &[5.0],
+        &DopriOptions {
+            atol: 1e-13,
+            rtol: 1e-13,
+            ..DopriOptions::default()
+        },
+    )
+    .unwrap()
+    .states[0];
+    let coarse = dopri(
+        &body,
+        &mu0,
+        0.0,
+        &[1.0, 2.5, 5.0],
+        &DopriOptions {
+            atol: 1e-7,
+            rtol: 1e-7,
+            ..DopriOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(coarse.states.len(), 3);
+    let err = (0..3)
+        .map(|i| (coarse.states[2][i] - fine[i]).abs())
+        .fold(0.0, f64::max);
+    assert!(err < 1e-5, "{err}");
+    assert!(coarse.accepted > 5);
+}
+
+#[test]
+fn the_spatial_momentum_with_the_derived_psi_is_conserved() {
+    // J = Ad*_{g⁻¹} μ + ψ(g) with ψ = (−Γ/2 ‖x₀‖², Γ J x₀): conserved by the motion. With the
+    // paper's ψ (half of it) it is not — a third confirmation of the psiexpr verdict.
+    let gamma = 0.9;
+    let m = [[0.9, 0.1, 0.05], [0.1, 2.0, 0.2], [0.05, 0.2, 3.5]];
+    let body = Circulation::new(gamma, m).unwrap();
+    let mu0 = [0.3, 1.0, -0.4];
+    let h = 1e-3;
+    let j0 = spatial_momentum(gamma, &Se2Element::IDENTITY, mu0);
+    let mut worst = 0.0f64;
+    let mut worst_paper = 0.0f64;
+    run(
+        &body,
+        mu0,
+        h,
+        5000,
+        |y| midpoint_step(&body, y, h, 1e-15).unwrap(),
+        |_, mu, g| {
+            let j = spatial_momentum(gamma, g, *mu);
+            worst = worst.max((0..3).map(|i| (j[i] - j0[i]).abs()).fold(0.0, f64::max));
+            // The paper's ψ: half the affine term.
+            let c = g.coadjoint(*mu);
+            let full = lie::groups::circulation_psi(gamma, g);
+            let jp = [
+                c[0] + full[0] / 2.0,
+                c[1] + full[1] / 2.0,
+                c[2] + full[2] / 2.0,
+            ];
+            worst_paper =
+                worst_paper.max((0..3).map(|i| (jp[i] - j0[i]).abs()).fold(0.0, f64::max));
+        },
+    );
+    assert!(worst < 1e-6, "{worst}");
+    assert!(worst_paper > 1e-2, "{worst_paper}");
+    let _ = body.rhs(&mu0);
+}
