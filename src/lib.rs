@@ -21,8 +21,9 @@ pub use lie_core::{
     TwoForm, VectorField, MAX_CASIMIR_UNKNOWNS,
 };
 
-pub use lie_core::{body, groups, integrate, numeric};
+pub use lie_core::{body, field, groups, integrate, numeric};
 pub mod paper;
+pub mod simulate;
 /// The full example:
 ///
 /// ```

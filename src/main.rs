@@ -57,6 +57,26 @@ enum CohomologyFormat {
     Json,
 }
 
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum SimMethod {
+    /// Classic RK4, fixed step.
+    Rk4,
+    /// Adaptive Dormand–Prince 5(4).
+    Dopri,
+    /// Implicit midpoint (keeps quadratic invariants).
+    Midpoint,
+    /// Exact-subflow Lie–Poisson splitting (circulation on se(2), diagonal mass).
+    Splitting,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum SimFormat {
+    /// Comma-separated values with a header line.
+    Csv,
+    /// {"columns": [..], "rows": [[..], ..]}.
+    Json,
+}
+
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Validate every item of a spec file: names, antisymmetry, the Jacobi identity, cocycle
@@ -102,6 +122,48 @@ enum Command {
         /// The output format.
         #[arg(long, value_enum, default_value = "text")]
         format: CohomologyFormat,
+    },
+    /// Integrate a system: the momentum equations, the body's path on SE(2) for systems on se(2),
+    /// the energy and the Casimirs. CSV columns: t, <coordinates>, x, y, theta, H, <casimirs>.
+    Simulate {
+        /// The spec file.
+        file: String,
+        /// The system (or the plain system of an algebra).
+        #[arg(long)]
+        system: String,
+        /// The initial momentum, comma-separated (one value per coordinate).
+        #[arg(long, allow_hyphen_values = true)]
+        mu0: String,
+        /// The final time.
+        #[arg(long, allow_hyphen_values = true)]
+        t_end: f64,
+        /// The step (the output interval for dopri).
+        #[arg(long, allow_hyphen_values = true)]
+        dt: f64,
+        /// The method.
+        #[arg(long, value_enum, default_value = "rk4")]
+        method: SimMethod,
+        /// A parameter value, like Gamma=1 (repeat for several).
+        #[arg(long = "param")]
+        params: Vec<String>,
+        /// The mass matrix of a kinetic Hamiltonian: the diagonal (I,m1,m2) or all entries row by row.
+        #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+        mass: Option<String>,
+        /// A body whose masses give M: ellipse:a,b (neutrally buoyant, fluid density 1).
+        #[arg(long)]
+        body: Option<String>,
+        /// Keep every K-th step.
+        #[arg(long, default_value_t = 1)]
+        every: usize,
+        /// Absolute tolerance of dopri.
+        #[arg(long, default_value_t = 1e-10)]
+        atol: f64,
+        /// Relative tolerance of dopri.
+        #[arg(long, default_value_t = 1e-10)]
+        rtol: f64,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "csv")]
+        format: SimFormat,
     },
     /// Print an algebra (typically an extension) as spec text that parses again.
     Extend {
@@ -454,6 +516,113 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 }
             }
             Ok(out)
+        }
+        Command::Simulate {
+            file,
+            system,
+            mu0,
+            t_end,
+            dt,
+            method,
+            params,
+            mass,
+            body,
+            every,
+            atol,
+            rtol,
+            format,
+        } => {
+            let model = load(&file)?;
+            let sys = pick_systems(&model, Some(&system))?.remove(0);
+            let invalid = |message: String| Failure {
+                code: 1,
+                message: format!("error: {message}\n"),
+            };
+            let numbers = |what: &str, text: &str| -> Result<Vec<f64>, Failure> {
+                text.split(',')
+                    .map(|x| {
+                        x.trim().parse::<f64>().map_err(|_| {
+                            invalid(format!(
+                                "{what}: `{}` is not a number; give comma-separated numbers like 0.1,1,0",
+                                x.trim()
+                            ))
+                        })
+                    })
+                    .collect()
+            };
+            let mu0 = numbers("--mu0", &mu0)?;
+            let params = params
+                .iter()
+                .map(|p| {
+                    let (n, v) = p.split_once('=').ok_or_else(|| {
+                        invalid(format!("--param `{p}`: write NAME=VALUE, like Gamma=1"))
+                    })?;
+                    let v: f64 = v
+                        .trim()
+                        .parse()
+                        .map_err(|_| invalid(format!("--param `{p}`: `{v}` is not a number")))?;
+                    Ok((n.trim().to_string(), v))
+                })
+                .collect::<Result<Vec<_>, Failure>>()?;
+            let mass = match (mass, body) {
+                (Some(m), _) => lie::simulate::MassSpec::Values(numbers("--mass", &m)?),
+                (None, Some(b)) => {
+                    let spec = b.strip_prefix("ellipse:").ok_or_else(|| {
+                        invalid(format!(
+                            "--body `{b}`: the known body is ellipse:a,b (semi-axes a, b)"
+                        ))
+                    })?;
+                    let v = numbers("--body ellipse", spec)?;
+                    if v.len() != 2 {
+                        return Err(invalid(format!(
+                            "--body ellipse:a,b takes two semi-axes, got {}",
+                            v.len()
+                        )));
+                    }
+                    lie::simulate::MassSpec::Ellipse(v[0], v[1])
+                }
+                (None, None) => lie::simulate::MassSpec::None,
+            };
+            let method = match method {
+                SimMethod::Rk4 => lie::simulate::Method::Rk4,
+                SimMethod::Dopri => lie::simulate::Method::Dopri,
+                SimMethod::Midpoint => lie::simulate::Method::Midpoint,
+                SimMethod::Splitting => lie::simulate::Method::Splitting,
+            };
+            use std::io::IsTerminal;
+            let progress: Option<fn(f64)> = if std::io::stderr().is_terminal() {
+                Some(|f| {
+                    let done = (f * 40.0) as usize;
+                    eprint!(
+                        "\r[{}{}] {:3.0}%",
+                        "#".repeat(done),
+                        " ".repeat(40 - done.min(40)),
+                        f * 100.0
+                    );
+                })
+            } else {
+                None
+            };
+            let opts = lie::simulate::SimOptions {
+                system: sys,
+                mu0,
+                t_end,
+                dt,
+                method,
+                params,
+                mass,
+                every,
+                tol: (atol, rtol),
+                progress,
+            };
+            let traj = lie::simulate::simulate(&opts).map_err(invalid)?;
+            if progress.is_some() {
+                eprint!("\r{}\r", " ".repeat(48));
+            }
+            Ok(match format {
+                SimFormat::Csv => traj.to_csv(),
+                SimFormat::Json => traj.to_json(),
+            })
         }
         Command::Extend { file, algebra } => {
             let model = load(&file)?;

@@ -129,3 +129,84 @@ fn the_main_job_runs_with_no_arguments() {
     let last = stdout.lines().last().unwrap();
     assert_eq!(last, "17 claims checked, 9 hold, 8 fail");
 }
+
+#[test]
+fn simulate_writes_the_contracted_columns_and_refuses_bad_requests() {
+    let base = [
+        "simulate",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--param",
+        "Gamma=1",
+        "--body",
+        "ellipse:1,0.5",
+    ];
+    let run = |extra: &[&str]| {
+        let mut args: Vec<&str> = base.to_vec();
+        args.extend_from_slice(extra);
+        lie(&args)
+    };
+    let (code, out, err) = run(&["--mu0", "0.1,1,0", "--t-end", "1", "--dt", "0.5"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out.lines().next(), Some("t,Pi,Px,Py,x,y,theta,H,C1"));
+    assert_eq!(out.lines().count(), 4);
+    for method in ["rk4", "dopri", "midpoint", "splitting"] {
+        let (code, out, err) = run(&[
+            "--mu0", "0.1,1,0", "--t-end", "2", "--dt", "0.1", "--method", method, "--format",
+            "json",
+        ]);
+        assert_eq!(code, 0, "{method}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["rows"].as_array().unwrap().len(), 21, "{method}");
+    }
+    let bad: [(&[&str], &str); 6] = [
+        (
+            &["--mu0", "0.1,1,0", "--t-end", "1", "--dt", "0"],
+            "--dt must be a positive number",
+        ),
+        (
+            &["--mu0", "0.1,1,0", "--t-end", "-1", "--dt", "0.1"],
+            "--t-end must be a non-negative number",
+        ),
+        (
+            &["--mu0", "NaN,1,0", "--t-end", "1", "--dt", "0.1"],
+            "is not a finite number",
+        ),
+        (
+            &["--mu0", "0.1,1", "--t-end", "1", "--dt", "0.1"],
+            "--mu0 has 2 values",
+        ),
+        (
+            &["--mu0", "0.1,x,0", "--t-end", "1", "--dt", "0.1"],
+            "`x` is not a number",
+        ),
+        (
+            &[
+                "--mu0", "0.1,1,0", "--t-end", "1", "--dt", "0.1", "--param", "Beta=2",
+            ],
+            "`Beta` is not a parameter",
+        ),
+    ];
+    for (extra, msg) in bad {
+        let (code, _, err) = run(extra);
+        assert_eq!(code, 1, "{extra:?}");
+        assert!(err.contains(msg), "{extra:?}: {err}");
+    }
+    let (code, _, err) = lie(&[
+        "simulate",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--param",
+        "Gamma=1",
+        "--mu0",
+        "0,1,0",
+        "--t-end",
+        "1",
+        "--dt",
+        "0.1",
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("needs a mass matrix"), "{err}");
+}

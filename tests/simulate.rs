@@ -9,7 +9,6 @@ use lie::integrate::{
     dopri, dopri_step, integrate_fixed, midpoint_step, rk4_step, CirculationSplitting,
     DopriOptions, FixedMethod,
 };
-use lie::VectorField;
 
 fn diag(i: f64, m1: f64, m2: f64) -> [[f64; 3]; 3] {
     [[i, 0.0, 0.0], [0.0, m1, 0.0], [0.0, 0.0, m2]]
@@ -131,6 +130,14 @@ fn implicit_midpoint_keeps_energy_and_casimir_to_round_off_over_a_million_steps(
     assert!(worst_c < 1e-11, "relative Casimir drift {worst_c:e}");
 }
 
+/// A method under test: name, expected order, one step, the step sizes.
+type Case<'a> = (
+    &'static str,
+    f64,
+    Box<dyn Fn(&[f64; 3], f64) -> [f64; 3] + 'a>,
+    [f64; 4],
+);
+
 /// The slope of log(error) against log(h), by least squares.
 fn slope(points: &[(f64, f64)]) -> f64 {
     let n = points.len() as f64;
@@ -189,7 +196,7 @@ fn rk4_dopri_midpoint_and_splitting_converge_at_their_orders() {
         m2: 4.7,
         gamma,
     };
-    let methods: [(&str, f64, Box<dyn Fn(&[f64; 3], f64) -> [f64; 3]>, [f64; 4]); 4] = [
+    let methods: [Case; 4] = [
         (
             "rk4",
             4.0,
@@ -314,5 +321,4 @@ fn the_spatial_momentum_with_the_derived_psi_is_conserved() {
     );
     assert!(worst < 1e-6, "{worst}");
     assert!(worst_paper > 1e-2, "{worst_paper}");
-    let _ = body.rhs(&mu0);
 }

@@ -26,6 +26,7 @@ mod declared;
 mod equations;
 mod extension;
 pub mod families;
+pub mod field;
 pub mod groups;
 pub mod integrate;
 pub mod linalg;
