@@ -23,6 +23,7 @@ pub use lie_core::{
 
 pub use lie_core::{body, field, groups, integrate, numeric};
 pub mod paper;
+pub mod plot;
 pub mod simulate;
 /// The full example:
 ///

@@ -77,6 +77,46 @@ enum SimFormat {
     Json,
 }
 
+/// The arguments of a simulation.
+#[derive(clap::Args, Debug)]
+struct SimArgs {
+    /// The spec file.
+    file: String,
+    /// The system (or the plain system of an algebra).
+    #[arg(long)]
+    system: String,
+    /// The initial momentum, comma-separated (one value per coordinate).
+    #[arg(long, allow_hyphen_values = true)]
+    mu0: String,
+    /// The final time.
+    #[arg(long, allow_hyphen_values = true)]
+    t_end: f64,
+    /// The step (the output interval for dopri).
+    #[arg(long, allow_hyphen_values = true)]
+    dt: f64,
+    /// The method.
+    #[arg(long, value_enum, default_value = "rk4")]
+    method: SimMethod,
+    /// A parameter value, like Gamma=1 (repeat for several).
+    #[arg(long = "param")]
+    params: Vec<String>,
+    /// The mass matrix of a kinetic Hamiltonian: the diagonal (I,m1,m2) or all entries row by row.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+    mass: Option<String>,
+    /// A body whose masses give M: ellipse:a,b (neutrally buoyant, fluid density 1).
+    #[arg(long)]
+    body: Option<String>,
+    /// Keep every K-th step.
+    #[arg(long, default_value_t = 1)]
+    every: usize,
+    /// Absolute tolerance of dopri.
+    #[arg(long, default_value_t = 1e-10)]
+    atol: f64,
+    /// Relative tolerance of dopri.
+    #[arg(long, default_value_t = 1e-10)]
+    rtol: f64,
+}
+
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Validate every item of a spec file: names, antisymmetry, the Jacobi identity, cocycle
@@ -126,44 +166,20 @@ enum Command {
     /// Integrate a system: the momentum equations, the body's path on SE(2) for systems on se(2),
     /// the energy and the Casimirs. CSV columns: t, <coordinates>, x, y, theta, H, <casimirs>.
     Simulate {
-        /// The spec file.
-        file: String,
-        /// The system (or the plain system of an algebra).
-        #[arg(long)]
-        system: String,
-        /// The initial momentum, comma-separated (one value per coordinate).
-        #[arg(long, allow_hyphen_values = true)]
-        mu0: String,
-        /// The final time.
-        #[arg(long, allow_hyphen_values = true)]
-        t_end: f64,
-        /// The step (the output interval for dopri).
-        #[arg(long, allow_hyphen_values = true)]
-        dt: f64,
-        /// The method.
-        #[arg(long, value_enum, default_value = "rk4")]
-        method: SimMethod,
-        /// A parameter value, like Gamma=1 (repeat for several).
-        #[arg(long = "param")]
-        params: Vec<String>,
-        /// The mass matrix of a kinetic Hamiltonian: the diagonal (I,m1,m2) or all entries row by row.
-        #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
-        mass: Option<String>,
-        /// A body whose masses give M: ellipse:a,b (neutrally buoyant, fluid density 1).
-        #[arg(long)]
-        body: Option<String>,
-        /// Keep every K-th step.
-        #[arg(long, default_value_t = 1)]
-        every: usize,
-        /// Absolute tolerance of dopri.
-        #[arg(long, default_value_t = 1e-10)]
-        atol: f64,
-        /// Relative tolerance of dopri.
-        #[arg(long, default_value_t = 1e-10)]
-        rtol: f64,
+        #[command(flatten)]
+        run: SimArgs,
         /// The output format.
         #[arg(long, value_enum, default_value = "csv")]
         format: SimFormat,
+    },
+    /// Simulate as `simulate` does and write the figures (trajectory, momentum and drifts, leaves)
+    /// as SVG and PNG.
+    Plot {
+        #[command(flatten)]
+        run: SimArgs,
+        /// The folder to write the figures to.
+        #[arg(long, default_value = "out")]
+        out: String,
     },
     /// Print an algebra (typically an extension) as spec text that parses again.
     Extend {
@@ -379,11 +395,168 @@ fn main_job() -> Result<String, Failure> {
     let h0 = 0.5 * (0..3).map(|i| mu0[i] * xi0[i]).sum::<f64>();
     out.push_str(&format!("  energy H(μ₀) = ½ μ₀·ξ₀ = {h0:.6}\n"));
     out.push_str("\nThe symplectic leaves are the level sets of the Casimir, paraboloids Π = const − ‖P‖²/(2Γ);\nthey are the orbits of the affine coadjoint action of the oscillator group (lie::AffineCoadjoint).\n");
+    // The simulation: the exact-subflow splitting (M is diagonal), and the figures in ./out/.
+    let t_end = 60.0;
+    let dt = 0.01;
+    let opts = lie::simulate::SimOptions {
+        system: sys.clone(),
+        mu0: mu0.to_vec(),
+        t_end,
+        dt,
+        method: lie::simulate::Method::Splitting,
+        params: vec![("Gamma".into(), gamma)],
+        mass: lie::simulate::MassSpec::Ellipse(body.a, body.b),
+        every: 5,
+        tol: (1e-10, 1e-10),
+        progress: None,
+    };
+    let traj = lie::simulate::simulate(&opts).map_err(invalid)?;
+    let last = traj.rows.last().cloned().unwrap_or_default();
+    let drift = |name: &str| {
+        traj.column(name).map_or(f64::NAN, |v| {
+            v.iter()
+                .map(|x| ((x - v[0]) / v[0]).abs())
+                .fold(0.0, f64::max)
+        })
+    };
+    out.push_str(&format!(
+        "\nThe simulation (lie simulate … --method splitting --t-end {t_end} --dt {dt}): at t = {t_end} the body is at\n  (x, y, θ) = ({:.6}, {:.6}, {:.6}), μ = ({:.6}, {:.6}, {:.6});\n  largest relative drift: energy {:.2e}, Casimir {:.2e}\n",
+        last[4], last[5], last[6], last[1], last[2], last[3], drift("H"), drift("C1")
+    ));
+    let info = lie::plot::FigureInfo {
+        title: format!("ellipse a = {}, b = {}, Γ = {gamma}", body.a, body.b),
+        ellipse: Some((body.a, body.b)),
+        gamma,
+    };
+    match lie::plot::write_figures(std::path::Path::new("out"), &traj, &info) {
+        Ok(paths) => {
+            out.push_str("  figures:");
+            for p in paths {
+                out.push_str(&format!(" {}", p.display()));
+            }
+            out.push('\n');
+        }
+        Err(e) => out.push_str(&format!("  figures not written: {e}\n")),
+    }
     out.push_str(
         "\nThe machine check of the paper (cargo run --release --example paper_check):\n\n",
     );
     out.push_str(&lie::paper::report(&lie::paper::check()));
     Ok(out)
+}
+
+fn invalid(message: String) -> Failure {
+    Failure {
+        code: 1,
+        message: format!("error: {message}\n"),
+    }
+}
+
+fn numbers(what: &str, text: &str) -> Result<Vec<f64>, Failure> {
+    text.split(',')
+        .map(|x| {
+            x.trim().parse::<f64>().map_err(|_| {
+                invalid(format!(
+                    "{what}: `{}` is not a number; give comma-separated numbers like 0.1,1,0",
+                    x.trim()
+                ))
+            })
+        })
+        .collect()
+}
+
+/// The simulation a command line asks for, and what its figures should say.
+fn sim_options(a: &SimArgs) -> Result<(lie::simulate::SimOptions, lie::plot::FigureInfo), Failure> {
+    let model = load(&a.file)?;
+    let sys = pick_systems(&model, Some(&a.system))?.remove(0);
+    let mu0 = numbers("--mu0", &a.mu0)?;
+    let params = a
+        .params
+        .iter()
+        .map(|p| {
+            let (n, v) = p
+                .split_once('=')
+                .ok_or_else(|| invalid(format!("--param `{p}`: write NAME=VALUE, like Gamma=1")))?;
+            let v: f64 = v
+                .trim()
+                .parse()
+                .map_err(|_| invalid(format!("--param `{p}`: `{v}` is not a number")))?;
+            Ok((n.trim().to_string(), v))
+        })
+        .collect::<Result<Vec<_>, Failure>>()?;
+    let mut ellipse = None;
+    let mass = match (&a.mass, &a.body) {
+        (Some(m), _) => lie::simulate::MassSpec::Values(numbers("--mass", m)?),
+        (None, Some(b)) => {
+            let spec = b.strip_prefix("ellipse:").ok_or_else(|| {
+                invalid(format!(
+                    "--body `{b}`: the known body is ellipse:a,b (semi-axes a, b)"
+                ))
+            })?;
+            let v = numbers("--body ellipse", spec)?;
+            if v.len() != 2 {
+                return Err(invalid(format!(
+                    "--body ellipse:a,b takes two semi-axes, got {}",
+                    v.len()
+                )));
+            }
+            ellipse = Some((v[0], v[1]));
+            lie::simulate::MassSpec::Ellipse(v[0], v[1])
+        }
+        (None, None) => lie::simulate::MassSpec::None,
+    };
+    let method = match a.method {
+        SimMethod::Rk4 => lie::simulate::Method::Rk4,
+        SimMethod::Dopri => lie::simulate::Method::Dopri,
+        SimMethod::Midpoint => lie::simulate::Method::Midpoint,
+        SimMethod::Splitting => lie::simulate::Method::Splitting,
+    };
+    use std::io::IsTerminal;
+    let progress: Option<fn(f64)> = if std::io::stderr().is_terminal() {
+        Some(|f| {
+            let done = ((f * 40.0) as usize).min(40);
+            eprint!(
+                "\r[{}{}] {:3.0}%",
+                "#".repeat(done),
+                " ".repeat(40 - done),
+                f * 100.0
+            );
+        })
+    } else {
+        None
+    };
+    let gamma = params
+        .iter()
+        .find(|(n, _)| n == "Gamma")
+        .map_or(0.0, |(_, v)| *v);
+    let info = lie::plot::FigureInfo {
+        title: format!("{}, Γ = {gamma}", sys.name),
+        ellipse,
+        gamma,
+    };
+    Ok((
+        lie::simulate::SimOptions {
+            system: sys,
+            mu0,
+            t_end: a.t_end,
+            dt: a.dt,
+            method,
+            params,
+            mass,
+            every: a.every,
+            tol: (a.atol, a.rtol),
+            progress,
+        },
+        info,
+    ))
+}
+
+fn run_simulation(opts: &lie::simulate::SimOptions) -> Result<lie::simulate::Trajectory, Failure> {
+    let traj = lie::simulate::simulate(opts).map_err(invalid)?;
+    if opts.progress.is_some() {
+        eprint!("\r{}\r", " ".repeat(48));
+    }
+    Ok(traj)
 }
 
 fn run(cli: Cli) -> Result<String, Failure> {
@@ -517,112 +690,34 @@ fn run(cli: Cli) -> Result<String, Failure> {
             }
             Ok(out)
         }
-        Command::Simulate {
-            file,
-            system,
-            mu0,
-            t_end,
-            dt,
-            method,
-            params,
-            mass,
-            body,
-            every,
-            atol,
-            rtol,
-            format,
-        } => {
-            let model = load(&file)?;
-            let sys = pick_systems(&model, Some(&system))?.remove(0);
-            let invalid = |message: String| Failure {
-                code: 1,
-                message: format!("error: {message}\n"),
-            };
-            let numbers = |what: &str, text: &str| -> Result<Vec<f64>, Failure> {
-                text.split(',')
-                    .map(|x| {
-                        x.trim().parse::<f64>().map_err(|_| {
-                            invalid(format!(
-                                "{what}: `{}` is not a number; give comma-separated numbers like 0.1,1,0",
-                                x.trim()
-                            ))
-                        })
-                    })
-                    .collect()
-            };
-            let mu0 = numbers("--mu0", &mu0)?;
-            let params = params
-                .iter()
-                .map(|p| {
-                    let (n, v) = p.split_once('=').ok_or_else(|| {
-                        invalid(format!("--param `{p}`: write NAME=VALUE, like Gamma=1"))
-                    })?;
-                    let v: f64 = v
-                        .trim()
-                        .parse()
-                        .map_err(|_| invalid(format!("--param `{p}`: `{v}` is not a number")))?;
-                    Ok((n.trim().to_string(), v))
-                })
-                .collect::<Result<Vec<_>, Failure>>()?;
-            let mass = match (mass, body) {
-                (Some(m), _) => lie::simulate::MassSpec::Values(numbers("--mass", &m)?),
-                (None, Some(b)) => {
-                    let spec = b.strip_prefix("ellipse:").ok_or_else(|| {
-                        invalid(format!(
-                            "--body `{b}`: the known body is ellipse:a,b (semi-axes a, b)"
-                        ))
-                    })?;
-                    let v = numbers("--body ellipse", spec)?;
-                    if v.len() != 2 {
-                        return Err(invalid(format!(
-                            "--body ellipse:a,b takes two semi-axes, got {}",
-                            v.len()
-                        )));
-                    }
-                    lie::simulate::MassSpec::Ellipse(v[0], v[1])
-                }
-                (None, None) => lie::simulate::MassSpec::None,
-            };
-            let method = match method {
-                SimMethod::Rk4 => lie::simulate::Method::Rk4,
-                SimMethod::Dopri => lie::simulate::Method::Dopri,
-                SimMethod::Midpoint => lie::simulate::Method::Midpoint,
-                SimMethod::Splitting => lie::simulate::Method::Splitting,
-            };
-            use std::io::IsTerminal;
-            let progress: Option<fn(f64)> = if std::io::stderr().is_terminal() {
-                Some(|f| {
-                    let done = (f * 40.0) as usize;
-                    eprint!(
-                        "\r[{}{}] {:3.0}%",
-                        "#".repeat(done),
-                        " ".repeat(40 - done.min(40)),
-                        f * 100.0
-                    );
-                })
-            } else {
-                None
-            };
-            let opts = lie::simulate::SimOptions {
-                system: sys,
-                mu0,
-                t_end,
-                dt,
-                method,
-                params,
-                mass,
-                every,
-                tol: (atol, rtol),
-                progress,
-            };
-            let traj = lie::simulate::simulate(&opts).map_err(invalid)?;
-            if progress.is_some() {
-                eprint!("\r{}\r", " ".repeat(48));
-            }
+        Command::Simulate { run, format } => {
+            let (opts, _) = sim_options(&run)?;
+            let traj = run_simulation(&opts)?;
             Ok(match format {
                 SimFormat::Csv => traj.to_csv(),
                 SimFormat::Json => traj.to_json(),
             })
+        }
+        Command::Plot { run, out } => {
+            let (opts, info) = sim_options(&run)?;
+            let traj = run_simulation(&opts)?;
+            if traj.column("x").is_none() {
+                return Err(Failure {
+                    code: 1,
+                    message:
+                        "error: `lie plot` draws bodies in the plane; it needs a system on se(2)\n"
+                            .into(),
+                });
+            }
+            let written = lie::plot::write_figures(std::path::Path::new(&out), &traj, &info)
+                .map_err(|e| Failure {
+                    code: 1,
+                    message: format!("error: {e}\n"),
+                })?;
+            Ok(written
+                .iter()
+                .map(|p| format!("wrote {}\n", p.display()))
+                .collect())
         }
         Command::Extend { file, algebra } => {
             let model = load(&file)?;

@@ -121,7 +121,30 @@ fn help_documents_every_subcommand() {
 
 #[test]
 fn the_main_job_runs_with_no_arguments() {
-    let (code, stdout, stderr) = lie(&[]);
+    // In a scratch folder: the main job writes its figures to ./out/.
+    let dir = std::env::temp_dir().join(format!("lie-main-job-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_lie"))
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let (code, stdout, stderr) = (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    );
+    for f in ["trajectory", "momentum", "leaves"] {
+        for ext in ["svg", "png"] {
+            let p = dir.join("out").join(format!("{f}.{ext}"));
+            assert!(
+                std::fs::metadata(&p)
+                    .map(|m| m.len() > 1000)
+                    .unwrap_or(false),
+                "{p:?}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
     assert_eq!(code, 0, "{stderr}");
     assert!(stdout.contains("dPx/dt = Py·Ω − Γ·Vy"), "{stdout}");
     assert!(stdout.contains("C1 = 2·Π·Γ + Px² + Py²"));
