@@ -13,11 +13,12 @@ use common::{fit_exponent, median_time};
 
 type Family = (&'static str, fn(usize) -> Algebra);
 
-const FAMILIES: [Family; 4] = [
+const FAMILIES: [Family; 5] = [
     ("so", families::so),
     ("gl", families::gl),
     ("upper_triangular", families::upper_triangular),
     ("se", families::se),
+    ("heisenberg", families::heisenberg),
 ];
 
 fn jacobi_sizes(name: &str) -> Vec<usize> {
@@ -25,6 +26,7 @@ fn jacobi_sizes(name: &str) -> Vec<usize> {
         "so" => vec![8, 12, 16, 23],
         "gl" => vec![6, 9, 12, 16],
         "upper_triangular" => vec![8, 12, 16, 21],
+        "heisenberg" => vec![16, 32, 64, 125],
         _ => vec![8, 12, 16, 22],
     }
 }
@@ -34,6 +36,7 @@ fn h2_sizes(name: &str) -> Vec<usize> {
         "so" => vec![4, 5, 6, 8],
         "gl" => vec![3, 4, 5],
         "upper_triangular" => vec![4, 5, 6, 7],
+        "heisenberg" => vec![3, 5, 8, 12],
         _ => vec![3, 4, 5, 7],
     }
 }

@@ -26,6 +26,8 @@ fn sizes(name: &str) -> Vec<usize> {
     match name {
         "so" => vec![6, 8, 10, 12, 15],
         "gl" => vec![4, 6, 8, 10],
+        "upper" => vec![5, 7, 9, 13],
+        "heisenberg" => vec![8, 16, 32, 49],
         _ => vec![5, 7, 9, 11, 13],
     }
 }
@@ -108,9 +110,42 @@ fn scaling() {
     }
 }
 
+fn casimir_sizes(name: &str) -> Vec<usize> {
+    match name {
+        "so" => vec![3, 4, 5, 6, 7],
+        "gl" => vec![2, 3, 4, 5],
+        "upper" => vec![3, 4, 5, 6],
+        "heisenberg" => vec![2, 4, 6, 10],
+        _ => vec![2, 3, 4, 5, 6],
+    }
+}
+
+fn casimir_scaling() {
+    println!("\nscaling of the degree-2 Casimir search (exponent k of time ∝ dim^k):");
+    for (name, f) in FAMILIES {
+        let mut pts = Vec::new();
+        let mut cells = Vec::new();
+        for n in casimir_sizes(name) {
+            let a = f(n);
+            let t = tensor(&a);
+            let s = median_time(|| {
+                black_box(t.casimirs(2).expect("small enough"));
+            });
+            pts.push((a.dim() as f64, s));
+            cells.push(format!("dim {} {:.2} ms", a.dim(), s * 1e3));
+        }
+        println!(
+            "  casimirs {name:<10} k = {:.2}   [{}]",
+            fit_exponent(&pts),
+            cells.join(", ")
+        );
+    }
+}
+
 fn main() {
     let mut c = Criterion::default().configure_from_args();
     bench(&mut c);
     c.final_summary();
     scaling();
+    casimir_scaling();
 }
