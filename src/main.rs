@@ -77,6 +77,58 @@ enum SimFormat {
     Json,
 }
 
+/// The shapes `lie body` knows.
+#[derive(Subcommand, Debug)]
+enum BodyShape {
+    /// A circle of radius r.
+    Circle {
+        /// The radius.
+        #[arg(long)]
+        r: f64,
+    },
+    /// An ellipse with semi-axes a (along x) and b (closed form).
+    Ellipse {
+        /// The semi-axis along x.
+        #[arg(long)]
+        a: f64,
+        /// The semi-axis along y.
+        #[arg(long)]
+        b: f64,
+    },
+    /// A flat plate of half-length c along x (closed form).
+    Plate {
+        /// The half-length.
+        #[arg(long)]
+        c: f64,
+    },
+    /// The Joukowski airfoil of the circle through 1 with centre (−ε, δ) (conformal map).
+    Joukowski {
+        /// The thickness parameter ε ≥ 0.
+        #[arg(long, allow_hyphen_values = true)]
+        epsilon: f64,
+        /// The camber parameter δ.
+        #[arg(long, allow_hyphen_values = true)]
+        delta: f64,
+    },
+    /// The Kármán–Trefftz airfoil, trailing-edge angle τ (conformal map).
+    KarmanTrefftz {
+        /// The thickness parameter ε ≥ 0.
+        #[arg(long, allow_hyphen_values = true)]
+        epsilon: f64,
+        /// The camber parameter δ.
+        #[arg(long, allow_hyphen_values = true)]
+        delta: f64,
+        /// The trailing-edge angle τ in radians, 0 ≤ τ < π.
+        #[arg(long)]
+        tau: f64,
+    },
+    /// A closed polygon from a CSV file of `x,y` lines (panel method).
+    Polygon {
+        /// The CSV file.
+        file: String,
+    },
+}
+
 /// The arguments of a simulation.
 #[derive(clap::Args, Debug)]
 struct SimArgs {
@@ -180,6 +232,21 @@ enum Command {
         /// The folder to write the figures to.
         #[arg(long, default_value = "out")]
         out: String,
+    },
+    /// The masses of a body from its shape: the fluid's added-mass tensor, the conformal centre,
+    /// the area, the body's mass and inertia, and M = M_body + M_fluid, in (Ω, Vx, Vy).
+    Body {
+        #[command(subcommand)]
+        shape: BodyShape,
+        /// The fluid density ρ.
+        #[arg(long, default_value_t = 1.0, global = true)]
+        rho: f64,
+        /// The body's density (default: the fluid's, a neutrally buoyant body).
+        #[arg(long, global = true)]
+        body_density: Option<f64>,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "text", global = true)]
+        format: CohomologyFormat,
     },
     /// Print an algebra (typically an extension) as spec text that parses again.
     Extend {
@@ -405,7 +472,10 @@ fn main_job() -> Result<String, Failure> {
         dt,
         method: lie::simulate::Method::Splitting,
         params: vec![("Gamma".into(), gamma)],
-        mass: lie::simulate::MassSpec::Ellipse(body.a, body.b),
+        mass: lie::simulate::MassSpec::Shape(lie::body::Shape::Ellipse {
+            a: body.a,
+            b: body.b,
+        }),
         every: 5,
         tol: (1e-10, 1e-10),
         progress: None,
@@ -425,7 +495,11 @@ fn main_job() -> Result<String, Failure> {
     ));
     let info = lie::plot::FigureInfo {
         title: format!("ellipse a = {}, b = {}, Γ = {gamma}", body.a, body.b),
-        ellipse: Some((body.a, body.b)),
+        outline: body_outline(&lie::body::Shape::Ellipse {
+            a: body.a,
+            b: body.b,
+        }),
+        prefix: String::new(),
         gamma,
     };
     match lie::plot::write_figures(std::path::Path::new("out"), &traj, &info) {
@@ -484,24 +558,13 @@ fn sim_options(a: &SimArgs) -> Result<(lie::simulate::SimOptions, lie::plot::Fig
             Ok((n.trim().to_string(), v))
         })
         .collect::<Result<Vec<_>, Failure>>()?;
-    let mut ellipse = None;
+    let mut outline = None;
     let mass = match (&a.mass, &a.body) {
         (Some(m), _) => lie::simulate::MassSpec::Values(numbers("--mass", m)?),
         (None, Some(b)) => {
-            let spec = b.strip_prefix("ellipse:").ok_or_else(|| {
-                invalid(format!(
-                    "--body `{b}`: the known body is ellipse:a,b (semi-axes a, b)"
-                ))
-            })?;
-            let v = numbers("--body ellipse", spec)?;
-            if v.len() != 2 {
-                return Err(invalid(format!(
-                    "--body ellipse:a,b takes two semi-axes, got {}",
-                    v.len()
-                )));
-            }
-            ellipse = Some((v[0], v[1]));
-            lie::simulate::MassSpec::Ellipse(v[0], v[1])
+            let shape = parse_body(b)?;
+            outline = body_outline(&shape);
+            lie::simulate::MassSpec::Shape(shape)
         }
         (None, None) => lie::simulate::MassSpec::None,
     };
@@ -531,7 +594,8 @@ fn sim_options(a: &SimArgs) -> Result<(lie::simulate::SimOptions, lie::plot::Fig
         .map_or(0.0, |(_, v)| *v);
     let info = lie::plot::FigureInfo {
         title: format!("{}, Γ = {gamma}", sys.name),
-        ellipse,
+        outline,
+        prefix: String::new(),
         gamma,
     };
     Ok((
@@ -549,6 +613,154 @@ fn sim_options(a: &SimArgs) -> Result<(lie::simulate::SimOptions, lie::plot::Fig
         },
         info,
     ))
+}
+
+fn render_body(
+    label: &str,
+    rho: f64,
+    density: f64,
+    m: &lie::body::BodyMasses,
+    json: bool,
+) -> String {
+    let total = m.total();
+    if json {
+        let mat = |a: &lie::body::Mass| {
+            let rows: Vec<String> = a
+                .iter()
+                .map(|r| format!("[{}, {}, {}]", r[0], r[1], r[2]))
+                .collect();
+            format!("[{}]", rows.join(", "))
+        };
+        return format!(
+            "{{\"shape\": {}, \"method\": {}, \"fluid_density\": {rho}, \"body_density\": {density}, \"area\": {}, \"conformal_centre\": [{}, {}], \"mass\": {}, \"inertia\": {}, \"added_mass\": {}, \"body_mass_matrix\": {}, \"mass_matrix\": {}}}\n",
+            lie::render::json_string(label),
+            lie::render::json_string(&m.method),
+            m.area,
+            m.conformal_centre[0],
+            m.conformal_centre[1],
+            m.mass,
+            m.inertia,
+            mat(&m.added),
+            mat(&m.body),
+            mat(&total)
+        );
+    }
+    let mut out = String::new();
+    out.push_str(&format!("body: {label} ({})\n", m.method));
+    out.push_str(&format!(
+        "fluid density ρ = {rho}, body density {density}\n"
+    ));
+    out.push_str(&format!("area: {:.9}\n", m.area));
+    out.push_str(&format!(
+        "conformal centre: ({:.9}, {:.9}) — the body frame's origin\n",
+        m.conformal_centre[0], m.conformal_centre[1]
+    ));
+    out.push_str(&format!(
+        "body mass m = {:.9}, moment of inertia about the conformal centre I = {:.9}\n",
+        m.mass, m.inertia
+    ));
+    for (title, a) in [
+        ("added-mass tensor M_fluid", &m.added),
+        ("body mass matrix M_body", &m.body),
+        ("M = M_body + M_fluid", &total),
+    ] {
+        out.push_str(&format!("{title} in (Ω, Vx, Vy):\n"));
+        for r in a {
+            out.push_str(&format!(
+                "  [{:>14.9} {:>14.9} {:>14.9}]\n",
+                r[0], r[1], r[2]
+            ));
+        }
+    }
+    out
+}
+
+/// `ellipse:a,b`, `circle:r`, `joukowski:ε,δ`, `karman-trefftz:ε,δ,τ` or `polygon:FILE.csv`.
+fn parse_body(b: &str) -> Result<lie::body::Shape, Failure> {
+    use lie::body::Shape;
+    let (kind, rest) = b.split_once(':').ok_or_else(|| {
+        invalid(format!(
+            "--body `{b}`: write KIND:PARAMETERS, like ellipse:1,0.5, circle:1, joukowski:0.1,0.05, karman-trefftz:0.1,0.05,0.2 or polygon:outline.csv"
+        ))
+    })?;
+    let want = |v: &[f64], n: usize, what: &str| -> Result<(), Failure> {
+        if v.len() == n {
+            Ok(())
+        } else {
+            Err(invalid(format!(
+                "--body {kind}:{what} takes {n} number(s), got {}",
+                v.len()
+            )))
+        }
+    };
+    Ok(match kind {
+        "ellipse" => {
+            let v = numbers("--body ellipse", rest)?;
+            want(&v, 2, "a,b")?;
+            Shape::Ellipse { a: v[0], b: v[1] }
+        }
+        "circle" => {
+            let v = numbers("--body circle", rest)?;
+            want(&v, 1, "r")?;
+            Shape::Circle { r: v[0] }
+        }
+        "joukowski" => {
+            let v = numbers("--body joukowski", rest)?;
+            want(&v, 2, "epsilon,delta")?;
+            Shape::Joukowski { epsilon: v[0], delta: v[1] }
+        }
+        "karman-trefftz" => {
+            let v = numbers("--body karman-trefftz", rest)?;
+            want(&v, 3, "epsilon,delta,tau")?;
+            Shape::KarmanTrefftz { epsilon: v[0], delta: v[1], tau: v[2] }
+        }
+        "polygon" => Shape::Polygon(read_polygon(rest)?),
+        other => {
+            return Err(invalid(format!(
+                "--body: `{other}` is not a known body; use ellipse, circle, joukowski, karman-trefftz or polygon"
+            )))
+        }
+    })
+}
+
+fn read_polygon(file: &str) -> Result<Vec<[f64; 2]>, Failure> {
+    let text = std::fs::read_to_string(file).map_err(|e| Failure {
+        code: 2,
+        message: format!("error: cannot read `{file}`: {e}\n"),
+    })?;
+    lie::body::polygon_from_csv(&text).map_err(|e| Failure {
+        code: 2,
+        message: format!("error: {file}: {e}\n"),
+    })
+}
+
+/// The outline of a shape in the frame at its conformal centre, for the figures.
+fn body_outline(shape: &lie::body::Shape) -> Option<Vec<[f64; 2]>> {
+    use lie::body::Shape;
+    let circle = |a: f64, b: f64| {
+        (0..96)
+            .map(|q| {
+                let t = q as f64 / 96.0 * std::f64::consts::TAU;
+                [a * t.cos(), b * t.sin()]
+            })
+            .collect()
+    };
+    match shape {
+        Shape::Circle { r } => Some(circle(*r, *r)),
+        Shape::Ellipse { a, b } => Some(circle(*a, *b)),
+        Shape::Plate { c } => Some(vec![[-c, 0.0], [*c, 0.0]]),
+        Shape::Joukowski { epsilon, delta } => {
+            let mut co = lie::body::joukowski_laurent(*epsilon, *delta);
+            co[1] = lie::body::C64(0.0, 0.0);
+            Some(lie::body::outline_of_map(&co, 200))
+        }
+        Shape::Polygon(p) => {
+            let m = shape.masses(1.0, 1.0).ok()?;
+            let c = m.conformal_centre;
+            Some(p.iter().map(|q| [q[0] - c[0], q[1] - c[1]]).collect())
+        }
+        _ => None,
+    }
 }
 
 fn run_simulation(opts: &lie::simulate::SimOptions) -> Result<lie::simulate::Trajectory, Failure> {
@@ -718,6 +930,55 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 .iter()
                 .map(|p| format!("wrote {}\n", p.display()))
                 .collect())
+        }
+        Command::Body {
+            shape,
+            rho,
+            body_density,
+            format,
+        } => {
+            use lie::body::Shape;
+            let (label, shape) = match shape {
+                BodyShape::Circle { r } => (format!("circle r = {r}"), Shape::Circle { r }),
+                BodyShape::Ellipse { a, b } => {
+                    (format!("ellipse a = {a}, b = {b}"), Shape::Ellipse { a, b })
+                }
+                BodyShape::Plate { c } => (format!("flat plate c = {c}"), Shape::Plate { c }),
+                BodyShape::Joukowski { epsilon, delta } => (
+                    format!("Joukowski airfoil ε = {epsilon}, δ = {delta}"),
+                    Shape::Joukowski { epsilon, delta },
+                ),
+                BodyShape::KarmanTrefftz {
+                    epsilon,
+                    delta,
+                    tau,
+                } => (
+                    format!("Kármán–Trefftz airfoil ε = {epsilon}, δ = {delta}, τ = {tau}"),
+                    Shape::KarmanTrefftz {
+                        epsilon,
+                        delta,
+                        tau,
+                    },
+                ),
+                BodyShape::Polygon { file } => {
+                    let p = read_polygon(&file)?;
+                    (
+                        format!("polygon {file} ({} points)", p.len()),
+                        Shape::Polygon(p),
+                    )
+                }
+            };
+            let density = body_density.unwrap_or(rho);
+            let m = shape
+                .masses(rho, density)
+                .map_err(|e| invalid(e.to_string()))?;
+            Ok(render_body(
+                &label,
+                rho,
+                density,
+                &m,
+                matches!(format, CohomologyFormat::Json),
+            ))
         }
         Command::Extend { file, algebra } => {
             let model = load(&file)?;

@@ -15,8 +15,10 @@ use crate::simulate::Trajectory;
 pub struct FigureInfo {
     /// A title for the run, like `Circulation, ellipse a = 1, b = 0.5, Γ = 1`.
     pub title: String,
-    /// The body outline as semi-axes (a, b) of an ellipse, if it is one.
-    pub ellipse: Option<(f64, f64)>,
+    /// The body's outline in the body frame (about the conformal centre), if known.
+    pub outline: Option<Vec<[f64; 2]>>,
+    /// A prefix for the file names (`""` gives trajectory.svg, …).
+    pub prefix: String,
     /// The circulation Γ (for the leaves; 0 draws the cylinders ‖P‖ = const).
     pub gamma: f64,
 }
@@ -57,7 +59,9 @@ where
 {
     root.fill(&WHITE).map_err(err)?;
     let (x, y, th) = (col(t, "x")?, col(t, "y")?, col(t, "theta")?);
-    let r = info.ellipse.map_or(0.0, |(a, b)| a.max(b));
+    let r = info.outline.as_ref().map_or(0.0, |o| {
+        o.iter().map(|p| p[0].hypot(p[1])).fold(0.0, f64::max)
+    });
     let (x0, x1) = range(x.iter().map(|v| v - r).chain(x.iter().map(|v| v + r)));
     let (y0, y1) = range(y.iter().map(|v| v - r).chain(y.iter().map(|v| v + r)));
     // Equal scales on both axes.
@@ -79,14 +83,15 @@ where
         .y_desc("y (inertial frame)")
         .draw()
         .map_err(err)?;
-    if let Some((a, b)) = info.ellipse {
+    if let Some(outline) = &info.outline {
         let k = (x.len() / 12).max(1);
         for i in (0..x.len()).step_by(k) {
             let (s, c) = th[i].sin_cos();
-            let pts: Vec<(f64, f64)> = (0..=64)
-                .map(|q| {
-                    let phi = q as f64 / 64.0 * std::f64::consts::TAU;
-                    let (u, v) = (a * phi.cos(), b * phi.sin());
+            let pts: Vec<(f64, f64)> = outline
+                .iter()
+                .chain(outline.first())
+                .map(|p| {
+                    let (u, v) = (p[0], p[1]);
                     (x[i] + c * u - s * v, y[i] + s * u + c * v)
                 })
                 .collect();
@@ -326,10 +331,10 @@ pub fn write_figures(
     let mut written = Vec::new();
     macro_rules! emit {
         ($name:literal, $size:expr, $draw:ident) => {{
-            let p = dir.join(concat!($name, ".svg"));
+            let p = dir.join(format!("{}{}.svg", info.prefix, $name));
             $draw(&SVGBackend::new(&p, $size).into_drawing_area(), t, info)?;
             written.push(p);
-            let p = dir.join(concat!($name, ".png"));
+            let p = dir.join(format!("{}{}.png", info.prefix, $name));
             $draw(&BitMapBackend::new(&p, $size).into_drawing_area(), t, info)?;
             written.push(p);
         }};

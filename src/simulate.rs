@@ -29,8 +29,8 @@ pub enum MassSpec {
     None,
     /// Diagonal entries, or all `n²` entries row by row.
     Values(Vec<f64>),
-    /// A neutrally buoyant elliptic cylinder with semi-axes `a`, `b` in a fluid of density 1.
-    Ellipse(f64, f64),
+    /// A neutrally buoyant body of this shape in a fluid of density 1 (systems on se(2)).
+    Shape(lie_core::body::Shape),
 }
 
 /// What to simulate.
@@ -250,16 +250,11 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
                 N * N
             ))
         }
-        (MassSpec::Ellipse(a, b), true) => {
+        (MassSpec::Shape(shape), true) => {
             if N != 3 || !on_se2(s) {
                 return Err("--body describes a planar body; it needs a system on se(2)".into());
             }
-            if !(a.is_finite() && b.is_finite() && *a > 0.0 && *b > 0.0) {
-                return Err(format!(
-                    "--body ellipse:a,b needs positive semi-axes, got {a}, {b}"
-                ));
-            }
-            let m = lie_core::body::Ellipse::neutrally_buoyant(*a, *b, 1.0).mass_matrix();
+            let m = shape.masses(1.0, 1.0).map_err(|e| e.to_string())?.total();
             Some(std::array::from_fn(|i| std::array::from_fn(|k| m[i][k])))
         }
     };

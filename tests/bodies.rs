@@ -1,0 +1,182 @@
+//! Added masses from shapes: the panel method converges to the closed form, agrees with the
+//! conformal-map formula, and transforms as it must under moving and rotating the outline.
+
+use lie::body::{
+    added_mass_from_laurent, check_polygon, joukowski_laurent, outline_of_map, rotate_mass,
+    BodyError, Ellipse, Mass, Shape, C64,
+};
+
+fn ellipse_points(a: f64, b: f64, n: usize) -> Vec<[f64; 2]> {
+    (0..n)
+        .map(|j| {
+            let t = 2.0 * std::f64::consts::PI * j as f64 / n as f64;
+            [a * t.cos(), b * t.sin()]
+        })
+        .collect()
+}
+
+fn max_diff(a: &Mass, b: &Mass) -> f64 {
+    (0..3)
+        .flat_map(|i| (0..3).map(move |j| (i, j)))
+        .map(|(i, j)| (a[i][j] - b[i][j]).abs())
+        .fold(0.0, f64::max)
+}
+
+fn is_spd(m: &Mass) -> bool {
+    let sym =
+        (0..3).all(|i| (0..3).all(|j| (m[i][j] - m[j][i]).abs() <= 1e-12 * (1.0 + m[i][j].abs())));
+    let d1 = m[0][0];
+    let d2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let d3 = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    sym && d1 > 0.0 && d2 > 0.0 && d3 > 0.0
+}
+
+#[test]
+fn panels_converge_to_the_ellipse_closed_form_at_second_order() {
+    let (a, b) = (1.0, 0.5);
+    let exact = Ellipse {
+        a,
+        b,
+        fluid_density: 1.0,
+        body_density: 0.0,
+    }
+    .added_mass();
+    let mut pts = Vec::new();
+    for n in [32, 64, 128, 256] {
+        let m = Shape::Polygon(ellipse_points(a, b, n))
+            .masses(1.0, 0.0)
+            .unwrap();
+        pts.push((n as f64, max_diff(&m.added, &exact)));
+    }
+    let n = pts.len() as f64;
+    let mx = pts.iter().map(|p| p.0.ln()).sum::<f64>() / n;
+    let my = pts.iter().map(|p| p.1.ln()).sum::<f64>() / n;
+    let slope = pts
+        .iter()
+        .map(|p| (p.0.ln() - mx) * (p.1.ln() - my))
+        .sum::<f64>()
+        / pts.iter().map(|p| (p.0.ln() - mx).powi(2)).sum::<f64>();
+    assert!(slope < -1.8, "error ∝ N^{slope:.2}: {pts:?}");
+    assert!(pts[3].1 < 5e-4, "{pts:?}");
+}
+
+#[test]
+fn the_laurent_formula_gives_the_closed_forms() {
+    let (a, b) = (1.3, 0.4);
+    let (c, d) = ((a + b) / 2.0, (a - b) / 2.0);
+    let exact = Ellipse {
+        a,
+        b,
+        fluid_density: 2.0,
+        body_density: 0.0,
+    }
+    .added_mass();
+    let m = added_mass_from_laurent(&[C64(c, 0.0), C64(0.0, 0.0), C64(d, 0.0)], 2.0);
+    assert!(max_diff(&m, &exact) < 1e-14);
+    // A flat plate of half-length h: c = d = h/2.
+    let plate = Shape::Plate { c: 0.8 }.masses(1.0, 0.0).unwrap().added;
+    let map = added_mass_from_laurent(&[C64(0.4, 0.0), C64(0.0, 0.0), C64(0.4, 0.0)], 1.0);
+    assert!(max_diff(&plate, &map) < 1e-14);
+}
+
+#[test]
+fn panels_agree_with_the_conformal_map_for_a_joukowski_airfoil() {
+    let map = Shape::Joukowski {
+        epsilon: 0.1,
+        delta: 0.05,
+    }
+    .masses(1.0, 1.0)
+    .unwrap();
+    // The trailing edge is a cusp: near it the upper and lower panels nearly touch, and the error
+    // does not fall monotonically with N (800 panels are worse than 400 here); it does fall from
+    // 400 to 1600 panels by an order of magnitude.
+    let mut errs = Vec::new();
+    for n in [400, 1600] {
+        let outline = outline_of_map(&joukowski_laurent(0.1, 0.05), n);
+        let p = Shape::Polygon(outline).masses(1.0, 1.0).unwrap();
+        let scale = map.added[2][2];
+        errs.push(max_diff(&p.added, &map.added) / scale);
+        assert!(
+            (p.conformal_centre[0] + 0.1).abs() < 1e-3
+                && (p.conformal_centre[1] - 0.05).abs() < 1e-3
+        );
+    }
+    assert!(errs[1] < 5e-4, "{errs:?}");
+    assert!(errs[1] < errs[0] / 5.0, "{errs:?}");
+    assert!(is_spd(&map.total()) && is_spd(&map.added));
+    // The Kármán–Trefftz airfoil with τ = 0 is the Joukowski airfoil.
+    let kt = Shape::KarmanTrefftz {
+        epsilon: 0.1,
+        delta: 0.05,
+        tau: 0.0,
+    }
+    .masses(1.0, 1.0)
+    .unwrap();
+    assert!(
+        max_diff(&kt.added, &map.added) / map.added[2][2] < 1e-2,
+        "{:?} vs {:?}",
+        kt.added,
+        map.added
+    );
+}
+
+#[test]
+fn moving_and_rotating_the_outline_transforms_the_tensor() {
+    let base: Vec<[f64; 2]> = vec![[0.0, 0.0], [2.0, 0.2], [2.3, 1.0], [0.8, 1.5], [-0.4, 0.9]];
+    let m0 = Shape::Polygon(base.clone()).masses(1.0, 1.0).unwrap();
+    assert!(is_spd(&m0.added) && is_spd(&m0.total()));
+    // Moving it: the same tensor (about the conformal centre), the centre moves along.
+    let moved: Vec<[f64; 2]> = base.iter().map(|p| [p[0] + 3.0, p[1] - 2.0]).collect();
+    let m1 = Shape::Polygon(moved).masses(1.0, 1.0).unwrap();
+    assert!(max_diff(&m0.added, &m1.added) < 1e-9);
+    assert!((m1.conformal_centre[0] - m0.conformal_centre[0] - 3.0).abs() < 1e-9);
+    // Rotating it about the origin by α: M′ = R M Rᵀ.
+    let alpha: f64 = 0.7;
+    let (s, c) = alpha.sin_cos();
+    let rotated: Vec<[f64; 2]> = base
+        .iter()
+        .map(|p| [c * p[0] - s * p[1], s * p[0] + c * p[1]])
+        .collect();
+    let m2 = Shape::Polygon(rotated).masses(1.0, 1.0).unwrap();
+    assert!(max_diff(&m2.added, &rotate_mass(&m0.added, alpha)) < 1e-9);
+    assert!(max_diff(&m2.body, &rotate_mass(&m0.body, alpha)) < 1e-9);
+    // Clockwise input is reoriented: the same answer.
+    let mut cw = base.clone();
+    cw.reverse();
+    let m3 = Shape::Polygon(cw).masses(1.0, 1.0).unwrap();
+    assert!(max_diff(&m3.added, &m0.added) < 1e-12);
+}
+
+#[test]
+fn bad_polygons_are_refused() {
+    assert_eq!(
+        check_polygon(&[[0.0, 0.0], [1.0, 0.0]]),
+        Err(BodyError::TooFewPoints { count: 2 })
+    );
+    assert_eq!(
+        check_polygon(&[[0.0, 0.0], [1.0, 0.0], [1.0, 0.0], [0.0, 1.0]]),
+        Err(BodyError::RepeatedPoint { index: 3 })
+    );
+    assert_eq!(
+        check_polygon(&[[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]),
+        Err(BodyError::Degenerate)
+    );
+    assert!(matches!(
+        check_polygon(&[[0.0, 0.0], [2.0, 2.0], [2.0, 0.0], [0.0, 1.0]]),
+        Err(BodyError::SelfIntersecting { .. })
+    ));
+    assert_eq!(
+        check_polygon(&[[0.0, 0.0], [f64::NAN, 0.0], [0.0, 1.0]]),
+        Err(BodyError::NotFinite { index: 2 })
+    );
+    // A closing point equal to the first is accepted and dropped.
+    assert_eq!(
+        check_polygon(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])
+            .unwrap()
+            .len(),
+        3
+    );
+    assert!(Shape::Ellipse { a: -1.0, b: 1.0 }.masses(1.0, 1.0).is_err());
+}
