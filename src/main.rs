@@ -83,22 +83,22 @@ enum BodyShape {
     /// A circle of radius r.
     Circle {
         /// The radius.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         r: f64,
     },
     /// An ellipse with semi-axes a (along x) and b (closed form).
     Ellipse {
         /// The semi-axis along x.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         a: f64,
         /// The semi-axis along y.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         b: f64,
     },
     /// A flat plate of half-length c along x (closed form).
     Plate {
         /// The half-length.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         c: f64,
     },
     /// The Joukowski airfoil of the circle through 1 with centre (−ε, δ) (conformal map).
@@ -119,7 +119,7 @@ enum BodyShape {
         #[arg(long, allow_hyphen_values = true)]
         delta: f64,
         /// The trailing-edge angle τ in radians, 0 ≤ τ < π.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         tau: f64,
     },
     /// A closed polygon from a CSV file of `x,y` lines (panel method).
@@ -500,6 +500,67 @@ fn main_job() -> Result<String, Failure> {
             b: body.b,
         }),
         prefix: String::new(),
+        gamma,
+    };
+    match lie::plot::write_figures(std::path::Path::new("out"), &traj, &info) {
+        Ok(paths) => {
+            out.push_str("  figures:");
+            for p in paths {
+                out.push_str(&format!(" {}", p.display()));
+            }
+            out.push('\n');
+        }
+        Err(e) => out.push_str(&format!("  figures not written: {e}\n")),
+    }
+    // A Joukowski airfoil with circulation, from its shape alone.
+    let foil = lie::body::Shape::Joukowski {
+        epsilon: 0.1,
+        delta: 0.05,
+    };
+    let fm = foil.masses(1.0, 1.0).map_err(|e| invalid(e.to_string()))?;
+    out.push_str(&format!(
+        "\nA Joukowski airfoil (ε = 0.1, δ = 0.05, lie body joukowski --epsilon 0.1 --delta 0.05), from its shape alone:\n  area {:.6}, conformal centre ({:.6}, {:.6}), masses by the {}; M = M_body + M_fluid:\n",
+        fm.area, fm.conformal_centre[0], fm.conformal_centre[1], fm.method
+    ));
+    let mf = fm.total();
+    for row in &mf {
+        out.push_str(&format!(
+            "  [{:>10.6} {:>10.6} {:>10.6}]\n",
+            row[0], row[1], row[2]
+        ));
+    }
+    let mu_f: Vec<f64> = (0..3)
+        .map(|i| (0..3).map(|k| mf[i][k] * xi0[k]).sum())
+        .collect();
+    let opts = lie::simulate::SimOptions {
+        system: sys.clone(),
+        mu0: mu_f,
+        t_end: 30.0,
+        dt: 0.01,
+        method: lie::simulate::Method::Midpoint,
+        params: vec![("Gamma".into(), gamma)],
+        mass: lie::simulate::MassSpec::Shape(foil.clone()),
+        every: 5,
+        tol: (1e-10, 1e-10),
+        progress: None,
+    };
+    let traj = lie::simulate::simulate(&opts).map_err(invalid)?;
+    let last = traj.rows.last().cloned().unwrap_or_default();
+    let drift = |name: &str| {
+        traj.column(name).map_or(f64::NAN, |v| {
+            v.iter()
+                .map(|x| ((x - v[0]) / v[0]).abs())
+                .fold(0.0, f64::max)
+        })
+    };
+    out.push_str(&format!(
+        "  simulated from the same initial velocity with the implicit midpoint rule to t = 30: (x, y, θ) = ({:.6}, {:.6}, {:.6});\n  largest relative drift: energy {:.2e}, Casimir {:.2e}\n",
+        last[4], last[5], last[6], drift("H"), drift("C1")
+    ));
+    let info = lie::plot::FigureInfo {
+        title: "Joukowski airfoil ε = 0.1, δ = 0.05, Γ = 1".into(),
+        outline: body_outline(&foil),
+        prefix: "joukowski_".into(),
         gamma,
     };
     match lie::plot::write_figures(std::path::Path::new("out"), &traj, &info) {

@@ -133,7 +133,13 @@ fn the_main_job_runs_with_no_arguments() {
         String::from_utf8(out.stdout).unwrap(),
         String::from_utf8(out.stderr).unwrap(),
     );
-    for f in ["trajectory", "momentum", "leaves"] {
+    for f in [
+        "trajectory",
+        "momentum",
+        "leaves",
+        "joukowski_trajectory",
+        "joukowski_leaves",
+    ] {
         for ext in ["svg", "png"] {
             let p = dir.join("out").join(format!("{f}.{ext}"));
             assert!(
@@ -232,4 +238,82 @@ fn simulate_writes_the_contracted_columns_and_refuses_bad_requests() {
     ]);
     assert_eq!(code, 1);
     assert!(err.contains("needs a mass matrix"), "{err}");
+}
+
+#[test]
+fn body_prints_the_masses_of_every_shape() {
+    for (name, args) in [
+        ("ellipse", vec!["body", "ellipse", "--a", "1", "--b", "0.5"]),
+        (
+            "circle_json",
+            vec!["body", "circle", "--r", "2", "--format", "json"],
+        ),
+        (
+            "plate",
+            vec!["body", "plate", "--c", "1", "--body-density", "0"],
+        ),
+        (
+            "joukowski",
+            vec!["body", "joukowski", "--epsilon", "0.1", "--delta", "0.05"],
+        ),
+        (
+            "polygon",
+            vec![
+                "body",
+                "polygon",
+                "tests/bodies/pentagon.csv",
+                "--rho",
+                "1.5",
+            ],
+        ),
+    ] {
+        let (code, out, err) = lie(&args);
+        assert_eq!(code, 0, "{name}: {err}");
+        insta::assert_snapshot!(format!("body_{name}"), out);
+    }
+    let (code, out, _) = lie(&[
+        "body", "ellipse", "--a", "1", "--b", "0.5", "--format", "json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(
+        v["mass_matrix"][2][2].as_f64().unwrap(),
+        1.5 * std::f64::consts::PI
+    );
+    for (args, msg) in [
+        (
+            vec!["body", "polygon", "tests/bodies/bowtie.csv"],
+            "the outline crosses itself",
+        ),
+        (
+            vec!["body", "ellipse", "--a", "-1", "--b", "1"],
+            "must be a positive number",
+        ),
+    ] {
+        let (code, _, err) = lie(&args);
+        assert_eq!(code, 1, "{args:?}");
+        assert!(err.contains(msg), "{err}");
+    }
+    let (code, _, err) = lie(&["body", "polygon", "tests/bodies/missing.csv"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("cannot read"));
+    // The masses feed the simulation.
+    let (code, out, err) = lie(&[
+        "simulate",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--param",
+        "Gamma=1",
+        "--body",
+        "polygon:tests/bodies/pentagon.csv",
+        "--mu0",
+        "0.1,1,0",
+        "--t-end",
+        "1",
+        "--dt",
+        "0.5",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out.lines().count(), 4);
 }

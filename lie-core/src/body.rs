@@ -482,7 +482,10 @@ pub fn refine(p: &[[f64; 2]], n: usize) -> Vec<[f64; 2]> {
         let k = ((edge(i) / h).ceil() as usize).max(1);
         for q in 0..k {
             let t = q as f64 / k as f64;
-            out.push([p[i][0] + t * (b[0] - p[i][0]), p[i][1] + t * (b[1] - p[i][1])]);
+            out.push([
+                p[i][0] + t * (b[0] - p[i][0]),
+                p[i][1] + t * (b[1] - p[i][1]),
+            ]);
         }
     }
     out
