@@ -400,6 +400,40 @@ fn check(model: &Model) -> String {
     out
 }
 
+/// Runs a simulation for the main job, writes its figures, and reports the end state and the
+/// largest relative drifts of the energy and the Casimir.
+fn simulate_and_draw(
+    opts: &lie::simulate::SimOptions,
+    info: &lie::plot::FigureInfo,
+    what: &str,
+    out: &mut String,
+) -> Result<(), Failure> {
+    let traj = lie::simulate::simulate(opts).map_err(invalid)?;
+    let last = traj.rows.last().cloned().unwrap_or_default();
+    let drift = |name: &str| {
+        traj.column(name).map_or(f64::NAN, |v| {
+            v.iter()
+                .map(|x| ((x - v[0]) / v[0]).abs())
+                .fold(0.0, f64::max)
+        })
+    };
+    out.push_str(&format!(
+        "  {what} to t = {}: (x, y, θ) = ({:.6}, {:.6}, {:.6}), μ = ({:.6}, {:.6}, {:.6});\n  largest relative drift: energy {:.2e}, Casimir {:.2e}\n",
+        opts.t_end, last[4], last[5], last[6], last[1], last[2], last[3], drift("H"), drift("C1")
+    ));
+    match lie::plot::write_figures(std::path::Path::new("out"), &traj, info) {
+        Ok(paths) => {
+            out.push_str("  figures:");
+            for p in paths {
+                out.push_str(&format!(" {}", p.display()));
+            }
+            out.push('\n');
+        }
+        Err(e) => out.push_str(&format!("  figures not written: {e}\n")),
+    }
+    Ok(())
+}
+
 /// The main job: the circulation case on an embedded default.
 fn main_job() -> Result<String, Failure> {
     const SPEC: &str = include_str!("../examples/specs/circulation.lie");
@@ -480,19 +514,7 @@ fn main_job() -> Result<String, Failure> {
         tol: (1e-10, 1e-10),
         progress: None,
     };
-    let traj = lie::simulate::simulate(&opts).map_err(invalid)?;
-    let last = traj.rows.last().cloned().unwrap_or_default();
-    let drift = |name: &str| {
-        traj.column(name).map_or(f64::NAN, |v| {
-            v.iter()
-                .map(|x| ((x - v[0]) / v[0]).abs())
-                .fold(0.0, f64::max)
-        })
-    };
-    out.push_str(&format!(
-        "\nThe simulation (lie simulate … --method splitting --t-end {t_end} --dt {dt}): at t = {t_end} the body is at\n  (x, y, θ) = ({:.6}, {:.6}, {:.6}), μ = ({:.6}, {:.6}, {:.6});\n  largest relative drift: energy {:.2e}, Casimir {:.2e}\n",
-        last[4], last[5], last[6], last[1], last[2], last[3], drift("H"), drift("C1")
-    ));
+    out.push_str("\nThe simulation (the Lie–Poisson splitting, dt = 0.01):\n");
     let info = lie::plot::FigureInfo {
         title: format!("ellipse a = {}, b = {}, Γ = {gamma}", body.a, body.b),
         outline: body_outline(&lie::body::Shape::Ellipse {
@@ -502,16 +524,7 @@ fn main_job() -> Result<String, Failure> {
         prefix: String::new(),
         gamma,
     };
-    match lie::plot::write_figures(std::path::Path::new("out"), &traj, &info) {
-        Ok(paths) => {
-            out.push_str("  figures:");
-            for p in paths {
-                out.push_str(&format!(" {}", p.display()));
-            }
-            out.push('\n');
-        }
-        Err(e) => out.push_str(&format!("  figures not written: {e}\n")),
-    }
+    simulate_and_draw(&opts, &info, "integrated", &mut out)?;
     // A Joukowski airfoil with circulation, from its shape alone.
     let foil = lie::body::Shape::Joukowski {
         epsilon: 0.1,
@@ -544,35 +557,18 @@ fn main_job() -> Result<String, Failure> {
         tol: (1e-10, 1e-10),
         progress: None,
     };
-    let traj = lie::simulate::simulate(&opts).map_err(invalid)?;
-    let last = traj.rows.last().cloned().unwrap_or_default();
-    let drift = |name: &str| {
-        traj.column(name).map_or(f64::NAN, |v| {
-            v.iter()
-                .map(|x| ((x - v[0]) / v[0]).abs())
-                .fold(0.0, f64::max)
-        })
-    };
-    out.push_str(&format!(
-        "  simulated from the same initial velocity with the implicit midpoint rule to t = 30: (x, y, θ) = ({:.6}, {:.6}, {:.6});\n  largest relative drift: energy {:.2e}, Casimir {:.2e}\n",
-        last[4], last[5], last[6], drift("H"), drift("C1")
-    ));
     let info = lie::plot::FigureInfo {
         title: "Joukowski airfoil ε = 0.1, δ = 0.05, Γ = 1".into(),
         outline: body_outline(&foil),
         prefix: "joukowski_".into(),
         gamma,
     };
-    match lie::plot::write_figures(std::path::Path::new("out"), &traj, &info) {
-        Ok(paths) => {
-            out.push_str("  figures:");
-            for p in paths {
-                out.push_str(&format!(" {}", p.display()));
-            }
-            out.push('\n');
-        }
-        Err(e) => out.push_str(&format!("  figures not written: {e}\n")),
-    }
+    simulate_and_draw(
+        &opts,
+        &info,
+        "simulated from the same initial velocity with the implicit midpoint rule",
+        &mut out,
+    )?;
     out.push_str(
         "\nThe machine check of the paper (cargo run --release --example paper_check):\n\n",
     );

@@ -3,9 +3,7 @@
 
 use lie_core::field::CompiledField;
 use lie_core::groups::{spatial_momentum, Se2Element};
-use lie_core::integrate::{
-    dopri, integrate_fixed, CirculationSplitting, DopriOptions, FixedMethod,
-};
+use lie_core::integrate::{dopri, midpoint_step, rk4_step, CirculationSplitting, DopriOptions};
 use lie_core::{families, Hamiltonian, Polynomial};
 use lie_spec::SystemModel;
 
@@ -336,44 +334,31 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
                 }
             }
         }
-        Method::Splitting => {
-            let m = mass.ok_or("the splitting method needs a kinetic Hamiltonian")?;
-            let diagonal = (0..N).all(|i| (0..N).all(|k| i == k || m[i][k] == 0.0));
-            let Some(gm) = gamma.filter(|_| diagonal && N == 3) else {
-                return Err("the splitting method applies to a system on se(2) with a diagonal mass matrix and a magnetic term Γ Vx*∧Vy* only; use rk4, dopri or midpoint".into());
-            };
-            let sp = CirculationSplitting {
-                inertia: m[0][0],
-                m1: m[1][1],
-                m2: m[2][2],
-                gamma: gm,
-            };
-            let mut y = mu0;
-            for k in 1..=total {
-                let h = if k == total {
-                    o.t_end - (total - 1) as f64 * o.dt
-                } else {
-                    o.dt
+        Method::Splitting | Method::Rk4 | Method::Midpoint => {
+            let split = if o.method == Method::Splitting {
+                let m = mass.ok_or("the splitting method needs a kinetic Hamiltonian")?;
+                let diagonal = (0..N).all(|i| (0..N).all(|k| i == k || m[i][k] == 0.0));
+                let Some(gm) = gamma.filter(|_| diagonal && N == 3) else {
+                    return Err("the splitting method applies to a system on se(2) with a diagonal mass matrix and a magnetic term Γ Vx*∧Vy* only; use rk4, dopri or midpoint".into());
                 };
-                let y3 = sp.step(&[y[0], y[1], y[2]], h);
-                let next: [f64; N] = std::array::from_fn(|i| y3[i]);
-                advance_g(&mut g, &y, &next, h);
-                y = next;
-                if k % every == 0 || k == total {
-                    record((k as f64 * o.dt).min(o.t_end), &y, &g, &mut rows);
-                }
-                if let Some(p) = o.progress {
-                    if k % 10_000 == 0 {
-                        p(k as f64 / total as f64);
-                    }
-                }
-            }
-        }
-        Method::Rk4 | Method::Midpoint => {
-            let fm = if o.method == Method::Rk4 {
-                FixedMethod::Rk4
+                Some(CirculationSplitting {
+                    inertia: m[0][0],
+                    m1: m[1][1],
+                    m2: m[2][2],
+                    gamma: gm,
+                })
             } else {
-                FixedMethod::Midpoint
+                None
+            };
+            let step = |y: &[f64; N], h: f64| -> Result<[f64; N], String> {
+                match (&split, o.method) {
+                    (Some(sp), _) => {
+                        let y3 = sp.step(&[y[0], y[1], y[2]], h);
+                        Ok(std::array::from_fn(|i| y3[i]))
+                    }
+                    (None, Method::Rk4) => Ok(rk4_step(&field, y, h)),
+                    _ => midpoint_step(&field, y, h, 1e-15).map_err(|e| e.to_string()),
+                }
             };
             let mut y = mu0;
             for k in 1..=total {
@@ -382,8 +367,8 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
                 } else {
                     o.dt
                 };
-                let next = integrate_fixed(&field, fm, &y, h, 1, |_, _| {})
-                    .map_err(|e| format!("at t = {}: {e}", (k - 1) as f64 * o.dt))?;
+                let next =
+                    step(&y, h).map_err(|e| format!("at t = {}: {e}", (k - 1) as f64 * o.dt))?;
                 if let Some(i) = next.iter().position(|v| !v.is_finite()) {
                     return Err(format!(
                         "the solution is no longer finite at t = {} ({} blew up); take a smaller --dt",

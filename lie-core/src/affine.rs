@@ -71,17 +71,22 @@ impl AffineCoadjoint {
         a
     }
 
-    /// `exp(ξ) · μ = Ad*_{exp(−ξ)} μ + ψ(exp ξ)` for `ξ` in the base algebra (length `dim`), or in
-    /// the extension (its central part acts trivially).
-    pub fn act(&self, xi: &[f64], mu: &[f64]) -> Vec<f64> {
-        let m = self.ad.len();
-        let mut nu = DMatrix::zeros(m, 1);
+    /// `(μ, c)`: μ on the hyperplane of the fixed central coordinates.
+    fn lift(&self, mu: &[f64]) -> DMatrix<f64> {
+        let mut nu = DMatrix::zeros(self.ad.len(), 1);
         for (k, x) in mu.iter().take(self.base_dim).enumerate() {
             nu[k] = *x;
         }
         for (k, c) in self.central.iter().enumerate() {
             nu[self.base_dim + k] = *c;
         }
+        nu
+    }
+
+    /// `exp(ξ) · μ = Ad*_{exp(−ξ)} μ + ψ(exp ξ)` for `ξ` in the base algebra (length `dim`), or in
+    /// the extension (its central part acts trivially).
+    pub fn act(&self, xi: &[f64], mu: &[f64]) -> Vec<f64> {
+        let nu = self.lift(mu);
         let e = (-self.ad_of(xi)).exp();
         let out = e.transpose() * nu;
         (0..self.base_dim).map(|k| out[k]).collect()
@@ -95,14 +100,7 @@ impl AffineCoadjoint {
     /// The infinitesimal generator of the action along the basis element `e_i` at `μ`:
     /// `d/dt exp(t e_i) · μ` at `t = 0`, that is `−ad_{e_i}ᵀ (μ, c)` on the base.
     pub fn generator(&self, i: usize, mu: &[f64]) -> Vec<f64> {
-        let m = self.ad.len();
-        let mut nu = DMatrix::zeros(m, 1);
-        for (k, x) in mu.iter().take(self.base_dim).enumerate() {
-            nu[k] = *x;
-        }
-        for (k, c) in self.central.iter().enumerate() {
-            nu[self.base_dim + k] = *c;
-        }
+        let nu = self.lift(mu);
         let g = -(self.ad[i].transpose() * nu);
         (0..self.base_dim).map(|k| g[k]).collect()
     }

@@ -82,41 +82,35 @@ impl Algebra {
         e.rref()
     }
 
-    /// The lower central series `g = g¹ ⊇ g² = [g, g¹] ⊇ …`, up to and including the first term
-    /// equal to its successor (the series stabilises there).
-    pub fn lower_central_series(&self) -> Vec<Vec<SparseVec>> {
-        let g = self.full_subspace();
-        let mut series = vec![g.clone()];
+    /// The series `s₀ = g, s_{k+1} = next(s_k)` up to the first term equal to its successor (or
+    /// zero).
+    fn series(&self, next: impl Fn(&[SparseVec]) -> Vec<SparseVec>) -> Vec<Vec<SparseVec>> {
+        let mut series = vec![self.full_subspace()];
         loop {
             let last = series.last().expect("non-empty");
-            let next = self.bracket_of_subspaces(&g, last);
-            if next.len() == last.len() {
+            let n = next(last);
+            if n.len() == last.len() {
                 return series;
             }
-            let done = next.is_empty();
-            series.push(next);
+            let done = n.is_empty();
+            series.push(n);
             if done {
                 return series;
             }
         }
     }
 
+    /// The lower central series `g = g¹ ⊇ g² = [g, g¹] ⊇ …`, up to and including the first term
+    /// equal to its successor (the series stabilises there).
+    pub fn lower_central_series(&self) -> Vec<Vec<SparseVec>> {
+        let g = self.full_subspace();
+        self.series(|last| self.bracket_of_subspaces(&g, last))
+    }
+
     /// The derived series `g = g⁽⁰⁾ ⊇ g⁽¹⁾ = [g⁽⁰⁾, g⁽⁰⁾] ⊇ …`, up to the first term equal to its
     /// successor.
     pub fn derived_series(&self) -> Vec<Vec<SparseVec>> {
-        let mut series = vec![self.full_subspace()];
-        loop {
-            let last = series.last().expect("non-empty");
-            let next = self.bracket_of_subspaces(last, last);
-            if next.len() == last.len() {
-                return series;
-            }
-            let done = next.is_empty();
-            series.push(next);
-            if done {
-                return series;
-            }
-        }
+        self.series(|last| self.bracket_of_subspaces(last, last))
     }
 
     /// True when every bracket vanishes.
