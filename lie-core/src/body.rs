@@ -561,8 +561,8 @@ pub fn panel_solution(p: &[[f64; 2]], rho: f64) -> PanelSolution {
             s[(i, j)] = g;
         }
     }
-    let lu = a.clone().lu();
-    // Right-hand sides: Σ_j S_ij (∂φ/∂n)_j.
+    // Right-hand sides: Σ_j S_ij (∂φ/∂n)_j. The second-kind system is well conditioned: GMRES
+    // converges in a few dozen iterations, O(N²) each.
     let dn: [Vec<f64>; 3] = [
         (0..n)
             .map(|j| mid[j][0] * nor[j][1] - mid[j][1] * nor[j][0])
@@ -574,7 +574,7 @@ pub fn panel_solution(p: &[[f64; 2]], rho: f64) -> PanelSolution {
         .iter()
         .map(|q| {
             let rhs = &s * DVector::from_column_slice(q);
-            lu.solve(&rhs).unwrap_or_else(|| DVector::zeros(n))
+            gmres(&a, &rhs, 1e-13, 600)
         })
         .collect();
     let added: Mass = std::array::from_fn(|k| {
@@ -594,7 +594,7 @@ pub fn panel_solution(p: &[[f64; 2]], rho: f64) -> PanelSolution {
     }
     let mut rhs = DVector::<f64>::zeros(n + 1);
     rhs[n] = 1.0;
-    let sigma = e.lu().solve(&rhs).unwrap_or_else(|| DVector::zeros(n + 1));
+    let sigma = gmres(&e, &rhs, 1e-13, 2000);
     let mut c = [0.0, 0.0];
     for j in 0..n {
         c[0] += sigma[j] * len[j] * mid[j][0];
@@ -630,6 +630,73 @@ pub fn rotate_mass(m: &Mass, alpha: f64) -> Mass {
                 .sum()
         })
     })
+}
+
+/// Solves `a x = b` by restarted GMRES (restart 80) to a relative residual `tol`, falling back to
+/// a dense LU when it has not converged after `max_iter` iterations.
+fn gmres(a: &DMatrix<f64>, b: &DVector<f64>, tol: f64, max_iter: usize) -> DVector<f64> {
+    let n = b.len();
+    let bnorm = b.norm();
+    if bnorm == 0.0 {
+        return DVector::zeros(n);
+    }
+    let restart = 80.min(n);
+    let mut x = DVector::<f64>::zeros(n);
+    let mut iters = 0;
+    while iters < max_iter {
+        let r = b - a * &x;
+        let beta = r.norm();
+        if beta <= tol * bnorm {
+            return x;
+        }
+        let mut v: Vec<DVector<f64>> = vec![r / beta];
+        let mut h = DMatrix::<f64>::zeros(restart + 1, restart);
+        let (mut cs, mut sn) = (vec![0.0; restart], vec![0.0; restart]);
+        let mut g = vec![0.0; restart + 1];
+        g[0] = beta;
+        let mut k_used = 0;
+        for k in 0..restart {
+            iters += 1;
+            let mut w = a * &v[k];
+            for (i, vi) in v.iter().enumerate() {
+                let hik = w.dot(vi);
+                h[(i, k)] = hik;
+                w.axpy(-hik, vi, 1.0);
+            }
+            let hn = w.norm();
+            h[(k + 1, k)] = hn;
+            for i in 0..k {
+                let t = cs[i] * h[(i, k)] + sn[i] * h[(i + 1, k)];
+                h[(i + 1, k)] = -sn[i] * h[(i, k)] + cs[i] * h[(i + 1, k)];
+                h[(i, k)] = t;
+            }
+            let d = h[(k, k)].hypot(h[(k + 1, k)]);
+            cs[k] = h[(k, k)] / d;
+            sn[k] = h[(k + 1, k)] / d;
+            h[(k, k)] = d;
+            h[(k + 1, k)] = 0.0;
+            g[k + 1] = -sn[k] * g[k];
+            g[k] *= cs[k];
+            k_used = k + 1;
+            if g[k + 1].abs() <= tol * bnorm || hn == 0.0 {
+                break;
+            }
+            v.push(w / hn);
+        }
+        // Back substitution for the k_used × k_used triangular system.
+        let mut y = vec![0.0; k_used];
+        for i in (0..k_used).rev() {
+            let s: f64 = (i + 1..k_used).map(|j| h[(i, j)] * y[j]).sum();
+            y[i] = (g[i] - s) / h[(i, i)];
+        }
+        for (i, yi) in y.iter().enumerate() {
+            x.axpy(*yi, &v[i], 1.0);
+        }
+        if g[k_used].abs() <= tol * bnorm {
+            return x;
+        }
+    }
+    a.clone().lu().solve(b).unwrap_or(x)
 }
 
 fn body_mass_about(
