@@ -3,7 +3,7 @@
 
 use proc_macro2::Span;
 
-/// Renders one diagnostic for a span of `source` (a file read with [`crate::parse_file`]).
+/// Renders one diagnostic for a span of `source` (the text given to [`crate::load`]).
 pub fn render(file: &str, source: &str, span: Span, message: &str) -> String {
     let start = span.start();
     let end = span.end();
