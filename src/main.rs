@@ -722,10 +722,14 @@ fn render_body(
         ("M = M_body + M_fluid", &total),
     ] {
         out.push_str(&format!("{title} in (Ω, Vx, Vy):\n"));
+        // Values below the printed precision print as 0 (not -0.000000000); JSON keeps them.
+        let t = |x: f64| if x.abs() < 5e-10 { 0.0 } else { x };
         for r in a {
             out.push_str(&format!(
                 "  [{:>14.9} {:>14.9} {:>14.9}]\n",
-                r[0], r[1], r[2]
+                t(r[0]),
+                t(r[1]),
+                t(r[2])
             ));
         }
     }
