@@ -122,3 +122,31 @@ fn printed_algebras_parse_back_to_the_same_algebra() {
         }
     }
 }
+
+#[test]
+fn json_and_sympy_expressions_parse_back_to_the_same_polynomials() {
+    for spec in SPECS {
+        let model = load(spec);
+        for s in systems(&model) {
+            let eq = s.equations();
+            let names = s.tensor.coordinates().symbols().names().to_vec();
+            let json: serde_json::Value =
+                serde_json::from_str(&eq.render(&s.name, Format::Json)).unwrap();
+            for (i, coord) in s.tensor.coordinates().dual.iter().enumerate() {
+                let text = json["equations"][coord].as_str().unwrap();
+                let back = lie_spec::parse_polynomial(text, &names)
+                    .unwrap_or_else(|e| panic!("{spec}/{}: `{text}`: {e:?}", s.name));
+                assert_eq!(back, eq.rhs(i), "{spec}/{}: {text}", s.name);
+                let mag = json["magnetic"][coord].as_str().unwrap();
+                assert_eq!(&lie_spec::parse_polynomial(mag, &names).unwrap(), eq.magnetic_part(i));
+            }
+            let c = s.tensor.casimirs(3).unwrap();
+            let out = render_casimirs(&s.name, s.tensor.coordinates(), 3, &c, Format::Json);
+            let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+            for (k, text) in v["casimirs"].as_array().unwrap().iter().enumerate() {
+                let back = lie_spec::parse_polynomial(text.as_str().unwrap(), &names).unwrap();
+                assert_eq!(back, c[k], "{spec}/{}", s.name);
+            }
+        }
+    }
+}

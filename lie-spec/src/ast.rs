@@ -454,6 +454,20 @@ fn parse_atom(input: ParseStream) -> syn::Result<Expr> {
     Ok(Expr::Num(n, s))
 }
 
+/// A whole polynomial expression (the grammar of a `hamiltonian` right-hand side).
+#[derive(Clone, Debug)]
+pub struct PolyExpr(pub Expr);
+
+impl Parse for PolyExpr {
+    fn parse(input: ParseStream) -> syn::Result<PolyExpr> {
+        let e = parse_expr(input)?;
+        if !input.is_empty() {
+            return Err(input.error("expected the end of the expression"));
+        }
+        Ok(PolyExpr(e))
+    }
+}
+
 impl Parse for Item {
     fn parse(input: ParseStream) -> syn::Result<Item> {
         let attrs = syn::Attribute::parse_outer(input)?;

@@ -32,7 +32,8 @@ mod resolve;
 
 pub use print::print_algebra;
 pub use resolve::{
-    implicit_system, resolve, AlgebraModel, ExtensionModel, Model, SpecError, SystemModel,
+    implicit_system, parse_polynomial, resolve, AlgebraModel, ExtensionModel, Model, SpecError,
+    SystemModel,
 };
 
 /// The largest spec text accepted, in bytes.

@@ -814,3 +814,26 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
         Err(errs)
     }
 }
+
+/// Parses a polynomial in the named variables (variable `i` is `names[i]`), in the grammar of a
+/// Hamiltonian: `+ - * /` by numbers, `^` or `**` for powers, rationals as `p/q`. This reads back
+/// the expressions the SymPy and JSON renderers print.
+pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, Vec<SpecError>> {
+    let text = text.replace("**", "^");
+    let e: crate::ast::PolyExpr = syn::parse_str(&text).map_err(|e| {
+        vec![SpecError {
+            span: e.span(),
+            message: e.to_string(),
+        }]
+    })?;
+    let vars: BTreeMap<String, usize> = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| (n.clone(), i))
+        .collect();
+    let mut errs = Vec::new();
+    match poly_of(&e.0, &vars, &names.join(", "), &mut errs) {
+        Some(p) if errs.is_empty() => Ok(p),
+        _ => Err(errs),
+    }
+}
