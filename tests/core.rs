@@ -414,3 +414,34 @@ fn echelon_coordinates_round_trip() {
     assert_eq!(e.coordinates(&w).unwrap(), vec![(0, q(4)), (1, q(-3))]);
     assert!(e.coordinates(&[(3, q(1))]).is_none());
 }
+
+#[test]
+fn semidirect_products_with_a_representation() {
+    // so(3) ⋉ ℝ³ with the defining representation is se(3).
+    let so3 = families::so3();
+    let hat = |k: usize| {
+        let mut e = vec![q(0); 3];
+        e[k] = q(1);
+        so3.ad(&e).unwrap()
+    };
+    // For so(3) in the hat basis the adjoint and the defining representations coincide.
+    let rep: Vec<Matrix> = (0..3).map(hat).collect();
+    let g = so3.semidirect_product(&rep, ["t1", "t2", "t3"]).unwrap();
+    assert_eq!(g, families::se3());
+    // Matrices that are not a representation are refused with the pair.
+    let bad = vec![
+        Matrix::identity(3),
+        Matrix::identity(3),
+        Matrix::identity(3),
+    ];
+    let err = so3
+        .semidirect_product(&bad, ["t1", "t2", "t3"])
+        .unwrap_err();
+    assert_eq!(
+        err.errors()[0],
+        AlgebraError::NotClosed {
+            a: "e1".into(),
+            b: "e2".into()
+        }
+    );
+}

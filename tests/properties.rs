@@ -1,5 +1,5 @@
-//! Property tests over algebras built as they can be built correctly (direct sums, central
-//! extensions by cocycles, rational changes of basis of known algebras), and a fuzz of the spec
+//! Property tests over algebras built as they can be built correctly (direct sums, semidirect
+//! products, central extensions by cocycles, rational changes of basis of known algebras), and a fuzz of the spec
 //! parser with arbitrary text and token soup.
 
 use lie::field::CompiledField;
@@ -27,8 +27,8 @@ fn rename(a: &Algebra, tag: &str) -> Algebra {
         .unwrap()
 }
 
-/// A construction: a base, optionally summed with another, optionally extended by a random
-/// cocycle, optionally changed to a random basis.
+/// A construction: a base, optionally summed with another or crossed with its adjoint module,
+/// optionally extended by a random cocycle, optionally changed to a random basis.
 fn construct(
     k1: usize,
     k2: Option<usize>,

@@ -138,7 +138,10 @@ fn json_and_sympy_expressions_parse_back_to_the_same_polynomials() {
                     .unwrap_or_else(|e| panic!("{spec}/{}: `{text}`: {e:?}", s.name));
                 assert_eq!(back, eq.rhs(i), "{spec}/{}: {text}", s.name);
                 let mag = json["magnetic"][coord].as_str().unwrap();
-                assert_eq!(&lie_spec::parse_polynomial(mag, &names).unwrap(), eq.magnetic_part(i));
+                assert_eq!(
+                    &lie_spec::parse_polynomial(mag, &names).unwrap(),
+                    eq.magnetic_part(i)
+                );
             }
             let c = s.tensor.casimirs(3).unwrap();
             let out = render_casimirs(&s.name, s.tensor.coordinates(), 3, &c, Format::Json);

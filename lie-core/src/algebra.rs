@@ -95,6 +95,13 @@ pub enum AlgebraError {
         /// The dependent element.
         name: String,
     },
+    /// Matrices given as a representation fail `ρ([a, b]) = [ρ(a), ρ(b)]`.
+    NotARepresentation {
+        /// First element.
+        a: String,
+        /// Second element.
+        b: String,
+    },
     /// The commutator of two basis matrices leaves their span.
     NotClosed {
         /// First element.
@@ -161,6 +168,10 @@ impl fmt::Display for AlgebraError {
             AlgebraError::LinearlyDependent { name } => write!(
                 f,
                 "the matrix of `{name}` is a linear combination of the matrices before it; a basis must be linearly independent"
+            ),
+            AlgebraError::NotARepresentation { a, b } => write!(
+                f,
+                "the matrices are not a representation: ρ([{a}, {b}]) differs from [ρ({a}), ρ({b})]"
             ),
             AlgebraError::NotClosed { a, b } => write!(
                 f,

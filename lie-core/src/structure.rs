@@ -159,6 +159,78 @@ impl Algebra {
         Ok(Algebra::from_brackets_unchecked(names, brackets))
     }
 
+    /// The semidirect product `g ⋉_ρ V` with a representation `ρ(e_i) = rep[i]` on `V` (basis
+    /// `names`): `[x, y]` as in g, `[x, v] = ρ(x) v`, `[v, w] = 0`. The matrices must have the
+    /// size of `names` and form a representation, `ρ([e_i, e_j]) = [ρ(e_i), ρ(e_j)]`; the error
+    /// names the first pair where they do not.
+    pub fn semidirect_product<S: Into<String>>(
+        &self,
+        rep: &[Matrix],
+        names: impl IntoIterator<Item = S>,
+    ) -> Result<Algebra, AlgebraErrors> {
+        let module: Vec<String> = names.into_iter().map(Into::into).collect();
+        let (n, m) = (self.dim(), module.len());
+        if rep.len() != n || rep.iter().any(|r| r.nrows() != m || r.ncols() != m) {
+            return Err(AlgebraError::Shape {
+                what: "the representation matrices".to_string(),
+                expected: m,
+                found: rep.first().map_or(0, Matrix::nrows),
+            }
+            .into());
+        }
+        for i in 0..n {
+            for j in i + 1..n {
+                let mut lhs = Matrix::zeros(m, m);
+                for (k, c) in self.bracket_basis(i, j) {
+                    for r in 0..m {
+                        for q in 0..m {
+                            let mut v = lhs.get(r, q).clone();
+                            v.add_mul(c, rep[*k].get(r, q));
+                            lhs.set(r, q, v);
+                        }
+                    }
+                }
+                let ab = rep[i].mul(&rep[j]).expect("square");
+                let ba = rep[j].mul(&rep[i]).expect("square");
+                let comm: Vec<Rational> = ab
+                    .as_slice()
+                    .iter()
+                    .zip(ba.as_slice())
+                    .map(|(x, y)| x - y)
+                    .collect();
+                if lhs.as_slice() != comm.as_slice() {
+                    return Err(AlgebraError::NotARepresentation {
+                        a: self.names()[i].clone(),
+                        b: self.names()[j].clone(),
+                    }
+                    .into());
+                }
+            }
+        }
+        let names: Vec<String> = self.names().iter().cloned().chain(module).collect();
+        let errs = check_names(&names);
+        if !errs.is_empty() {
+            return Err(AlgebraErrors(errs));
+        }
+        let mut brackets: Vec<(usize, usize, SparseVec)> = self
+            .nonzero_brackets()
+            .map(|(i, j, v)| (i, j, v.to_vec()))
+            .collect();
+        for (i, r) in rep.iter().enumerate() {
+            for q in 0..m {
+                // [e_i, v_q] = Σ_r ρ(e_i)_{rq} v_r
+                let v: SparseVec = (0..m)
+                    .filter(|r2| !r.get(*r2, q).is_zero())
+                    .map(|r2| (n + r2, r.get(r2, q).clone()))
+                    .collect();
+                if !v.is_empty() {
+                    brackets.push((i, n + q, v));
+                }
+            }
+        }
+        Algebra::from_brackets(names, brackets)
+    }
+
     /// The abelian algebra with the given basis names.
     pub fn abelian<S: Into<String>>(
         names: impl IntoIterator<Item = S>,
