@@ -439,7 +439,7 @@ fn semidirect_products_with_a_representation() {
         .unwrap_err();
     assert_eq!(
         err.errors()[0],
-        AlgebraError::NotClosed {
+        AlgebraError::NotARepresentation {
             a: "e1".into(),
             b: "e2".into()
         }
