@@ -40,7 +40,13 @@ pub use resolve::{
 pub const MAX_SPEC_BYTES: usize = 1 << 20;
 
 /// Parses spec text into its syntax tree.
+///
+/// Outside a procedural macro, spans carry line and column through a per-thread source map that
+/// would otherwise keep every text ever parsed (and overflow its 32-bit positions after about
+/// 4 GiB). Each call therefore clears it first: spans from an earlier call on the same thread are
+/// no longer valid, so render an error's diagnostic before parsing the next text.
 pub fn parse(text: &str) -> syn::Result<ast::Spec> {
+    proc_macro2::extra::invalidate_current_thread_spans();
     if text.len() > MAX_SPEC_BYTES {
         return Err(syn::Error::new(
             proc_macro2::Span::call_site(),

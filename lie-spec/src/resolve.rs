@@ -818,7 +818,9 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
 /// Parses a polynomial in the named variables (variable `i` is `names[i]`), in the grammar of a
 /// Hamiltonian: `+ - * /` by numbers, `^` or `**` for powers, rationals as `p/q`. This reads back
 /// the expressions the SymPy and JSON renderers print.
+/// Like [`crate::parse`], it clears the thread's span source map first.
 pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, Vec<SpecError>> {
+    proc_macro2::extra::invalidate_current_thread_spans();
     let text = text.replace("**", "^");
     let e: crate::ast::PolyExpr = syn::parse_str(&text).map_err(|e| {
         vec![SpecError {
