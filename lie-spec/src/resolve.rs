@@ -362,6 +362,10 @@ fn resolve_algebra(
     }
 }
 
+fn basis_names_of(a: &AlgebraModel) -> &[String] {
+    a.algebra.names()
+}
+
 fn resolve_extend(
     item: &Item,
     d: &ExtendDecl,
@@ -404,7 +408,25 @@ fn resolve_extend(
             ));
         }
     }
+    for c in &central.names {
+        if base.dual.iter().any(|x| c == x) {
+            errs.push(SpecError::new(
+                c.span(),
+                format!("`{c}` is a dual coordinate of `{base_name}`; the gradient components are named after the basis, so give the central element another name"),
+            ));
+        }
+    }
     let cdual = dual_names(&cnames, d.dual.as_ref(), errs);
+    if let Some(dl) = &d.dual {
+        for n in &dl.names {
+            if basis_names_of(base).iter().any(|b| n == b) || base.dual.iter().any(|x| n == x) {
+                errs.push(SpecError::new(
+                    n.span(),
+                    format!("`{n}` is already a basis element or a dual coordinate of `{base_name}`; the dual of a central element needs a new name"),
+                ));
+            }
+        }
+    }
     let basis = base.algebra.names().to_vec();
     // Cocycle values: a number (one central element) or a combination of central names.
     let m = cnames.len();
@@ -778,6 +800,7 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
     let mut errs = Vec::new();
     let mut model = Model::default();
     let mut names: Vec<&Ident> = Vec::new();
+    let mut failed: Vec<String> = Vec::new();
     for item in &spec.items {
         if names.iter().any(|n| **n == item.name) {
             errs.push(SpecError::new(
@@ -790,6 +813,17 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
             continue;
         }
         names.push(&item.name);
+        // An item built on one that failed is not checked again: its error would only repeat.
+        let on_failed = match &item.kind {
+            ItemKind::Extend(d) => failed.contains(&d.base.to_string()),
+            ItemKind::System(d) => failed.contains(&d.on.to_string()),
+            ItemKind::Algebra(_) => false,
+        };
+        if on_failed {
+            failed.push(item.name.to_string());
+            continue;
+        }
+        let before = errs.len();
         match &item.kind {
             ItemKind::Algebra(d) => {
                 if let Some(a) = resolve_algebra(item, d, &mut errs) {
@@ -806,6 +840,9 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
                     model.systems.push(s);
                 }
             }
+        }
+        if errs.len() > before {
+            failed.push(item.name.to_string());
         }
     }
     if errs.is_empty() {
