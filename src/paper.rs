@@ -8,7 +8,8 @@
 //! corrected form the toolkit derives.
 
 use lie_core::groups::{
-    algebra_cocycle_of, group_cocycle_defect, j, omega, oscillator_cocycle, rotate, Se2Element,
+    algebra_cocycle_of, circulation_psi, group_cocycle_defect, j, omega, oscillator_cocycle,
+    rotate, Se2Element,
 };
 use lie_core::{
     check_cocycle, coboundary_potential, families, AffineCoadjoint, Algebra, Equations,
@@ -245,30 +246,39 @@ fn lpbracket(st: &Setup) -> Option<String> {
     None
 }
 
-fn liepoisson(st: &Setup) -> Option<String> {
-    let (px, py) = (var(1), var(2));
-    let z = Polynomial::zero();
-    let printed = [
-        [z.clone(), -&py, px.clone()],
-        [py.clone(), z.clone(), z.clone()],
-        [-&px, z.clone(), z.clone()],
-    ];
-    let derived = st.lp.matrix();
-    let s = st.lp.coordinates().symbols();
+/// The entries where a printed matrix of polynomials differs from the derived one.
+fn matrix_diffs(
+    printed: &[Vec<Polynomial>],
+    derived: &[Vec<Polynomial>],
+    s: &Symbols,
+) -> Vec<String> {
     let mut diffs = Vec::new();
-    for i in 0..3 {
-        for k in 0..3 {
-            if printed[i][k] != derived[i][k] {
+    for (i, (pr, dr)) in printed.iter().zip(derived).enumerate() {
+        for (k, (p, d)) in pr.iter().zip(dr).enumerate() {
+            if p != d {
                 diffs.push(format!(
-                    "Λ[{}][{}]: printed {}, derived {}",
-                    i + 1,
-                    k + 1,
-                    show(&printed[i][k], &s),
-                    show(&derived[i][k], &s)
+                    "entry ({}, {}) printed {}, derived {} (residual {})",
+                    s.name(i),
+                    s.name(k),
+                    show(p, s),
+                    show(d, s),
+                    show(&(p - d), s)
                 ));
             }
         }
     }
+    diffs
+}
+
+fn liepoisson(st: &Setup) -> Option<String> {
+    let (px, py) = (var(1), var(2));
+    let z = Polynomial::zero();
+    let printed = vec![
+        vec![z.clone(), -&py, px.clone()],
+        vec![py.clone(), z.clone(), z.clone()],
+        vec![-&px, z.clone(), z.clone()],
+    ];
+    let diffs = matrix_diffs(&printed, &st.lp.matrix(), &st.lp.coordinates().symbols());
     (!diffs.is_empty()).then(|| diffs.join("; "))
 }
 
@@ -374,17 +384,6 @@ fn psi_printed(gamma: f64, g: &Se2Element) -> [f64; 3] {
     ]
 }
 
-/// The ψ the toolkit derives: (−Γ/2 ‖x₀‖², Γ J x₀).
-fn psi_corrected(gamma: f64, g: &Se2Element) -> [f64; 3] {
-    let x = g.x;
-    let jx = j(x);
-    [
-        -gamma / 2.0 * (x[0] * x[0] + x[1] * x[1]),
-        gamma * jx[0],
-        gamma * jx[1],
-    ]
-}
-
 fn max_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
         .zip(b)
@@ -407,7 +406,7 @@ fn psiexpr(rng: &mut Lcg, st: &Setup) -> Option<String> {
         let g = Se2Element::exp(xi);
         let derived = aff.psi(&xi);
         let printed = psi_printed(gamma, &g);
-        corrected_ok &= max_diff(&derived, &psi_corrected(gamma, &g)) < 1e-9;
+        corrected_ok &= max_diff(&derived, &circulation_psi(gamma, &g)) < 1e-9;
         if first.is_none() && max_diff(&derived, &printed) > 1e-9 {
             let res: Vec<f64> = printed.iter().zip(&derived).map(|(p, d)| p - d).collect();
             first = Some(format!(
@@ -447,7 +446,7 @@ fn affactioncirc(rng: &mut Lcg, st: &Setup) -> Option<String> {
         let g = Se2Element::exp(xi);
         let derived = aff.act(&xi, &mu);
         let printed = printed_action(&g, mu, psi_printed(gamma, &g));
-        let corrected = printed_action(&g, mu, psi_corrected(gamma, &g));
+        let corrected = printed_action(&g, mu, circulation_psi(gamma, &g));
         corrected_ok &= max_diff(&derived, &corrected) < 1e-9;
         if first.is_none() && max_diff(&derived, &printed) > 1e-9 {
             first = Some(format!(
@@ -585,29 +584,13 @@ fn oscbracket(st: &Setup) -> Option<String> {
 fn poissosc(st: &Setup) -> Option<String> {
     let (px, py, p) = (var(1), var(2), var(3));
     let z = Polynomial::zero();
-    let printed = [
-        [z.clone(), -&py, px.clone(), z.clone()],
-        [py.clone(), z.clone(), -&p, z.clone()],
-        [-&px, p.clone(), z.clone(), z.clone()],
-        [z.clone(), z.clone(), z.clone(), z.clone()],
+    let printed = vec![
+        vec![z.clone(), -&py, px.clone(), z.clone()],
+        vec![py.clone(), z.clone(), -&p, z.clone()],
+        vec![-&px, p.clone(), z.clone(), z.clone()],
+        vec![z.clone(), z.clone(), z.clone(), z.clone()],
     ];
-    let derived = st.osc.matrix();
-    let s = st.osc.coordinates().symbols();
-    let mut diffs = Vec::new();
-    for i in 0..4 {
-        for k in 0..4 {
-            if printed[i][k] != derived[i][k] {
-                diffs.push(format!(
-                    "entry ({}, {}) printed {}, derived {} (residual {})",
-                    s.name(i),
-                    s.name(k),
-                    show(&printed[i][k], &s),
-                    show(&derived[i][k], &s),
-                    show(&(&printed[i][k] - &derived[i][k]), &s)
-                ));
-            }
-        }
-    }
+    let diffs = matrix_diffs(&printed, &st.osc.matrix(), &st.osc.coordinates().symbols());
     (!diffs.is_empty()).then(|| {
         format!(
             "with C = 2 V1·J V2 (algcocycle) the Lie–Poisson tensor of osc* has {}; corrected matrix: [[0, −Py, Px, 0], [Py, 0, −2p, 0], [−Px, 2p, 0, 0], [0, 0, 0, 0]]",
