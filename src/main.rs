@@ -1058,11 +1058,24 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match run(cli) {
         Ok(out) => {
-            print!("{out}");
-            ExitCode::SUCCESS
+            use std::io::Write;
+            let mut stdout = std::io::stdout().lock();
+            match stdout
+                .write_all(out.as_bytes())
+                .and_then(|()| stdout.flush())
+            {
+                Ok(()) => ExitCode::SUCCESS,
+                // The reader stopped early (`lie derive … | head`): nothing more to say.
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("error: could not write the output: {e}");
+                    ExitCode::from(2)
+                }
+            }
         }
         Err(f) => {
-            eprint!("{}", f.message);
+            use std::io::Write;
+            let _ = std::io::stderr().write_all(f.message.as_bytes());
             ExitCode::from(f.code)
         }
     }

@@ -1,9 +1,14 @@
 //! A mutation fuzzer for the spec parser and everything `lie check` and `lie derive` run on what it
 //! accepts. Inputs are the spec files of `examples/specs/` mutated at random (tokens and characters
-//! inserted, deleted, replaced, duplicated), up to 4 KiB. No input may panic. A panicking input is
-//! written to `tests/fuzz/crashes/` and every file there is replayed as a regression test.
+//! inserted, deleted, replaced, duplicated), up to 64 KiB, now and then with a long run of one token (deep
+//! nesting, long sums, long numbers). No input may panic or take longer than 20 seconds. Such an
+//! input is written to `tests/fuzz/crashes/` and every file there is replayed as a regression test.
+//! The run reports the slowest input and the peak memory of the process. A stack overflow aborts
+//! the run before the input can be saved; the run is deterministic for its seed, so run it again
+//! with `LIE_FUZZ_TRACE=FILE` to keep each input in FILE before it runs.
 //!
-//! `cargo test --test fuzz` fuzzes for 10 seconds; `LIE_FUZZ_SECONDS=N` sets the budget.
+//! `cargo test --test fuzz` fuzzes for 10 seconds; `LIE_FUZZ_SECONDS=N` sets the budget and
+//! `LIE_FUZZ_SEED=N` the seed.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::{Duration, Instant};
@@ -81,11 +86,14 @@ fn seeds() -> Vec<String> {
     v
 }
 
+/// The longest input the fuzzer makes.
+const MAX_INPUT: usize = 64 * 1024;
+
 fn mutate(rng: &mut Rng, text: &str) -> String {
     let mut s: Vec<char> = text.chars().collect();
     for _ in 0..1 + rng.below(6) {
         let at = rng.below(s.len() + 1);
-        match rng.below(6) {
+        match rng.below(7) {
             0 if !s.is_empty() => {
                 let end = (at + 1 + rng.below(12)).min(s.len());
                 s.drain(at.min(s.len())..end);
@@ -107,9 +115,28 @@ fn mutate(rng: &mut Rng, text: &str) -> String {
                 at,
                 char::from_u32(rng.next() as u32 % 0x3000).unwrap_or('?'),
             ),
+            // A long run of one token or character: deep nesting, long sums and products, runs
+            // of signs, long numbers. Rare, as such inputs are slow to run.
+            5 if rng.below(64) == 0 => {
+                let runs = [
+                    "(",
+                    "[",
+                    "{",
+                    "-",
+                    "+",
+                    "9",
+                    "mu_a+",
+                    "x*",
+                    "(Pi+1)^64*",
+                    ")",
+                ];
+                let unit = runs[rng.below(runs.len())];
+                let n = 1 + rng.below(MAX_INPUT / unit.len());
+                s.splice(at..at, unit.repeat(n).chars());
+            }
             _ => {}
         }
-        s.truncate(4096);
+        s.truncate(MAX_INPUT);
     }
     s.into_iter().collect()
 }
@@ -140,29 +167,80 @@ fn exercise(text: &str) {
     }
 }
 
-fn fuzz_for(budget: Duration, seed: u64) -> usize {
+/// What a fuzzing run saw: how many inputs, and the slowest one.
+struct Run {
+    inputs: usize,
+    slowest: Duration,
+    slowest_len: usize,
+    slowest_path: String,
+}
+
+/// No single input may take longer than this (a hang, or work without bound). The limit is far
+/// above what any input needs, to leave room for a debug build on a slow machine.
+const SLOW: Duration = Duration::from_secs(20);
+
+fn save(kind: &str, seed: u64, runs: usize, input: &str) -> String {
+    let name = format!(
+        "{}/tests/fuzz/crashes/{kind}-{seed}-{runs}.lie",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    std::fs::write(&name, input).unwrap();
+    name
+}
+
+fn fuzz_for(budget: Duration, seed: u64) -> Run {
     let seeds = seeds();
     let mut rng = Rng(seed | 1);
     let start = Instant::now();
     let mut runs = 0;
+    let mut slowest = Duration::ZERO;
+    let mut slowest_len = 0;
+    let mut slowest_input = String::new();
+    let trace = std::env::var_os("LIE_FUZZ_TRACE");
     while start.elapsed() < budget {
         let base = &seeds[rng.below(seeds.len())];
         let mut input = mutate(&mut rng, base);
         if rng.below(4) == 0 {
             input = mutate(&mut rng, &input);
         }
+        if let Some(path) = &trace {
+            // A stack overflow aborts the process, past any `catch_unwind`: with
+            // `LIE_FUZZ_TRACE=FILE`, the input about to run is always in FILE.
+            std::fs::write(path, &input).unwrap();
+        }
+        let began = Instant::now();
         let outcome = catch_unwind(AssertUnwindSafe(|| exercise(&input)));
+        let took = began.elapsed();
         if outcome.is_err() {
-            let name = format!(
-                "{}/tests/fuzz/crashes/crash-{seed}-{runs}.lie",
-                env!("CARGO_MANIFEST_DIR")
-            );
-            std::fs::write(&name, &input).unwrap();
+            let name = save("crash", seed, runs, &input);
             panic!("input panicked; saved as {name}");
+        }
+        if took > SLOW {
+            let name = save("slow", seed, runs, &input);
+            panic!("input took {took:?} (limit {SLOW:?}); saved as {name}");
+        }
+        if took > slowest {
+            slowest = took;
+            slowest_len = input.len();
+            slowest_input = input;
         }
         runs += 1;
     }
-    runs
+    let keep = std::env::temp_dir().join(format!("lie-fuzz-slowest-{seed}.lie"));
+    let _ = std::fs::write(&keep, slowest_input);
+    Run {
+        inputs: runs,
+        slowest,
+        slowest_len,
+        slowest_path: keep.display().to_string(),
+    }
+}
+
+/// The peak resident memory of this process in KiB, where the system reports it.
+fn peak_memory_kib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
 }
 
 #[test]
@@ -175,9 +253,13 @@ fn fuzz_the_parser_and_the_command_path() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(0x5eed);
-    let runs = fuzz_for(Duration::from_secs(secs), seed);
-    eprintln!("fuzz: {runs} inputs in {secs} s, no panic");
-    assert!(runs > 0);
+    let run = fuzz_for(Duration::from_secs(secs), seed);
+    let memory = peak_memory_kib().map_or("unknown".to_string(), |k| format!("{} MiB", k / 1024));
+    eprintln!(
+        "fuzz: seed {seed}, {} inputs in {secs} s, no panic; slowest input {:?} ({} bytes, kept in {}); peak memory {memory}",
+        run.inputs, run.slowest, run.slowest_len, run.slowest_path
+    );
+    assert!(run.inputs > 0);
 }
 
 #[test]

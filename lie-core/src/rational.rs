@@ -170,6 +170,15 @@ impl Rational {
         matches!(self.0, Repr::Small(..))
     }
 
+    /// The number of 64-bit words a big value's numerator and denominator take together; 0 for a
+    /// value held in machine words. A measure of what arithmetic on it costs.
+    pub fn words(&self) -> u64 {
+        match &self.0 {
+            Repr::Small(..) => 0,
+            Repr::Big(r) => r.numer().bits().div_ceil(64) + r.denom().bits().div_ceil(64),
+        }
+    }
+
     /// The absolute value.
     pub fn abs(&self) -> Rational {
         if self.is_negative() {

@@ -144,7 +144,8 @@ pub enum HamiltonianDecl {
     Polynomial(Expr),
 }
 
-/// A polynomial expression.
+/// A polynomial expression. Sums and products are flat lists, so a long expression is a wide tree,
+/// not a deep one; depth comes only from parentheses, which are limited to [`MAX_NESTING`] levels.
 #[derive(Clone, Debug)]
 pub enum Expr {
     /// A rational number.
@@ -153,26 +154,39 @@ pub enum Expr {
     Var(Ident),
     /// `-e`
     Neg(Box<Expr>),
-    /// `a + b`
-    Add(Box<Expr>, Box<Expr>),
-    /// `a - b`
-    Sub(Box<Expr>, Box<Expr>),
-    /// `a * b`
-    Mul(Box<Expr>, Box<Expr>),
-    /// `a / b`, where `b` must be a non-zero constant.
-    Div(Box<Expr>, Box<Expr>, Span),
+    /// `t0 ± t1 ± …`: the first term, then each further one with `true` where it is subtracted.
+    Sum(Box<Expr>, Vec<(bool, Expr)>),
+    /// `f0 * f1 / f2 …`: the first factor, then each further one with its operator.
+    Product(Box<Expr>, Vec<(MulOp, Expr)>),
     /// `a ^ n`
     Pow(Box<Expr>, u32, Span),
 }
+
+/// The operator before a factor of an [`Expr::Product`].
+#[derive(Clone, Copy, Debug)]
+pub enum MulOp {
+    /// `*`
+    Mul,
+    /// `/`, at this span; the divisor must be a non-zero constant.
+    Div(Span),
+}
+
+/// The most digits an integer literal (a numerator or a denominator) may have. Exact arithmetic
+/// stays exact at any length, but its cost grows with the square of it: two numbers of 100 000
+/// digits already make a three-dimensional H² take a minute.
+pub const MAX_DIGITS: usize = 10_000;
+
+/// How deeply parentheses may nest in an expression. Real Hamiltonians need a handful of levels;
+/// the limit keeps the recursive descent (and the work after it) within a small, fixed stack.
+pub const MAX_NESTING: usize = 64;
 
 impl Expr {
     /// A span for the expression (its first token).
     pub fn span(&self) -> Span {
         match self {
-            Expr::Num(_, s) | Expr::Div(_, _, s) | Expr::Pow(_, _, s) => *s,
+            Expr::Num(_, s) | Expr::Pow(_, _, s) => *s,
             Expr::Var(i) => i.span(),
-            Expr::Neg(e) => e.span(),
-            Expr::Add(a, _) | Expr::Sub(a, _) | Expr::Mul(a, _) => a.span(),
+            Expr::Neg(e) | Expr::Sum(e, _) | Expr::Product(e, _) => e.span(),
         }
     }
 }
@@ -180,6 +194,22 @@ impl Expr {
 /// Reads an unsigned integer literal exactly, rejecting suffixes and floats with a message that
 /// says what to write instead.
 fn parse_int(input: ParseStream) -> syn::Result<(Rational, Span)> {
+    // Measured on the raw token first: syn's own reading of an integer literal takes time
+    // quadratic in its length (a second for 100 000 digits).
+    if let Some((lit, _)) = input.cursor().literal() {
+        let text = lit.to_string();
+        let digits = text
+            .trim_start_matches(['0', '_'])
+            .bytes()
+            .filter(u8::is_ascii_digit)
+            .count();
+        if digits > MAX_DIGITS {
+            return Err(syn::Error::new(
+                lit.span(),
+                format!("this number has {digits} digits; numbers may have at most {MAX_DIGITS}"),
+            ));
+        }
+    }
     if input.peek(syn::LitFloat) {
         let f: syn::LitFloat = input.parse()?;
         return Err(syn::Error::new(
@@ -377,47 +407,65 @@ fn pair(input: ParseStream, square: bool) -> syn::Result<PairDecl> {
     Ok(PairDecl { span, a, b, rhs })
 }
 
-fn parse_expr(input: ParseStream) -> syn::Result<Expr> {
-    let mut lhs = parse_product(input)?;
+fn parse_expr(input: ParseStream, depth: usize) -> syn::Result<Expr> {
+    let first = parse_product(input, depth)?;
+    let mut rest = Vec::new();
     loop {
-        if input.peek(Token![+]) {
+        let minus = if input.peek(Token![+]) {
             input.parse::<Token![+]>()?;
-            lhs = Expr::Add(Box::new(lhs), Box::new(parse_product(input)?));
+            false
         } else if input.peek(Token![-]) {
             input.parse::<Token![-]>()?;
-            lhs = Expr::Sub(Box::new(lhs), Box::new(parse_product(input)?));
+            true
         } else {
-            return Ok(lhs);
-        }
+            break;
+        };
+        rest.push((minus, parse_product(input, depth)?));
     }
+    Ok(if rest.is_empty() {
+        first
+    } else {
+        Expr::Sum(Box::new(first), rest)
+    })
 }
 
-fn parse_product(input: ParseStream) -> syn::Result<Expr> {
-    let mut lhs = parse_unary(input)?;
+fn parse_product(input: ParseStream, depth: usize) -> syn::Result<Expr> {
+    let first = parse_unary(input, depth)?;
+    let mut rest = Vec::new();
     loop {
-        if input.peek(Token![*]) {
+        let op = if input.peek(Token![*]) {
             input.parse::<Token![*]>()?;
-            lhs = Expr::Mul(Box::new(lhs), Box::new(parse_unary(input)?));
+            MulOp::Mul
         } else if input.peek(Token![/]) {
             let s: Token![/] = input.parse()?;
-            lhs = Expr::Div(Box::new(lhs), Box::new(parse_unary(input)?), s.span());
+            MulOp::Div(s.span())
         } else {
-            return Ok(lhs);
-        }
+            break;
+        };
+        rest.push((op, parse_unary(input, depth)?));
     }
+    Ok(if rest.is_empty() {
+        first
+    } else {
+        Expr::Product(Box::new(first), rest)
+    })
 }
 
-fn parse_unary(input: ParseStream) -> syn::Result<Expr> {
-    if input.peek(Token![-]) {
-        input.parse::<Token![-]>()?;
-        return Ok(Expr::Neg(Box::new(parse_unary(input)?)));
+fn parse_unary(input: ParseStream, depth: usize) -> syn::Result<Expr> {
+    // A run of signs is read in a loop: `- - - x` is one negation or none, never a deep tree.
+    let mut negative = false;
+    loop {
+        if input.peek(Token![-]) {
+            input.parse::<Token![-]>()?;
+            negative = !negative;
+        } else if input.peek(Token![+]) {
+            input.parse::<Token![+]>()?;
+        } else {
+            break;
+        }
     }
-    if input.peek(Token![+]) {
-        input.parse::<Token![+]>()?;
-        return parse_unary(input);
-    }
-    let base = parse_atom(input)?;
-    if input.peek(Token![^]) {
+    let base = parse_atom(input, depth)?;
+    let e = if input.peek(Token![^]) {
         let caret: Token![^] = input.parse()?;
         let (e, espan) = parse_int(input)?;
         let exp = e
@@ -426,16 +474,23 @@ fn parse_unary(input: ParseStream) -> syn::Result<Expr> {
             .ok()
             .filter(|x| *x <= 64)
             .ok_or_else(|| syn::Error::new(espan, "exponents must be integers from 0 to 64"))?;
-        return Ok(Expr::Pow(Box::new(base), exp, caret.span()));
-    }
-    Ok(base)
+        Expr::Pow(Box::new(base), exp, caret.span())
+    } else {
+        base
+    };
+    Ok(if negative { Expr::Neg(Box::new(e)) } else { e })
 }
 
-fn parse_atom(input: ParseStream) -> syn::Result<Expr> {
+fn parse_atom(input: ParseStream, depth: usize) -> syn::Result<Expr> {
     if input.peek(syn::token::Paren) {
+        if depth >= MAX_NESTING {
+            return Err(input.error(format!(
+                "parentheses nest more than {MAX_NESTING} deep here; expand the expression"
+            )));
+        }
         let content;
         parenthesized!(content in input);
-        let e = parse_expr(&content)?;
+        let e = parse_expr(&content, depth + 1)?;
         if !content.is_empty() {
             return Err(content.error("expected `)`"));
         }
@@ -460,7 +515,7 @@ pub struct PolyExpr(pub Expr);
 
 impl Parse for PolyExpr {
     fn parse(input: ParseStream) -> syn::Result<PolyExpr> {
-        let e = parse_expr(input)?;
+        let e = parse_expr(input, 0)?;
         if !input.is_empty() {
             return Err(input.error("expected the end of the expression"));
         }
@@ -620,7 +675,7 @@ impl Parse for Item {
                         let k: kw::kinetic = content.parse()?;
                         HamiltonianDecl::Kinetic(k.span)
                     } else {
-                        HamiltonianDecl::Polynomial(parse_expr(&content)?)
+                        HamiltonianDecl::Polynomial(parse_expr(&content, 0)?)
                     };
                     end(&content)?;
                     d.hamiltonian = Some(h);

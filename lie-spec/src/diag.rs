@@ -16,14 +16,42 @@ pub fn render(file: &str, source: &str, span: Span, message: &str) -> String {
     };
     let num = line.to_string();
     let pad = " ".repeat(num.len());
-    let lead: String = text
+    let (shown, column, width) = window(text, start.column, width);
+    let lead: String = shown
         .chars()
-        .take(start.column)
+        .take(column)
         .map(|c| if c == '\t' { '\t' } else { ' ' })
         .collect();
     format!(
-        "error: {message}\n{pad}--> {file}:{line}:{col}\n{pad} |\n{num} | {text}\n{pad} | {lead}{carets}\n",
+        "error: {message}\n{pad}--> {file}:{line}:{col}\n{pad} |\n{num} | {shown}\n{pad} | {lead}{carets}\n",
         col = start.column + 1,
         carets = "^".repeat(width)
     )
+}
+
+/// The most characters of a source line a diagnostic shows; a longer line is cut to a window
+/// around the error, marked with `…` where it was cut.
+pub const MAX_SHOWN: usize = 120;
+
+/// The part of `text` to show for an error at character `column` spanning `width` characters,
+/// the error's column in it, and the width of the carets.
+fn window(text: &str, column: usize, width: usize) -> (String, usize, usize) {
+    let chars: Vec<char> = text.chars().collect();
+    if chars.len() <= MAX_SHOWN {
+        return (text.to_string(), column, width);
+    }
+    let width = width.min(MAX_SHOWN / 2);
+    let from = column.saturating_sub(MAX_SHOWN / 2).min(chars.len());
+    let to = (from + MAX_SHOWN).min(chars.len());
+    let mut shown = String::new();
+    let mut at = column - from;
+    if from > 0 {
+        shown.push('…');
+        at += 1;
+    }
+    shown.extend(&chars[from..to]);
+    if to < chars.len() {
+        shown.push('…');
+    }
+    (shown, at, width)
 }

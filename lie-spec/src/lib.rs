@@ -30,10 +30,11 @@ pub mod diag;
 mod print;
 mod resolve;
 
+pub use ast::{MAX_DIGITS, MAX_NESTING};
 pub use print::print_algebra;
 pub use resolve::{
     implicit_system, parse_polynomial, resolve, AlgebraModel, ExtensionModel, Model, SpecError,
-    SystemModel,
+    SystemModel, MAX_DEGREE, MAX_EXPANSION_WORK, MAX_TERMS,
 };
 
 /// The largest spec text accepted, in bytes.
@@ -56,6 +57,7 @@ pub fn parse(text: &str) -> syn::Result<ast::Spec> {
             ),
         ));
     }
+    check_nesting(text)?;
     if text.trim().is_empty() {
         return Err(syn::Error::new(
             proc_macro2::Span::call_site(),
@@ -63,6 +65,80 @@ pub fn parse(text: &str) -> syn::Result<ast::Spec> {
         ));
     }
     syn::parse_str(text)
+}
+
+/// How deeply brackets of any kind (`( [ {`) may nest in a spec text. The tokenizer is recursive,
+/// so without a limit a text of a million `(` would overflow the stack instead of being refused.
+pub const MAX_TEXT_NESTING: usize = 2 * ast::MAX_NESTING;
+
+/// Refuses a text whose brackets nest deeper than [`MAX_TEXT_NESTING`], before it is tokenised.
+/// Comments and string literals are skipped, as the tokenizer skips them.
+pub(crate) fn check_nesting(text: &str) -> syn::Result<()> {
+    let b = text.as_bytes();
+    let (mut i, mut depth) = (0, 0usize);
+    while i < b.len() {
+        match b[i] {
+            b'/' if b.get(i + 1) == Some(&b'/') => {
+                while i < b.len() && b[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                let mut open = 1;
+                i += 2;
+                while i < b.len() && open > 0 {
+                    if b[i..].starts_with(b"/*") {
+                        open += 1;
+                        i += 2;
+                    } else if b[i..].starts_with(b"*/") {
+                        open -= 1;
+                        i += 2;
+                    } else {
+                        i += 1;
+                    }
+                }
+                continue;
+            }
+            b'"' => {
+                i += 1;
+                while i < b.len() && b[i] != b'"' {
+                    i += if b[i] == b'\\' { 2 } else { 1 };
+                }
+            }
+            b'(' | b'[' | b'{' => {
+                depth += 1;
+                if depth > MAX_TEXT_NESTING {
+                    return Err(syn::Error::new(
+                        span_at(text, i),
+                        format!(
+                            "brackets nest more than {MAX_TEXT_NESTING} deep here; \
+                             a spec needs only a few levels"
+                        ),
+                    ));
+                }
+            }
+            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        i += 1;
+    }
+    Ok(())
+}
+
+/// A span at byte `at` of `text`, for an error found before tokenising: the same line and column
+/// as the tokenizer would give, taken from a text of the same layout with one token at `at`.
+fn span_at(text: &str, at: usize) -> proc_macro2::Span {
+    let layout: String = text[..at]
+        .chars()
+        .map(|c| if c == '\n' { '\n' } else { ' ' })
+        .chain("x".chars())
+        .collect();
+    proc_macro2::extra::invalidate_current_thread_spans();
+    layout
+        .parse::<proc_macro2::TokenStream>()
+        .ok()
+        .and_then(|t| t.into_iter().next())
+        .map_or_else(proc_macro2::Span::call_site, |t| t.span())
 }
 
 /// Why spec text could not be turned into a model.

@@ -12,7 +12,8 @@ use proc_macro2::Span;
 use syn::Ident;
 
 use crate::ast::{
-    AlgebraDecl, Expr, ExtendDecl, HamiltonianDecl, Item, ItemKind, PairDecl, Spec, SystemDecl,
+    AlgebraDecl, Expr, ExtendDecl, HamiltonianDecl, Item, ItemKind, MulOp, PairDecl, Spec,
+    SystemDecl,
 };
 
 /// A mistake in a spec, at a place.
@@ -566,6 +567,7 @@ fn poly_of(
     vars: &BTreeMap<String, usize>,
     listing: &str,
     errs: &mut Vec<SpecError>,
+    work: &mut u64,
 ) -> Option<Polynomial> {
     Some(match e {
         Expr::Num(r, _) => Polynomial::constant(r.clone()),
@@ -579,69 +581,140 @@ fn poly_of(
                 return None;
             }
         },
-        Expr::Neg(a) => -poly_of(a, vars, listing, errs)?,
-        Expr::Add(a, b) => {
-            let (x, y) = (
-                poly_of(a, vars, listing, errs),
-                poly_of(b, vars, listing, errs),
-            );
-            &x? + &y?
-        }
-        Expr::Sub(a, b) => {
-            let (x, y) = (
-                poly_of(a, vars, listing, errs),
-                poly_of(b, vars, listing, errs),
-            );
-            &x? - &y?
-        }
-        Expr::Mul(a, b) => {
-            let (x, y) = (
-                poly_of(a, vars, listing, errs),
-                poly_of(b, vars, listing, errs),
-            );
-            &x? * &y?
-        }
-        Expr::Div(a, b, span) => {
-            let (x, y) = (
-                poly_of(a, vars, listing, errs),
-                poly_of(b, vars, listing, errs),
-            );
-            let (x, y) = (x?, y?);
-            let c = match y.degree() {
-                Some(0) => y.coefficient(&Monomial::one()),
-                None => {
-                    errs.push(SpecError::new(
-                        *span,
-                        "division by zero; divide by a non-zero number",
-                    ));
-                    return None;
+        Expr::Neg(a) => -poly_of(a, vars, listing, errs, work)?,
+        Expr::Sum(first, rest) => {
+            let mut acc = poly_of(first, vars, listing, errs, work);
+            for (minus, e) in rest {
+                let x = poly_of(e, vars, listing, errs, work);
+                if let (Some(a), Some(x)) = (acc.as_mut(), x) {
+                    let sign = if *minus {
+                        -Rational::ONE
+                    } else {
+                        Rational::ONE
+                    };
+                    a.add_scaled(&sign, &x);
+                } else {
+                    acc = None;
                 }
-                Some(_) => {
-                    errs.push(SpecError::new(
-                        *span,
-                        "a Hamiltonian is a polynomial: divide only by numbers, like `x^2/2`",
-                    ));
-                    return None;
-                }
-            };
-            x.scale(&c.recip().expect("non-zero constant"))
+            }
+            acc?
+        }
+        Expr::Product(first, rest) => {
+            let mut acc = poly_of(first, vars, listing, errs, work);
+            for (op, e) in rest {
+                let x = poly_of(e, vars, listing, errs, work);
+                let (Some(a), Some(x)) = (acc.as_ref(), x) else {
+                    acc = None;
+                    continue;
+                };
+                acc = match op {
+                    MulOp::Mul => checked_product(a, &x, e.span(), errs, work),
+                    MulOp::Div(span) => match x.degree() {
+                        Some(0) => {
+                            let c = x.coefficient(&Monomial::one());
+                            Some(a.scale(&c.recip().expect("non-zero constant")))
+                        }
+                        None => {
+                            errs.push(SpecError::new(
+                                *span,
+                                "division by zero; divide by a non-zero number",
+                            ));
+                            None
+                        }
+                        Some(_) => {
+                            errs.push(SpecError::new(
+                                *span,
+                                "a Hamiltonian is a polynomial: divide only by numbers, like `x^2/2`",
+                            ));
+                            None
+                        }
+                    },
+                };
+            }
+            acc?
         }
         Expr::Pow(a, n, span) => {
-            let x = poly_of(a, vars, listing, errs)?;
+            let x = poly_of(a, vars, listing, errs, work)?;
             let mut p = Polynomial::constant(Rational::ONE);
             for _ in 0..*n {
-                p = &p * &x;
-                if p.len() > 100_000 {
-                    errs.push(SpecError::new(
-                        *span,
-                        "this power expands to more than 100000 terms; write a smaller Hamiltonian",
-                    ));
-                    return None;
-                }
+                p = checked_product(&p, &x, *span, errs, work)?;
             }
             p
         }
     })
+}
+
+/// The most terms an expanded Hamiltonian (or any product on the way to it) may have.
+pub const MAX_TERMS: usize = 100_000;
+
+/// The highest total degree a Hamiltonian may have.
+pub const MAX_DEGREE: u32 = 256;
+
+/// How much work expanding the Hamiltonians of one spec may take in all, counted in products of
+/// two terms, each weighted by the cost of its coefficients: `(1 + w)²` for coefficients of `w`
+/// 64-bit words together (1 for machine-word coefficients). Seconds of work, not hours.
+pub const MAX_EXPANSION_WORK: u64 = 10_000_000;
+
+/// The cost of multiplying `a` by `b` term by term, in the units of [`MAX_EXPANSION_WORK`].
+fn product_cost(a: &Polynomial, b: &Polynomial) -> u64 {
+    let words = |p: &Polynomial| p.terms().map(|(_, c)| c.words()).max().unwrap_or(0);
+    let w = 1 + words(a) + words(b);
+    (a.len() as u64)
+        .saturating_mul(b.len() as u64)
+        .saturating_mul(w.saturating_mul(w))
+}
+
+/// `a * b`, refused (with an error at `span`) when it would have a degree above [`MAX_DEGREE`],
+/// take the spec's expansions past [`MAX_EXPANSION_WORK`], or have more than [`MAX_TERMS`]
+/// terms. `work` counts the work so far; once it is over the limit, every later product is
+/// refused without a second message.
+fn checked_product(
+    a: &Polynomial,
+    b: &Polynomial,
+    span: Span,
+    errs: &mut Vec<SpecError>,
+    work: &mut u64,
+) -> Option<Polynomial> {
+    if *work == u64::MAX {
+        return None;
+    }
+    let degree = a.degree().unwrap_or(0) + b.degree().unwrap_or(0);
+    if degree > MAX_DEGREE {
+        errs.push(SpecError::new(
+            span,
+            format!(
+                "this product has degree {degree}; a Hamiltonian may have degree at most {MAX_DEGREE}"
+            ),
+        ));
+        return None;
+    }
+    *work = work.saturating_add(product_cost(a, b));
+    if *work > MAX_EXPANSION_WORK {
+        errs.push(SpecError::new(
+            span,
+            format!(
+                "expanding the Hamiltonians of this spec takes more work than the limit of \
+                 {MAX_EXPANSION_WORK} products of terms (here {} terms times {}); \
+                 write them expanded, or smaller",
+                a.len(),
+                b.len()
+            ),
+        ));
+        *work = u64::MAX;
+        return None;
+    }
+    let p = a * b;
+    if p.len() > MAX_TERMS {
+        errs.push(SpecError::new(
+            span,
+            format!(
+                "this product expands to {} terms; a Hamiltonian may have at most {MAX_TERMS}",
+                p.len()
+            ),
+        ));
+        return None;
+    }
+    Some(p)
 }
 
 fn resolve_system(
@@ -649,6 +722,7 @@ fn resolve_system(
     d: &SystemDecl,
     known: &[AlgebraModel],
     errs: &mut Vec<SpecError>,
+    work: &mut u64,
 ) -> Option<SystemModel> {
     let on = d.on.to_string();
     let Some(alg) = known.iter().find(|a| a.name == on) else {
@@ -763,7 +837,7 @@ fn resolve_system(
                     coords.parameters.join(", ")
                 ));
             }
-            match poly_of(e, &vars, &listing, errs) {
+            match poly_of(e, &vars, &listing, errs, work) {
                 Some(p) => Hamiltonian::Polynomial(p),
                 None => return None,
             }
@@ -799,6 +873,7 @@ fn resolve_system(
 pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
     let mut errs = Vec::new();
     let mut model = Model::default();
+    let mut work = 0u64;
     let mut names: Vec<&Ident> = Vec::new();
     let mut failed: Vec<String> = Vec::new();
     for item in &spec.items {
@@ -836,7 +911,7 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
                 }
             }
             ItemKind::System(d) => {
-                if let Some(s) = resolve_system(item, d, &model.algebras, &mut errs) {
+                if let Some(s) = resolve_system(item, d, &model.algebras, &mut errs, &mut work) {
                     model.systems.push(s);
                 }
             }
@@ -859,7 +934,8 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
 pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, Vec<SpecError>> {
     proc_macro2::extra::invalidate_current_thread_spans();
     let text = text.replace("**", "^");
-    let e: crate::ast::PolyExpr = syn::parse_str(&text).map_err(|e| {
+    let parsed = crate::check_nesting(&text).and_then(|()| syn::parse_str(&text));
+    let e: crate::ast::PolyExpr = parsed.map_err(|e| {
         vec![SpecError {
             span: e.span(),
             message: e.to_string(),
@@ -871,7 +947,7 @@ pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, Vec<
         .map(|(i, n)| (n.clone(), i))
         .collect();
     let mut errs = Vec::new();
-    match poly_of(&e.0, &vars, &names.join(", "), &mut errs) {
+    match poly_of(&e.0, &vars, &names.join(", "), &mut errs, &mut 0) {
         Some(p) if errs.is_empty() => Ok(p),
         _ => Err(errs),
     }
