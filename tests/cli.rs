@@ -317,3 +317,40 @@ fn body_prints_the_masses_of_every_shape() {
     assert_eq!(code, 0, "{err}");
     assert_eq!(out.lines().count(), 4);
 }
+
+#[test]
+fn a_reader_that_stops_early_is_not_a_crash() {
+    use std::io::Read;
+    use std::process::Stdio;
+    // About 5 MB of CSV, far more than a pipe holds: the writer meets a closed pipe.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_lie"))
+        .args([
+            "simulate",
+            "examples/specs/circulation.lie",
+            "--system",
+            "Circulation",
+            "--param",
+            "Gamma=1",
+            "--body",
+            "ellipse:1,0.5",
+            "--mu0",
+            "0.1,1,0",
+            "--t-end",
+            "50",
+            "--dt",
+            "0.001",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the lie binary runs");
+    let mut head = [0u8; 64];
+    child.stdout.take().unwrap().read_exact(&mut head).unwrap();
+    // The read end is dropped here, as `| head` does.
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(head.starts_with(b"t,Pi,Px,Py"));
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+}
