@@ -784,7 +784,25 @@ fn parse_body(b: &str) -> Result<lie::body::Shape, Failure> {
     })
 }
 
+/// The largest polygon CSV file read: far more than `lie::body::MAX_POINTS` lines need.
+const MAX_CSV_BYTES: u64 = 16 << 20;
+
 fn read_polygon(file: &str) -> Result<Vec<[f64; 2]>, Failure> {
+    let meta = std::fs::metadata(file).map_err(|e| Failure {
+        code: 2,
+        message: format!("error: cannot read `{file}`: {e}\n"),
+    })?;
+    if meta.len() > MAX_CSV_BYTES {
+        return Err(Failure {
+            code: 2,
+            message: format!(
+                "error: `{file}` is {} bytes long; a polygon file may have at most {MAX_CSV_BYTES} \
+                 bytes (and {} points)\n",
+                meta.len(),
+                lie::body::MAX_POINTS
+            ),
+        });
+    }
     let text = std::fs::read_to_string(file).map_err(|e| Failure {
         code: 2,
         message: format!("error: cannot read `{file}`: {e}\n"),

@@ -56,6 +56,9 @@ pub struct SimOptions {
     pub progress: Option<fn(f64)>,
 }
 
+/// The most rows a simulation keeps (about 100 MB of CSV); `every` thins longer runs.
+pub const MAX_ROWS: usize = 1_000_000;
+
 /// A table of results: column names and rows.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Trajectory {
@@ -185,6 +188,14 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
     if steps_f > 1e9 {
         return Err(format!(
             "t-end / dt = {steps_f:e} steps; the limit is 10⁹, take a larger --dt"
+        ));
+    }
+    let rows_f = (steps_f / o.every.max(1) as f64).ceil() + 1.0;
+    if rows_f > MAX_ROWS as f64 {
+        return Err(format!(
+            "the output would have {rows_f:e} rows; the limit is {MAX_ROWS}: keep every k-th step \
+             with --every {} or more",
+            (steps_f / MAX_ROWS as f64).ceil() as u64 + 1
         ));
     }
     let mu0: [f64; N] = std::array::from_fn(|i| o.mu0[i]);

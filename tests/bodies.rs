@@ -180,3 +180,35 @@ fn bad_polygons_are_refused() {
     );
     assert!(Shape::Ellipse { a: -1.0, b: 1.0 }.masses(1.0, 1.0).is_err());
 }
+
+#[test]
+fn polygons_up_to_the_point_limit_are_solved_and_larger_ones_refused() {
+    use lie::body::MAX_POINTS;
+    let (a, b) = (1.0, 0.5);
+    let exact = Ellipse {
+        a,
+        b,
+        fluid_density: 1.0,
+        body_density: 0.0,
+    }
+    .added_mass();
+    let m = Shape::Polygon(ellipse_points(a, b, MAX_POINTS))
+        .masses(1.0, 0.0)
+        .unwrap();
+    // Second order from 5e-4 at 256 points: far below it at 4000.
+    assert!(max_diff(&m.added, &exact) < 1e-5, "{:?}", m.added);
+    let e = Shape::Polygon(ellipse_points(a, b, MAX_POINTS + 1))
+        .masses(1.0, 0.0)
+        .unwrap_err();
+    assert_eq!(
+        e,
+        BodyError::TooManyPoints {
+            count: MAX_POINTS + 1
+        }
+    );
+    let msg = e.to_string();
+    assert!(
+        msg.contains("at most 4000") && msg.contains("resample"),
+        "{msg}"
+    );
+}

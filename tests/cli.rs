@@ -189,7 +189,7 @@ fn simulate_writes_the_contracted_columns_and_refuses_bad_requests() {
         let v: serde_json::Value = serde_json::from_str(&out).unwrap();
         assert_eq!(v["rows"].as_array().unwrap().len(), 21, "{method}");
     }
-    let bad: [(&[&str], &str); 6] = [
+    let bad: [(&[&str], &str); 8] = [
         (
             &["--mu0", "0.1,1,0", "--t-end", "1", "--dt", "0"],
             "--dt must be a positive number",
@@ -215,6 +215,14 @@ fn simulate_writes_the_contracted_columns_and_refuses_bad_requests() {
                 "--mu0", "0.1,1,0", "--t-end", "1", "--dt", "0.1", "--param", "Beta=2",
             ],
             "`Beta` is not a parameter",
+        ),
+        (
+            &["--mu0", "0.1,1,0", "--t-end", "10000", "--dt", "0.001"],
+            "keep every k-th step with --every 11 or more",
+        ),
+        (
+            &["--mu0", "0.1,1,0", "--t-end", "1e10", "--dt", "1"],
+            "the limit is 10⁹",
         ),
     ];
     for (extra, msg) in bad {

@@ -56,6 +56,11 @@ pub enum BodyError {
         /// The value.
         value: f64,
     },
+    /// A polygon with more points than the panel method takes ([`MAX_POINTS`]).
+    TooManyPoints {
+        /// How many were given.
+        count: usize,
+    },
     /// A polygon with fewer than three distinct points.
     TooFewPoints {
         /// How many were given.
@@ -92,6 +97,13 @@ impl fmt::Display for BodyError {
             BodyError::NotPositive { what, value } => {
                 write!(f, "{what} must be a positive number, got {value}")
             }
+            BodyError::TooManyPoints { count } => write!(
+                f,
+                "the polygon has {count} points; the panel method takes at most {MAX_POINTS} \
+                 (its dense matrices grow as the square of the number of panels: {count} points \
+                 would need about {} MB); resample the outline to fewer points",
+                (*count as u64).pow(2) * 24 / 1_000_000
+            ),
             BodyError::TooFewPoints { count } => write!(
                 f,
                 "a polygon needs at least 3 distinct points, got {count}"
@@ -425,6 +437,9 @@ pub fn check_polygon(points: &[[f64; 2]]) -> Result<Vec<[f64; 2]>, BodyError> {
     if p.len() < 3 {
         return Err(BodyError::TooFewPoints { count: p.len() });
     }
+    if p.len() > MAX_POINTS {
+        return Err(BodyError::TooManyPoints { count: p.len() });
+    }
     for i in 1..p.len() {
         if p[i] == p[i - 1] {
             return Err(BodyError::RepeatedPoint { index: i + 1 });
@@ -465,6 +480,11 @@ pub fn check_polygon(points: &[[f64; 2]]) -> Result<Vec<[f64; 2]>, BodyError> {
 
 /// The panel method splits a polygon's edges until it has at least this many panels.
 pub const MIN_PANELS: usize = 400;
+
+/// The most points a polygon may have: the panel method then uses at most
+/// `MAX_POINTS + MIN_PANELS` panels: seconds of work (a dense LU where GMRES does not converge)
+/// and under half a gigabyte of matrices.
+pub const MAX_POINTS: usize = 4000;
 
 /// Splits the edges of a polygon into equal panels of length at most perimeter / `n`, keeping
 /// every vertex.
