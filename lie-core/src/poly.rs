@@ -31,17 +31,31 @@ impl Monomial {
     }
 
     /// A monomial from `(variable, exponent)` pairs in any order (zero exponents dropped).
+    ///
+    /// # Panics
+    ///
+    /// If the exponents of one variable add up past `u32::MAX`.
     pub fn from_pairs(pairs: impl IntoIterator<Item = (usize, u32)>) -> Monomial {
         let mut m: BTreeMap<usize, u32> = BTreeMap::new();
         for (v, e) in pairs {
-            *m.entry(v).or_insert(0) += e;
+            let x = m.entry(v).or_insert(0);
+            *x = x
+                .checked_add(e)
+                .expect("a monomial exponent above u32::MAX");
         }
         Monomial(m.into_iter().filter(|(_, e)| *e > 0).collect())
     }
 
     /// The total degree.
+    ///
+    /// # Panics
+    ///
+    /// If it passes `u32::MAX`.
     pub fn degree(&self) -> u32 {
-        self.0.iter().map(|(_, e)| e).sum()
+        self.0
+            .iter()
+            .try_fold(0u32, |d, (_, e)| d.checked_add(*e))
+            .expect("a monomial degree above u32::MAX")
     }
 
     /// The `(variable, exponent)` pairs.
@@ -58,6 +72,11 @@ impl Monomial {
     }
 
     /// The product of two monomials.
+    ///
+    /// # Panics
+    ///
+    /// If an exponent would pass `u32::MAX` (never silently wrapped). Specs cannot reach this:
+    /// their Hamiltonians have degree at most 256.
     pub fn mul(&self, other: &Monomial) -> Monomial {
         let (a, b) = (&self.0, &other.0);
         let mut out = Vec::with_capacity(a.len() + b.len());
@@ -70,7 +89,8 @@ impl Monomial {
                 out.push(b[j]);
                 j += 1;
             } else {
-                out.push((a[i].0, a[i].1 + b[j].1));
+                let e = a[i].1.checked_add(b[j].1);
+                out.push((a[i].0, e.expect("a monomial exponent above u32::MAX")));
                 i += 1;
                 j += 1;
             }
@@ -539,5 +559,18 @@ mod tests {
         assert!((&p - &p).is_zero());
         assert_eq!(p.degree(), Some(3));
         assert_eq!(Polynomial::zero().degree(), None);
+    }
+
+    #[test]
+    #[should_panic(expected = "a monomial exponent above u32::MAX")]
+    fn exponents_never_wrap() {
+        let big = Monomial::from_pairs([(0, u32::MAX)]);
+        let _ = big.mul(&Monomial::var(0));
+    }
+
+    #[test]
+    #[should_panic(expected = "a monomial degree above u32::MAX")]
+    fn degrees_never_wrap() {
+        let _ = Monomial::from_pairs([(0, u32::MAX), (1, 1)]).degree();
     }
 }
