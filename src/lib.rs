@@ -15,10 +15,10 @@ pub use lie_core::{
     check_cocycle, coboundary, coboundary_potential, families, format_dual, is_identifier, linalg,
     monomial_count, numeric_rank, pair_index, pairs, primitive, AffineCoadjoint, Algebra,
     AlgebraBuilder, AlgebraError, AlgebraErrors, CasimirError, CentralExtension, CentralValue,
-    Cocycle, CocycleError, Coordinates, DeclaredAlgebra, Equations, ExtensionError, Hamiltonian,
-    JacobiFailure, Magnetic, MassError, Matrix, Monomial, ParseRationalError, PoissonTensor,
-    PolyDisplay, Polynomial, Rational, SchoutenFailure, SecondCohomology, Sign, SparseVec, Symbols,
-    TwoForm, VectorField, MAX_CASIMIR_UNKNOWNS,
+    Cocycle, CocycleError, Conserved, Coordinates, DeclaredAlgebra, Equations, ExtensionError,
+    Hamiltonian, JacobiFailure, Magnetic, MassError, Matrix, Monomial, ParseRationalError,
+    PoissonTensor, PolyDisplay, Polynomial, Rational, SchoutenFailure, SecondCohomology, Sign,
+    SparseVec, Symbols, TwoForm, VectorField, MAX_CASIMIR_UNKNOWNS, MAX_RATE_WORK,
 };
 
 pub use lie_core::{body, field, groups, integrate, numeric};

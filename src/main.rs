@@ -894,16 +894,15 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     let eq = s.equations();
                     let names = s.tensor.coordinates().symbols();
                     for (k, x) in c.iter().enumerate() {
-                        let rate = eq.time_derivative(x);
-                        if rate.is_zero() {
-                            text.push_str(&format!("{{C{}, H}} = 0, checked exactly\n", k + 1));
-                        } else {
-                            text.push_str(&format!(
-                                "{{C{}, H}} = {} ≠ 0\n",
-                                k + 1,
-                                rate.display(&names)
-                            ));
-                        }
+                        let name = format!("C{}", k + 1);
+                        let verdict = lie::render::conservation_verdict(
+                            &name,
+                            &eq.casimir_conservation(&s.tensor, x, lie::MAX_RATE_WORK),
+                            &format!("{{{name}, μ_j}} = 0 for every j"),
+                            |p| p.display(&names).to_string(),
+                        );
+                        text.push_str(&verdict);
+                        text.push('\n');
                     }
                 }
                 parts.push(text);

@@ -154,3 +154,55 @@ fn diagnostics_show_a_window_of_a_long_line() {
     let under: String = code_line.chars().skip(at).take(3).collect();
     assert_eq!(under, "1e5", "{shown}");
 }
+
+#[test]
+fn conservation_past_the_expansion_limit_is_decided_by_structure() {
+    use lie::{Conserved, MAX_RATE_WORK};
+    let so3 = "algebra So3 { basis e1, e2, e3; [e1, e2] = e3; [e2, e3] = e1; [e3, e1] = e2; }\n";
+    let spec = |power: u32| {
+        format!("{so3}system S on So3 {{ hamiltonian (mu_e1 + 2*mu_e2 + 3*mu_e3 + 1)^{power}; }}\n")
+    };
+    // Small: both ways agree — the full expansion is zero, and so is the structural verdict.
+    let model = lie_spec::load(&spec(6)).unwrap();
+    let s = model.system("S").unwrap();
+    let eq = s.equations();
+    assert_eq!(
+        eq.energy_conservation(MAX_RATE_WORK),
+        Conserved::Expanded(Polynomial::zero())
+    );
+    assert!(matches!(
+        eq.energy_conservation(0),
+        Conserved::ByStructure { .. }
+    ));
+    let c = &s.tensor.casimirs(2).unwrap()[0];
+    assert_eq!(
+        eq.casimir_conservation(&s.tensor, c, MAX_RATE_WORK),
+        Conserved::Expanded(Polynomial::zero())
+    );
+    assert!(matches!(
+        eq.casimir_conservation(&s.tensor, c, 0),
+        Conserved::ByStructure { .. }
+    ));
+    // Not a Casimir: non-zero in full, undecided (never "conserved") past the limit.
+    let m1 = Polynomial::var(s.tensor.coordinates().mu(0));
+    match eq.casimir_conservation(&s.tensor, &m1, MAX_RATE_WORK) {
+        Conserved::Expanded(p) => assert!(!p.is_zero()),
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(
+        eq.casimir_conservation(&s.tensor, &m1, 0),
+        Conserved::Undecided { .. }
+    ));
+    // Large: {H, H} would take 4·10⁸ products of terms; the printed verdict says why it holds.
+    let model = lie_spec::load(&spec(40)).unwrap();
+    let text = model
+        .system("S")
+        .unwrap()
+        .equations()
+        .render("S", lie::render::Format::Text);
+    let line = text.lines().find(|l| l.starts_with("energy:")).unwrap();
+    assert!(
+        line.starts_with("energy: {H, H} = 0 because Λ is antisymmetric (checked exactly); not expanded: 420661640 products"),
+        "{line}"
+    );
+}

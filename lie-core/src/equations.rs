@@ -114,6 +114,55 @@ impl Hamiltonian {
     }
 }
 
+/// The most products of terms the printed rate checks (`{H, H}`, `{C, H}`) expand; beyond it
+/// they are decided from the structure instead (see [`Conserved::ByStructure`]).
+pub const MAX_RATE_WORK: u64 = 10_000_000;
+
+/// How a conservation law `dC/dt = {C, H} = 0` was decided.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Conserved {
+    /// The rate expanded exactly: conserved when it is zero.
+    Expanded(Polynomial),
+    /// Too large to expand (`work` products of terms), and zero for a structural reason checked
+    /// exactly instead: `Λ` antisymmetric (for `{H, H}`), or `{C, μ_j} = 0` for every `j` (for a
+    /// Casimir `C`), either of which makes the rate vanish for every `H`.
+    ByStructure {
+        /// The products of terms the expansion would take.
+        work: u64,
+    },
+    /// Too large to expand, and no structural reason holds: not decided.
+    Undecided {
+        /// The products of terms the expansion would take.
+        work: u64,
+    },
+}
+
+impl Conserved {
+    /// True when the quantity is shown conserved, by either way.
+    pub fn holds(&self) -> bool {
+        match self {
+            Conserved::Expanded(p) => p.is_zero(),
+            Conserved::ByStructure { .. } => true,
+            Conserved::Undecided { .. } => false,
+        }
+    }
+}
+
+/// `Σ_i a_i b_i`, or the work it would take when that is over `limit`.
+fn rate_within(parts: &[(Polynomial, Polynomial)], limit: u64) -> Result<Polynomial, u64> {
+    let work = parts.iter().fold(0u64, |w, (a, b)| {
+        w.saturating_add((a.len() as u64).saturating_mul(b.len() as u64))
+    });
+    if work > limit {
+        return Err(work);
+    }
+    let mut s = Polynomial::zero();
+    for (a, b) in parts {
+        s.add_product(a, b);
+    }
+    Ok(s)
+}
+
 /// The equations of motion `μ̇_i = Σ_j Λ_ij ∂H/∂μ_j`, each right-hand side split into its
 /// Lie–Poisson part and its magnetic part.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -124,6 +173,7 @@ pub struct Equations {
     gradient: Vec<Polynomial>,
     in_gradient: bool,
     hamiltonian: Hamiltonian,
+    antisymmetric: bool,
 }
 
 impl Equations {
@@ -155,6 +205,8 @@ impl Equations {
             lie_poisson.push(lp);
             magnetic.push(mg);
         }
+        let antisymmetric =
+            (0..n).all(|i| (i..n).all(|j| (&tensor.entry(i, j) + &tensor.entry(j, i)).is_zero()));
         Equations {
             coords,
             lie_poisson,
@@ -162,7 +214,15 @@ impl Equations {
             gradient,
             in_gradient,
             hamiltonian: h.clone(),
+            antisymmetric,
         }
+    }
+
+    /// True when the tensor the equations came from is antisymmetric, `Λ_ij = −Λ_ji` (checked
+    /// exactly, entry by entry). Then `{H, H} = Σ_ij Λ_ij ∂_iH ∂_jH = 0` for every `H`: the
+    /// verdict on energy when [`Equations::energy_conservation`] is too large to expand.
+    pub fn tensor_is_antisymmetric(&self) -> bool {
+        self.antisymmetric
     }
 
     /// The Hamiltonian the equations were derived from.
@@ -216,19 +276,58 @@ impl Equations {
         for i in 0..self.len() {
             let d = c.derivative(self.coords.mu(i));
             if !d.is_zero() {
-                s = &s + &(&d * &self.rhs(i));
+                s.add_product(&d, &self.rhs(i));
             }
         }
         s
+    }
+
+    /// Whether a Casimir candidate `c` of `tensor` (the tensor these equations were derived on) is
+    /// conserved: `dC/dt` expanded exactly when that takes at most `limit` products of terms,
+    /// otherwise `{C, μ_j} = 0` checked exactly for every coordinate `μ_j`.
+    pub fn casimir_conservation(
+        &self,
+        tensor: &PoissonTensor,
+        c: &Polynomial,
+        limit: u64,
+    ) -> Conserved {
+        let parts: Vec<(Polynomial, Polynomial)> = (0..self.len())
+            .map(|i| (c.derivative(self.coords.mu(i)), self.rhs(i)))
+            .collect();
+        match rate_within(&parts, limit) {
+            Ok(rate) => Conserved::Expanded(rate),
+            Err(work) => {
+                let mu = |j| Polynomial::var(tensor.coordinates().mu(j));
+                if (0..tensor.dim()).all(|j| tensor.bracket(c, &mu(j)).is_zero()) {
+                    Conserved::ByStructure { work }
+                } else {
+                    Conserved::Undecided { work }
+                }
+            }
+        }
     }
 
     /// `{H, H} = Σ_i ∂H/∂μ_i μ̇_i`, which must vanish exactly: the energy is conserved.
     pub fn energy_rate(&self) -> Polynomial {
         let mut s = Polynomial::zero();
         for i in 0..self.len() {
-            s = &s + &(&self.gradient[i] * &self.rhs(i));
+            s.add_product(&self.gradient[i], &self.rhs(i));
         }
         s
+    }
+
+    /// Whether the energy is conserved: `{H, H}` expanded exactly when that takes at most `limit`
+    /// products of terms, otherwise the antisymmetry of `Λ`, checked exactly when the equations
+    /// were derived.
+    pub fn energy_conservation(&self, limit: u64) -> Conserved {
+        let parts: Vec<(Polynomial, Polynomial)> = (0..self.len())
+            .map(|i| (self.gradient[i].clone(), self.rhs(i)))
+            .collect();
+        match rate_within(&parts, limit) {
+            Ok(rate) => Conserved::Expanded(rate),
+            Err(work) if self.antisymmetric => Conserved::ByStructure { work },
+            Err(work) => Conserved::Undecided { work },
+        }
     }
 
     /// Plain text, one line per equation: `Pi' = Px*Vy - Py*Vx`.

@@ -51,7 +51,7 @@ pub use declared::{
     algebra_from_constants, polynomial_from_constants, two_form_from_constants, DeclaredAlgebra,
     VectorField,
 };
-pub use equations::{Equations, Hamiltonian, MassError};
+pub use equations::{Conserved, Equations, Hamiltonian, MassError, MAX_RATE_WORK};
 pub use extension::{CentralExtension, ExtensionError};
 pub use linalg::{Matrix, SparseVec};
 pub use poisson::{

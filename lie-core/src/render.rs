@@ -300,6 +300,32 @@ pub fn snake_case(name: &str) -> String {
     out
 }
 
+/// The text verdict on `{name, H}`, as `lie derive` and `lie casimirs` print it: `= 0, checked
+/// exactly`, the non-zero rate (shown by `show`), or — past the expansion limit — the structural
+/// `reason` that was checked instead.
+pub fn conservation_verdict(
+    name: &str,
+    c: &crate::Conserved,
+    reason: &str,
+    show: impl Fn(&Polynomial) -> String,
+) -> String {
+    let limit = crate::MAX_RATE_WORK;
+    match c {
+        crate::Conserved::Expanded(p) if p.is_zero() => {
+            format!("{{{name}, H}} = 0, checked exactly")
+        }
+        crate::Conserved::Expanded(p) => format!("{{{name}, H}} = {} ≠ 0", show(p)),
+        crate::Conserved::ByStructure { work } => format!(
+            "{{{name}, H}} = 0 because {reason} (checked exactly); not expanded: {work} products \
+             of terms, over the limit of {limit}"
+        ),
+        crate::Conserved::Undecided { work } => format!(
+            "{{{name}, H}} not decided: expanding takes {work} products of terms, over the limit \
+             of {limit}, and it is not true that {reason}"
+        ),
+    }
+}
+
 impl Equations {
     /// Renders the equations of the system `name` in a format.
     pub fn render(&self, name: &str, format: Format) -> String {
@@ -349,12 +375,13 @@ impl Equations {
                 for (i, d) in dual.iter().enumerate() {
                     let _ = writeln!(out, "d{d}/dt = {}", expr(&self.rhs(i), Style::Text));
                 }
-                let rate = self.energy_rate();
-                if rate.is_zero() {
-                    let _ = writeln!(out, "energy: {{H, H}} = 0, checked exactly");
-                } else {
-                    let _ = writeln!(out, "energy: {{H, H}} = {} ≠ 0", expr(&rate, Style::Text));
-                }
+                let verdict = conservation_verdict(
+                    "H",
+                    &self.energy_conservation(crate::MAX_RATE_WORK),
+                    "Λ is antisymmetric",
+                    |p| expr(p, Style::Text),
+                );
+                let _ = writeln!(out, "energy: {verdict}");
                 if (0..n).any(|i| !self.magnetic_part(i).is_zero()) {
                     let _ = writeln!(out, "magnetic part:");
                     for (i, d) in dual.iter().enumerate() {
