@@ -666,8 +666,8 @@ fn product_cost(a: &Polynomial, b: &Polynomial) -> u64 {
 
 /// `a * b`, refused (with an error at `span`) when it would have a degree above [`MAX_DEGREE`],
 /// take the spec's expansions past [`MAX_EXPANSION_WORK`], or have more than [`MAX_TERMS`]
-/// terms. `work` counts the work so far; once it is over the limit, every later product is
-/// refused without a second message.
+/// terms. `work` counts the work so far; after any of these refusals, every later product of the
+/// spec is refused without a second message.
 fn checked_product(
     a: &Polynomial,
     b: &Polynomial,
@@ -686,6 +686,7 @@ fn checked_product(
                 "this product has degree {degree}; a Hamiltonian may have degree at most {MAX_DEGREE}"
             ),
         ));
+        *work = u64::MAX;
         return None;
     }
     *work = work.saturating_add(product_cost(a, b));
@@ -712,6 +713,7 @@ fn checked_product(
                 p.len()
             ),
         ));
+        *work = u64::MAX;
         return None;
     }
     Some(p)
