@@ -158,9 +158,9 @@ struct SimArgs {
     /// A body whose masses give M: ellipse:a,b (neutrally buoyant, fluid density 1).
     #[arg(long)]
     body: Option<String>,
-    /// Keep every K-th step.
-    #[arg(long, default_value_t = 1)]
-    every: usize,
+    /// Keep every K-th step (K ≥ 1).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+    every: u32,
     /// Absolute tolerance of dopri.
     #[arg(long, default_value_t = 1e-10)]
     atol: f64,
@@ -664,7 +664,7 @@ fn sim_options(a: &SimArgs) -> Result<(lie::simulate::SimOptions, lie::plot::Fig
             method,
             params,
             mass,
-            every: a.every,
+            every: a.every as usize,
             tol: (a.atol, a.rtol),
             progress,
         },

@@ -230,6 +230,15 @@ fn simulate_writes_the_contracted_columns_and_refuses_bad_requests() {
         assert_eq!(code, 1, "{extra:?}");
         assert!(err.contains(msg), "{extra:?}: {err}");
     }
+    // A usage error, like every malformed flag: exit 2.
+    let (code, _, err) = run(&[
+        "--mu0", "0.1,1,0", "--t-end", "1", "--dt", "0.1", "--every", "0",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("invalid value '0' for '--every <EVERY>'"),
+        "{err}"
+    );
     let (code, _, err) = lie(&[
         "simulate",
         "examples/specs/circulation.lie",
