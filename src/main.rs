@@ -264,32 +264,39 @@ struct Failure {
     message: String,
 }
 
-fn load(file: &str) -> Result<Model, Failure> {
+/// Reads a UTF-8 text file of at most `limit` bytes; `what` names the limit in the refusal
+/// (`the limit for a spec file is N bytes`).
+fn read_text(file: &str, limit: u64, what: &str) -> Result<String, Failure> {
     let meta = std::fs::metadata(file).map_err(|e| Failure {
         code: 2,
         message: format!("error: cannot read `{file}`: {e}\n"),
     })?;
-    if meta.len() > lie_spec::MAX_SPEC_BYTES as u64 {
+    if meta.len() > limit {
         return Err(Failure {
             code: 2,
-            message: format!(
-                "error: `{file}` is {} bytes long; the limit for a spec file is {} bytes\n",
-                meta.len(),
-                lie_spec::MAX_SPEC_BYTES
-            ),
+            message: format!("error: `{file}` is {} bytes long; {what}\n", meta.len()),
         });
     }
     let bytes = std::fs::read(file).map_err(|e| Failure {
         code: 2,
         message: format!("error: cannot read `{file}`: {e}\n"),
     })?;
-    let text = String::from_utf8(bytes).map_err(|e| Failure {
+    String::from_utf8(bytes).map_err(|e| Failure {
         code: 2,
         message: format!(
             "error: `{file}` is not UTF-8 text (invalid byte at offset {})\n",
             e.utf8_error().valid_up_to()
         ),
-    })?;
+    })
+}
+
+fn load(file: &str) -> Result<Model, Failure> {
+    let limit = lie_spec::MAX_SPEC_BYTES;
+    let text = read_text(
+        file,
+        limit as u64,
+        &format!("the limit for a spec file is {limit} bytes"),
+    )?;
     lie_spec::load(&text).map_err(|e| {
         let code = match e {
             LoadError::Parse(_) => 2,
@@ -788,25 +795,14 @@ fn parse_body(b: &str) -> Result<lie::body::Shape, Failure> {
 const MAX_CSV_BYTES: u64 = 16 << 20;
 
 fn read_polygon(file: &str) -> Result<Vec<[f64; 2]>, Failure> {
-    let meta = std::fs::metadata(file).map_err(|e| Failure {
-        code: 2,
-        message: format!("error: cannot read `{file}`: {e}\n"),
-    })?;
-    if meta.len() > MAX_CSV_BYTES {
-        return Err(Failure {
-            code: 2,
-            message: format!(
-                "error: `{file}` is {} bytes long; a polygon file may have at most {MAX_CSV_BYTES} \
-                 bytes (and {} points)\n",
-                meta.len(),
-                lie::body::MAX_POINTS
-            ),
-        });
-    }
-    let text = std::fs::read_to_string(file).map_err(|e| Failure {
-        code: 2,
-        message: format!("error: cannot read `{file}`: {e}\n"),
-    })?;
+    let text = read_text(
+        file,
+        MAX_CSV_BYTES,
+        &format!(
+            "a polygon file may have at most {MAX_CSV_BYTES} bytes (and {} points)",
+            lie::body::MAX_POINTS
+        ),
+    )?;
     lie::body::polygon_from_csv(&text).map_err(|e| Failure {
         code: 2,
         message: format!("error: {file}: {e}\n"),

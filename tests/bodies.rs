@@ -15,6 +15,17 @@ fn ellipse_points(a: f64, b: f64, n: usize) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// The closed-form added mass of the ellipse with semi-axes `a`, `b` in a fluid of density `rho`.
+fn ellipse_added_mass(a: f64, b: f64, rho: f64) -> Mass {
+    Ellipse {
+        a,
+        b,
+        fluid_density: rho,
+        body_density: 0.0,
+    }
+    .added_mass()
+}
+
 fn max_diff(a: &Mass, b: &Mass) -> f64 {
     (0..3)
         .flat_map(|i| (0..3).map(move |j| (i, j)))
@@ -36,13 +47,7 @@ fn is_spd(m: &Mass) -> bool {
 #[test]
 fn panels_converge_to_the_ellipse_closed_form_at_second_order() {
     let (a, b) = (1.0, 0.5);
-    let exact = Ellipse {
-        a,
-        b,
-        fluid_density: 1.0,
-        body_density: 0.0,
-    }
-    .added_mass();
+    let exact = ellipse_added_mass(a, b, 1.0);
     let mut pts = Vec::new();
     for n in [32, 64, 128, 256] {
         let m = Shape::Polygon(ellipse_points(a, b, n))
@@ -66,13 +71,7 @@ fn panels_converge_to_the_ellipse_closed_form_at_second_order() {
 fn the_laurent_formula_gives_the_closed_forms() {
     let (a, b) = (1.3, 0.4);
     let (c, d) = ((a + b) / 2.0, (a - b) / 2.0);
-    let exact = Ellipse {
-        a,
-        b,
-        fluid_density: 2.0,
-        body_density: 0.0,
-    }
-    .added_mass();
+    let exact = ellipse_added_mass(a, b, 2.0);
     let m = added_mass_from_laurent(&[C64(c, 0.0), C64(0.0, 0.0), C64(d, 0.0)], 2.0);
     assert!(max_diff(&m, &exact) < 1e-14);
     // A flat plate of half-length h: c = d = h/2.
@@ -185,13 +184,7 @@ fn bad_polygons_are_refused() {
 fn polygons_up_to_the_point_limit_are_solved_and_larger_ones_refused() {
     use lie::body::MAX_POINTS;
     let (a, b) = (1.0, 0.5);
-    let exact = Ellipse {
-        a,
-        b,
-        fluid_density: 1.0,
-        body_density: 0.0,
-    }
-    .added_mass();
+    let exact = ellipse_added_mass(a, b, 1.0);
     let m = Shape::Polygon(ellipse_points(a, b, MAX_POINTS))
         .masses(1.0, 0.0)
         .unwrap();

@@ -159,20 +159,22 @@ fn the_main_job_runs_with_no_arguments() {
     assert_eq!(last, "17 claims checked, 9 hold, 8 fail");
 }
 
+/// `lie simulate` of the circulation system for an ellipse, before the initial data and times.
+const SIMULATE_CIRCULATION: [&str; 8] = [
+    "simulate",
+    "examples/specs/circulation.lie",
+    "--system",
+    "Circulation",
+    "--param",
+    "Gamma=1",
+    "--body",
+    "ellipse:1,0.5",
+];
+
 #[test]
 fn simulate_writes_the_contracted_columns_and_refuses_bad_requests() {
-    let base = [
-        "simulate",
-        "examples/specs/circulation.lie",
-        "--system",
-        "Circulation",
-        "--param",
-        "Gamma=1",
-        "--body",
-        "ellipse:1,0.5",
-    ];
     let run = |extra: &[&str]| {
-        let mut args: Vec<&str> = base.to_vec();
+        let mut args: Vec<&str> = SIMULATE_CIRCULATION.to_vec();
         args.extend_from_slice(extra);
         lie(&args)
     };
@@ -341,22 +343,8 @@ fn a_reader_that_stops_early_is_not_a_crash() {
     use std::process::Stdio;
     // About 5 MB of CSV, far more than a pipe holds: the writer meets a closed pipe.
     let mut child = Command::new(env!("CARGO_BIN_EXE_lie"))
-        .args([
-            "simulate",
-            "examples/specs/circulation.lie",
-            "--system",
-            "Circulation",
-            "--param",
-            "Gamma=1",
-            "--body",
-            "ellipse:1,0.5",
-            "--mu0",
-            "0.1,1,0",
-            "--t-end",
-            "50",
-            "--dt",
-            "0.001",
-        ])
+        .args(SIMULATE_CIRCULATION)
+        .args(["--mu0", "0.1,1,0", "--t-end", "50", "--dt", "0.001"])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
