@@ -13,15 +13,17 @@
 pub use lie_core::render;
 pub use lie_core::{
     check_cocycle, coboundary, coboundary_potential, families, format_dual, is_identifier, linalg,
-    monomial_count, numeric_rank, pair_index, pairs, primitive, AffineCoadjoint, Algebra,
-    AlgebraBuilder, AlgebraError, AlgebraErrors, CasimirError, CentralExtension, CentralValue,
-    Cocycle, CocycleError, Conserved, Coordinates, DeclaredAlgebra, Equations, ExtensionError,
-    Hamiltonian, JacobiFailure, Magnetic, MassError, Matrix, Monomial, ParseRationalError,
-    PoissonTensor, PolyDisplay, Polynomial, Rational, SchoutenFailure, SecondCohomology, Sign,
-    SparseVec, Symbols, TwoForm, VectorField, MAX_CASIMIR_UNKNOWNS, MAX_RATE_WORK,
+    monomial_count, pair_index, pairs, primitive, Algebra, AlgebraBuilder, AlgebraError,
+    AlgebraErrors, CasimirError, CentralExtension, CentralValue, Cocycle, CocycleError, Conserved,
+    Coordinates, DeclaredAlgebra, Equations, ExtensionError, Hamiltonian, JacobiFailure, Magnetic,
+    MassError, Matrix, Monomial, ParseRationalError, PoissonTensor, PolyDisplay, Polynomial,
+    Rational, SchoutenFailure, SecondCohomology, Sign, SparseVec, Symbols, TwoForm,
+    MAX_CASIMIR_UNKNOWNS, MAX_RATE_WORK,
 };
 
-pub use lie_core::{body, field, groups, integrate, numeric};
+pub use lie_bodies as body;
+pub use lie_dynamics::{field, groups, integrate, numeric};
+pub use lie_dynamics::{numeric_rank, AffineCoadjoint, VectorField};
 pub mod paper;
 pub mod plot;
 pub mod simulate;
@@ -75,5 +77,6 @@ pub use lie_macros::spec;
 #[doc(hidden)]
 pub mod __private {
     pub use lie_core;
+    pub use lie_dynamics;
     pub use nalgebra;
 }

@@ -1,10 +1,10 @@
 //! Simulation of a system read from a spec file: integrate the momentum equations, reconstruct the
 //! body's path on SE(2) (for systems on se(2)), and tabulate energy and Casimirs.
 
-use lie_core::field::CompiledField;
-use lie_core::groups::{spatial_momentum, Se2Element};
-use lie_core::integrate::{dopri, midpoint_step, rk4_step, CirculationSplitting, DopriOptions};
 use lie_core::{families, Hamiltonian, Polynomial};
+use lie_dynamics::field::CompiledField;
+use lie_dynamics::groups::{spatial_momentum, Se2Element};
+use lie_dynamics::integrate::{dopri, midpoint_step, rk4_step, CirculationSplitting, DopriOptions};
 use lie_spec::SystemModel;
 
 /// The integration method.
@@ -28,7 +28,7 @@ pub enum MassSpec {
     /// Diagonal entries, or all `n²` entries row by row.
     Values(Vec<f64>),
     /// A neutrally buoyant body of this shape in a fluid of density 1 (systems on se(2)).
-    Shape(lie_core::body::Shape),
+    Shape(lie_bodies::Shape),
 }
 
 /// What to simulate.

@@ -1,5 +1,5 @@
-//! Traits that the `lie` macros implement for declared algebras and systems, so that generic code
-//! (integrators, tests) can take any of them.
+//! The trait that the `lie` macros implement for declared algebras, and the constructors generated
+//! code calls to rebuild exact data from constants.
 
 use crate::{Algebra, Rational};
 
@@ -22,14 +22,6 @@ pub trait DeclaredAlgebra {
 
     /// `[x, y]` written into `out`, in floating point. The three slices have length `DIM`.
     fn bracket_into(x: &[f64], y: &[f64], out: &mut [f64]);
-}
-
-/// A vector field on ℝᴺ with its Jacobian, as the macros generate for a declared system.
-pub trait VectorField<const N: usize> {
-    /// The right-hand side `f(μ)` of `μ̇ = f(μ)`.
-    fn rhs(&self, mu: &[f64; N]) -> [f64; N];
-    /// The Jacobian `∂f_i/∂μ_k`, row `i`, column `k`.
-    fn jacobian(&self, mu: &[f64; N]) -> [[f64; N]; N];
 }
 
 /// Builds an algebra from names and `(i, j, k, "p/q")` structure constants that were checked when

@@ -12,13 +12,13 @@
 //! assert_eq!(osc.algebra.dim(), 4);
 //! ```
 //!
-//! Architecture invariant: nothing in this crate uses floating point for exact work; `f64` appears
-//! only in explicit conversions for numerics (`Rational::to_f64`, `Polynomial::eval_f64`).
+//! Architecture invariant: this crate does no floating-point arithmetic. `f64` appears only in the
+//! explicit conversions for numerics (`Rational::to_f64`, `Polynomial::eval_f64`), whose arithmetic
+//! lives in one private module; everywhere else `#![deny(clippy::float_arithmetic)]` holds the line.
 #![warn(missing_docs)]
+#![deny(clippy::float_arithmetic)]
 
-mod affine;
 mod algebra;
-pub mod body;
 mod casimirs;
 mod cocycle;
 mod cohomology;
@@ -26,18 +26,14 @@ mod declared;
 mod equations;
 mod extension;
 pub mod families;
-pub mod field;
-pub mod groups;
-pub mod integrate;
+mod float;
 pub mod linalg;
-pub mod numeric;
 mod poisson;
 mod poly;
 mod rational;
 pub mod render;
 mod structure;
 
-pub use affine::{numeric_rank, AffineCoadjoint};
 pub use algebra::{
     is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,
 };
@@ -49,7 +45,6 @@ pub use cocycle::{
 pub use cohomology::SecondCohomology;
 pub use declared::{
     algebra_from_constants, polynomial_from_constants, two_form_from_constants, DeclaredAlgebra,
-    VectorField,
 };
 pub use equations::{Conserved, Equations, Hamiltonian, MassError, MAX_RATE_WORK};
 pub use extension::{CentralExtension, ExtensionError};

@@ -381,15 +381,10 @@ impl Polynomial {
 
     /// The value at a floating-point point; `None` when the point is too short.
     pub fn eval_f64(&self, point: &[f64]) -> Option<f64> {
-        let mut s = 0.0;
-        for (m, c) in &self.terms {
-            let mut t = c.to_f64();
-            for (v, e) in &m.0 {
-                t *= point.get(*v)?.powi(*e as i32);
-            }
-            s += t;
-        }
-        Some(s)
+        crate::float::eval_sum(
+            self.terms.iter().map(|(m, c)| (c.to_f64(), m.0.as_slice())),
+            point,
+        )
     }
 
     /// A printable form with variable names from `names`: terms in canonical order, `*` between

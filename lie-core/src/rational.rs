@@ -221,8 +221,8 @@ impl Rational {
     /// The nearest `f64` (for numerics only; exact work never goes through floats).
     pub fn to_f64(&self) -> f64 {
         match &self.0 {
-            Repr::Small(n, d) => *n as f64 / *d as f64,
-            Repr::Big(r) => r.to_f64().unwrap_or(f64::NAN),
+            Repr::Small(n, d) => crate::float::quotient(*n, *d),
+            Repr::Big(r) => crate::float::big_quotient(r),
         }
     }
 

@@ -361,8 +361,8 @@ fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) ->
                 /// The system with the given parameters and mass matrix `M` (symmetric positive
                 /// definite; `H = ½ μᵀ M⁻¹ μ`).
                 pub fn new(#(#params: f64,)* mass: [[f64; #n]; #n])
-                    -> ::core::result::Result<Self, ::lie::__private::lie_core::numeric::MassMatrixError> {
-                    let inv = ::lie::__private::lie_core::numeric::spd_inverse(&mass)?;
+                    -> ::core::result::Result<Self, ::lie::__private::lie_dynamics::numeric::MassMatrixError> {
+                    let inv = ::lie::__private::lie_dynamics::numeric::spd_inverse(&mass)?;
                     Ok(Self { #(#params,)* __mass: mass, __mass_inv: inv })
                 }
             },
@@ -476,7 +476,7 @@ fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) ->
             }
         }
 
-        impl ::lie::__private::lie_core::VectorField<#n> for #name {
+        impl ::lie::__private::lie_dynamics::VectorField<#n> for #name {
             #[inline]
             fn rhs(&self, mu: &[f64; #n]) -> [f64; #n] {
                 #name::rhs(self, mu)

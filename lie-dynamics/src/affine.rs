@@ -7,8 +7,8 @@
 
 use nalgebra::DMatrix;
 
-use crate::poisson::{CentralValue, PoissonTensor};
-use crate::Algebra;
+use lie_core::Algebra;
+use lie_core::{CentralValue, PoissonTensor};
 
 /// The affine coadjoint action of an algebra with a cocycle, through its central extension.
 #[derive(Clone, Debug)]

@@ -3,7 +3,8 @@
 
 use std::fmt;
 
-use crate::{Equations, Hamiltonian, Polynomial, VectorField};
+use crate::VectorField;
+use lie_core::{Equations, Hamiltonian, Polynomial};
 
 #[derive(Clone, Debug)]
 struct Terms(Vec<(f64, Vec<(usize, i32)>)>);

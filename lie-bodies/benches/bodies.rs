@@ -1,13 +1,13 @@
 //! The panel method on polygons sampled from an ellipse, by the number of panels, and the
 //! conformal-map formula for a Joukowski airfoil.
 //!
-//! `cargo bench -p lie-core --bench bodies` runs the criterion group, then prints the fitted
+//! `cargo bench -p lie-bodies --bench bodies` runs the criterion group, then prints the fitted
 //! exponent of time ∝ N^k.
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion};
-use lie_core::body::{panel_solution, Shape};
+use lie_bodies::{panel_solution, Shape};
 
 mod common;
 use common::{fit_exponent, median_time};
