@@ -4,5 +4,5 @@
 //! Run with `cargo run --release --example paper_check`.
 
 fn main() {
-    print!("{}", lie::paper::report(&lie::paper::check()));
+    print!("{}", lie_cli::paper::report(&lie_cli::paper::check()));
 }

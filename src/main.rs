@@ -410,12 +410,12 @@ fn check(model: &Model) -> String {
 /// Runs a simulation for the main job, writes its figures, and reports the end state and the
 /// largest relative drifts of the energy and the Casimir.
 fn simulate_and_draw(
-    opts: &lie::simulate::SimOptions,
-    info: &lie::plot::FigureInfo,
+    opts: &lie_cli::simulate::SimOptions,
+    info: &lie_cli::plot::FigureInfo,
     what: &str,
     out: &mut String,
 ) -> Result<(), Failure> {
-    let traj = lie::simulate::simulate(opts).map_err(invalid)?;
+    let traj = lie_cli::simulate::simulate(opts).map_err(invalid)?;
     let last = traj.rows.last().cloned().unwrap_or_default();
     let drift = |name: &str| {
         traj.column(name).map_or(f64::NAN, |v| {
@@ -428,7 +428,7 @@ fn simulate_and_draw(
         "  {what} to t = {}: (x, y, θ) = ({:.6}, {:.6}, {:.6}), μ = ({:.6}, {:.6}, {:.6});\n  largest relative drift: energy {:.2e}, Casimir {:.2e}\n",
         opts.t_end, last[4], last[5], last[6], last[1], last[2], last[3], drift("H"), drift("C1")
     ));
-    match lie::plot::write_figures(std::path::Path::new("out"), &traj, info) {
+    match lie_cli::plot::write_figures(std::path::Path::new("out"), &traj, info) {
         Ok(paths) => {
             out.push_str("  figures:");
             for p in paths {
@@ -506,14 +506,14 @@ fn main_job() -> Result<String, Failure> {
     // The simulation: the exact-subflow splitting (M is diagonal), and the figures in ./out/.
     let t_end = 60.0;
     let dt = 0.01;
-    let opts = lie::simulate::SimOptions {
+    let opts = lie_cli::simulate::SimOptions {
         system: sys.clone(),
         mu0: mu0.to_vec(),
         t_end,
         dt,
-        method: lie::simulate::Method::Splitting,
+        method: lie_cli::simulate::Method::Splitting,
         params: vec![("Gamma".into(), gamma)],
-        mass: lie::simulate::MassSpec::Shape(lie::body::Shape::Ellipse {
+        mass: lie_cli::simulate::MassSpec::Shape(lie::body::Shape::Ellipse {
             a: body.a,
             b: body.b,
         }),
@@ -522,7 +522,7 @@ fn main_job() -> Result<String, Failure> {
         progress: None,
     };
     out.push_str("\nThe simulation (the Lie–Poisson splitting, dt = 0.01):\n");
-    let info = lie::plot::FigureInfo {
+    let info = lie_cli::plot::FigureInfo {
         title: format!("ellipse a = {}, b = {}, Γ = {gamma}", body.a, body.b),
         outline: body_outline(&lie::body::Shape::Ellipse {
             a: body.a,
@@ -552,19 +552,19 @@ fn main_job() -> Result<String, Failure> {
     let mu_f: Vec<f64> = (0..3)
         .map(|i| (0..3).map(|k| mf[i][k] * xi0[k]).sum())
         .collect();
-    let opts = lie::simulate::SimOptions {
+    let opts = lie_cli::simulate::SimOptions {
         system: sys.clone(),
         mu0: mu_f,
         t_end: 30.0,
         dt: 0.01,
-        method: lie::simulate::Method::Midpoint,
+        method: lie_cli::simulate::Method::Midpoint,
         params: vec![("Gamma".into(), gamma)],
-        mass: lie::simulate::MassSpec::Shape(foil.clone()),
+        mass: lie_cli::simulate::MassSpec::Shape(foil.clone()),
         every: 5,
         tol: (1e-10, 1e-10),
         progress: None,
     };
-    let info = lie::plot::FigureInfo {
+    let info = lie_cli::plot::FigureInfo {
         title: "Joukowski airfoil ε = 0.1, δ = 0.05, Γ = 1".into(),
         outline: body_outline(&foil),
         prefix: "joukowski_".into(),
@@ -579,7 +579,7 @@ fn main_job() -> Result<String, Failure> {
     out.push_str(
         "\nThe machine check of the paper (cargo run --release --example paper_check):\n\n",
     );
-    out.push_str(&lie::paper::report(&lie::paper::check()));
+    out.push_str(&lie_cli::paper::report(&lie_cli::paper::check()));
     Ok(out)
 }
 
@@ -604,7 +604,9 @@ fn numbers(what: &str, text: &str) -> Result<Vec<f64>, Failure> {
 }
 
 /// The simulation a command line asks for, and what its figures should say.
-fn sim_options(a: &SimArgs) -> Result<(lie::simulate::SimOptions, lie::plot::FigureInfo), Failure> {
+fn sim_options(
+    a: &SimArgs,
+) -> Result<(lie_cli::simulate::SimOptions, lie_cli::plot::FigureInfo), Failure> {
     let model = load(&a.file)?;
     let sys = pick_systems(&model, Some(&a.system))?.remove(0);
     let mu0 = numbers("--mu0", &a.mu0)?;
@@ -624,19 +626,19 @@ fn sim_options(a: &SimArgs) -> Result<(lie::simulate::SimOptions, lie::plot::Fig
         .collect::<Result<Vec<_>, Failure>>()?;
     let mut outline = None;
     let mass = match (&a.mass, &a.body) {
-        (Some(m), _) => lie::simulate::MassSpec::Values(numbers("--mass", m)?),
+        (Some(m), _) => lie_cli::simulate::MassSpec::Values(numbers("--mass", m)?),
         (None, Some(b)) => {
             let shape = parse_body(b)?;
             outline = body_outline(&shape);
-            lie::simulate::MassSpec::Shape(shape)
+            lie_cli::simulate::MassSpec::Shape(shape)
         }
-        (None, None) => lie::simulate::MassSpec::None,
+        (None, None) => lie_cli::simulate::MassSpec::None,
     };
     let method = match a.method {
-        SimMethod::Rk4 => lie::simulate::Method::Rk4,
-        SimMethod::Dopri => lie::simulate::Method::Dopri,
-        SimMethod::Midpoint => lie::simulate::Method::Midpoint,
-        SimMethod::Splitting => lie::simulate::Method::Splitting,
+        SimMethod::Rk4 => lie_cli::simulate::Method::Rk4,
+        SimMethod::Dopri => lie_cli::simulate::Method::Dopri,
+        SimMethod::Midpoint => lie_cli::simulate::Method::Midpoint,
+        SimMethod::Splitting => lie_cli::simulate::Method::Splitting,
     };
     use std::io::IsTerminal;
     let progress: Option<fn(f64)> = if std::io::stderr().is_terminal() {
@@ -656,14 +658,14 @@ fn sim_options(a: &SimArgs) -> Result<(lie::simulate::SimOptions, lie::plot::Fig
         .iter()
         .find(|(n, _)| n == "Gamma")
         .map_or(0.0, |(_, v)| *v);
-    let info = lie::plot::FigureInfo {
+    let info = lie_cli::plot::FigureInfo {
         title: format!("{}, Γ = {gamma}", sys.name),
         outline,
         prefix: String::new(),
         gamma,
     };
     Ok((
-        lie::simulate::SimOptions {
+        lie_cli::simulate::SimOptions {
             system: sys,
             mu0,
             t_end: a.t_end,
@@ -838,8 +840,10 @@ fn body_outline(shape: &lie::body::Shape) -> Option<Vec<[f64; 2]>> {
     }
 }
 
-fn run_simulation(opts: &lie::simulate::SimOptions) -> Result<lie::simulate::Trajectory, Failure> {
-    let traj = lie::simulate::simulate(opts).map_err(invalid)?;
+fn run_simulation(
+    opts: &lie_cli::simulate::SimOptions,
+) -> Result<lie_cli::simulate::Trajectory, Failure> {
+    let traj = lie_cli::simulate::simulate(opts).map_err(invalid)?;
     if opts.progress.is_some() {
         eprint!("\r{}\r", " ".repeat(48));
     }
@@ -995,7 +999,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
                             .into(),
                 });
             }
-            let written = lie::plot::write_figures(std::path::Path::new(&out), &traj, &info)
+            let written = lie_cli::plot::write_figures(std::path::Path::new(&out), &traj, &info)
                 .map_err(|e| Failure {
                     code: 1,
                     message: format!("error: {e}\n"),

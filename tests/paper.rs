@@ -11,7 +11,7 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 
 #[test]
 fn the_report_has_the_expected_verdicts() {
-    let claims = lie::paper::check();
+    let claims = lie_cli::paper::check();
     let verdict: Vec<(&str, bool)> = claims.iter().map(|c| (c.label, c.holds())).collect();
     assert_eq!(
         verdict,
@@ -35,7 +35,7 @@ fn the_report_has_the_expected_verdicts() {
             ("eomosc", false),
         ]
     );
-    let report = lie::paper::report(&claims);
+    let report = lie_cli::paper::report(&claims);
     assert!(report.ends_with("17 claims checked, 9 hold, 8 fail\n"));
     for line in report.lines().take(claims.len()) {
         assert!(

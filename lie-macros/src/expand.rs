@@ -7,15 +7,35 @@ use lie_spec::{AlgebraModel, Model, SystemModel};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
+/// Expands the input of the facade's `spec!`, which is `$crate; <spec>`: generated code names every
+/// path through the `$crate` it is handed, so it finds the facade under whatever name the user's
+/// Cargo.toml gives it.
+pub fn expand_with_crate(input: TokenStream) -> TokenStream {
+    let mut tokens = input.into_iter();
+    let mut krate = TokenStream::new();
+    for t in tokens.by_ref() {
+        match &t {
+            proc_macro2::TokenTree::Punct(p) if p.as_char() == ';' => {
+                return expand(krate, tokens.collect());
+            }
+            _ => krate.extend([t]),
+        }
+    }
+    quote! {
+        ::core::compile_error!("`spec_impl!` takes `$crate; <spec>`; use the facade's `spec!` macro");
+    }
+}
+
 /// Expands macro input: parse, check with lie-core, generate. Errors become `compile_error!`s at
 /// the offending tokens, followed by a stub item per declared name so that no cascade follows.
-pub fn expand(input: TokenStream) -> TokenStream {
+/// Generated paths start with `krate` (the facade).
+pub fn expand(krate: TokenStream, input: TokenStream) -> TokenStream {
     let spec: Spec = match syn::parse2(input) {
         Ok(s) => s,
         Err(e) => return e.to_compile_error(),
     };
     match lie_spec::resolve(&spec) {
-        Ok(model) => generate(&spec, &model),
+        Ok(model) => generate(&krate, &spec, &model),
         Err(errs) => {
             let mut out = TokenStream::new();
             for e in errs {
@@ -34,14 +54,14 @@ pub fn expand(input: TokenStream) -> TokenStream {
     }
 }
 
-fn generate(spec: &Spec, model: &Model) -> TokenStream {
+fn generate(krate: &TokenStream, spec: &Spec, model: &Model) -> TokenStream {
     let mut out = TokenStream::new();
     for item in &spec.items {
         let name = item.name.to_string();
         match &item.kind {
             ItemKind::Algebra(_) | ItemKind::Extend(_) => {
                 let a = model.algebra(&name).expect("resolved");
-                out.extend(algebra_item(item, a));
+                out.extend(algebra_item(krate, item, a));
             }
             ItemKind::System(_) => {
                 let s = model
@@ -50,7 +70,7 @@ fn generate(spec: &Spec, model: &Model) -> TokenStream {
                     .find(|s| s.name == name)
                     .expect("resolved");
                 let a = model.algebra(&s.on).expect("resolved");
-                out.extend(system_item(item, s, a));
+                out.extend(system_item(krate, item, s, a));
             }
         }
     }
@@ -136,7 +156,7 @@ fn poly_expr(p: &Polynomial, var: &dyn Fn(usize) -> TokenStream) -> TokenStream 
     sum_expr(terms)
 }
 
-fn algebra_item(item: &lie_spec::ast::Item, a: &AlgebraModel) -> TokenStream {
+fn algebra_item(krate: &TokenStream, item: &lie_spec::ast::Item, a: &AlgebraModel) -> TokenStream {
     let vis = &item.vis;
     let name = &item.name;
     let doc = docs(item);
@@ -188,8 +208,8 @@ fn algebra_item(item: &lie_spec::ast::Item, a: &AlgebraModel) -> TokenStream {
             pub const DUAL: [&'static str; #n] = [#(#dual),*];
 
             /// The runtime algebra, equal to the one the `lie` command builds from the same text.
-            pub fn algebra() -> ::lie::__private::lie_core::Algebra {
-                <Self as ::lie::__private::lie_core::DeclaredAlgebra>::algebra()
+            pub fn algebra() -> #krate::__private::lie_core::Algebra {
+                <Self as #krate::__private::lie_core::DeclaredAlgebra>::algebra()
             }
 
             /// The bracket `[x, y]` in floating point, as straight-line code.
@@ -202,14 +222,14 @@ fn algebra_item(item: &lie_spec::ast::Item, a: &AlgebraModel) -> TokenStream {
             #[inline]
             pub fn bracket_vector(
                 &self,
-                x: &::lie::__private::nalgebra::SVector<f64, #n>,
-                y: &::lie::__private::nalgebra::SVector<f64, #n>,
-            ) -> ::lie::__private::nalgebra::SVector<f64, #n> {
-                ::lie::__private::nalgebra::SVector::<f64, #n>::from([#(#comps2),*])
+                x: &#krate::__private::nalgebra::SVector<f64, #n>,
+                y: &#krate::__private::nalgebra::SVector<f64, #n>,
+            ) -> #krate::__private::nalgebra::SVector<f64, #n> {
+                #krate::__private::nalgebra::SVector::<f64, #n>::from([#(#comps2),*])
             }
         }
 
-        impl ::lie::__private::lie_core::DeclaredAlgebra for #name {
+        impl #krate::__private::lie_core::DeclaredAlgebra for #name {
             const DIM: usize = #n;
             const NAMES: &'static [&'static str] = &[#(#names2),*];
             const DUAL: &'static [&'static str] = &[#(#dual2),*];
@@ -224,7 +244,12 @@ fn algebra_item(item: &lie_spec::ast::Item, a: &AlgebraModel) -> TokenStream {
     }
 }
 
-fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) -> TokenStream {
+fn system_item(
+    krate: &TokenStream,
+    item: &lie_spec::ast::Item,
+    s: &SystemModel,
+    a: &AlgebraModel,
+) -> TokenStream {
     let vis = &item.vis;
     let name = &item.name;
     let doc = docs(item);
@@ -318,15 +343,15 @@ fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) ->
     // Exact data for the runtime objects.
     let dual = coords.dual.iter().map(|x| str_lit(x));
     let sign = match s.tensor.sign() {
-        lie_core::Sign::Minus => quote!(::lie::__private::lie_core::Sign::Minus),
-        lie_core::Sign::Plus => quote!(::lie::__private::lie_core::Sign::Plus),
+        lie_core::Sign::Minus => quote!(#krate::__private::lie_core::Sign::Minus),
+        lie_core::Sign::Plus => quote!(#krate::__private::lie_core::Sign::Plus),
     };
     let form_tokens = |f: &lie_core::TwoForm| {
         let vals = f.values().map(|(i, j, c)| {
             let c = str_lit(&c.to_string());
             quote!((#i, #j, #c))
         });
-        quote!(::lie::__private::lie_core::two_form_from_constants(#n, &[#(#vals),*]))
+        quote!(#krate::__private::lie_core::two_form_from_constants(#n, &[#(#vals),*]))
     };
     let per_param: Vec<TokenStream> = s
         .tensor
@@ -337,15 +362,15 @@ fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) ->
         .collect();
     let constant = form_tokens(&s.tensor.magnetic().constant);
     let ham = match &s.hamiltonian {
-        Hamiltonian::Kinetic => quote!(::lie::__private::lie_core::Hamiltonian::Kinetic),
+        Hamiltonian::Kinetic => quote!(#krate::__private::lie_core::Hamiltonian::Kinetic),
         Hamiltonian::Polynomial(h) => {
             let terms = h.terms().map(|(m, c)| {
                 let f = m.factors().iter().map(|(v, e)| quote!((#v, #e)));
                 let c = str_lit(&c.to_string());
                 quote!((&[#(#f),*], #c))
             });
-            quote!(::lie::__private::lie_core::Hamiltonian::Polynomial(
-                ::lie::__private::lie_core::polynomial_from_constants(&[#(#terms),*])
+            quote!(#krate::__private::lie_core::Hamiltonian::Polynomial(
+                #krate::__private::lie_core::polynomial_from_constants(&[#(#terms),*])
             ))
         }
     };
@@ -361,8 +386,8 @@ fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) ->
                 /// The system with the given parameters and mass matrix `M` (symmetric positive
                 /// definite; `H = ½ μᵀ M⁻¹ μ`).
                 pub fn new(#(#params: f64,)* mass: [[f64; #n]; #n])
-                    -> ::core::result::Result<Self, ::lie::__private::lie_dynamics::numeric::MassMatrixError> {
-                    let inv = ::lie::__private::lie_dynamics::numeric::spd_inverse(&mass)?;
+                    -> ::core::result::Result<Self, #krate::__private::lie_dynamics::numeric::MassMatrixError> {
+                    let inv = #krate::__private::lie_dynamics::numeric::spd_inverse(&mass)?;
                     Ok(Self { #(#params,)* __mass: mass, __mass_inv: inv })
                 }
             },
@@ -415,9 +440,9 @@ fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) ->
             #mass_api
 
             /// The exact Poisson tensor, with its magnetic term.
-            pub fn tensor() -> ::lie::__private::lie_core::PoissonTensor {
-                let algebra = <#alg_ident as ::lie::__private::lie_core::DeclaredAlgebra>::algebra();
-                ::lie::__private::lie_core::PoissonTensor::lie_poisson(
+            pub fn tensor() -> #krate::__private::lie_core::PoissonTensor {
+                let algebra = <#alg_ident as #krate::__private::lie_core::DeclaredAlgebra>::algebra();
+                #krate::__private::lie_core::PoissonTensor::lie_poisson(
                     &algebra,
                     #sign,
                     ::std::vec![#(::std::string::String::from(#dual)),*],
@@ -430,19 +455,19 @@ fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) ->
             }
 
             /// The exact Hamiltonian.
-            pub fn hamiltonian() -> ::lie::__private::lie_core::Hamiltonian {
+            pub fn hamiltonian() -> #krate::__private::lie_core::Hamiltonian {
                 #ham
             }
 
             /// The exact equations of motion.
-            pub fn equations() -> ::lie::__private::lie_core::Equations {
-                ::lie::__private::lie_core::Equations::derive(&Self::tensor(), &Self::hamiltonian())
+            pub fn equations() -> #krate::__private::lie_core::Equations {
+                #krate::__private::lie_core::Equations::derive(&Self::tensor(), &Self::hamiltonian())
             }
 
             /// A basis of the polynomial Casimirs of degree at most `degree`.
             pub fn casimirs(degree: u32) -> ::core::result::Result<
-                ::std::vec::Vec<::lie::__private::lie_core::Polynomial>,
-                ::lie::__private::lie_core::CasimirError,
+                ::std::vec::Vec<#krate::__private::lie_core::Polynomial>,
+                #krate::__private::lie_core::CasimirError,
             > {
                 Self::tensor().casimirs(degree)
             }
@@ -476,7 +501,7 @@ fn system_item(item: &lie_spec::ast::Item, s: &SystemModel, a: &AlgebraModel) ->
             }
         }
 
-        impl ::lie::__private::lie_dynamics::VectorField<#n> for #name {
+        impl #krate::__private::lie_dynamics::VectorField<#n> for #name {
             #[inline]
             fn rhs(&self, mu: &[f64; #n]) -> [f64; #n] {
                 #name::rhs(self, mu)
@@ -500,48 +525,57 @@ mod tests {
 
     #[test]
     fn circulation_expansion() {
-        let out = expand(quote! {
-            /// se(2).
-            pub algebra Se2 {
-                basis Omega, Vx, Vy;
-                dual Pi, Px, Py;
-                [Omega, Vx] = Vy;
-                [Omega, Vy] = -Vx;
-            }
-            pub system Circulation on Se2 {
-                magnetic (Vx, Vy) = Gamma;
-                hamiltonian kinetic;
-            }
-        });
+        let out = expand(
+            quote!(::lie),
+            quote! {
+                /// se(2).
+                pub algebra Se2 {
+                    basis Omega, Vx, Vy;
+                    dual Pi, Px, Py;
+                    [Omega, Vx] = Vy;
+                    [Omega, Vy] = -Vx;
+                }
+                pub system Circulation on Se2 {
+                    magnetic (Vx, Vy) = Gamma;
+                    hamiltonian kinetic;
+                }
+            },
+        );
         insta::assert_snapshot!("circulation_expansion", pretty(out));
     }
 
     #[test]
     fn polynomial_hamiltonian_expansion() {
-        let out = expand(quote! {
-            algebra So3 {
-                basis e1, e2, e3;
-                dual m1, m2, m3;
-                [e1, e2] = e3;
-                [e2, e3] = e1;
-                [e3, e1] = e2;
-            }
-            pub(crate) system RigidBody on So3 {
-                hamiltonian 1/2*m1^2 + 1/4*m2^2 + 1/6*m3^2;
-            }
-        });
+        let out = expand(
+            quote!(::lie),
+            quote! {
+                algebra So3 {
+                    basis e1, e2, e3;
+                    dual m1, m2, m3;
+                    [e1, e2] = e3;
+                    [e2, e3] = e1;
+                    [e3, e1] = e2;
+                }
+                pub(crate) system RigidBody on So3 {
+                    hamiltonian 1/2*m1^2 + 1/4*m2^2 + 1/6*m3^2;
+                }
+            },
+        );
         insta::assert_snapshot!("rigid_body_expansion", pretty(out));
     }
 
     #[test]
     fn errors_expand_to_compile_errors_and_stubs() {
-        let out = expand(quote! {
-            algebra Bad {
-                basis a, b, c;
-                [a, b] = c;
-                [b, c] = b;
-            }
-        })
+        let out = expand(
+            quote!(::lie),
+            quote! {
+                algebra Bad {
+                    basis a, b, c;
+                    [a, b] = c;
+                    [b, c] = b;
+                }
+            },
+        )
         .to_string();
         assert!(out.contains("compile_error"));
         assert!(out.contains("the Jacobi identity fails for (a, b, c)"));

@@ -1,4 +1,6 @@
-//! Procedural macros of `lie`. Use them through the `lie` crate, which re-exports them.
+//! Procedural macros of `lie`. Use them through the facade (`lie-mechanics`), whose `spec!`
+//! hands its own `$crate` path to [`spec_impl!`], so generated code finds the facade under whatever
+//! name the user's Cargo.toml gives it.
 //!
 //! The macro parses the spec language with the same parser as the `lie` command (`lie-spec`) and
 //! checks every declaration with `lie-core` at compile time, so the two cannot disagree.
@@ -7,11 +9,11 @@
 mod expand;
 
 /// Declares Lie algebras, central extensions and Lie–Poisson systems in the spec language,
-/// checked at compile time.
+/// checked at compile time. The input is `<path to the facade>; <spec>`.
 ///
-/// Every item of the spec language is accepted, with doc comments and `pub`/`pub(crate)`.
-/// Use it as `lie::spec!`; the `lie` crate's documentation of it has a full example.
+/// Use it as the facade's `spec!` (`lie::spec!` with the facade renamed to `lie`), which supplies
+/// the path; the facade's documentation of it has a full example.
 #[proc_macro]
-pub fn spec(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
-    expand::expand(input.into()).into()
+pub fn spec_impl(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    expand::expand_with_crate(input.into()).into()
 }

@@ -1,0 +1,109 @@
+//! `lie-mechanics`: geometric mechanics on Lie algebras.
+//!
+//! Declare a finite-dimensional real Lie algebra by its structure constants; check it (Jacobi,
+//! cocycle conditions) with errors that say exactly what is wrong; compute its structure, its second
+//! cohomology and its central extensions, all in exact rational arithmetic; derive Lie–Poisson
+//! equations and Casimirs; integrate them numerically.
+//!
+//! This crate is the facade: it re-exports the exact layer (`lie-core`), the numeric layer
+//! (`lie-dynamics`), the bodies (`lie-bodies`, feature `bodies`), the spec-file parser
+//! (`lie-spec`, feature `spec-files`) and the [`spec!`] macro, so a user depends on this crate
+//! alone. Depend on it under the name `lie`:
+//!
+//! ```toml
+//! [dependencies]
+//! lie = { package = "lie-mechanics", version = "0.1" }
+//! ```
+//!
+//! The examples below are written as a user's code is, with the crate renamed to `lie`.
+//!
+#![doc = include_str!("../tour.md")]
+#![warn(missing_docs)]
+
+pub use lie_core::render;
+pub use lie_core::{
+    check_cocycle, coboundary, coboundary_potential, families, format_dual, is_identifier, linalg,
+    monomial_count, pair_index, pairs, primitive, Algebra, AlgebraBuilder, AlgebraError,
+    AlgebraErrors, CasimirError, CentralExtension, CentralValue, Cocycle, CocycleError, Conserved,
+    Coordinates, DeclaredAlgebra, Equations, ExtensionError, Hamiltonian, JacobiFailure, Magnetic,
+    MassError, Matrix, Monomial, ParseRationalError, PoissonTensor, PolyDisplay, Polynomial,
+    Rational, SchoutenFailure, SecondCohomology, Sign, SparseVec, Symbols, TwoForm,
+    MAX_CASIMIR_UNKNOWNS, MAX_RATE_WORK,
+};
+
+/// Rigid bodies in planar potential flow: added masses from closed forms, conformal maps and the
+/// panel method (`lie-bodies`; feature `bodies`).
+#[cfg(feature = "bodies")]
+pub use lie_bodies as body;
+pub use lie_dynamics::{field, groups, integrate, numeric};
+pub use lie_dynamics::{numeric_rank, AffineCoadjoint, VectorField};
+/// The spec language at run time: parse and check spec text into a `Model` (`lie-spec`; feature
+/// `spec-files`).
+#[cfg(feature = "spec-files")]
+pub use lie_spec as spec_file;
+/// Declares Lie algebras, central extensions and Lie–Poisson systems in the spec language,
+/// checked at compile time: every item of the spec language, with doc comments and
+/// `pub`/`pub(crate)`. Generated code names paths through this crate, under whatever name your
+/// Cargo.toml gives it (`lie = { package = "lie-mechanics", .. }` makes it `lie::spec!`).
+///
+/// The full example:
+///
+/// ```
+/// # extern crate lie_mechanics as lie;
+/// lie::spec! {
+///     /// se(2), the rigid motions of the plane.
+///     pub algebra Se2 {
+///         basis Omega, Vx, Vy;
+///         dual Pi, Px, Py;
+///         [Omega, Vx] = Vy;
+///         [Omega, Vy] = -Vx;
+///     }
+///
+///     /// The planar rigid body with circulation Γ.
+///     pub system Circulation on Se2 {
+///         magnetic (Vx, Vy) = Gamma;
+///         hamiltonian kinetic;
+///     }
+/// }
+///
+/// // An algebra is a zero-sized type with exact data and a fast bracket.
+/// assert_eq!(Se2::DIM, 3);
+/// assert_eq!(Se2.bracket(&[1.0, 0.0, 0.0], &[0.0, 1.0, 0.0]), [0.0, 0.0, 1.0]);
+/// assert_eq!(Se2::algebra(), lie::families::se2().renamed(["Omega", "Vx", "Vy"]).unwrap());
+///
+/// // A system carries its parameters (and, for a kinetic Hamiltonian, the mass matrix).
+/// let body = Circulation::new(1.0, [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]]).unwrap();
+/// let mu = [0.1, 0.2, 0.3];
+/// let f = body.rhs(&mu);
+/// // Π̇ = Px Vy − Py Vx with V = M⁻¹P.
+/// assert!((f[0] - (0.2 * 0.3 / 3.0 - 0.3 * 0.2 / 2.0)).abs() < 1e-15);
+/// assert_eq!(Circulation::equations().to_text().lines().next(), Some("Pi' = Px*Vy - Py*Vx"));
+/// ```
+///
+/// A wrong declaration is a compile error at the offending token, saying what would be right:
+///
+/// ```compile_fail
+/// # extern crate lie_mechanics as lie;
+/// lie::spec! {
+///     algebra Bad {
+///         basis a, b, c;
+///         [a, b] = c;
+///         [b, c] = b; // the Jacobi identity fails for (a, b, c)
+///     }
+/// }
+/// ```
+#[macro_export]
+macro_rules! spec {
+    ($($tokens:tt)*) => {
+        $crate::__private::spec_impl! { $crate; $($tokens)* }
+    };
+}
+
+/// Paths that generated code names; not part of the public API.
+#[doc(hidden)]
+pub mod __private {
+    pub use lie_core;
+    pub use lie_dynamics;
+    pub use lie_macros::spec_impl;
+    pub use nalgebra;
+}
