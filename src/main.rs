@@ -304,7 +304,7 @@ fn load(file: &str) -> Result<Model, Failure> {
         };
         let mut message = String::new();
         for err in e.errors() {
-            message.push_str(&lie_spec::diag::render(file, &text, err.span, &err.message));
+            message.push_str(&lie_spec::diag::render(file, &text, err));
         }
         let n = e.errors().len();
         message.push_str(&format!(

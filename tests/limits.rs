@@ -69,7 +69,7 @@ fn parentheses_up_to_the_limit_are_read_and_one_more_is_refused() {
         assert!(e.contains("brackets nest more than"), "{e}");
     }
     let e = lie_spec::parse_polynomial(&nested(400_000), &["mu_a".into()]).unwrap_err();
-    let e = message(LoadError::Parse(e));
+    let e = message(e);
     assert!(e.contains("brackets nest more than"), "{e}");
 }
 
@@ -88,7 +88,7 @@ fn brackets_in_comments_and_strings_do_not_count() {
 fn the_place_of_a_nesting_error_is_its_line_and_column() {
     let spec = format!("{ALGEBRA}\n  // x\n    é = {};", "[".repeat(1000));
     let e = lie_spec::load(&spec).unwrap_err();
-    let start = e.errors()[0].span.start();
+    let start = e.errors()[0].location;
     assert_eq!(start.line, 4);
     // `é` is one character: the column counts characters, as the tokenizer's do.
     assert_eq!(start.column, 8 + lie_spec::MAX_TEXT_NESTING);
@@ -140,7 +140,7 @@ fn diagnostics_show_a_window_of_a_long_line() {
         vec!["b"; 10_000].join(" + ")
     );
     let e = lie_spec::load(&spec).unwrap_err();
-    let shown = lie_spec::diag::render("x.lie", &spec, e.errors()[0].span, &message(e));
+    let shown = lie_spec::diag::render_at("x.lie", &spec, e.errors()[0].location, &message(e));
     for line in shown.lines() {
         assert!(
             line.chars().count() <= lie_spec::diag::MAX_SHOWN + 10,

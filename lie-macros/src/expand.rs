@@ -30,7 +30,7 @@ pub fn expand_with_crate(input: TokenStream) -> TokenStream {
 /// the offending tokens, followed by a stub item per declared name so that no cascade follows.
 /// Generated paths start with `krate` (the facade).
 pub fn expand(krate: TokenStream, input: TokenStream) -> TokenStream {
-    let spec: Spec = match syn::parse2(input) {
+    let spec: Spec = match lie_spec::parse_tokens(input) {
         Ok(s) => s,
         Err(e) => return e.to_compile_error(),
     };

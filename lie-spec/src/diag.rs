@@ -1,22 +1,25 @@
 //! Compiler-style diagnostics for spec files: the message, then the file, line and column, the
 //! source line and a caret under the offending token.
 
-use proc_macro2::Span;
+use crate::{Diagnostic, Location};
 
-/// Renders one diagnostic for a span of `source` (the text given to [`crate::load`]).
-pub fn render(file: &str, source: &str, span: Span, message: &str) -> String {
-    let start = span.start();
-    let end = span.end();
-    let line = start.line.max(1);
+/// Renders one diagnostic of `source` (the text given to [`crate::load`]) in the style of rustc.
+pub fn render(file: &str, source: &str, d: &Diagnostic) -> String {
+    render_at(file, source, d.location, &d.message)
+}
+
+/// Renders a message at a place of `source`.
+pub fn render_at(file: &str, source: &str, at: Location, message: &str) -> String {
+    let line = at.line.max(1);
     let text = source.lines().nth(line - 1).unwrap_or("");
-    let width = if end.line == start.line && end.column > start.column {
-        end.column - start.column
+    let width = if at.end_line == at.line && at.end_column > at.column {
+        at.end_column - at.column
     } else {
         1
     };
     let num = line.to_string();
     let pad = " ".repeat(num.len());
-    let (shown, column, width) = window(text, start.column, width);
+    let (shown, column, width) = window(text, at.column, width);
     let lead: String = shown
         .chars()
         .take(column)
@@ -24,7 +27,7 @@ pub fn render(file: &str, source: &str, span: Span, message: &str) -> String {
         .collect();
     format!(
         "error: {message}\n{pad}--> {file}:{line}:{col}\n{pad} |\n{num} | {shown}\n{pad} | {lead}{carets}\n",
-        col = start.column + 1,
+        col = at.column + 1,
         carets = "^".repeat(width)
     )
 }

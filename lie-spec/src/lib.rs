@@ -27,10 +27,12 @@
 
 pub mod ast;
 pub mod diag;
+mod error;
 mod print;
 mod resolve;
 
 pub use ast::{MAX_DIGITS, MAX_NESTING};
+pub use error::{Diagnostic, LoadError, Location};
 pub use print::print_algebra;
 pub use resolve::{
     implicit_system, parse_polynomial, resolve, AlgebraModel, ExtensionModel, Model, SpecError,
@@ -59,12 +61,34 @@ pub fn parse(text: &str) -> syn::Result<ast::Spec> {
     }
     check_nesting(text)?;
     if text.trim().is_empty() {
-        return Err(syn::Error::new(
-            proc_macro2::Span::call_site(),
-            "the spec is empty; declare an item like `algebra Se2 { basis Omega, Vx, Vy; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }`",
-        ));
+        return Err(empty());
     }
-    syn::parse_str(text)
+    not_empty(syn::parse_str(text)?)
+}
+
+/// Parses a token stream (the input of the `spec!` macro) into its syntax tree, with exactly the
+/// checks of [`parse`] that apply to tokens (the text limits apply to text before tokenising).
+pub fn parse_tokens(tokens: proc_macro2::TokenStream) -> syn::Result<ast::Spec> {
+    if tokens.is_empty() {
+        return Err(empty());
+    }
+    not_empty(syn::parse2(tokens)?)
+}
+
+fn empty() -> syn::Error {
+    syn::Error::new(
+        proc_macro2::Span::call_site(),
+        "the spec is empty; declare an item like `algebra Se2 { basis Omega, Vx, Vy; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }`",
+    )
+}
+
+/// A spec of comments alone is as empty as an empty text.
+fn not_empty(spec: ast::Spec) -> syn::Result<ast::Spec> {
+    if spec.items.is_empty() {
+        Err(empty())
+    } else {
+        Ok(spec)
+    }
 }
 
 /// How deeply brackets of any kind (`( [ {`) may nest in a spec text. The tokenizer is recursive,
@@ -141,35 +165,8 @@ fn span_at(text: &str, at: usize) -> proc_macro2::Span {
         .map_or_else(proc_macro2::Span::call_site, |t| t.span())
 }
 
-/// Why spec text could not be turned into a model.
-#[derive(Debug)]
-pub enum LoadError {
-    /// The text does not parse (exit code 2 in the `lie` command).
-    Parse(Vec<SpecError>),
-    /// The text parses but declares something invalid (exit code 1).
-    Invalid(Vec<SpecError>),
-}
-
-impl LoadError {
-    /// The errors.
-    pub fn errors(&self) -> &[SpecError] {
-        match self {
-            LoadError::Parse(e) | LoadError::Invalid(e) => e,
-        }
-    }
-}
-
 /// Parses and resolves spec text.
 pub fn load(text: &str) -> Result<Model, LoadError> {
-    let spec = parse(text).map_err(|e| {
-        LoadError::Parse(
-            e.into_iter()
-                .map(|e| SpecError {
-                    span: e.span(),
-                    message: e.to_string(),
-                })
-                .collect(),
-        )
-    })?;
-    resolve(&spec).map_err(LoadError::Invalid)
+    let spec = parse(text).map_err(LoadError::parse)?;
+    resolve(&spec).map_err(|e| LoadError::invalid(&e))
 }

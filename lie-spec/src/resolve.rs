@@ -25,6 +25,16 @@ pub struct SpecError {
     pub message: String,
 }
 
+impl std::fmt::Display for SpecError {
+    /// The message (the place is the span's; [`crate::Diagnostic`] resolves it to a line and
+    /// column).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for SpecError {}
+
 impl SpecError {
     fn new(span: Span, message: impl Into<String>) -> SpecError {
         SpecError {
@@ -933,16 +943,11 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
 /// Hamiltonian: `+ - * /` by numbers, `^` or `**` for powers, rationals as `p/q`. This reads back
 /// the expressions the SymPy and JSON renderers print.
 /// Like [`crate::parse`], it clears the thread's span source map first.
-pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, Vec<SpecError>> {
+pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, crate::LoadError> {
     proc_macro2::extra::invalidate_current_thread_spans();
     let text = text.replace("**", "^");
     let parsed = crate::check_nesting(&text).and_then(|()| syn::parse_str(&text));
-    let e: crate::ast::PolyExpr = parsed.map_err(|e| {
-        vec![SpecError {
-            span: e.span(),
-            message: e.to_string(),
-        }]
-    })?;
+    let e: crate::ast::PolyExpr = parsed.map_err(crate::LoadError::parse)?;
     let vars: BTreeMap<String, usize> = names
         .iter()
         .enumerate()
@@ -951,6 +956,6 @@ pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, Vec<
     let mut errs = Vec::new();
     match poly_of(&e.0, &vars, &names.join(", "), &mut errs, &mut 0) {
         Some(p) if errs.is_empty() => Ok(p),
-        _ => Err(errs),
+        _ => Err(crate::LoadError::invalid(&errs)),
     }
 }

@@ -1,0 +1,7 @@
+lie::spec! {}
+
+lie::spec! {
+    // a comment is not an item
+}
+
+fn main() {}
