@@ -1,7 +1,17 @@
-//! The `lie` application: the paper check, simulations of spec systems and their figures, shared
-//! by the `lie` binary, its tests and its examples. Library users depend on `lie-mechanics`.
+//! The `lie` application: the command line ([`cli`]), one module per sub-command ([`commands`]),
+//! their typed errors ([`CliError`]), the paper check, simulations of spec systems and their
+//! figures. Library users depend on `lie-mechanics`; this package is the `lie` binary and what its
+//! tests and examples share.
 #![warn(missing_docs)]
 
+pub mod cli;
+pub mod commands;
+pub mod error;
+pub mod input;
 pub mod paper;
 pub mod plot;
 pub mod simulate;
+
+pub use cli::Cli;
+pub use commands::run;
+pub use error::CliError;

@@ -359,3 +359,56 @@ fn a_reader_that_stops_early_is_not_a_crash() {
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert_eq!(out.status.code(), Some(0), "{stderr}");
 }
+
+#[test]
+fn check_dash_reads_standard_input() {
+    use std::io::Write;
+    let text = std::fs::read("examples/specs/se2.lie").unwrap();
+    let run = |input: &[u8]| {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_lie"))
+            .args(["check", "-"])
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        child.stdin.take().unwrap().write_all(input).unwrap();
+        let out = child.wait_with_output().unwrap();
+        (
+            out.status.code(),
+            String::from_utf8(out.stdout).unwrap(),
+            String::from_utf8(out.stderr).unwrap(),
+        )
+    };
+    let (file_code, file_out, _) = lie(&["check", "examples/specs/se2.lie"]);
+    let (code, out, err) = run(&text);
+    assert_eq!(
+        (code, out.as_str()),
+        (Some(file_code), file_out.as_str()),
+        "{err}"
+    );
+    // Diagnostics name standard input as `-`, at the right line.
+    let (code, _, err) =
+        run(b"algebra X {\n    basis a, b, c;\n    [a, b] = c;\n    [b, c] = b;\n}\n");
+    assert_eq!(code, Some(1));
+    assert!(err.contains("--> -:3:5"), "{err}");
+}
+
+#[test]
+fn help_texts_describe_their_own_options() {
+    let (_, body, _) = lie(&["body", "--help"]);
+    assert!(!body.contains("dim_h2"), "{body}");
+    assert!(body.contains("added_mass"), "{body}");
+    let (_, sim, _) = lie(&["simulate", "--help"]);
+    for form in [
+        "ellipse:a,b",
+        "circle:r",
+        "joukowski:",
+        "karman-trefftz:",
+        "polygon:FILE.csv",
+    ] {
+        assert!(sim.contains(form), "--body help lacks {form}:\n{sim}");
+    }
+    assert!(sim.contains("[default: 1e-10]"), "{sim}");
+    assert!(!sim.contains("0.0000000001"), "{sim}");
+}

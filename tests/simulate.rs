@@ -322,3 +322,34 @@ fn the_spatial_momentum_with_the_derived_psi_is_conserved() {
     assert!(worst < 1e-6, "{worst}");
     assert!(worst_paper > 1e-2, "{worst_paper}");
 }
+
+/// `y' = y²`, which blows up at `t = 1/y₀`; the midpoint rule's quadratic has no real root once
+/// `y` is large against `1/h`.
+struct Square;
+
+impl lie::VectorField<1> for Square {
+    fn rhs(&self, y: &[f64; 1]) -> [f64; 1] {
+        [y[0] * y[0]]
+    }
+    fn jacobian(&self, y: &[f64; 1]) -> [[f64; 1]; 1] {
+        [[2.0 * y[0]]]
+    }
+}
+
+#[test]
+fn a_failed_midpoint_step_is_reported_at_its_time() {
+    // One step knows no time: its error says only what failed.
+    let e = midpoint_step(&Square, &[100.0], 0.1, 1e-15).unwrap_err();
+    assert!(!e.to_string().contains("t ="), "{e}");
+    assert!(e.to_string().contains("did not converge"), "{e}");
+    // The integrator gives the time of the step that failed: after some steps, before blow-up.
+    let h = 0.01;
+    let e =
+        integrate_fixed(&Square, FixedMethod::Midpoint, &[1.0], h, 1000, |_, _| {}).unwrap_err();
+    let lie::integrate::IntegrateError::NewtonFailed { t, .. } = e else {
+        panic!("{e:?}")
+    };
+    assert!(t > 0.5 && t < 1.0, "t = {t}");
+    assert_eq!((t / h).fract(), 0.0, "t = {t} is a step's start");
+    assert_eq!(e.to_string().matches("t = ").count(), 1, "{e}");
+}

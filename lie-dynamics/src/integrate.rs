@@ -7,6 +7,26 @@ use std::fmt;
 
 use crate::VectorField;
 
+/// Why one step of the implicit midpoint rule failed: Newton's iteration did not converge. A step
+/// knows no time; the integrators that take steps say when ([`IntegrateError::NewtonFailed`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NewtonFailure {
+    /// The last correction's size.
+    pub residual: f64,
+}
+
+impl fmt::Display for NewtonFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "the implicit midpoint rule's Newton iteration did not converge (last correction {:e}); take a smaller step",
+            self.residual
+        )
+    }
+}
+
+impl std::error::Error for NewtonFailure {}
+
 /// Why an integration stopped.
 #[derive(Clone, Debug, PartialEq)]
 pub enum IntegrateError {
@@ -24,7 +44,7 @@ pub enum IntegrateError {
     },
     /// Newton's iteration of the implicit midpoint rule did not converge.
     NewtonFailed {
-        /// The time of the step.
+        /// The time at the start of the step.
         t: f64,
         /// The last correction's size.
         residual: f64,
@@ -131,7 +151,7 @@ pub fn midpoint_step<const N: usize, F: VectorField<N>>(
     y: &[f64; N],
     h: f64,
     tol: f64,
-) -> Result<[f64; N], IntegrateError> {
+) -> Result<[f64; N], NewtonFailure> {
     // Start from an explicit Euler predictor.
     let mut y1 = axpy(y, h, &f.rhs(y));
     let mut last = f64::INFINITY;
@@ -144,10 +164,7 @@ pub fn midpoint_step<const N: usize, F: VectorField<N>>(
             std::array::from_fn(|k| (if i == k { 1.0 } else { 0.0 }) - 0.5 * h * jm[i][k])
         });
         let Some(d) = solve(a, g) else {
-            return Err(IntegrateError::NewtonFailed {
-                t: 0.0,
-                residual: last,
-            });
+            return Err(NewtonFailure { residual: last });
         };
         let mut norm = 0.0f64;
         let mut size = 0.0f64;
@@ -161,10 +178,7 @@ pub fn midpoint_step<const N: usize, F: VectorField<N>>(
             return Ok(y1);
         }
     }
-    Err(IntegrateError::NewtonFailed {
-        t: 0.0,
-        residual: last,
-    })
+    Err(NewtonFailure { residual: last })
 }
 
 // Dormand–Prince 5(4) coefficients.
@@ -390,13 +404,12 @@ pub fn integrate_fixed<const N: usize, F: VectorField<N>>(
         y = match method {
             FixedMethod::Rk4 => rk4_step(f, &y, h),
             FixedMethod::Dopri5 => dopri_step(f, &y, h).0,
-            FixedMethod::Midpoint => midpoint_step(f, &y, h, 1e-15).map_err(|e| match e {
-                IntegrateError::NewtonFailed { residual, .. } => IntegrateError::NewtonFailed {
-                    t: k as f64 * h,
-                    residual,
-                },
-                other => other,
-            })?,
+            FixedMethod::Midpoint => {
+                midpoint_step(f, &y, h, 1e-15).map_err(|e| IntegrateError::NewtonFailed {
+                    t: (k - 1) as f64 * h,
+                    residual: e.residual,
+                })?
+            }
         };
         observe(k, &y);
     }

@@ -1,0 +1,271 @@
+//! The command line, as clap reads it: the sub-commands and their arguments.
+
+use clap::{Parser, Subcommand, ValueEnum};
+use lie::render::Format;
+
+/// Geometric mechanics on Lie algebras, exactly.
+#[derive(Parser, Debug)]
+#[command(
+    name = "lie",
+    version,
+    about,
+    long_about = "Geometric mechanics on Lie algebras, exactly.\n\nWith no sub-command, runs the main job: the planar rigid body in potential flow with circulation (an elliptic cylinder a = 1, b = 0.5, neutrally buoyant in a fluid of density 1, circulation Γ = 1): its derived equations, Casimir and the machine check of the paper."
+)]
+pub struct Cli {
+    /// The sub-command; none runs the main job.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The output formats of `derive` and `casimirs`.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum OutFormat {
+    /// Plain text with Unicode names (Π, Ω, Γ).
+    Text,
+    /// LaTeX (\dot{\Pi} = …).
+    Latex,
+    /// A Python module building the expressions with SymPy.
+    Sympy,
+    /// JSON, expressions in SymPy syntax.
+    Json,
+    /// Rust source for a right-hand-side function.
+    Rust,
+}
+
+impl From<OutFormat> for Format {
+    fn from(f: OutFormat) -> Format {
+        match f {
+            OutFormat::Text => Format::Text,
+            OutFormat::Latex => Format::Latex,
+            OutFormat::Sympy => Format::Sympy,
+            OutFormat::Json => Format::Json,
+            OutFormat::Rust => Format::Rust,
+        }
+    }
+}
+
+/// The output formats of `cohomology`.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum CohomologyFormat {
+    /// Plain text.
+    Text,
+    /// JSON: {"dim_h2": N, "basis": [{"a,b": "value", ..}, ..]}.
+    Json,
+}
+
+/// The output formats of `lie body`.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum BodyFormat {
+    /// Plain text, matrices at fixed precision.
+    Text,
+    /// One JSON object: {"shape": .., "added_mass": [[..], ..], "mass_matrix": [[..], ..], ..}.
+    Json,
+}
+
+/// The integration methods of `simulate` and `plot`.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum SimMethod {
+    /// Classic RK4, fixed step.
+    Rk4,
+    /// Adaptive Dormand–Prince 5(4).
+    Dopri,
+    /// Implicit midpoint (keeps quadratic invariants).
+    Midpoint,
+    /// Exact-subflow Lie–Poisson splitting (circulation on se(2), diagonal mass).
+    Splitting,
+}
+
+/// The output formats of `simulate`.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum SimFormat {
+    /// Comma-separated values with a header line.
+    Csv,
+    /// {"columns": [..], "rows": [[..], ..]}.
+    Json,
+}
+
+/// The shapes `lie body` knows.
+#[derive(Subcommand, Debug)]
+pub enum BodyShape {
+    /// A circle of radius r.
+    Circle {
+        /// The radius.
+        #[arg(long, allow_hyphen_values = true)]
+        r: f64,
+    },
+    /// An ellipse with semi-axes a (along x) and b (closed form).
+    Ellipse {
+        /// The semi-axis along x.
+        #[arg(long, allow_hyphen_values = true)]
+        a: f64,
+        /// The semi-axis along y.
+        #[arg(long, allow_hyphen_values = true)]
+        b: f64,
+    },
+    /// A flat plate of half-length c along x (closed form).
+    Plate {
+        /// The half-length.
+        #[arg(long, allow_hyphen_values = true)]
+        c: f64,
+    },
+    /// The Joukowski airfoil of the circle through 1 with centre (−ε, δ) (conformal map).
+    Joukowski {
+        /// The thickness parameter ε ≥ 0.
+        #[arg(long, allow_hyphen_values = true)]
+        epsilon: f64,
+        /// The camber parameter δ.
+        #[arg(long, allow_hyphen_values = true)]
+        delta: f64,
+    },
+    /// The Kármán–Trefftz airfoil, trailing-edge angle τ (conformal map).
+    KarmanTrefftz {
+        /// The thickness parameter ε ≥ 0.
+        #[arg(long, allow_hyphen_values = true)]
+        epsilon: f64,
+        /// The camber parameter δ.
+        #[arg(long, allow_hyphen_values = true)]
+        delta: f64,
+        /// The trailing-edge angle τ in radians, 0 ≤ τ < π.
+        #[arg(long, allow_hyphen_values = true)]
+        tau: f64,
+    },
+    /// A closed polygon from a CSV file of `x,y` lines (panel method).
+    Polygon {
+        /// The CSV file.
+        file: String,
+    },
+}
+
+/// The arguments of a simulation.
+#[derive(clap::Args, Debug)]
+pub struct SimArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+    /// The system (or the plain system of an algebra).
+    #[arg(long)]
+    pub system: String,
+    /// The initial momentum, comma-separated (one value per coordinate).
+    #[arg(long, allow_hyphen_values = true)]
+    pub mu0: String,
+    /// The final time.
+    #[arg(long, allow_hyphen_values = true)]
+    pub t_end: f64,
+    /// The step (the output interval for dopri).
+    #[arg(long, allow_hyphen_values = true)]
+    pub dt: f64,
+    /// The method.
+    #[arg(long, value_enum, default_value = "rk4")]
+    pub method: SimMethod,
+    /// A parameter value, like Gamma=1 (repeat for several).
+    #[arg(long = "param")]
+    pub params: Vec<String>,
+    /// The mass matrix of a kinetic Hamiltonian: the diagonal (I,m1,m2) or all entries row by row.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+    pub mass: Option<String>,
+    /// A body whose masses give M (neutrally buoyant, fluid density 1): ellipse:a,b, circle:r,
+    /// joukowski:epsilon,delta, karman-trefftz:epsilon,delta,tau or polygon:FILE.csv.
+    #[arg(long)]
+    pub body: Option<String>,
+    /// Keep every K-th step (K ≥ 1).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+    pub every: u32,
+    /// Absolute tolerance of dopri.
+    #[arg(long, default_value = "1e-10")]
+    pub atol: f64,
+    /// Relative tolerance of dopri.
+    #[arg(long, default_value = "1e-10")]
+    pub rtol: f64,
+}
+
+/// The sub-commands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Validate every item of a spec file: names, antisymmetry, the Jacobi identity, cocycle
+    /// conditions, magnetic terms and Hamiltonians. Names the failing pair or triple and the
+    /// residual.
+    Check {
+        /// The spec file (`-` reads standard input).
+        file: String,
+    },
+    /// Derive the equations of motion of every system in the file (an algebra alone means its
+    /// plain Lie–Poisson system with the kinetic Hamiltonian).
+    Derive {
+        /// The spec file (`-` reads standard input).
+        file: String,
+        /// Only this system (or the plain system of this algebra).
+        #[arg(long)]
+        system: Option<String>,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: OutFormat,
+    },
+    /// A basis of the polynomial Casimirs of degree at most D with zero constant term.
+    Casimirs {
+        /// The spec file (`-` reads standard input).
+        file: String,
+        /// Only this system (or the plain system of this algebra).
+        #[arg(long)]
+        system: Option<String>,
+        /// The largest total degree (in the coordinates and the parameters).
+        #[arg(long)]
+        degree: u32,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: OutFormat,
+    },
+    /// The second cohomology H²(g, ℝ): its dimension and a basis of cocycle classes.
+    Cohomology {
+        /// The spec file (`-` reads standard input).
+        file: String,
+        /// Only this algebra.
+        #[arg(long)]
+        algebra: Option<String>,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: CohomologyFormat,
+    },
+    /// Integrate a system: the momentum equations, the body's path on SE(2) for systems on se(2),
+    /// the energy and the Casimirs. CSV columns: t, <coordinates>, x, y, theta, H, <casimirs>.
+    Simulate {
+        /// What to simulate.
+        #[command(flatten)]
+        run: SimArgs,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "csv")]
+        format: SimFormat,
+    },
+    /// Simulate as `simulate` does and write the figures (trajectory, momentum and drifts, leaves)
+    /// as SVG and PNG.
+    Plot {
+        /// What to simulate.
+        #[command(flatten)]
+        run: SimArgs,
+        /// The folder to write the figures to.
+        #[arg(long, default_value = "out")]
+        out: String,
+    },
+    /// The masses of a body from its shape: the fluid's added-mass tensor, the conformal centre,
+    /// the area, the body's mass and inertia, and M = M_body + M_fluid, in (Ω, Vx, Vy).
+    Body {
+        /// The shape.
+        #[command(subcommand)]
+        shape: BodyShape,
+        /// The fluid density ρ.
+        #[arg(long, default_value_t = 1.0, global = true)]
+        rho: f64,
+        /// The body's density (default: the fluid's, a neutrally buoyant body).
+        #[arg(long, global = true)]
+        body_density: Option<f64>,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "text", global = true)]
+        format: BodyFormat,
+    },
+    /// Print an algebra (typically an extension) as spec text that parses again.
+    Extend {
+        /// The spec file (`-` reads standard input).
+        file: String,
+        /// The algebra to print.
+        #[arg(long)]
+        algebra: String,
+    },
+}

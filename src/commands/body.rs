@@ -1,0 +1,144 @@
+//! `lie body`: the masses of a body from its shape, as text or JSON.
+
+use lie::body::{BodyMasses, Mass, Shape};
+
+use crate::cli::{BodyFormat, BodyShape};
+use crate::error::{invalid, CliError};
+use crate::input::read_polygon;
+
+/// Runs the sub-command.
+pub fn body(
+    shape: BodyShape,
+    rho: f64,
+    body_density: Option<f64>,
+    format: BodyFormat,
+) -> Result<String, CliError> {
+    let (label, shape) = match shape {
+        BodyShape::Circle { r } => (format!("circle r = {r}"), Shape::Circle { r }),
+        BodyShape::Ellipse { a, b } => {
+            (format!("ellipse a = {a}, b = {b}"), Shape::Ellipse { a, b })
+        }
+        BodyShape::Plate { c } => (format!("flat plate c = {c}"), Shape::Plate { c }),
+        BodyShape::Joukowski { epsilon, delta } => (
+            format!("Joukowski airfoil ε = {epsilon}, δ = {delta}"),
+            Shape::Joukowski { epsilon, delta },
+        ),
+        BodyShape::KarmanTrefftz {
+            epsilon,
+            delta,
+            tau,
+        } => (
+            format!("Kármán–Trefftz airfoil ε = {epsilon}, δ = {delta}, τ = {tau}"),
+            Shape::KarmanTrefftz {
+                epsilon,
+                delta,
+                tau,
+            },
+        ),
+        BodyShape::Polygon { file } => {
+            let p = read_polygon(&file)?;
+            (
+                format!("polygon {file} ({} points)", p.len()),
+                Shape::Polygon(p),
+            )
+        }
+    };
+    let density = body_density.unwrap_or(rho);
+    let m = shape
+        .masses(rho, density)
+        .map_err(|e| invalid(e.to_string()))?;
+    Ok(render_body(
+        &label,
+        rho,
+        density,
+        &m,
+        matches!(format, BodyFormat::Json),
+    ))
+}
+
+/// The masses as text (fixed precision) or one JSON object.
+pub fn render_body(label: &str, rho: f64, density: f64, m: &BodyMasses, json: bool) -> String {
+    let total = m.total();
+    if json {
+        let mat = |a: &Mass| {
+            let rows: Vec<String> = a
+                .iter()
+                .map(|r| format!("[{}, {}, {}]", r[0], r[1], r[2]))
+                .collect();
+            format!("[{}]", rows.join(", "))
+        };
+        return format!(
+            "{{\"shape\": {}, \"method\": {}, \"fluid_density\": {rho}, \"body_density\": {density}, \"area\": {}, \"conformal_centre\": [{}, {}], \"mass\": {}, \"inertia\": {}, \"added_mass\": {}, \"body_mass_matrix\": {}, \"mass_matrix\": {}}}\n",
+            lie::render::json_string(label),
+            lie::render::json_string(&m.method),
+            m.area,
+            m.conformal_centre[0],
+            m.conformal_centre[1],
+            m.mass,
+            m.inertia,
+            mat(&m.added),
+            mat(&m.body),
+            mat(&total)
+        );
+    }
+    let mut out = String::new();
+    out.push_str(&format!("body: {label} ({})\n", m.method));
+    out.push_str(&format!(
+        "fluid density ρ = {rho}, body density {density}\n"
+    ));
+    out.push_str(&format!("area: {:.9}\n", m.area));
+    out.push_str(&format!(
+        "conformal centre: ({:.9}, {:.9}) — the body frame's origin\n",
+        m.conformal_centre[0], m.conformal_centre[1]
+    ));
+    out.push_str(&format!(
+        "body mass m = {:.9}, moment of inertia about the conformal centre I = {:.9}\n",
+        m.mass, m.inertia
+    ));
+    for (title, a) in [
+        ("added-mass tensor M_fluid", &m.added),
+        ("body mass matrix M_body", &m.body),
+        ("M = M_body + M_fluid", &total),
+    ] {
+        out.push_str(&format!("{title} in (Ω, Vx, Vy):\n"));
+        // Values below the printed precision print as 0 (not -0.000000000); JSON keeps them.
+        let t = |x: f64| if x.abs() < 5e-10 { 0.0 } else { x };
+        for r in a {
+            out.push_str(&format!(
+                "  [{:>14.9} {:>14.9} {:>14.9}]\n",
+                t(r[0]),
+                t(r[1]),
+                t(r[2])
+            ));
+        }
+    }
+    out
+}
+
+/// The outline of a shape in the frame at its conformal centre, for the figures.
+pub fn body_outline(shape: &lie::body::Shape) -> Option<Vec<[f64; 2]>> {
+    let circle = |a: f64, b: f64| {
+        (0..96)
+            .map(|q| {
+                let t = q as f64 / 96.0 * std::f64::consts::TAU;
+                [a * t.cos(), b * t.sin()]
+            })
+            .collect()
+    };
+    match shape {
+        Shape::Circle { r } => Some(circle(*r, *r)),
+        Shape::Ellipse { a, b } => Some(circle(*a, *b)),
+        Shape::Plate { c } => Some(vec![[-c, 0.0], [*c, 0.0]]),
+        Shape::Joukowski { epsilon, delta } => {
+            let mut co = lie::body::joukowski_laurent(*epsilon, *delta);
+            co[1] = lie::body::C64(0.0, 0.0);
+            Some(lie::body::outline_of_map(&co, 200))
+        }
+        Shape::Polygon(p) => {
+            let m = shape.masses(1.0, 1.0).ok()?;
+            let c = m.conformal_centre;
+            Some(p.iter().map(|q| [q[0] - c[0], q[1] - c[1]]).collect())
+        }
+        _ => None,
+    }
+}

@@ -1,0 +1,70 @@
+//! `lie check`: validate every item of a spec file and say what was checked.
+
+use lie_spec::Model;
+
+/// The verdicts on every item of a file.
+pub fn check(model: &Model) -> String {
+    let mut out = String::new();
+    for a in &model.algebras {
+        match &a.extension {
+            None => out.push_str(&format!(
+                "algebra {}: dimension {}, antisymmetric, Jacobi identity holds\n",
+                a.name,
+                a.algebra.dim()
+            )),
+            Some(e) => {
+                let central = &a.algebra.names()[a.algebra.dim() - e.cocycles.len()..];
+                out.push_str(&format!(
+                    "algebra {} = extend {} by {}: dimension {}, cocycle condition holds, {}\n",
+                    a.name,
+                    e.base,
+                    central.join(", "),
+                    a.algebra.dim(),
+                    if e.split {
+                        "split (every cocycle is a coboundary)"
+                    } else {
+                        "not split (a non-zero class in H²)"
+                    }
+                ));
+            }
+        }
+    }
+    for s in &model.systems {
+        let c = s.tensor.coordinates();
+        let sign = match s.tensor.sign() {
+            lie::Sign::Minus => "minus",
+            lie::Sign::Plus => "plus",
+        };
+        let mag = if s.tensor.magnetic().is_zero() {
+            String::new()
+        } else {
+            let names = s.tensor.algebra().names();
+            let mut parts: Vec<String> = Vec::new();
+            for (r, f) in s.tensor.magnetic().per_parameter.iter().enumerate() {
+                if !f.is_zero() {
+                    parts.push(format!("{}·({})", c.parameters[r], f.display_wedges(names)));
+                }
+            }
+            if !s.tensor.magnetic().constant.is_zero() {
+                parts.push(s.tensor.magnetic().constant.display_wedges(names));
+            }
+            format!(", magnetic term {}", parts.join(" + "))
+        };
+        let ham = match &s.hamiltonian {
+            lie::Hamiltonian::Kinetic => "kinetic Hamiltonian".to_string(),
+            lie::Hamiltonian::Polynomial(p) => {
+                format!("Hamiltonian {}", p.display(&c.symbols()))
+            }
+        };
+        out.push_str(&format!(
+            "system {} on {}: {sign} bracket{mag}, Poisson (Schouten bracket [Λ, Λ] = 0), {ham}\n",
+            s.name, s.on
+        ));
+    }
+    let n = model.algebras.len() + model.systems.len();
+    out.push_str(&format!(
+        "{n} item{} checked, all valid\n",
+        if n == 1 { "" } else { "s" }
+    ));
+    out
+}

@@ -1,0 +1,75 @@
+//! `lie cohomology`: the second cohomology H²(g, ℝ) of the algebras of a file.
+
+use lie::render::json_string;
+
+use crate::cli::CohomologyFormat;
+use crate::error::{invalid, CliError};
+use crate::input::load;
+
+/// Runs the sub-command.
+pub fn cohomology(
+    file: &str,
+    algebra: Option<&str>,
+    format: CohomologyFormat,
+) -> Result<String, CliError> {
+    let model = load(file)?;
+    let algebras: Vec<&lie_spec::AlgebraModel> = match algebra {
+        None => model.algebras.iter().collect(),
+        Some(n) => vec![model.algebra(n).ok_or_else(|| {
+            invalid(format!(
+                "no algebra named `{n}`; the file declares {}",
+                model
+                    .algebras
+                    .iter()
+                    .map(|a| a.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ))
+        })?],
+    };
+    let mut out = String::new();
+    for a in algebras {
+        let h = a.algebra.second_cohomology();
+        let names = a.algebra.names();
+        match format {
+            CohomologyFormat::Text => {
+                out.push_str(&format!(
+                    "{}: dim H² = {} (dim Z² = {}, dim B² = {})\n",
+                    a.name,
+                    h.dim(),
+                    h.dim_cocycles,
+                    h.dim_coboundaries
+                ));
+                for c in &h.basis {
+                    out.push_str(&format!("  {}\n", c.display_wedges(names)));
+                }
+            }
+            CohomologyFormat::Json => {
+                let basis: Vec<String> = h
+                    .basis
+                    .iter()
+                    .map(|c| {
+                        let entries: Vec<String> = c
+                            .values()
+                            .map(|(i, j, v)| {
+                                format!(
+                                    "{}: {}",
+                                    json_string(&format!("{},{}", names[i], names[j])),
+                                    json_string(&v.to_string())
+                                )
+                            })
+                            .collect();
+                        format!("{{{}}}", entries.join(", "))
+                    })
+                    .collect();
+                out.push_str(&format!(
+                    "{{\"algebra\": {}, \"dim_h2\": {}, \"basis\": [{}]}}\n",
+                    json_string(&a.name),
+                    h.dim(),
+                    basis.join(", ")
+                ));
+            }
+        }
+    }
+    Ok(out)
+}

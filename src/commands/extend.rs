@@ -1,0 +1,15 @@
+//! `lie extend`: an algebra (typically a central extension) printed as spec text that parses again.
+
+use crate::error::{invalid, CliError};
+use crate::input::load;
+
+/// Runs the sub-command.
+pub fn extend(file: &str, algebra: &str) -> Result<String, CliError> {
+    let model = load(file)?;
+    let a = model
+        .algebra(algebra)
+        .ok_or_else(|| invalid(format!("no algebra named `{algebra}` in `{file}`")))?;
+    Ok(lie_spec::print_algebra(
+        &a.name, &a.algebra, &a.dual, &a.docs,
+    ))
+}

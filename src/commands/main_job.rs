@@ -1,0 +1,181 @@
+//! The main job (`lie` with no sub-command): the circulation case on an elliptic cylinder,
+//! derived and checked, simulated and drawn, a Joukowski airfoil from its shape alone, and the
+//! machine check of the paper.
+
+use crate::commands::body::body_outline;
+use crate::error::{invalid, CliError};
+use crate::plot::FigureInfo;
+use crate::simulate::{MassSpec, Method, SimOptions};
+
+/// Runs a simulation for the main job, writes its figures, and reports the end state and the
+/// largest relative drifts of the energy and the Casimir.
+fn simulate_and_draw(
+    opts: &SimOptions,
+    info: &FigureInfo,
+    what: &str,
+    out: &mut String,
+) -> Result<(), CliError> {
+    let traj = crate::simulate::simulate(opts).map_err(invalid)?;
+    let last = traj.rows.last().cloned().unwrap_or_default();
+    let drift = |name: &str| {
+        traj.column(name).map_or(f64::NAN, |v| {
+            v.iter()
+                .map(|x| ((x - v[0]) / v[0]).abs())
+                .fold(0.0, f64::max)
+        })
+    };
+    out.push_str(&format!(
+        "  {what} to t = {}: (x, y, θ) = ({:.6}, {:.6}, {:.6}), μ = ({:.6}, {:.6}, {:.6});\n  largest relative drift: energy {:.2e}, Casimir {:.2e}\n",
+        opts.t_end, last[4], last[5], last[6], last[1], last[2], last[3], drift("H"), drift("C1")
+    ));
+    match crate::plot::write_figures(std::path::Path::new("out"), &traj, info) {
+        Ok(paths) => {
+            out.push_str("  figures:");
+            for p in paths {
+                out.push_str(&format!(" {}", p.display()));
+            }
+            out.push('\n');
+        }
+        Err(e) => out.push_str(&format!("  figures not written: {e}\n")),
+    }
+    Ok(())
+}
+
+/// The main job: the circulation case on an embedded default.
+pub fn main_job() -> Result<String, CliError> {
+    const SPEC: &str = include_str!("../../examples/specs/circulation.lie");
+    let model = lie_spec::load(SPEC)
+        .map_err(|e| invalid(format!("the embedded spec is invalid: {:?}", e.errors())))?;
+    let sys = model
+        .system("Circulation")
+        .ok_or_else(|| invalid("the embedded spec has no system Circulation"))?;
+    let body = lie::body::Ellipse::neutrally_buoyant(1.0, 0.5, 1.0);
+    let m = body.mass_matrix();
+    let gamma = 1.0;
+    // The stated initial velocity: Ω = 0.2, V = (1, 0) in the body frame; μ₀ = M ξ₀.
+    let xi0 = [0.2, 1.0, 0.0];
+    let mu0: [f64; 3] = std::array::from_fn(|i| (0..3).map(|k| m[i][k] * xi0[k]).sum());
+    let mut out = String::new();
+    out.push_str("The planar rigid body in potential flow with circulation\n");
+    out.push_str("=========================================================\n\n");
+    out.push_str(&format!(
+        "body: elliptic cylinder a = {}, b = {}, neutrally buoyant in a fluid of density {}; circulation Γ = {gamma}\n",
+        body.a, body.b, body.fluid_density
+    ));
+    out.push_str("mass matrix M = M_body + M_fluid in the basis (Ω, Vx, Vy):\n");
+    for row in &m {
+        out.push_str(&format!(
+            "  [{:>9.6} {:>9.6} {:>9.6}]\n",
+            row[0], row[1], row[2]
+        ));
+    }
+    out.push_str(&format!(
+        "initial velocity ξ₀ = (Ω, Vx, Vy) = ({}, {}, {}), momentum μ₀ = M ξ₀ = ({:.6}, {:.6}, {:.6})\n\n",
+        xi0[0], xi0[1], xi0[2], mu0[0], mu0[1], mu0[2]
+    ));
+    out.push_str("The equations, derived exactly (lie derive examples/specs/circulation.lie):\n\n");
+    let eq = sys.equations();
+    out.push_str(&eq.render(&sys.name, lie::render::Format::Text));
+    let cas = sys
+        .tensor
+        .casimirs(2)
+        .map_err(|e| invalid(format!("{e}")))?;
+    out.push_str("\nThe Casimir (lie casimirs --degree 2):\n");
+    for (k, c) in cas.iter().enumerate() {
+        let conserved = eq.time_derivative(c).is_zero();
+        let value = c
+            .eval_f64(&[mu0[0], mu0[1], mu0[2], gamma, xi0[0], xi0[1], xi0[2]])
+            .unwrap_or(f64::NAN);
+        out.push_str(&format!(
+            "  C{} = {}   ({{C, H}} = 0 {}; C(μ₀) = {value:.6} at Γ = {gamma})\n",
+            k + 1,
+            lie::render::render_polynomial(
+                c,
+                lie::render::Style::Text,
+                &lie::render::styled_vars(sys.tensor.coordinates(), lie::render::Style::Text)
+            ),
+            if conserved { "exactly" } else { "FAILS" },
+        ));
+    }
+    let h0 = 0.5 * (0..3).map(|i| mu0[i] * xi0[i]).sum::<f64>();
+    out.push_str(&format!("  energy H(μ₀) = ½ μ₀·ξ₀ = {h0:.6}\n"));
+    out.push_str("\nThe symplectic leaves are the level sets of the Casimir, paraboloids Π = const − ‖P‖²/(2Γ);\nthey are the orbits of the affine coadjoint action of the oscillator group (lie::AffineCoadjoint).\n");
+    // The simulation: the exact-subflow splitting (M is diagonal), and the figures in ./out/.
+    let t_end = 60.0;
+    let dt = 0.01;
+    let opts = SimOptions {
+        system: sys.clone(),
+        mu0: mu0.to_vec(),
+        t_end,
+        dt,
+        method: Method::Splitting,
+        params: vec![("Gamma".into(), gamma)],
+        mass: MassSpec::Shape(lie::body::Shape::Ellipse {
+            a: body.a,
+            b: body.b,
+        }),
+        every: 5,
+        tol: (1e-10, 1e-10),
+        progress: None,
+    };
+    out.push_str("\nThe simulation (the Lie–Poisson splitting, dt = 0.01):\n");
+    let info = FigureInfo {
+        title: format!("ellipse a = {}, b = {}, Γ = {gamma}", body.a, body.b),
+        outline: body_outline(&lie::body::Shape::Ellipse {
+            a: body.a,
+            b: body.b,
+        }),
+        prefix: String::new(),
+        gamma,
+    };
+    simulate_and_draw(&opts, &info, "integrated", &mut out)?;
+    // A Joukowski airfoil with circulation, from its shape alone.
+    let foil = lie::body::Shape::Joukowski {
+        epsilon: 0.1,
+        delta: 0.05,
+    };
+    let fm = foil.masses(1.0, 1.0).map_err(|e| invalid(e.to_string()))?;
+    out.push_str(&format!(
+        "\nA Joukowski airfoil (ε = 0.1, δ = 0.05, lie body joukowski --epsilon 0.1 --delta 0.05), from its shape alone:\n  area {:.6}, conformal centre ({:.6}, {:.6}), masses by the {}; M = M_body + M_fluid:\n",
+        fm.area, fm.conformal_centre[0], fm.conformal_centre[1], fm.method
+    ));
+    let mf = fm.total();
+    for row in &mf {
+        out.push_str(&format!(
+            "  [{:>10.6} {:>10.6} {:>10.6}]\n",
+            row[0], row[1], row[2]
+        ));
+    }
+    let mu_f: Vec<f64> = (0..3)
+        .map(|i| (0..3).map(|k| mf[i][k] * xi0[k]).sum())
+        .collect();
+    let opts = SimOptions {
+        system: sys.clone(),
+        mu0: mu_f,
+        t_end: 30.0,
+        dt: 0.01,
+        method: Method::Midpoint,
+        params: vec![("Gamma".into(), gamma)],
+        mass: MassSpec::Shape(foil.clone()),
+        every: 5,
+        tol: (1e-10, 1e-10),
+        progress: None,
+    };
+    let info = FigureInfo {
+        title: "Joukowski airfoil ε = 0.1, δ = 0.05, Γ = 1".into(),
+        outline: body_outline(&foil),
+        prefix: "joukowski_".into(),
+        gamma,
+    };
+    simulate_and_draw(
+        &opts,
+        &info,
+        "simulated from the same initial velocity with the implicit midpoint rule",
+        &mut out,
+    )?;
+    out.push_str(
+        "\nThe machine check of the paper (cargo run --release --example paper_check):\n\n",
+    );
+    out.push_str(&crate::paper::report(&crate::paper::check()));
+    Ok(out)
+}

@@ -1,0 +1,49 @@
+//! One module per sub-command; [`run`] dispatches a parsed command line to them.
+
+pub mod body;
+pub mod casimirs;
+pub mod check;
+pub mod cohomology;
+pub mod derive;
+pub mod extend;
+pub mod main_job;
+pub mod simulate;
+
+use crate::cli::{Cli, Command};
+use crate::error::CliError;
+use crate::input::load;
+
+/// Runs a command line: its output on success, or the error whose variant gives the exit code.
+pub fn run(cli: Cli) -> Result<String, CliError> {
+    let Some(command) = cli.command else {
+        return main_job::main_job();
+    };
+    match command {
+        Command::Check { file } => Ok(check::check(&load(&file)?)),
+        Command::Derive {
+            file,
+            system,
+            format,
+        } => derive::derive(&file, system.as_deref(), format),
+        Command::Casimirs {
+            file,
+            system,
+            degree,
+            format,
+        } => casimirs::casimirs(&file, system.as_deref(), degree, format),
+        Command::Cohomology {
+            file,
+            algebra,
+            format,
+        } => cohomology::cohomology(&file, algebra.as_deref(), format),
+        Command::Simulate { run, format } => simulate::simulate(&run, format),
+        Command::Plot { run, out } => simulate::plot(&run, &out),
+        Command::Body {
+            shape,
+            rho,
+            body_density,
+            format,
+        } => body::body(shape, rho, body_density, format),
+        Command::Extend { file, algebra } => extend::extend(&file, &algebra),
+    }
+}

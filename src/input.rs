@@ -1,0 +1,169 @@
+//! Reading the command's inputs: text files under a size limit (`-` is standard input), spec
+//! files, the systems named on the command line, lists of numbers, bodies and polygons.
+
+use std::io::Read;
+
+use lie::body::Shape;
+use lie_spec::{Model, SystemModel};
+
+use crate::error::{invalid, CliError};
+
+/// Reads a UTF-8 text file of at most `limit` bytes (`-` reads standard input); `what` names the
+/// limit in the refusal (`the limit for a spec file is N bytes`).
+pub fn read_text(file: &str, limit: u64, what: &str) -> Result<String, CliError> {
+    let unreadable = |e: std::io::Error| CliError::Unreadable {
+        file: file.to_string(),
+        reason: e.to_string(),
+    };
+    let too_large = |bytes: u64| CliError::TooLarge {
+        file: file.to_string(),
+        bytes,
+        limit: what.to_string(),
+    };
+    let bytes = if file == "-" {
+        // Read one byte past the limit, so that a longer input is refused without reading it all.
+        let mut bytes = Vec::new();
+        std::io::stdin()
+            .lock()
+            .take(limit + 1)
+            .read_to_end(&mut bytes)
+            .map_err(unreadable)?;
+        if bytes.len() as u64 > limit {
+            return Err(too_large(bytes.len() as u64));
+        }
+        bytes
+    } else {
+        let meta = std::fs::metadata(file).map_err(unreadable)?;
+        if meta.len() > limit {
+            return Err(too_large(meta.len()));
+        }
+        std::fs::read(file).map_err(unreadable)?
+    };
+    String::from_utf8(bytes).map_err(|e| CliError::NotUtf8 {
+        file: file.to_string(),
+        offset: e.utf8_error().valid_up_to(),
+    })
+}
+
+/// Reads and loads a spec file; its errors are rendered as compiler-style diagnostics.
+pub fn load(file: &str) -> Result<Model, CliError> {
+    let limit = lie_spec::MAX_SPEC_BYTES;
+    let text = read_text(
+        file,
+        limit as u64,
+        &format!("the limit for a spec file is {limit} bytes"),
+    )?;
+    lie_spec::load(&text).map_err(|error| {
+        let mut report = String::new();
+        for err in error.errors() {
+            report.push_str(&lie_spec::diag::render(file, &text, err));
+        }
+        let n = error.errors().len();
+        report.push_str(&format!(
+            "{n} error{} in {file}\n",
+            if n == 1 { "" } else { "s" }
+        ));
+        CliError::Spec { error, report }
+    })
+}
+
+/// The systems a command works on: the one named, or the file's default systems.
+pub fn pick_systems(model: &Model, name: Option<&str>) -> Result<Vec<SystemModel>, CliError> {
+    match name {
+        None => {
+            let s = model.default_systems();
+            if s.is_empty() {
+                return Err(invalid("the file declares no algebra or system"));
+            }
+            Ok(s)
+        }
+        Some(n) => model.system(n).map(|s| vec![s]).ok_or_else(|| {
+            let mut known: Vec<String> = model.systems.iter().map(|s| s.name.clone()).collect();
+            known.extend(model.algebras.iter().map(|a| a.name.clone()));
+            invalid(format!(
+                "no system or algebra named `{n}`; the file declares {}",
+                known.join(", ")
+            ))
+        }),
+    }
+}
+
+/// Comma-separated numbers; `what` names the option in the refusal.
+pub fn numbers(what: &str, text: &str) -> Result<Vec<f64>, CliError> {
+    text.split(',')
+        .map(|x| {
+            x.trim().parse::<f64>().map_err(|_| {
+                invalid(format!(
+                    "{what}: `{}` is not a number; give comma-separated numbers like 0.1,1,0",
+                    x.trim()
+                ))
+            })
+        })
+        .collect()
+}
+
+/// `ellipse:a,b`, `circle:r`, `joukowski:ε,δ`, `karman-trefftz:ε,δ,τ` or `polygon:FILE.csv`.
+pub fn parse_body(b: &str) -> Result<Shape, CliError> {
+    let (kind, rest) = b.split_once(':').ok_or_else(|| {
+        invalid(format!(
+            "--body `{b}`: write KIND:PARAMETERS, like ellipse:1,0.5, circle:1, joukowski:0.1,0.05, karman-trefftz:0.1,0.05,0.2 or polygon:outline.csv"
+        ))
+    })?;
+    let want = |v: &[f64], n: usize, what: &str| -> Result<(), CliError> {
+        if v.len() == n {
+            Ok(())
+        } else {
+            Err(invalid(format!(
+                "--body {kind}:{what} takes {n} number(s), got {}",
+                v.len()
+            )))
+        }
+    };
+    Ok(match kind {
+        "ellipse" => {
+            let v = numbers("--body ellipse", rest)?;
+            want(&v, 2, "a,b")?;
+            Shape::Ellipse { a: v[0], b: v[1] }
+        }
+        "circle" => {
+            let v = numbers("--body circle", rest)?;
+            want(&v, 1, "r")?;
+            Shape::Circle { r: v[0] }
+        }
+        "joukowski" => {
+            let v = numbers("--body joukowski", rest)?;
+            want(&v, 2, "epsilon,delta")?;
+            Shape::Joukowski { epsilon: v[0], delta: v[1] }
+        }
+        "karman-trefftz" => {
+            let v = numbers("--body karman-trefftz", rest)?;
+            want(&v, 3, "epsilon,delta,tau")?;
+            Shape::KarmanTrefftz { epsilon: v[0], delta: v[1], tau: v[2] }
+        }
+        "polygon" => Shape::Polygon(read_polygon(rest)?),
+        other => {
+            return Err(invalid(format!(
+                "--body: `{other}` is not a known body; use ellipse, circle, joukowski, karman-trefftz or polygon"
+            )))
+        }
+    })
+}
+
+/// The largest polygon CSV file read: far more than `lie::body::MAX_POINTS` lines need.
+pub const MAX_CSV_BYTES: u64 = 16 << 20;
+
+/// Reads a polygon from a CSV file of `x,y` lines.
+pub fn read_polygon(file: &str) -> Result<Vec<[f64; 2]>, CliError> {
+    let text = read_text(
+        file,
+        MAX_CSV_BYTES,
+        &format!(
+            "a polygon file may have at most {MAX_CSV_BYTES} bytes (and {} points)",
+            lie::body::MAX_POINTS
+        ),
+    )?;
+    lie::body::polygon_from_csv(&text).map_err(|e| CliError::Polygon {
+        file: file.to_string(),
+        message: e.to_string(),
+    })
+}
