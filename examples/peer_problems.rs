@@ -50,7 +50,8 @@ fn main() {
     };
     let dim = alg.dim();
     let dual: Vec<String> = (0..dim).map(|i| format!("mu{i}")).collect();
-    let t = PoissonTensor::lie_poisson(&alg, Sign::Minus, dual);
+    let t = PoissonTensor::lie_poisson(&alg, Sign::Minus, dual)
+        .expect("one dual name per basis element");
     let h = Hamiltonian::Polynomial(generic_quadratic(dim));
     let vars: Vec<String> = (0..dim).map(|i| format!("mu{i}")).collect();
     let sym = |p: &Polynomial| render_polynomial(p, Style::Sympy, &vars);

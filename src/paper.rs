@@ -88,18 +88,23 @@ struct Setup {
 fn setup() -> Setup {
     let se2 = families::se2();
     let dual = names(&["Pi", "Px", "Py"]);
-    let lp = PoissonTensor::lie_poisson(&se2, Sign::Minus, dual.clone());
-    let circ = lp.clone().with_magnetic(
-        names(&["Gamma"]),
-        vec![TwoForm::wedge(3, 1, 2)],
-        TwoForm::zero(3),
-    );
+    let lp = PoissonTensor::lie_poisson(&se2, Sign::Minus, dual.clone())
+        .expect("one dual name per basis element");
+    let circ = lp
+        .clone()
+        .with_magnetic(
+            names(&["Gamma"]),
+            vec![TwoForm::wedge(3, 1, 2)],
+            TwoForm::zero(3),
+        )
+        .expect("one form per parameter");
     let c = TwoForm::zero(3).add_scaled(&Rational::from(2), &TwoForm::wedge(3, 1, 2));
     let osc_alg = se2
         .central_extension(&["A"], &[c])
         .expect("2 e_x*∧e_y* is a cocycle")
         .algebra;
-    let osc = PoissonTensor::lie_poisson(&osc_alg, Sign::Minus, names(&["Pi", "Px", "Py", "p"]));
+    let osc = PoissonTensor::lie_poisson(&osc_alg, Sign::Minus, names(&["Pi", "Px", "Py", "p"]))
+        .expect("one dual name per basis element");
     Setup { se2, lp, circ, osc }
 }
 

@@ -445,3 +445,85 @@ fn semidirect_products_with_a_representation() {
         }
     );
 }
+
+#[test]
+fn checking_constructors_locate_each_error_at_its_declaration() {
+    use lie::Cocycle;
+    let names: Vec<String> = ["a", "b", "c"].iter().map(|s| s.to_string()).collect();
+    let r = |n: i64| Rational::from(n);
+    // Declarations tagged by their line: a self bracket (line 1), a consistent repeat (line 3),
+    // a conflicting repeat (line 4).
+    let errs = Algebra::from_brackets_at(
+        names.clone(),
+        vec![
+            (0, 0, vec![(1, r(1))], 1),
+            (0, 1, vec![(2, r(1))], 2),
+            (1, 0, vec![(2, r(-1))], 3),
+            (1, 0, vec![(2, r(1))], 4),
+        ],
+    )
+    .unwrap_err();
+    assert_eq!(errs.len(), 2, "{errs:?}");
+    assert!(matches!(errs[0].error, AlgebraError::SelfBracket { .. }));
+    assert_eq!(errs[0].origin, Some(1));
+    assert!(matches!(
+        errs[1].error,
+        AlgebraError::ConflictingBracket { .. }
+    ));
+    assert_eq!(errs[1].origin, Some(4));
+    // A Jacobi failure on (a, b, c) is located at the first declared bracket among its pairs.
+    let errs = Algebra::from_brackets_at(
+        names.clone(),
+        vec![(1, 2, vec![(1, r(1))], 7), (0, 1, vec![(2, r(1))], 8)],
+    )
+    .unwrap_err();
+    assert!(matches!(errs[0].error, AlgebraError::Jacobi(_)), "{errs:?}");
+    assert_eq!(
+        errs[0].origin,
+        Some(8),
+        "(a, b) comes first among the pairs of (a, b, c)"
+    );
+    // The same data without origins give the same errors.
+    let plain = Algebra::from_brackets(
+        names.clone(),
+        vec![(1, 2, vec![(1, r(1))]), (0, 1, vec![(2, r(1))])],
+    )
+    .unwrap_err();
+    assert_eq!(plain.errors()[0], errs[0].error);
+    // Two-forms: a self pair and a conflict, each at its declaration; then the cocycle check.
+    let heis = Algebra::builder(["a", "b", "c"])
+        .bracket("a", "b", &[("c", 1)])
+        .build()
+        .unwrap();
+    let central = vec!["z".to_string()];
+    let errs = lie::two_forms_at(
+        &names,
+        &central,
+        vec![
+            (0, 0, vec![r(1)], 'x'),
+            (0, 1, vec![r(1)], 'y'),
+            (1, 0, vec![r(1)], 'z'),
+        ],
+    )
+    .unwrap_err();
+    assert!(matches!(errs[0].error, CocycleError::SelfPair { .. }));
+    assert_eq!(errs[0].origin, Some('x'));
+    assert!(matches!(errs[1].error, CocycleError::Conflicting { .. }));
+    assert_eq!(errs[1].origin, Some('z'));
+    let (forms, origins) =
+        lie::two_forms_at(&names, &central, vec![(1, 2, vec![r(1)], 'w')]).unwrap();
+    // b*∧c* is a cocycle of h3: every bracket lands in c, on which it vanishes with b.
+    assert!(Cocycle::check_at(&heis, forms[0].clone(), &origins).is_ok());
+    // On h3 ⊕ ℝd, c*∧d* is not a cocycle: C([a, b], d) = C(c, d) = 1. The failure on (a, b, d)
+    // is located at the declared pair that involves the triple.
+    let t = Algebra::builder(["a", "b", "c", "d"])
+        .bracket("a", "b", &[("c", 1)])
+        .build()
+        .unwrap();
+    let (forms, origins) =
+        lie::two_forms_at(t.names(), &central, vec![(2, 3, vec![r(1)], 'q')]).unwrap();
+    let errs = Cocycle::check_at(&t, forms[0].clone(), &origins).unwrap_err();
+    assert_eq!(check_cocycle(&t, &forms[0]).unwrap().len(), errs.len());
+    assert!(matches!(errs[0].error, CocycleError::NotCocycle { .. }));
+    assert_eq!(errs[0].origin, Some('q'));
+}

@@ -145,11 +145,13 @@ fn circulation() -> PoissonTensor {
         Sign::Minus,
         vec!["Pi".into(), "Px".into(), "Py".into()],
     )
+    .expect("one dual name per basis element")
     .with_magnetic(
         vec!["Gamma".into()],
         vec![TwoForm::wedge(3, 1, 2)],
         TwoForm::zero(3),
     )
+    .expect("one form per parameter")
 }
 
 /// The rank of the tangent vectors of an orbit together with the image of Λ(μ): 2 when the orbit

@@ -12,11 +12,14 @@ fn names(v: &[&str]) -> Vec<String> {
 
 fn circulation() -> PoissonTensor {
     let se2 = families::se2();
-    PoissonTensor::lie_poisson(&se2, Sign::Minus, names(&["Pi", "Px", "Py"])).with_magnetic(
-        names(&["Gamma"]),
-        vec![TwoForm::wedge(3, 1, 2)],
-        TwoForm::zero(3),
-    )
+    PoissonTensor::lie_poisson(&se2, Sign::Minus, names(&["Pi", "Px", "Py"]))
+        .expect("one dual name per basis element")
+        .with_magnetic(
+            names(&["Gamma"]),
+            vec![TwoForm::wedge(3, 1, 2)],
+            TwoForm::zero(3),
+        )
+        .expect("one form per parameter")
 }
 
 /// Second way: a Casimir brackets to zero with every coordinate function.
@@ -34,7 +37,8 @@ fn show(t: &PoissonTensor, ps: &[Polynomial]) -> Vec<String> {
 
 #[test]
 fn se2_casimir_is_p_squared() {
-    let t = PoissonTensor::lie_poisson(&families::se2(), Sign::Minus, names(&["Pi", "Px", "Py"]));
+    let t = PoissonTensor::lie_poisson(&families::se2(), Sign::Minus, names(&["Pi", "Px", "Py"]))
+        .expect("one dual name per basis element");
     assert!(t.check_jacobi().is_empty());
     let c = t.casimirs(2).unwrap();
     assert_eq!(show(&t, &c), ["Px^2 + Py^2"]);
@@ -49,23 +53,28 @@ fn se2_casimir_is_p_squared() {
 
 #[test]
 fn so3_and_sl2_casimirs() {
-    let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, names(&["m1", "m2", "m3"]));
+    let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, names(&["m1", "m2", "m3"]))
+        .expect("one dual name per basis element");
     assert_eq!(show(&t, &t.casimirs(2).unwrap()), ["m1^2 + m2^2 + m3^2"]);
-    let t = PoissonTensor::lie_poisson(&families::sl2(), Sign::Minus, names(&["h", "e", "f"]));
+    let t = PoissonTensor::lie_poisson(&families::sl2(), Sign::Minus, names(&["h", "e", "f"]))
+        .expect("one dual name per basis element");
     let c = t.casimirs(3).unwrap();
     assert_eq!(show(&t, &c), ["h^2 + 4*e*f"]);
     assert_casimir(&t, &c[0]);
     // The plus bracket has the same Casimirs.
-    let t = PoissonTensor::lie_poisson(&families::sl2(), Sign::Plus, names(&["h", "e", "f"]));
+    let t = PoissonTensor::lie_poisson(&families::sl2(), Sign::Plus, names(&["h", "e", "f"]))
+        .expect("one dual name per basis element");
     assert_eq!(show(&t, &t.casimirs(2).unwrap()), ["h^2 + 4*e*f"]);
 }
 
 #[test]
 fn heisenberg_and_oscillator_casimirs() {
-    let t = PoissonTensor::lie_poisson(&families::h3(), Sign::Minus, names(&["x", "y", "z"]));
+    let t = PoissonTensor::lie_poisson(&families::h3(), Sign::Minus, names(&["x", "y", "z"]))
+        .expect("one dual name per basis element");
     assert_eq!(show(&t, &t.casimirs(2).unwrap()), ["z^2", "z"]);
     let osc = families::oscillator();
-    let t = PoissonTensor::lie_poisson(&osc, Sign::Minus, names(&["Pi", "Px", "Py", "p"]));
+    let t = PoissonTensor::lie_poisson(&osc, Sign::Minus, names(&["Pi", "Px", "Py", "p"]))
+        .expect("one dual name per basis element");
     assert!(t.check_jacobi().is_empty());
     let c = t.casimirs(2).unwrap();
     assert_eq!(show(&t, &c), ["2*Pi*p + Px^2 + Py^2", "p^2", "p"]);
@@ -135,7 +144,8 @@ fn free_rigid_body_gives_euler_equations() {
     // H = ½ (m1²/1 + m2²/2 + m3²/3).
     let mass = Matrix::from_i64(&[&[1, 0, 0], &[0, 2, 0], &[0, 0, 3]]).unwrap();
     let h = Hamiltonian::kinetic_polynomial(&mass, 3).unwrap();
-    let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, names(&["m1", "m2", "m3"]));
+    let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, names(&["m1", "m2", "m3"]))
+        .expect("one dual name per basis element");
     let eq = Equations::derive(&t, &Hamiltonian::Polynomial(h.clone()));
     // ṁ = m × ω with ω_i = m_i / I_i: ṁ1 = (1/I3 − 1/I2) m2 m3 = −1/6 m2 m3, etc.
     assert_eq!(
@@ -154,11 +164,13 @@ fn magnetic_term_that_is_not_a_cocycle_breaks_jacobi() {
         .direct_sum(&Algebra::abelian(["t"]).unwrap())
         .unwrap();
     let t = PoissonTensor::lie_poisson(&g, Sign::Minus, names(&["Pi", "Px", "Py", "s"]))
+        .expect("one dual name per basis element")
         .with_magnetic(
             names(&["k"]),
             vec![TwoForm::wedge(4, 1, 3)],
             TwoForm::zero(4),
-        );
+        )
+        .expect("one form per parameter");
     let fails = t.check_jacobi();
     assert_eq!(fails.len(), 1);
     assert_eq!(fails[0].triple, ["Pi", "Py", "s"]);
@@ -190,9 +202,65 @@ fn bad_mass_matrices_and_oversized_searches_are_refused() {
             .to_string(),
         "the mass matrix is not symmetric: entry (1, 2) differs from (2, 1)"
     );
-    let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, names(&["a", "b", "c"]));
+    let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, names(&["a", "b", "c"]))
+        .expect("one dual name per basis element");
     let e = t.casimirs(200).unwrap_err();
     assert!(e
         .to_string()
         .starts_with("degree 200 in 3 variables needs 1373700 unknown coefficients"));
+}
+
+#[test]
+fn tensors_with_mismatched_sizes_are_refused_when_built() {
+    let se2 = families::se2();
+    let e = PoissonTensor::lie_poisson(&se2, Sign::Minus, names(&["Pi", "Px"])).unwrap_err();
+    assert_eq!(
+        e,
+        lie::PoissonError::Shape {
+            what: "the dual coordinate names",
+            expected: 3,
+            found: 2
+        }
+    );
+    assert!(e.to_string().contains("2 given, but 3 are needed"), "{e}");
+    let t = PoissonTensor::lie_poisson(&se2, Sign::Minus, names(&["Pi", "Px", "Py"])).unwrap();
+    // Two parameters, one form.
+    let e = t
+        .clone()
+        .with_magnetic(
+            names(&["a", "b"]),
+            vec![TwoForm::wedge(3, 1, 2)],
+            TwoForm::zero(3),
+        )
+        .unwrap_err();
+    assert!(
+        matches!(
+            e,
+            lie::PoissonError::Shape {
+                expected: 2,
+                found: 1,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    // A form on the wrong dimension.
+    let e = t
+        .with_magnetic(
+            names(&["a"]),
+            vec![TwoForm::wedge(4, 1, 2)],
+            TwoForm::zero(3),
+        )
+        .unwrap_err();
+    assert!(
+        matches!(
+            e,
+            lie::PoissonError::Shape {
+                expected: 3,
+                found: 4,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
 }

@@ -107,8 +107,8 @@ proptest! {
         prop_assert_eq!(g.second_cohomology().dim(), h.second_cohomology().dim());
         prop_assert_eq!(g.center().len(), h.center().len());
         prop_assert_eq!(g.derived_algebra().len(), h.derived_algebra().len());
-        let cg = PoissonTensor::lie_poisson(&g, Sign::Minus, dual(&g)).casimirs(2).unwrap();
-        let ch = PoissonTensor::lie_poisson(&h, Sign::Minus, dual(&h)).casimirs(2).unwrap();
+        let cg = PoissonTensor::lie_poisson(&g, Sign::Minus, dual(&g)).expect("one dual name per basis element").casimirs(2).unwrap();
+        let ch = PoissonTensor::lie_poisson(&h, Sign::Minus, dual(&h)).expect("one dual name per basis element").casimirs(2).unwrap();
         prop_assert_eq!(cg.len(), ch.len());
     }
 
@@ -125,7 +125,7 @@ proptest! {
         (g, _h) in algebra_strategy(),
         coeffs in proptest::collection::vec(-3i64..=3, 10),
     ) {
-        let t = PoissonTensor::lie_poisson(&g, Sign::Minus, dual(&g));
+        let t = PoissonTensor::lie_poisson(&g, Sign::Minus, dual(&g)).expect("one dual name per basis element");
         prop_assert!(t.check_jacobi().is_empty());
         // A random quadratic-plus-cubic Hamiltonian: {H, H} = 0 exactly.
         let n = g.dim();
@@ -162,7 +162,7 @@ proptest! {
         x in -2.0f64..2.0, y in -2.0f64..2.0, z in -2.0f64..2.0,
     ) {
         let g = [families::se2(), families::so3(), families::sl2(), families::h3()][k].clone();
-        let t = PoissonTensor::lie_poisson(&g, Sign::Minus, dual(&g));
+        let t = PoissonTensor::lie_poisson(&g, Sign::Minus, dual(&g)).expect("one dual name per basis element");
         let mut h = Polynomial::zero();
         for (m, c) in coeffs.iter().enumerate() {
             h.add_term(Monomial::from_pairs([(m % 3, 1), ((m + 1) % 3, 1)]), &Rational::new(*c, 3).unwrap());

@@ -47,7 +47,7 @@ fn generic_quadratic(n: usize) -> Polynomial {
 
 fn tensor(a: &Algebra) -> PoissonTensor {
     let dual = (0..a.dim()).map(|i| format!("mu{i}")).collect();
-    PoissonTensor::lie_poisson(a, Sign::Minus, dual)
+    PoissonTensor::lie_poisson(a, Sign::Minus, dual).expect("one dual name per basis element")
 }
 
 fn derive(t: &PoissonTensor, h: &Hamiltonian) -> Equations {

@@ -7,6 +7,7 @@
 use std::fmt;
 
 use crate::linalg::{axpy, canonicalize, sparse_from_dense, Echelon, Matrix, SparseVec};
+use crate::origin::{indices_of, Located, PairOrigins};
 use crate::Rational;
 
 /// A finite-dimensional Lie algebra over ℝ with rational structure constants
@@ -345,12 +346,38 @@ impl Algebra {
         names: Vec<String>,
         brackets: impl IntoIterator<Item = (usize, usize, SparseVec)>,
     ) -> Result<Algebra, AlgebraErrors> {
+        Algebra::from_brackets_at(names, brackets.into_iter().map(|(i, j, v)| (i, j, v, ())))
+            .map_err(|e| AlgebraErrors(e.into_iter().map(|l| l.error).collect()))
+    }
+
+    /// [`Algebra::from_brackets`] with the caller's origin of each declared bracket (a span, a
+    /// line): every error comes back with the origin of the declaration it is about. A self
+    /// bracket, a conflicting repeat or an index out of range is located at its own declaration;
+    /// a Jacobi failure on `(a, b, c)` at the first declared of `[a, b]`, `[b, c]`, `[a, c]`
+    /// (see [`PairOrigins::of_triple`]); a bad basis name at none.
+    pub fn from_brackets_at<O: Clone>(
+        names: Vec<String>,
+        brackets: impl IntoIterator<Item = (usize, usize, SparseVec, O)>,
+    ) -> Result<Algebra, Vec<Located<AlgebraError, O>>> {
         let n = names.len();
-        let mut errs = check_names(&names);
+        let mut errs: Vec<Located<AlgebraError, O>> = check_names(&names)
+            .into_iter()
+            .map(|error| Located {
+                error,
+                origin: None,
+            })
+            .collect();
         let mut table: Vec<Option<SparseVec>> = vec![None; n * n];
-        for (i, j, v) in brackets {
+        let mut origins = PairOrigins::new();
+        for (i, j, v, origin) in brackets {
+            let mut fail = |error| {
+                errs.push(Located {
+                    error,
+                    origin: Some(origin.clone()),
+                })
+            };
             if i >= n || j >= n || v.iter().any(|(k, _)| *k >= n) {
-                errs.push(AlgebraError::Shape {
+                fail(AlgebraError::Shape {
                     what: "a bracket index".to_string(),
                     expected: n,
                     found: [i, j]
@@ -365,7 +392,7 @@ impl Algebra {
             let v = canonicalize(v);
             if i == j {
                 if !v.is_empty() {
-                    errs.push(AlgebraError::SelfBracket {
+                    fail(AlgebraError::SelfBracket {
                         name: names[i].clone(),
                         value: format_sparse(&v, &names),
                     });
@@ -374,26 +401,39 @@ impl Algebra {
             }
             let neg: SparseVec = v.iter().map(|(k, c)| (*k, -c)).collect();
             match &table[i * n + j] {
-                Some(old) if *old != v => errs.push(AlgebraError::ConflictingBracket {
+                Some(old) if *old != v => fail(AlgebraError::ConflictingBracket {
                     a: names[i].clone(),
                     b: names[j].clone(),
                     first: format_sparse(old, &names),
                     second: format_sparse(&v, &names),
                 }),
                 _ => {
+                    if !v.is_empty() {
+                        origins.insert(i, j, origin.clone());
+                    }
                     table[i * n + j] = Some(v);
                     table[j * n + i] = Some(neg);
                 }
             }
         }
         if !errs.is_empty() {
-            return Err(AlgebraErrors(errs));
+            return Err(errs);
         }
         let alg = Algebra {
             names,
             table: table.into_iter().map(Option::unwrap_or_default).collect(),
         };
-        alg.validated()
+        let fails = alg.check_jacobi();
+        if fails.is_empty() {
+            return Ok(alg);
+        }
+        Err(fails
+            .into_iter()
+            .map(|j| Located {
+                origin: indices_of(&alg.names, &j.triple).and_then(|t| origins.of_triple(t)),
+                error: AlgebraError::Jacobi(j),
+            })
+            .collect())
     }
 
     /// An algebra from a dense array `c[i][j][k] = c_ij^k`, checked for antisymmetry and Jacobi.

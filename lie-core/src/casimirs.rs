@@ -151,7 +151,8 @@ impl PoissonTensor {
     ///
     /// ```
     /// use lie_core::{families, PoissonTensor, Sign, Symbols};
-    /// let t = PoissonTensor::lie_poisson(&families::se2(), Sign::Minus, vec!["Pi".into(), "Px".into(), "Py".into()]);
+    /// let dual = vec!["Pi".into(), "Px".into(), "Py".into()];
+    /// let t = PoissonTensor::lie_poisson(&families::se2(), Sign::Minus, dual).unwrap();
     /// let c = t.casimirs(2).unwrap();
     /// assert_eq!(c.len(), 1);
     /// assert_eq!(c[0].display(&t.coordinates().symbols()).to_string(), "Px^2 + Py^2");

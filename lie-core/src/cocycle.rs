@@ -10,6 +10,7 @@ use std::fmt;
 
 use crate::algebra::format_sparse;
 use crate::linalg::{Echelon, SparseVec};
+use crate::origin::{indices_of, Located, PairOrigins};
 use crate::{Algebra, Rational};
 
 /// The index of the pair `(i, j)`, `i < j`, among the `n(n-1)/2` pairs in lexicographic order.
@@ -54,10 +55,10 @@ pub enum CocycleError {
         a: String,
         /// Second element.
         b: String,
-        /// The value given first.
-        first: Rational,
-        /// The value implied by the second declaration.
-        second: Rational,
+        /// The value given first, printed.
+        first: String,
+        /// The value implied by the second declaration, printed.
+        second: String,
     },
     /// The form lives on an algebra of another dimension.
     Dimension {
@@ -146,9 +147,9 @@ impl TwoForm {
             if let Some(old) = seen.get(&key) {
                 if *old != val {
                     let (first, second) = if i < j {
-                        (old.clone(), val)
+                        (old.to_string(), val.to_string())
                     } else {
-                        (-old, v.clone())
+                        ((-old).to_string(), v.to_string())
                     };
                     return Err(CocycleError::Conflicting {
                         a: a.to_string(),
@@ -333,7 +334,131 @@ pub struct Cocycle {
     form: TwoForm,
 }
 
+/// Several two-forms on the algebra with basis `names`, declared pair by pair with the caller's
+/// origin of each declaration: one form per name in `forms` (the central elements of an
+/// extension, say), so a pair's value is one rational per form. Pairs may come in either order;
+/// every mistake is gathered, each at its declaration: `(a, a)` given a non-zero value
+/// ([`CocycleError::SelfPair`]), a pair given twice with different values
+/// ([`CocycleError::Conflicting`], values printed in the names of `forms` when there are
+/// several). Returns the forms and the origin of each declared non-zero pair, for
+/// [`Cocycle::check_at`].
+#[allow(clippy::type_complexity)]
+pub fn two_forms_at<O: Clone>(
+    names: &[String],
+    forms: &[String],
+    values: impl IntoIterator<Item = (usize, usize, Vec<Rational>, O)>,
+) -> Result<(Vec<TwoForm>, PairOrigins<O>), Vec<Located<CocycleError, O>>> {
+    let (n, m) = (names.len(), forms.len());
+    let mut out = vec![TwoForm::zero(n); m];
+    let mut origins = PairOrigins::new();
+    let mut seen: BTreeMap<(usize, usize), Vec<Rational>> = BTreeMap::new();
+    let mut errs = Vec::new();
+    let show = |v: &[Rational]| {
+        if m == 1 {
+            v[0].to_string()
+        } else {
+            let terms: SparseVec = v
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| !c.is_zero())
+                .map(|(r, c)| (r, c.clone()))
+                .collect();
+            format_sparse(&terms, forms)
+        }
+    };
+    for (i, j, mut vals, origin) in values {
+        vals.resize(m, Rational::ZERO);
+        if i >= n || j >= n {
+            errs.push(Located {
+                error: CocycleError::Dimension {
+                    expected: n,
+                    found: i.max(j) + 1,
+                },
+                origin: Some(origin),
+            });
+            continue;
+        }
+        if i == j {
+            if vals.iter().any(|v| !v.is_zero()) {
+                errs.push(Located {
+                    error: CocycleError::SelfPair {
+                        name: names[i].clone(),
+                    },
+                    origin: Some(origin),
+                });
+            }
+            continue;
+        }
+        let (key, val) = if i < j {
+            ((i, j), vals.clone())
+        } else {
+            ((j, i), vals.iter().map(|v| -v).collect())
+        };
+        if let Some(old) = seen.get(&key) {
+            if *old != val {
+                let first: Vec<Rational> = if i < j {
+                    old.clone()
+                } else {
+                    old.iter().map(|v| -v).collect()
+                };
+                errs.push(Located {
+                    error: CocycleError::Conflicting {
+                        a: names[i].clone(),
+                        b: names[j].clone(),
+                        first: show(&first),
+                        second: show(&vals),
+                    },
+                    origin: Some(origin),
+                });
+            }
+            continue;
+        }
+        if val.iter().any(|v| !v.is_zero()) {
+            origins.insert(i, j, origin);
+        }
+        for (r, v) in val.iter().enumerate() {
+            out[r].set(key.0, key.1, v.clone());
+        }
+        seen.insert(key, val);
+    }
+    if errs.is_empty() {
+        Ok((out, origins))
+    } else {
+        Err(errs)
+    }
+}
+
 impl Cocycle {
+    /// Checks the cocycle condition of `form` on `alg`, every failing triple located by the
+    /// origins of the declared pairs (see [`PairOrigins::of_triple`]).
+    pub fn check_at<O: Clone>(
+        alg: &Algebra,
+        form: TwoForm,
+        origins: &PairOrigins<O>,
+    ) -> Result<Cocycle, Vec<Located<CocycleError, O>>> {
+        let fails = check_cocycle(alg, &form).map_err(|error| {
+            vec![Located {
+                error,
+                origin: None,
+            }]
+        })?;
+        if fails.is_empty() {
+            return Ok(Cocycle { form });
+        }
+        Err(fails
+            .into_iter()
+            .map(|error| Located {
+                origin: match &error {
+                    CocycleError::NotCocycle { triple, .. } => {
+                        indices_of(alg.names(), triple).and_then(|t| origins.of_triple(t))
+                    }
+                    _ => None,
+                },
+                error,
+            })
+            .collect())
+    }
+
     /// Checks the cocycle condition of `form` on `alg`; the error names the first failing triple.
     pub fn new(alg: &Algebra, form: TwoForm) -> Result<Cocycle, CocycleError> {
         match check_cocycle(alg, &form)?.into_iter().next() {

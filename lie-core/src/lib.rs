@@ -28,6 +28,7 @@ mod extension;
 pub mod families;
 mod float;
 pub mod linalg;
+mod origin;
 mod poisson;
 mod poly;
 mod rational;
@@ -39,8 +40,8 @@ pub use algebra::{
 };
 pub use casimirs::{primitive, CasimirError, MAX_CASIMIR_UNKNOWNS};
 pub use cocycle::{
-    check_cocycle, coboundary, coboundary_potential, format_dual, pair_index, pairs, Cocycle,
-    CocycleError, TwoForm,
+    check_cocycle, coboundary, coboundary_potential, format_dual, pair_index, pairs, two_forms_at,
+    Cocycle, CocycleError, TwoForm,
 };
 pub use cohomology::SecondCohomology;
 pub use declared::{
@@ -49,8 +50,10 @@ pub use declared::{
 pub use equations::{Conserved, Equations, Hamiltonian, MassError, MAX_RATE_WORK};
 pub use extension::{CentralExtension, ExtensionError};
 pub use linalg::{Matrix, SparseVec};
+pub use origin::{Located, PairOrigins};
 pub use poisson::{
-    monomial_count, CentralValue, Coordinates, Magnetic, PoissonTensor, SchoutenFailure, Sign,
+    monomial_count, CentralValue, Coordinates, Magnetic, PoissonError, PoissonTensor,
+    SchoutenFailure, Sign,
 };
 pub use poly::{Monomial, PolyDisplay, Polynomial, Symbols};
 pub use rational::{ParseRationalError, Rational};

@@ -120,12 +120,54 @@ pub struct PoissonTensor {
     magnetic: Magnetic,
 }
 
+/// Why a Poisson tensor could not be built: data whose sizes do not fit the algebra.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum PoissonError {
+    /// A list has the wrong length or a form the wrong dimension.
+    Shape {
+        /// What was given (`the dual coordinate names`, `the magnetic forms`, ..).
+        what: &'static str,
+        /// The size the algebra or the parameters require.
+        expected: usize,
+        /// The size given.
+        found: usize,
+    },
+}
+
+impl fmt::Display for PoissonError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PoissonError::Shape {
+                what,
+                expected,
+                found,
+            } => write!(
+                f,
+                "{what}: {found} given, but {expected} are needed (one per basis element or parameter)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for PoissonError {}
+
 impl PoissonTensor {
-    /// The Lie–Poisson tensor of `algebra` with the given sign and dual coordinate names. The
-    /// gradient components are named after the basis.
-    pub fn lie_poisson(algebra: &Algebra, sign: Sign, dual: Vec<String>) -> PoissonTensor {
+    /// The Lie–Poisson tensor of `algebra` with the given sign and dual coordinate names (one per
+    /// basis element). The gradient components are named after the basis.
+    pub fn lie_poisson(
+        algebra: &Algebra,
+        sign: Sign,
+        dual: Vec<String>,
+    ) -> Result<PoissonTensor, PoissonError> {
         let n = algebra.dim();
-        PoissonTensor {
+        if dual.len() != n {
+            return Err(PoissonError::Shape {
+                what: "the dual coordinate names",
+                expected: n,
+                found: dual.len(),
+            });
+        }
+        Ok(PoissonTensor {
             coords: Coordinates {
                 dual,
                 parameters: Vec::new(),
@@ -137,24 +179,44 @@ impl PoissonTensor {
                 per_parameter: Vec::new(),
                 constant: TwoForm::zero(n),
             },
-        }
+        })
     }
 
     /// Adds the magnetic term `B = Σ_r p_r C_r + C_0` with the named parameters. The tensor is
     /// Poisson for every value of the parameters exactly when each form is a 2-cocycle; that is not
-    /// required here, so that [`PoissonTensor::check_jacobi`] can report what fails.
+    /// required here, so that [`PoissonTensor::check_jacobi`] can report what fails. There must
+    /// be one form per parameter, each on the algebra's dimension.
     pub fn with_magnetic(
         mut self,
         parameters: Vec<String>,
         per_parameter: Vec<TwoForm>,
         constant: TwoForm,
-    ) -> PoissonTensor {
+    ) -> Result<PoissonTensor, PoissonError> {
+        let n = self.dim();
+        if per_parameter.len() != parameters.len() {
+            return Err(PoissonError::Shape {
+                what: "the magnetic forms",
+                expected: parameters.len(),
+                found: per_parameter.len(),
+            });
+        }
+        if let Some(f) = per_parameter
+            .iter()
+            .chain([&constant])
+            .find(|f| f.dim() != n)
+        {
+            return Err(PoissonError::Shape {
+                what: "the dimension of a magnetic form",
+                expected: n,
+                found: f.dim(),
+            });
+        }
         self.coords.parameters = parameters;
         self.magnetic = Magnetic {
             per_parameter,
             constant,
         };
-        self
+        Ok(self)
     }
 
     /// The algebra.

@@ -447,11 +447,12 @@ fn system_item(
                     #sign,
                     ::std::vec![#(::std::string::String::from(#dual)),*],
                 )
-                .with_magnetic(
+                .and_then(|t| t.with_magnetic(
                     ::std::vec![#(::std::string::String::from(#param_names2)),*],
                     ::std::vec![#(#per_param),*],
                     #constant,
-                )
+                ))
+                .expect("the declaration's sizes were checked when it was expanded")
             }
 
             /// The exact Hamiltonian.

@@ -5,8 +5,8 @@
 use std::collections::BTreeMap;
 
 use lie_core::{
-    check_cocycle, Algebra, AlgebraError, Equations, Hamiltonian, Monomial, PoissonTensor,
-    Polynomial, Rational, Sign, SparseVec, TwoForm,
+    Algebra, AlgebraError, Cocycle, Equations, Hamiltonian, Monomial, PoissonTensor, Polynomial,
+    Rational, Sign, SparseVec, TwoForm,
 };
 use proc_macro2::Span;
 use syn::Ident;
@@ -64,8 +64,8 @@ pub struct AlgebraModel {
 pub struct ExtensionModel {
     /// The name of the base algebra item.
     pub base: String,
-    /// The cocycle of each central element, on the base.
-    pub cocycles: Vec<TwoForm>,
+    /// The cocycle of each central element, on the base (checked).
+    pub cocycles: Vec<Cocycle>,
     /// True when every cocycle is a coboundary.
     pub split: bool,
 }
@@ -133,7 +133,8 @@ pub fn implicit_system(a: &AlgebraModel) -> SystemModel {
         name: a.name.clone(),
         docs: a.docs.clone(),
         on: a.name.clone(),
-        tensor: PoissonTensor::lie_poisson(&a.algebra, Sign::Minus, a.dual.clone()),
+        tensor: PoissonTensor::lie_poisson(&a.algebra, Sign::Minus, a.dual.clone())
+            .expect("an algebra model has one dual name per basis element"),
         hamiltonian: Hamiltonian::Kinetic,
     }
 }
@@ -187,17 +188,6 @@ fn dual_names(
     }
 }
 
-/// A span for an algebra error: a declaration among `pairs` whose two names are both in `among`,
-/// else `fallback`.
-fn span_for(pairs: &[PairDecl], among: &[&str], fallback: Span) -> Span {
-    pairs
-        .iter()
-        .find(|p| {
-            among.contains(&p.a.to_string().as_str()) && among.contains(&p.b.to_string().as_str())
-        })
-        .map_or(fallback, |p| p.span)
-}
-
 /// A resolved pair declaration: the two indices, the right-hand side, and the declaration's index.
 type ResolvedPair = (usize, usize, SparseVec, usize);
 
@@ -207,8 +197,10 @@ fn resolve_pairs_to_vectors(
     rhs_names: &[String],
     rhs_what: &str,
     errs: &mut Vec<SpecError>,
+    tags: &mut Vec<usize>,
 ) -> Vec<ResolvedPair> {
     let mut out = Vec::new();
+    let base = errs.len();
     for (k, d) in decls.iter().enumerate() {
         let mut ok = true;
         let mut idx = |id: &Ident| {
@@ -261,21 +253,9 @@ fn resolve_pairs_to_vectors(
             }
         }
         if let (Some(i), Some(j), true) = (i, j, ok) {
-            let v = lie_core::linalg::canonicalize(terms);
-            if i == j {
-                if !v.is_empty() {
-                    errs.push(SpecError::new(
-                        d.span,
-                        format!(
-                            "[{0}, {0}] must be 0: the bracket of an element with itself vanishes",
-                            basis[i]
-                        ),
-                    ));
-                }
-                continue;
-            }
-            out.push((i, j, v, k));
+            out.push((i, j, lie_core::linalg::canonicalize(terms), k));
         }
+        tags.resize(errs.len() - base, k);
     }
     out
 }
@@ -304,44 +284,27 @@ fn resolve_algebra(
         let ids: Vec<&Ident> = dl.names.iter().collect();
         check_unique(&ids, "dual", errs);
     }
-    let vecs = resolve_pairs_to_vectors(&d.brackets, &basis, &basis, "a basis element", errs);
-    // Self brackets and contradicting repeats, with the span of the offending declaration.
-    let mut seen: BTreeMap<(usize, usize), (SparseVec, usize)> = BTreeMap::new();
-    let mut brackets = Vec::new();
-    for (i, j, v, k) in vecs {
-        let decl = &d.brackets[k];
-        let (key, val) = if i < j {
-            ((i, j), v.clone())
-        } else {
-            ((j, i), v.iter().map(|(a, c)| (*a, -c)).collect())
-        };
-        if let Some((old, _)) = seen.get(&key) {
-            if *old != val {
-                let show = |w: &[(usize, Rational)]| {
-                    let a = Algebra::from_brackets_unchecked(basis.clone(), Vec::new());
-                    let s = a.display_element(w).to_string();
-                    s
-                };
-                errs.push(SpecError::new(
-                    decl.span,
-                    format!(
-                        "[{}, {}] is given twice with different values: {} before and {} here (remember [b, a] = -[a, b])",
-                        basis[key.0],
-                        basis[key.1],
-                        show(old),
-                        show(&val)
-                    ),
-                ));
-            }
-            continue;
-        }
-        seen.insert(key, (val, k));
-        brackets.push((i, j, v));
-    }
-    if errs.len() > before {
-        return None;
-    }
-    match Algebra::from_brackets(basis.clone(), brackets) {
+    let first = errs.len();
+    let mut tags = Vec::new();
+    let vecs = resolve_pairs_to_vectors(
+        &d.brackets,
+        &basis,
+        &basis,
+        "a basis element",
+        errs,
+        &mut tags,
+    );
+    // With names already refused (reported here with their spans), lie-core's errors about the
+    // basis as a whole would repeat them: only those at a declaration are added.
+    let names_failed = errs.len() > before;
+    // The errors at declarations, by declaration, so that they come in the order of the text.
+    let mut at_decl: Vec<(usize, SpecError)> = tags.into_iter().zip(errs.drain(first..)).collect();
+    // Self brackets, contradicting repeats and the Jacobi identity are lie-core's checks; each
+    // error comes back with the index of the declaration it is about.
+    let brackets = vecs.into_iter();
+    let result = Algebra::from_brackets_at(basis.clone(), brackets);
+    let model = match result {
+        Ok(_) if names_failed => None,
         Ok(algebra) => Some(AlgebraModel {
             name: item.name.to_string(),
             docs: item.docs.clone(),
@@ -349,16 +312,12 @@ fn resolve_algebra(
             dual,
             extension: None,
         }),
-        Err(e) => {
-            for err in e.errors() {
-                let span = match err {
-                    AlgebraError::Jacobi(j) => {
-                        let among: Vec<&str> = j.triple.iter().map(String::as_str).collect();
-                        span_for(&d.brackets, &among, item.name.span())
-                    }
-                    _ => item.name.span(),
-                };
-                let msg = match err {
+        Err(es) => {
+            for e in es {
+                if names_failed && e.origin.is_none() {
+                    continue;
+                }
+                let msg = match &e.error {
                     AlgebraError::Jacobi(j) => format!(
                         "in `{}`: {j}; fix the brackets among {}",
                         item.name,
@@ -366,11 +325,17 @@ fn resolve_algebra(
                     ),
                     other => format!("in `{}`: {other}", item.name),
                 };
-                errs.push(SpecError::new(span, msg));
+                match e.origin {
+                    Some(k) => at_decl.push((k, SpecError::new(d.brackets[k].span, msg))),
+                    None => errs.push(SpecError::new(item.name.span(), msg)),
+                }
             }
             None
         }
-    }
+    };
+    at_decl.sort_by_key(|(k, _)| *k);
+    errs.extend(at_decl.into_iter().map(|(_, e)| e));
+    model
 }
 
 fn basis_names_of(a: &AlgebraModel) -> &[String] {
@@ -441,8 +406,7 @@ fn resolve_extend(
     let basis = base.algebra.names().to_vec();
     // Cocycle values: a number (one central element) or a combination of central names.
     let m = cnames.len();
-    let mut forms = vec![TwoForm::zero(basis.len()); m];
-    let mut seen: BTreeMap<(usize, usize), Vec<Rational>> = BTreeMap::new();
+    let mut declared = Vec::new();
     for decl in &d.cocycles {
         let (a, b) = (decl.a.to_string(), decl.b.to_string());
         let ia = base.algebra.index(&a);
@@ -488,61 +452,46 @@ fn resolve_extend(
         let (Some(i), Some(j), true) = (ia, ib, ok) else {
             continue;
         };
-        if i == j {
-            if vals.iter().any(|v| !v.is_zero()) {
-                errs.push(SpecError::new(
-                    decl.span,
-                    format!("({a}, {a}) must be 0: a cocycle is antisymmetric"),
-                ));
-            }
-            continue;
-        }
-        let (key, vals) = if i < j {
-            ((i, j), vals)
-        } else {
-            ((j, i), vals.iter().map(|v| -v).collect())
-        };
-        if let Some(old) = seen.get(&key) {
-            if *old != vals {
-                errs.push(SpecError::new(
-                    decl.span,
-                    format!(
-                        "({}, {}) is given twice with different values",
-                        basis[key.0], basis[key.1]
-                    ),
-                ));
-            }
-            continue;
-        }
-        for (r, v) in vals.iter().enumerate() {
-            forms[r].set(key.0, key.1, v.clone());
-        }
-        seen.insert(key, vals);
+        declared.push((i, j, vals, decl.span));
     }
     if errs.len() > before {
         return None;
     }
-    for (r, f) in forms.iter().enumerate() {
-        let fails = check_cocycle(&base.algebra, f).unwrap_or_default();
-        for e in fails {
-            let among: Vec<&str> = match &e {
-                lie_core::CocycleError::NotCocycle { triple, .. } => {
-                    triple.iter().map(String::as_str).collect()
+    // Antisymmetry, agreement of repeats and the cocycle condition are lie-core's checks; each
+    // error comes back at the declaration it is about.
+    let (forms, origins) = match lie_core::two_forms_at(&basis, &cnames, declared) {
+        Ok(f) => f,
+        Err(es) => {
+            for e in es {
+                errs.push(SpecError::new(
+                    e.origin.unwrap_or_else(|| item.name.span()),
+                    format!("in `{}`: {}", item.name, e.error),
+                ));
+            }
+            return None;
+        }
+    };
+    let mut cocycles = Vec::new();
+    for (r, f) in forms.into_iter().enumerate() {
+        match Cocycle::check_at(&base.algebra, f, &origins) {
+            Ok(c) => cocycles.push(c),
+            Err(es) => {
+                for e in es {
+                    errs.push(SpecError::new(
+                        e.origin.unwrap_or_else(|| central.names[r].span()),
+                        format!(
+                            "in `{}`, for `{}`: {}; only a 2-cocycle extends to a Lie algebra",
+                            item.name, cnames[r], e.error
+                        ),
+                    ));
                 }
-                _ => Vec::new(),
-            };
-            errs.push(SpecError::new(
-                span_for(&d.cocycles, &among, central.names[r].span()),
-                format!(
-                    "in `{}`, for `{}`: {}; only a 2-cocycle extends to a Lie algebra",
-                    item.name, cnames[r], e
-                ),
-            ));
+            }
         }
     }
     if errs.len() > before {
         return None;
     }
+    let forms: Vec<TwoForm> = cocycles.iter().map(|c| c.form().clone()).collect();
     let refs: Vec<&str> = cnames.iter().map(String::as_str).collect();
     match base.algebra.central_extension(&refs, &forms) {
         Ok(ext) => {
@@ -555,7 +504,7 @@ fn resolve_extend(
                 dual,
                 extension: Some(ExtensionModel {
                     base: base_name,
-                    cocycles: forms,
+                    cocycles,
                     split: ext.is_split(),
                 }),
             })
@@ -776,6 +725,7 @@ fn resolve_system(
     let mut per_param = vec![TwoForm::zero(n); params.len()];
     let mut constant = TwoForm::zero(n);
     let mut seen: BTreeMap<(usize, usize), usize> = BTreeMap::new();
+    let mut origins = lie_core::PairOrigins::new();
     for (k, decl) in d.magnetic.iter().enumerate() {
         let ia = alg.algebra.index(&decl.a.to_string());
         let ib = alg.algebra.index(&decl.b.to_string());
@@ -814,6 +764,7 @@ fn resolve_system(
             ));
             continue;
         }
+        origins.insert(i, j, decl.span);
         for t in &decl.rhs.terms {
             let target = match &t.name {
                 None => &mut constant,
@@ -826,11 +777,18 @@ fn resolve_system(
             target.set(i, j, &cur + &t.coef);
         }
     }
-    let tensor = PoissonTensor::lie_poisson(&alg.algebra, sign, alg.dual.clone()).with_magnetic(
-        params.clone(),
-        per_param,
-        constant,
-    );
+    let tensor = match PoissonTensor::lie_poisson(&alg.algebra, sign, alg.dual.clone())
+        .and_then(|t| t.with_magnetic(params.clone(), per_param, constant))
+    {
+        Ok(t) => t,
+        Err(e) => {
+            errs.push(SpecError::new(
+                item.name.span(),
+                format!("in `{}`: {e}", item.name),
+            ));
+            return None;
+        }
+    };
     let hamiltonian = match &d.hamiltonian {
         None | Some(HamiltonianDecl::Kinetic(_)) => Hamiltonian::Kinetic,
         Some(HamiltonianDecl::Polynomial(e)) => {
@@ -861,7 +819,13 @@ fn resolve_system(
     let fails = tensor.check_jacobi();
     if !fails.is_empty() {
         for f in &fails {
-            let span = d.magnetic.first().map_or(item.name.span(), |m| m.span);
+            // The triple is of coordinates; those of g* are indexed as the basis.
+            let at = |x: &String| alg.dual.iter().position(|c| c == x);
+            let triple = (|| Some([at(&f.triple[0])?, at(&f.triple[1])?, at(&f.triple[2])?]))();
+            let span = triple
+                .and_then(|t| origins.of_triple(t))
+                .or_else(|| d.magnetic.first().map(|m| m.span))
+                .unwrap_or_else(|| item.name.span());
             errs.push(SpecError::new(
                 span,
                 format!(
