@@ -2,7 +2,7 @@
 //! (the paper's own defining equation, explicit matrices, the group commutator, the spec path of
 //! the `lie` command), holds by the check itself plus the tests elsewhere.
 
-use lie::groups::{j, omega, oscillator_cocycle, rotate, OscElement, Se2Element};
+use lie::groups::{j, omega, oscillator_cocycle, rotate, LieGroup, OscElement, Se2Element};
 use lie::{families, AffineCoadjoint, PoissonTensor, Sign, TwoForm};
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -244,10 +244,8 @@ fn the_oscillator_cocycle_is_twice_the_area_form_by_the_group_commutator() {
     // The group commutator g h g⁻¹ h⁻¹ of exp(tξ), exp(sη) has central part ≈ t s C(ξ, η).
     let (xi, eta) = ([0.3, 0.8, -0.2], [-0.5, 0.1, 0.6]);
     let t = 1e-4;
-    let lift = |v: [f64; 3], t: f64| OscElement {
-        g: Se2Element::exp([t * v[0], t * v[1], t * v[2]]),
-        a: 0.0,
-    };
+    let lift =
+        |v: [f64; 3], t: f64| OscElement::new(Se2Element::exp([t * v[0], t * v[1], t * v[2]]), 0.0);
     let (g, h) = (lift(xi, t), lift(eta, t));
     let c = g.compose(&h).compose(&g.inverse()).compose(&h.inverse());
     let from_group = c.a / (t * t);

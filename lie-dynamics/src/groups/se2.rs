@@ -1,5 +1,5 @@
-//! The groups of the circulation problem, numerically: SE(2) as `(θ, x₀)` and the oscillator
-//! group as SE(2) × ℝ with the multiplication twisted by a group 2-cocycle.
+//! SE(2) as `(θ, x₀)`, and the pieces of the circulation problem built on it: the B-potential ψ,
+//! the spatial momentum, the oscillator group's 2-cocycle and its Lie algebra cocycle.
 //!
 //! Conventions (the paper's `matse`): `(R_θ, x₀) ↦ [[R_θ, x₀], [0, 1]]`, so
 //! `(R_θ, x₀)(R_ψ, y₀) = (R_{θ+ψ}, x₀ + R_θ y₀)`. The Lie algebra element `ξ = (Ω, V_x, V_y)` is the
@@ -145,7 +145,7 @@ pub fn spatial_momentum(gamma: f64, g: &Se2Element, mu: [f64; 3]) -> [f64; 3] {
 }
 
 /// A real-valued group 2-cocycle on SE(2), as a function.
-pub type GroupCocycle = fn(&Se2Element, &Se2Element) -> f64;
+pub type Se2Cocycle = fn(&Se2Element, &Se2Element) -> f64;
 
 /// The oscillator group's cocycle `B((R_θ, x₀), (R_ψ, y₀)) = ω(x₀, R_θ y₀)`.
 pub fn oscillator_cocycle(g: &Se2Element, h: &Se2Element) -> f64 {
@@ -153,60 +153,20 @@ pub fn oscillator_cocycle(g: &Se2Element, h: &Se2Element) -> f64 {
 }
 
 /// The defect `B(g, h) + B(gh, k) − B(g, hk) − B(h, k)` of the group 2-cocycle identity.
-pub fn group_cocycle_defect(
-    b: GroupCocycle,
-    g: &Se2Element,
-    h: &Se2Element,
-    k: &Se2Element,
-) -> f64 {
+pub fn group_cocycle_defect(b: Se2Cocycle, g: &Se2Element, h: &Se2Element, k: &Se2Element) -> f64 {
     b(g, h) + b(&g.compose(h), k) - b(g, &h.compose(k)) - b(h, k)
 }
 
 /// The Lie algebra cocycle of a group cocycle,
 /// `C(ξ, η) = ∂²/∂s∂t [B(g(t), h(s)) − B(h(s), g(t))]` at 0 with `g(t) = exp(tξ)`,
 /// `h(s) = exp(sη)`, by central differences with step `eps`.
-pub fn algebra_cocycle_of(b: GroupCocycle, xi: [f64; 3], eta: [f64; 3], eps: f64) -> f64 {
+pub fn algebra_cocycle_of(b: Se2Cocycle, xi: [f64; 3], eta: [f64; 3], eps: f64) -> f64 {
     let f = |t: f64, s: f64| {
         let g = Se2Element::exp([t * xi[0], t * xi[1], t * xi[2]]);
         let h = Se2Element::exp([s * eta[0], s * eta[1], s * eta[2]]);
         b(&g, &h) - b(&h, &g)
     };
     (f(eps, eps) - f(eps, -eps) - f(-eps, eps) + f(-eps, -eps)) / (4.0 * eps * eps)
-}
-
-/// An element `(g, a)` of the oscillator group SE(2) × ℝ with
-/// `(g, a)(h, b) = (gh, a + b + B(g, h))`, `B` = [`oscillator_cocycle`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct OscElement {
-    /// The SE(2) part.
-    pub g: Se2Element,
-    /// The central part.
-    pub a: f64,
-}
-
-impl OscElement {
-    /// The identity.
-    pub const IDENTITY: OscElement = OscElement {
-        g: Se2Element::IDENTITY,
-        a: 0.0,
-    };
-
-    /// The product.
-    pub fn compose(&self, other: &OscElement) -> OscElement {
-        OscElement {
-            g: self.g.compose(&other.g),
-            a: self.a + other.a + oscillator_cocycle(&self.g, &other.g),
-        }
-    }
-
-    /// The inverse: `(g⁻¹, −a − B(g, g⁻¹))`.
-    pub fn inverse(&self) -> OscElement {
-        let gi = self.g.inverse();
-        OscElement {
-            g: gi,
-            a: -self.a - oscillator_cocycle(&self.g, &gi),
-        }
-    }
 }
 
 #[cfg(test)]
@@ -232,11 +192,5 @@ mod tests {
         ));
         let xi = [0.4, -1.0, 2.0];
         assert!(close(&Se2Element::exp(xi).log(), &xi));
-        let o = OscElement { g, a: 0.3 };
-        let p = o.compose(&o.inverse());
-        assert!(close(
-            &[p.g.theta, p.g.x[0], p.g.x[1], p.a],
-            &[0.0, 0.0, 0.0, 0.0]
-        ));
     }
 }
