@@ -80,6 +80,19 @@ pub use lie_spec as spec_file;
 /// assert_eq!(Circulation::equations().to_text().lines().next(), Some("Pi' = Px*Vy - Py*Vx"));
 /// ```
 ///
+/// Under another name the macro works the same, since generated code names paths through the
+/// crate's own `$crate`:
+///
+/// ```
+/// # extern crate lie_mechanics as mech;
+/// mech::spec! {
+///     /// The two-dimensional non-abelian algebra.
+///     algebra Aff { basis x, y; [x, y] = y; }
+/// }
+/// assert_eq!(Aff::DIM, 2);
+/// assert_eq!(Aff::algebra().derived_algebra().len(), 1);
+/// ```
+///
 /// A wrong declaration is a compile error at the offending token, saying what would be right:
 ///
 /// ```compile_fail
