@@ -44,9 +44,24 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-fn col(t: &Trajectory, name: &str) -> Result<Vec<f64>, String> {
-    t.column(name)
-        .ok_or_else(|| format!("the trajectory has no column `{name}`"))
+/// The poses' `x`, `y` and `θ`; the figures of a body need a system on se(2).
+fn path(t: &Trajectory) -> Result<[Vec<f64>; 3], String> {
+    let poses = t
+        .poses()
+        .ok_or("the trajectory has no poses: the figures need a system on se(2)")?;
+    Ok([
+        poses.iter().map(|g| g.x[0]).collect(),
+        poses.iter().map(|g| g.x[1]).collect(),
+        poses.iter().map(|g| g.theta).collect(),
+    ])
+}
+
+/// The three momentum components (Π, Px, Py) of a system on se(2).
+fn momentum(t: &Trajectory) -> Result<[Vec<f64>; 3], String> {
+    if t.coordinates.len() != 3 {
+        return Err("the figures need a system on se(2)".into());
+    }
+    Ok([t.coordinate(0), t.coordinate(1), t.coordinate(2)])
 }
 
 fn draw_trajectory<DB: DrawingBackend>(
@@ -58,7 +73,7 @@ where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(err)?;
-    let (x, y, th) = (col(t, "x")?, col(t, "y")?, col(t, "theta")?);
+    let [x, y, th] = path(t)?;
     let r = info.outline.as_ref().map_or(0.0, |o| {
         o.iter().map(|p| p[0].hypot(p[1])).fold(0.0, f64::max)
     });
@@ -133,13 +148,10 @@ where
 {
     root.fill(&WHITE).map_err(err)?;
     let panels = root.split_evenly((2, 1));
-    let time = col(t, "t")?;
+    let time = t.times();
     let (t0, t1) = (time[0], *time.last().unwrap_or(&1.0));
     let names = [("Pi", "Π", RED), ("Px", "Px", BLUE), ("Py", "Py", GREEN)];
-    let series: Vec<Vec<f64>> = names
-        .iter()
-        .map(|(n, _, _)| col(t, n))
-        .collect::<Result<_, _>>()?;
+    let series: Vec<Vec<f64>> = momentum(t)?.into();
     let (y0, y1) = range(series.iter().flatten().copied());
     let mut chart = ChartBuilder::on(&panels[0])
         .caption(
@@ -175,9 +187,9 @@ where
         .draw()
         .map_err(err)?;
 
-    let h = col(t, "H")?;
+    let h = t.energies();
     let mut drifts = vec![("H", h)];
-    if let Some(c) = t.column("C1") {
+    if let Some(c) = t.casimir(0) {
         drifts.push(("C1 (Casimir)", c));
     }
     let rel: Vec<(&str, Vec<f64>)> = drifts
@@ -236,7 +248,7 @@ where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(err)?;
-    let (pi, px, py) = (col(t, "Pi")?, col(t, "Px")?, col(t, "Py")?);
+    let [pi, px, py] = momentum(t)?;
     let g = info.gamma;
     // The Casimir C = 2ΓΠ + Px² + Py²; its level sets meet the plane Py = 0 in the parabolas
     // Π = (C − Px²) / (2Γ) (for Γ = 0: the lines Px = ±√C).
@@ -321,7 +333,7 @@ where
 }
 
 /// Writes `trajectory`, `momentum` and `leaves` as SVG and PNG into `dir`; returns the paths.
-/// The trajectory figure needs the columns x, y, theta (a system on se(2)).
+/// The figures need a system on se(2) (its poses and its three momentum components).
 pub fn write_figures(
     dir: &Path,
     t: &Trajectory,

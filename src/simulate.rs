@@ -59,24 +59,68 @@ pub struct SimOptions {
 /// The most rows a simulation keeps (about 100 MB of CSV); `every` thins longer runs.
 pub const MAX_ROWS: usize = 1_000_000;
 
-/// A table of results: column names and rows.
+/// One kept time of a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    /// The time.
+    pub t: f64,
+    /// The momentum μ, one value per coordinate.
+    pub mu: Vec<f64>,
+    /// The body's pose `(R_θ, x₀)` in the plane, for systems on se(2).
+    pub pose: Option<Se2Element>,
+    /// The energy H(μ).
+    pub energy: f64,
+    /// The value of each degree-2 Casimir, in the order `lie casimirs` lists them.
+    pub casimirs: Vec<f64>,
+    /// For systems on se(2) with a circulation term: the momentum in the inertial frame,
+    /// `Ad*_{g⁻¹} μ + ψ(g)`, which the motion conserves.
+    pub spatial_momentum: Option<[f64; 3]>,
+}
+
+/// The result of a run: the coordinates' names and one [`Sample`] per kept time.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Trajectory {
-    /// `t, <coordinates>, [x, y, theta,] H, <casimirs>`.
-    pub columns: Vec<String>,
-    /// One row per kept time.
-    pub rows: Vec<Vec<f64>>,
-    /// For systems on se(2): the momentum in the inertial frame, `Ad*_{g⁻¹} μ + ψ(g)`, per row.
-    pub spatial_momentum: Vec<[f64; 3]>,
+    /// The names of the coordinates of μ.
+    pub coordinates: Vec<String>,
+    /// True when every sample has a pose (the system is on se(2)).
+    pub has_pose: bool,
+    /// How many Casimirs every sample carries (named `C1`, `C2`, …).
+    pub casimir_count: usize,
+    /// The samples, in time order.
+    pub samples: Vec<Sample>,
 }
 
 impl Trajectory {
+    /// The columns of the table: `t, <coordinates>, [x, y, theta,] H, C1, …`.
+    pub fn columns(&self) -> Vec<String> {
+        let mut c = vec!["t".to_string()];
+        c.extend(self.coordinates.iter().cloned());
+        if self.has_pose {
+            c.extend(["x", "y", "theta"].map(String::from));
+        }
+        c.push("H".into());
+        c.extend((1..=self.casimir_count).map(|k| format!("C{k}")));
+        c
+    }
+
+    /// One sample as a row of the table, in the order of [`Trajectory::columns`].
+    pub fn row(&self, s: &Sample) -> Vec<f64> {
+        let mut r = vec![s.t];
+        r.extend_from_slice(&s.mu);
+        if let Some(g) = s.pose.filter(|_| self.has_pose) {
+            r.extend([g.x[0], g.x[1], g.theta]);
+        }
+        r.push(s.energy);
+        r.extend_from_slice(&s.casimirs);
+        r
+    }
+
     /// CSV with a header line.
     pub fn to_csv(&self) -> String {
-        let mut out = self.columns.join(",");
+        let mut out = self.columns().join(",");
         out.push('\n');
-        for r in &self.rows {
-            let cells: Vec<String> = r.iter().map(|x| format!("{x}")).collect();
+        for s in &self.samples {
+            let cells: Vec<String> = self.row(s).iter().map(|x| format!("{x}")).collect();
             out.push_str(&cells.join(","));
             out.push('\n');
         }
@@ -86,15 +130,16 @@ impl Trajectory {
     /// JSON: `{"columns": [..], "rows": [[..], ..]}`.
     pub fn to_json(&self) -> String {
         let cols: Vec<String> = self
-            .columns
+            .columns()
             .iter()
             .map(|c| lie_core::render::json_string(c))
             .collect();
         let rows: Vec<String> = self
-            .rows
+            .samples
             .iter()
-            .map(|r| {
-                let cells: Vec<String> = r
+            .map(|s| {
+                let cells: Vec<String> = self
+                    .row(s)
                     .iter()
                     .map(|x| {
                         if x.is_finite() {
@@ -114,10 +159,29 @@ impl Trajectory {
         )
     }
 
-    /// The column with this name.
-    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
-        let k = self.columns.iter().position(|c| c == name)?;
-        Some(self.rows.iter().map(|r| r[k]).collect())
+    /// The times.
+    pub fn times(&self) -> Vec<f64> {
+        self.samples.iter().map(|s| s.t).collect()
+    }
+
+    /// The values of coordinate `i` of μ.
+    pub fn coordinate(&self, i: usize) -> Vec<f64> {
+        self.samples.iter().map(|s| s.mu[i]).collect()
+    }
+
+    /// The energies.
+    pub fn energies(&self) -> Vec<f64> {
+        self.samples.iter().map(|s| s.energy).collect()
+    }
+
+    /// The values of Casimir `k` (from 0), if the run has it.
+    pub fn casimir(&self, k: usize) -> Option<Vec<f64>> {
+        (k < self.casimir_count).then(|| self.samples.iter().map(|s| s.casimirs[k]).collect())
+    }
+
+    /// The poses, for a system on se(2).
+    pub fn poses(&self) -> Option<Vec<Se2Element>> {
+        self.samples.iter().map(|s| s.pose).collect()
     }
 }
 
@@ -276,34 +340,23 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
     } else {
         None
     };
-    let mut columns = vec!["t".to_string()];
-    columns.extend(coords.dual.iter().cloned());
-    if se2 {
-        columns.extend(["x", "y", "theta"].map(String::from));
-    }
-    columns.push("H".into());
-    for k in 0..casimirs.len() {
-        columns.push(format!("C{}", k + 1));
-    }
-
-    let mut rows = Vec::new();
-    let mut spatial = Vec::new();
+    let mut samples = Vec::new();
     let mut g = Se2Element::IDENTITY;
-    let mut record = |t: f64, mu: &[f64; N], g: &Se2Element, rows: &mut Vec<Vec<f64>>| {
-        let mut r = vec![t];
-        r.extend_from_slice(mu);
-        if se2 {
-            r.extend([g.x[0], g.x[1], g.theta]);
-            if let Some(gm) = gamma {
-                spatial.push(spatial_momentum(gm, g, [mu[0], mu[1], mu[2]]));
-            }
-        }
-        r.push(field.energy(mu));
+    let record = |t: f64, mu: &[f64; N], g: &Se2Element, samples: &mut Vec<Sample>| {
         let x = field.layout_point(mu);
-        for c in &casimirs {
-            r.push(c.eval_f64(&x).unwrap_or(f64::NAN));
-        }
-        rows.push(r);
+        samples.push(Sample {
+            t,
+            mu: mu.to_vec(),
+            pose: se2.then_some(*g),
+            energy: field.energy(mu),
+            casimirs: casimirs
+                .iter()
+                .map(|c| c.eval_f64(&x).unwrap_or(f64::NAN))
+                .collect(),
+            spatial_momentum: gamma
+                .filter(|_| se2)
+                .map(|gm| spatial_momentum(gm, g, [mu[0], mu[1], mu[2]])),
+        });
     };
     let every = o.every.max(1);
     let total = steps_f as usize;
@@ -314,7 +367,7 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
             *g = g.compose(&Se2Element::exp([h * xi[0], h * xi[1], h * xi[2]]));
         }
     };
-    record(0.0, &mu0, &g, &mut rows);
+    record(0.0, &mu0, &g, &mut samples);
     match o.method {
         Method::Dopri => {
             let times: Vec<f64> = (1..=total)
@@ -336,7 +389,7 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
                 y = next;
                 t = tk;
                 if (k + 1) % every == 0 || k + 1 == total {
-                    record(t, &y, &g, &mut rows);
+                    record(t, &y, &g, &mut samples);
                 }
                 if let Some(p) = o.progress {
                     if k % 1000 == 0 {
@@ -390,7 +443,7 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
                 advance_g(&mut g, &y, &next, h);
                 y = next;
                 if k % every == 0 || k == total {
-                    record((k as f64 * o.dt).min(o.t_end), &y, &g, &mut rows);
+                    record((k as f64 * o.dt).min(o.t_end), &y, &g, &mut samples);
                 }
                 if let Some(p) = o.progress {
                     if k % 10_000 == 0 {
@@ -401,8 +454,9 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
         }
     }
     Ok(Trajectory {
-        columns,
-        rows,
-        spatial_momentum: spatial,
+        coordinates: coords.dual.clone(),
+        has_pose: se2,
+        casimir_count: casimirs.len(),
+        samples,
     })
 }

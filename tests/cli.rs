@@ -412,3 +412,64 @@ fn help_texts_describe_their_own_options() {
     assert!(sim.contains("[default: 1e-10]"), "{sim}");
     assert!(!sim.contains("0.0000000001"), "{sim}");
 }
+
+#[test]
+fn plot_reads_the_trajectory_by_meaning_not_by_column_name() {
+    let dir = std::env::temp_dir().join(format!("lie-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // se(2) with other coordinate names (and a coordinate named like the path's `x`).
+    let renamed = dir.join("renamed.lie");
+    std::fs::write(
+        &renamed,
+        "algebra E { basis w, u, v; dual x, a, b; [w, u] = v; [w, v] = -u; }\n\
+         system S on E { magnetic (u, v) = G; hamiltonian kinetic; }\n",
+    )
+    .unwrap();
+    let out = dir.join("figures");
+    let (code, stdout, err) = lie(&[
+        "plot",
+        renamed.to_str().unwrap(),
+        "--system",
+        "S",
+        "--mu0",
+        "0.1,1,0",
+        "--t-end",
+        "2",
+        "--dt",
+        "0.1",
+        "--param",
+        "G=1",
+        "--mass",
+        "1,2,3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(stdout.lines().count(), 6, "{stdout}");
+    assert!(out.join("leaves.png").exists());
+    // Not on se(2), though a coordinate is named `x`: refused.
+    let other = dir.join("other.lie");
+    std::fs::write(
+        &other,
+        "algebra H { basis p, q, z; dual x, y, c; [p, q] = z; }\n\
+         system S on H { hamiltonian 1/2*x^2 + 1/2*y^2; }\n",
+    )
+    .unwrap();
+    let (code, _, err) = lie(&[
+        "plot",
+        other.to_str().unwrap(),
+        "--system",
+        "S",
+        "--mu0",
+        "1,0,1",
+        "--t-end",
+        "1",
+        "--dt",
+        "0.1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("it needs a system on se(2)"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -16,17 +16,32 @@ fn simulate_and_draw(
     out: &mut String,
 ) -> Result<(), CliError> {
     let traj = crate::simulate::simulate(opts).map_err(invalid)?;
-    let last = traj.rows.last().cloned().unwrap_or_default();
-    let drift = |name: &str| {
-        traj.column(name).map_or(f64::NAN, |v| {
+    let last = traj
+        .samples
+        .last()
+        .ok_or_else(|| invalid("the simulation kept no sample"))?;
+    let g = last
+        .pose
+        .ok_or_else(|| invalid("the main job's system is on se(2) and has a pose"))?;
+    let drift = |v: Option<Vec<f64>>| {
+        v.map_or(f64::NAN, |v| {
             v.iter()
                 .map(|x| ((x - v[0]) / v[0]).abs())
                 .fold(0.0, f64::max)
         })
     };
+    let mu = &last.mu;
     out.push_str(&format!(
         "  {what} to t = {}: (x, y, θ) = ({:.6}, {:.6}, {:.6}), μ = ({:.6}, {:.6}, {:.6});\n  largest relative drift: energy {:.2e}, Casimir {:.2e}\n",
-        opts.t_end, last[4], last[5], last[6], last[1], last[2], last[3], drift("H"), drift("C1")
+        opts.t_end,
+        g.x[0],
+        g.x[1],
+        g.theta,
+        mu[0],
+        mu[1],
+        mu[2],
+        drift(Some(traj.energies())),
+        drift(traj.casimir(0))
     ));
     match crate::plot::write_figures(std::path::Path::new("out"), &traj, info) {
         Ok(paths) => {

@@ -107,7 +107,7 @@ pub fn simulate(run: &SimArgs, format: SimFormat) -> Result<String, CliError> {
 pub fn plot(run: &SimArgs, out: &str) -> Result<String, CliError> {
     let (opts, info) = sim_options(run)?;
     let traj = run_simulation(&opts)?;
-    if traj.column("x").is_none() {
+    if !traj.has_pose {
         return Err(invalid(
             "`lie plot` draws bodies in the plane; it needs a system on se(2)",
         ));
