@@ -1,4 +1,8 @@
 //! The command line, as clap reads it: the sub-commands and their arguments.
+//!
+//! The doc comments are the help text `lie --help` prints, so they are written for the terminal
+//! (`<coordinates>` is a placeholder there, not an HTML tag).
+#![allow(rustdoc::invalid_html_tags)]
 
 use clap::{Parser, Subcommand, ValueEnum};
 use lie::render::Format;

@@ -15,3 +15,5 @@ pub mod simulate;
 pub use cli::Cli;
 pub use commands::run;
 pub use error::CliError;
+/// The checked model of a spec file that the commands and [`simulate::SimOptions`] work on.
+pub use lie_spec::{AlgebraModel, Model, SystemModel};
