@@ -173,12 +173,12 @@ pub struct SimArgs {
     /// Keep every K-th step (K ≥ 1).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
     pub every: u32,
-    /// Absolute tolerance of dopri.
-    #[arg(long, default_value = "1e-10")]
-    pub atol: f64,
-    /// Relative tolerance of dopri.
-    #[arg(long, default_value = "1e-10")]
-    pub rtol: f64,
+    /// Absolute tolerance of dopri [default: 1e-10]
+    #[arg(long)]
+    pub atol: Option<f64>,
+    /// Relative tolerance of dopri [default: 1e-10]
+    #[arg(long)]
+    pub rtol: Option<f64>,
 }
 
 /// The sub-commands.

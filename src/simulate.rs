@@ -1,10 +1,14 @@
 //! Simulation of a system read from a spec file: integrate the momentum equations, reconstruct the
 //! body's path on SE(2) (for systems on se(2)), and tabulate energy and Casimirs.
 
+use std::ops::ControlFlow;
+
 use lie_core::{families, Hamiltonian, Polynomial};
 use lie_dynamics::field::CompiledField;
 use lie_dynamics::groups::{spatial_momentum, Se2Element};
-use lie_dynamics::integrate::{dopri, midpoint_step, rk4_step, CirculationSplitting, DopriOptions};
+use lie_dynamics::integrate::{
+    dopri_until, midpoint_step, rk4_step, CirculationSplitting, DopriOptions,
+};
 use lie_spec::SystemModel;
 
 /// The integration method.
@@ -115,48 +119,59 @@ impl Trajectory {
         r
     }
 
+    /// The CSV header line, with its newline.
+    pub fn csv_header(&self) -> String {
+        format!("{}\n", self.columns().join(","))
+    }
+
+    /// One sample as a CSV line, with its newline.
+    pub fn csv_line(&self, s: &Sample) -> String {
+        let cells: Vec<String> = self.row(s).iter().map(|x| format!("{x}")).collect();
+        format!("{}\n", cells.join(","))
+    }
+
     /// CSV with a header line.
     pub fn to_csv(&self) -> String {
-        let mut out = self.columns().join(",");
-        out.push('\n');
+        let mut out = self.csv_header();
         for s in &self.samples {
-            let cells: Vec<String> = self.row(s).iter().map(|x| format!("{x}")).collect();
-            out.push_str(&cells.join(","));
-            out.push('\n');
+            out.push_str(&self.csv_line(s));
         }
         out
     }
 
-    /// JSON: `{"columns": [..], "rows": [[..], ..]}`.
-    pub fn to_json(&self) -> String {
+    /// The start of the JSON document, up to the first row: `{"columns": [..], "rows": [`.
+    pub fn json_head(&self) -> String {
         let cols: Vec<String> = self
             .columns()
             .iter()
             .map(|c| lie_core::render::json_string(c))
             .collect();
-        let rows: Vec<String> = self
-            .samples
+        format!("{{\"columns\": [{}], \"rows\": [", cols.join(", "))
+    }
+
+    /// One sample as a JSON array (a non-finite value is `null`).
+    pub fn json_row(&self, s: &Sample) -> String {
+        let cells: Vec<String> = self
+            .row(s)
             .iter()
-            .map(|s| {
-                let cells: Vec<String> = self
-                    .row(s)
-                    .iter()
-                    .map(|x| {
-                        if x.is_finite() {
-                            format!("{x}")
-                        } else {
-                            "null".into()
-                        }
-                    })
-                    .collect();
-                format!("[{}]", cells.join(", "))
+            .map(|x| {
+                if x.is_finite() {
+                    format!("{x}")
+                } else {
+                    "null".into()
+                }
             })
             .collect();
-        format!(
-            "{{\"columns\": [{}], \"rows\": [{}]}}\n",
-            cols.join(", "),
-            rows.join(", ")
-        )
+        format!("[{}]", cells.join(", "))
+    }
+
+    /// The end of the JSON document.
+    pub const JSON_TAIL: &'static str = "]}\n";
+
+    /// JSON: `{"columns": [..], "rows": [[..], ..]}`.
+    pub fn to_json(&self) -> String {
+        let rows: Vec<String> = self.samples.iter().map(|s| self.json_row(s)).collect();
+        format!("{}{}{}", self.json_head(), rows.join(", "), Self::JSON_TAIL)
     }
 
     /// The times.
@@ -208,13 +223,56 @@ fn circulation_of(s: &SystemModel, params: &[f64]) -> Option<f64> {
     (at(0, 1) == 0.0 && at(0, 2) == 0.0).then(|| at(1, 2))
 }
 
-/// Runs a simulation; the error says what is wrong with the request.
-pub fn simulate(o: &SimOptions) -> Result<Trajectory, String> {
+/// Where the samples of a run go as they are made: collected into a [`Trajectory`], or written out
+/// as they come (so that `lie simulate … | head` stops the run early).
+pub trait Sink {
+    /// Called once, before the first sample, with the run's layout (a trajectory with no samples).
+    fn start(&mut self, layout: &Trajectory) -> ControlFlow<()>;
+    /// Called with each kept sample; `Break` stops the run (not an error).
+    fn sample(&mut self, layout: &Trajectory, s: &Sample) -> ControlFlow<()>;
+    /// A warning about the run (a drift past [`WARN_DRIFT`]).
+    fn warning(&mut self, message: &str);
+}
+
+/// Collects the samples; warnings go to `warnings`.
+#[derive(Default)]
+struct Collect {
+    samples: Vec<Sample>,
+    warnings: Vec<String>,
+}
+
+impl Sink for Collect {
+    fn start(&mut self, _: &Trajectory) -> ControlFlow<()> {
+        ControlFlow::Continue(())
+    }
+    fn sample(&mut self, _: &Trajectory, s: &Sample) -> ControlFlow<()> {
+        self.samples.push(s.clone());
+        ControlFlow::Continue(())
+    }
+    fn warning(&mut self, message: &str) {
+        self.warnings.push(message.to_string());
+    }
+}
+
+/// Runs a simulation and keeps every sample; the error says what is wrong with the request or
+/// why the run was stopped. Warnings are returned with the trajectory.
+pub fn simulate(o: &SimOptions) -> Result<(Trajectory, Vec<String>), String> {
+    let mut c = Collect::default();
+    let mut t = simulate_into(o, &mut c)?;
+    t.samples = c.samples;
+    Ok((t, c.warnings))
+}
+
+/// Runs a simulation, handing each kept sample to `sink`; returns the layout (no samples).
+pub fn simulate_into(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
     let n = o.system.tensor.dim();
+    if n == 3 && on_se2(&o.system) {
+        return run_se2(o, sink);
+    }
     macro_rules! dispatch {
         ($($k:literal),*) => {
             match n {
-                $($k => run::<$k>(o),)*
+                $($k => run::<$k>(o, sink),)*
                 _ => Err(format!("`lie simulate` handles systems of dimension 1 to 8; `{}` has dimension {n}", o.system.name)),
             }
         };
@@ -222,7 +280,30 @@ pub fn simulate(o: &SimOptions) -> Result<Trajectory, String> {
     dispatch!(1, 2, 3, 4, 5, 6, 7, 8)
 }
 
-fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
+/// A relative drift of the energy or a Casimir past which a run is stopped (exit 1): the
+/// solution is no longer that of the equations.
+pub const MAX_DRIFT: f64 = 0.5;
+
+/// A relative drift past which a run warns (once per quantity).
+pub const WARN_DRIFT: f64 = 1e-3;
+
+/// The most steps the adaptive method takes in a run.
+pub const MAX_DOPRI_STEPS: usize = 10_000_000;
+
+/// The steps the adaptive method takes between two judgements of its pace.
+const DOPRI_SLICE: usize = 20_000;
+
+/// The checked request: the compiled field, the initial state, the Casimirs and the layout.
+struct Prepared<const N: usize> {
+    field: CompiledField<N>,
+    mu0: [f64; N],
+    mass: Option<[[f64; N]; N]>,
+    casimirs: Vec<Polynomial>,
+    params: Vec<f64>,
+    steps: usize,
+}
+
+fn prepare<const N: usize>(o: &SimOptions) -> Result<Prepared<N>, String> {
     let s = &o.system;
     let coords = s.tensor.coordinates().clone();
     if !(o.dt.is_finite() && o.dt > 0.0) {
@@ -263,8 +344,8 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
         ));
     }
     let mu0: [f64; N] = std::array::from_fn(|i| o.mu0[i]);
-    // Parameters, in the system's order.
-    for (name, _) in &o.params {
+    // Parameters, in the system's order, each given once.
+    for (k, (name, _)) in o.params.iter().enumerate() {
         if !coords.parameters.contains(name) {
             return Err(format!(
                 "`{name}` is not a parameter of `{}`; its parameters are {}",
@@ -276,6 +357,11 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
                 }
             ));
         }
+        if o.params[..k].iter().any(|(n, _)| n == name) {
+            return Err(format!(
+                "--param {name} is given twice; give each parameter once"
+            ));
+        }
     }
     let params: Vec<f64> = coords
         .parameters
@@ -283,7 +369,6 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
         .map(|p| {
             o.params
                 .iter()
-                .rev()
                 .find(|(n, _)| n == p)
                 .map(|(_, v)| *v)
                 .ok_or_else(|| format!("give the parameter with --param {p}=VALUE"))
@@ -328,103 +413,228 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
                 return Err("--body describes a planar body; it needs a system on se(2)".into());
             }
             let m = shape.masses(1.0, 1.0).map_err(|e| e.to_string())?.total();
+            if m.iter().flatten().any(|x| !x.is_finite()) {
+                return Err("the body's masses are not finite numbers; give a body of moderate size".into());
+            }
             Some(std::array::from_fn(|i| std::array::from_fn(|k| m[i][k])))
         }
     };
     let eq = s.equations();
     let field = CompiledField::<N>::new(&eq, &params, mass.as_ref()).map_err(|e| e.to_string())?;
     let casimirs: Vec<Polynomial> = s.tensor.casimirs(2).unwrap_or_default();
-    let se2 = on_se2(s) && N == 3;
-    let gamma = if se2 {
-        circulation_of(s, &params)
-    } else {
-        None
-    };
-    let mut samples = Vec::new();
-    let mut g = Se2Element::IDENTITY;
-    let record = |t: f64, mu: &[f64; N], g: &Se2Element, samples: &mut Vec<Sample>| {
-        let x = field.layout_point(mu);
-        samples.push(Sample {
-            t,
-            mu: mu.to_vec(),
-            pose: se2.then_some(*g),
-            energy: field.energy(mu),
-            casimirs: casimirs
-                .iter()
-                .map(|c| c.eval_f64(&x).unwrap_or(f64::NAN))
-                .collect(),
-            spatial_momentum: gamma
-                .filter(|_| se2)
-                .map(|gm| spatial_momentum(gm, g, [mu[0], mu[1], mu[2]])),
-        });
-    };
-    let every = o.every.max(1);
-    let total = steps_f as usize;
-    let advance_g = |g: &mut Se2Element, a: &[f64; N], b: &[f64; N], h: f64| {
-        if se2 {
-            let mid: [f64; N] = std::array::from_fn(|i| 0.5 * (a[i] + b[i]));
-            let xi = field.gradient(&mid);
-            *g = g.compose(&Se2Element::exp([h * xi[0], h * xi[1], h * xi[2]]));
+    Ok(Prepared {
+        field,
+        mu0,
+        mass,
+        casimirs,
+        params,
+        steps: steps_f as usize,
+    })
+}
+
+/// The checks every kept sample passes: finite values, and the energy and Casimirs within
+/// [`MAX_DRIFT`] of their initial values (a warning past [`WARN_DRIFT`]).
+struct Watch {
+    names: Vec<String>,
+    initial: Vec<f64>,
+    scale: Vec<f64>,
+    warned: Vec<bool>,
+    method: Method,
+    dt: f64,
+}
+
+impl Watch {
+    fn new(first: &Sample, casimir_count: usize, o: &SimOptions) -> Result<Watch, String> {
+        let mut names = vec!["the energy H".to_string()];
+        names.extend((1..=casimir_count).map(|k| format!("the Casimir C{k}")));
+        let mut initial = vec![first.energy];
+        initial.extend_from_slice(&first.casimirs);
+        if let Some(k) = initial.iter().position(|x| !x.is_finite()) {
+            return Err(format!(
+                "{} is not a finite number at the initial state ({}): the momentum is too large for floating point",
+                names[k], initial[k]
+            ));
         }
-    };
-    record(0.0, &mu0, &g, &mut samples);
+        // A quantity that starts at 0 is measured against the size of the state.
+        let norm = first.mu.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let scale = initial
+            .iter()
+            .map(|x| x.abs().max(norm.max(norm * norm)).max(f64::MIN_POSITIVE))
+            .collect();
+        Ok(Watch {
+            warned: vec![false; initial.len()],
+            names,
+            initial,
+            scale,
+            method: o.method,
+            dt: o.dt,
+        })
+    }
+
+    fn check(&mut self, s: &Sample, sink: &mut dyn Sink) -> Result<(), String> {
+        let method = format!("{:?}", self.method).to_lowercase();
+        let values = std::iter::once(s.energy).chain(s.casimirs.iter().copied());
+        let pose = s.pose.map_or(Vec::new(), |g| vec![g.x[0], g.x[1], g.theta]);
+        if s.mu.iter().chain(&pose).any(|x| !x.is_finite()) {
+            return Err(format!(
+                "the solution is no longer finite at t = {}; take a smaller --dt",
+                s.t
+            ));
+        }
+        for (k, v) in values.enumerate() {
+            let drift = (v - self.initial[k]).abs() / self.scale[k];
+            if !drift.is_finite() || drift > MAX_DRIFT {
+                return Err(format!(
+                    "{} went from {} to {} by t = {} (relative drift {drift:.1e}, the limit is {MAX_DRIFT}): \
+                     {method} with --dt {} does not follow this motion; take a smaller --dt{}",
+                    self.names[k],
+                    self.initial[k],
+                    v,
+                    s.t,
+                    self.dt,
+                    if self.method == Method::Midpoint { "" } else { " or --method midpoint" }
+                ));
+            }
+            if drift > WARN_DRIFT && !self.warned[k] {
+                self.warned[k] = true;
+                sink.warning(&format!(
+                    "{} has drifted by {drift:.1e} (relative) by t = {}; the results are not accurate at this --dt",
+                    self.names[k], s.t
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The body's velocity ξ = ∇H(μ) carries the pose: `θ̇ = Ω`, `ẋ₀ = R_θ V`. This field integrates
+/// the momentum and the pose together, so the path has the order of the method.
+struct WithPath<'a> {
+    field: &'a CompiledField<3>,
+}
+
+impl lie_dynamics::VectorField<6> for WithPath<'_> {
+    fn rhs(&self, y: &[f64; 6]) -> [f64; 6] {
+        let mu = [y[0], y[1], y[2]];
+        let f = self.field.rhs(&mu);
+        let xi = self.field.gradient(&mu);
+        let (s, c) = y[3].sin_cos();
+        [
+            f[0],
+            f[1],
+            f[2],
+            xi[0],
+            c * xi[1] - s * xi[2],
+            s * xi[1] + c * xi[2],
+        ]
+    }
+
+    fn jacobian(&self, y: &[f64; 6]) -> [[f64; 6]; 6] {
+        let mu = [y[0], y[1], y[2]];
+        let jf = self.field.jacobian(&mu);
+        let xi = self.field.gradient(&mu);
+        // ∂ξ/∂μ, the Hessian of H, by central differences (exact for a kinetic Hamiltonian up to
+        // round-off; Newton's iteration only needs it approximately).
+        let mut hess = [[0.0; 3]; 3];
+        for k in 0..3 {
+            let e = 1e-6 * (1.0 + mu[k].abs());
+            let (mut a, mut b) = (mu, mu);
+            a[k] += e;
+            b[k] -= e;
+            let (ga, gb) = (self.field.gradient(&a), self.field.gradient(&b));
+            for i in 0..3 {
+                hess[i][k] = (ga[i] - gb[i]) / (2.0 * e);
+            }
+        }
+        let (s, c) = y[3].sin_cos();
+        let mut j = [[0.0; 6]; 6];
+        for i in 0..3 {
+            j[i][..3].copy_from_slice(&jf[i]);
+        }
+        for k in 0..3 {
+            j[3][k] = hess[0][k];
+            j[4][k] = c * hess[1][k] - s * hess[2][k];
+            j[5][k] = s * hess[1][k] + c * hess[2][k];
+        }
+        j[4][3] = -s * xi[1] - c * xi[2];
+        j[5][3] = c * xi[1] - s * xi[2];
+        j
+    }
+}
+
+/// One fixed step `(y, h) ↦ y₁`.
+type Step<const M: usize> = dyn Fn(&[f64; M], f64) -> Result<[f64; M], String>;
+
+/// Keeps the state at a time; `Break` ends the run early.
+type Record<const M: usize> = dyn FnMut(f64, &[f64; M]) -> Result<ControlFlow<()>, String>;
+
+/// The output times `dt, 2 dt, …, t_end`.
+fn output_time(o: &SimOptions, k: usize, total: usize) -> f64 {
+    if k == total {
+        o.t_end
+    } else {
+        k as f64 * o.dt
+    }
+}
+
+/// Integrates `f` from `y0` with the chosen method (`step` for the fixed-step ones), calling
+/// `record` at every kept time; `Break` from `record` ends the run early.
+fn drive<const M: usize, F: lie_dynamics::VectorField<M>>(
+    o: &SimOptions,
+    f: &F,
+    y0: [f64; M],
+    total: usize,
+    step: &Step<M>,
+    record: &mut Record<M>,
+) -> Result<(), String> {
+    let every = o.every.max(1);
+    if record(0.0, &y0)?.is_break() {
+        return Ok(());
+    }
     match o.method {
         Method::Dopri => {
-            let times: Vec<f64> = (1..=total)
-                .map(|k| (k as f64 * o.dt).min(o.t_end))
-                .collect();
-            let opts = DopriOptions {
+            let times: Vec<f64> = (1..=total).map(|k| output_time(o, k, total)).collect();
+            let mut opts = DopriOptions {
                 atol: o.tol.0,
                 rtol: o.tol.1,
                 h_init: o.dt.min(1e-2),
                 ..DopriOptions::default()
             };
-            // Integrate output interval by output interval so that the path can follow.
-            let mut y = mu0;
-            let mut t = 0.0;
-            for (k, &tk) in times.iter().enumerate() {
-                let res = dopri(&field, &y, t, &[tk], &opts).map_err(|e| e.to_string())?;
-                let next = res.states[0];
-                advance_g(&mut g, &y, &next, tk - t);
-                y = next;
-                t = tk;
-                if (k + 1) % every == 0 || k + 1 == total {
-                    record(t, &y, &g, &mut samples);
-                }
-                if let Some(p) = o.progress {
-                    if k % 1000 == 0 {
-                        p(k as f64 / total as f64);
+            // One step budget for the whole run, spent in slices: after each, a run whose pace
+            // would take it past the budget is refused at once, and the progress is shown.
+            let mut used = 0usize;
+            let (mut y, mut t, mut next) = (y0, 0.0, 0usize);
+            while next < times.len() {
+                opts.max_steps = DOPRI_SLICE.min(MAX_DOPRI_STEPS - used);
+                let piece = &times[next..(next + 64).min(times.len())];
+                let p = dopri_until(f, &y, t, piece, &opts).map_err(|e| e.to_string())?;
+                used += p.result.accepted + p.result.rejected;
+                opts.h_init = p.result.h_next;
+                for state in &p.result.states {
+                    next += 1;
+                    if (next % every == 0 || next == total)
+                        && record(times[next - 1], state)?.is_break()
+                    {
+                        return Ok(());
                     }
+                }
+                (y, t) = (p.y, p.t);
+                let projected = used as f64 * o.t_end / t.max(f64::MIN_POSITIVE);
+                if next < times.len()
+                    && (used >= MAX_DOPRI_STEPS || projected > MAX_DOPRI_STEPS as f64)
+                {
+                    return Err(format!(
+                        "dopri would need about {projected:.1e} steps to reach t = {} (it took {used} to reach t = {t:.3e}, where its step is {:.1e}); the limit is {MAX_DOPRI_STEPS}: the problem is stiff at these tolerances; use --method midpoint, or loosen --atol/--rtol",
+                        o.t_end, p.result.h_next
+                    ));
+                }
+                if let Some(pr) = o.progress {
+                    pr(t / o.t_end.max(f64::MIN_POSITIVE));
                 }
             }
         }
         Method::Splitting | Method::Rk4 | Method::Midpoint => {
-            let split = if o.method == Method::Splitting {
-                let m = mass.ok_or("the splitting method needs a kinetic Hamiltonian")?;
-                let diagonal = (0..N).all(|i| (0..N).all(|k| i == k || m[i][k] == 0.0));
-                let Some(gm) = gamma.filter(|_| diagonal && N == 3) else {
-                    return Err("the splitting method applies to a system on se(2) with a diagonal mass matrix and a magnetic term Γ Vx*∧Vy* only; use rk4, dopri or midpoint".into());
-                };
-                Some(CirculationSplitting {
-                    inertia: m[0][0],
-                    m1: m[1][1],
-                    m2: m[2][2],
-                    gamma: gm,
-                })
-            } else {
-                None
-            };
-            let step = |y: &[f64; N], h: f64| -> Result<[f64; N], String> {
-                match (&split, o.method) {
-                    (Some(sp), _) => {
-                        let y3 = sp.step(&[y[0], y[1], y[2]], h);
-                        Ok(std::array::from_fn(|i| y3[i]))
-                    }
-                    (None, Method::Rk4) => Ok(rk4_step(&field, y, h)),
-                    _ => midpoint_step(&field, y, h, 1e-15).map_err(|e| e.to_string()),
-                }
-            };
-            let mut y = mu0;
+            let mut y = y0;
             for k in 1..=total {
                 let h = if k == total {
                     o.t_end - (total - 1) as f64 * o.dt
@@ -433,17 +643,17 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
                 };
                 let next =
                     step(&y, h).map_err(|e| format!("at t = {}: {e}", (k - 1) as f64 * o.dt))?;
-                if let Some(i) = next.iter().position(|v| !v.is_finite()) {
+                if next.iter().any(|v| !v.is_finite()) {
                     return Err(format!(
-                        "the solution is no longer finite at t = {} ({} blew up); take a smaller --dt",
-                        k as f64 * o.dt,
-                        coords.dual[i]
+                        "the solution is no longer finite at t = {}; take a smaller --dt",
+                        k as f64 * o.dt
                     ));
                 }
-                advance_g(&mut g, &y, &next, h);
                 y = next;
-                if k % every == 0 || k == total {
-                    record((k as f64 * o.dt).min(o.t_end), &y, &g, &mut samples);
+                if (k % every == 0 || k == total)
+                    && record(output_time(o, k, total), &y)?.is_break()
+                {
+                    return Ok(());
                 }
                 if let Some(p) = o.progress {
                     if k % 10_000 == 0 {
@@ -453,10 +663,129 @@ fn run<const N: usize>(o: &SimOptions) -> Result<Trajectory, String> {
             }
         }
     }
-    Ok(Trajectory {
-        coordinates: coords.dual.clone(),
-        has_pose: se2,
-        casimir_count: casimirs.len(),
-        samples,
-    })
+    Ok(())
+}
+
+fn casimir_values<const N: usize>(p: &Prepared<N>, mu: &[f64; N]) -> Vec<f64> {
+    let x = p.field.layout_point(mu);
+    p.casimirs
+        .iter()
+        .map(|c| c.eval_f64(&x).unwrap_or(f64::NAN))
+        .collect()
+}
+
+/// Any system: the momentum alone.
+fn run<const N: usize>(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
+    let p = prepare::<N>(o)?;
+    if o.method == Method::Splitting {
+        return Err("the splitting method applies to a system on se(2) with a diagonal mass matrix and a magnetic term Γ Vx*∧Vy* only; use rk4, dopri or midpoint".into());
+    }
+    let layout = Trajectory {
+        coordinates: o.system.tensor.coordinates().dual.clone(),
+        has_pose: false,
+        casimir_count: p.casimirs.len(),
+        samples: Vec::new(),
+    };
+    if sink.start(&layout).is_break() {
+        return Ok(layout);
+    }
+    let step = |y: &[f64; N], h: f64| -> Result<[f64; N], String> {
+        match o.method {
+            Method::Rk4 => Ok(rk4_step(&p.field, y, h)),
+            _ => midpoint_step(&p.field, y, h, 1e-15).map_err(|e| e.to_string()),
+        }
+    };
+    let mut watch: Option<Watch> = None;
+    let mut record = |t: f64, mu: &[f64; N]| -> Result<ControlFlow<()>, String> {
+        let s = Sample {
+            t,
+            mu: mu.to_vec(),
+            pose: None,
+            energy: p.field.energy(mu),
+            casimirs: casimir_values(&p, mu),
+            spatial_momentum: None,
+        };
+        let w = match &mut watch {
+            Some(w) => w,
+            None => watch.insert(Watch::new(&s, p.casimirs.len(), o)?),
+        };
+        w.check(&s, sink)?;
+        Ok(sink.sample(&layout, &s))
+    };
+    drive(o, &p.field, p.mu0, p.steps, &step, &mut record)?;
+    Ok(layout)
+}
+
+/// A system on se(2): the momentum and the body's pose, integrated together.
+fn run_se2(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
+    let p = prepare::<3>(o)?;
+    let gamma = circulation_of(&o.system, &p.params);
+    let layout = Trajectory {
+        coordinates: o.system.tensor.coordinates().dual.clone(),
+        has_pose: true,
+        casimir_count: p.casimirs.len(),
+        samples: Vec::new(),
+    };
+    let split = if o.method == Method::Splitting {
+        let m = p
+            .mass
+            .ok_or("the splitting method needs a kinetic Hamiltonian")?;
+        let diagonal = (0..3).all(|i| (0..3).all(|k| i == k || m[i][k] == 0.0));
+        let Some(gm) = gamma.filter(|_| diagonal) else {
+            return Err("the splitting method applies to a system on se(2) with a diagonal mass matrix and a magnetic term Γ Vx*∧Vy* only; use rk4, dopri or midpoint".into());
+        };
+        Some(CirculationSplitting {
+            inertia: m[0][0],
+            m1: m[1][1],
+            m2: m[2][2],
+            gamma: gm,
+        })
+    } else {
+        None
+    };
+    if sink.start(&layout).is_break() {
+        return Ok(layout);
+    }
+    let aug = WithPath { field: &p.field };
+    let step = |y: &[f64; 6], h: f64| -> Result<[f64; 6], String> {
+        match (&split, o.method) {
+            // The splitting is second order; the pose follows with the exponential of the
+            // midpoint velocity, also second order.
+            (Some(sp), _) => {
+                let (a, b) = ([y[0], y[1], y[2]], sp.step(&[y[0], y[1], y[2]], h));
+                let mid: [f64; 3] = std::array::from_fn(|i| 0.5 * (a[i] + b[i]));
+                let xi = p.field.gradient(&mid);
+                let g = Se2Element::new(y[3], [y[4], y[5]]).compose(&Se2Element::exp([
+                    h * xi[0],
+                    h * xi[1],
+                    h * xi[2],
+                ]));
+                Ok([b[0], b[1], b[2], g.theta, g.x[0], g.x[1]])
+            }
+            (None, Method::Rk4) => Ok(rk4_step(&aug, y, h)),
+            _ => midpoint_step(&aug, y, h, 1e-15).map_err(|e| e.to_string()),
+        }
+    };
+    let mut watch: Option<Watch> = None;
+    let mut record = |t: f64, y: &[f64; 6]| -> Result<ControlFlow<()>, String> {
+        let mu = [y[0], y[1], y[2]];
+        let g = Se2Element::new(y[3], [y[4], y[5]]);
+        let s = Sample {
+            t,
+            mu: mu.to_vec(),
+            pose: Some(g),
+            energy: p.field.energy(&mu),
+            casimirs: casimir_values(&p, &mu),
+            spatial_momentum: gamma.map(|gm| spatial_momentum(gm, &g, mu)),
+        };
+        let w = match &mut watch {
+            Some(w) => w,
+            None => watch.insert(Watch::new(&s, p.casimirs.len(), o)?),
+        };
+        w.check(&s, sink)?;
+        Ok(sink.sample(&layout, &s))
+    };
+    let y0 = [p.mu0[0], p.mu0[1], p.mu0[2], 0.0, 0.0, 0.0];
+    drive(o, &aug, y0, p.steps, &step, &mut record)?;
+    Ok(layout)
 }

@@ -473,3 +473,195 @@ fn plot_reads_the_trajectory_by_meaning_not_by_column_name() {
     assert!(err.contains("it needs a system on se(2)"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The last line of a circulation run as numbers: `t, Π, Px, Py, x, y, θ, H, C1`.
+fn end_state(extra: &[&str]) -> Vec<f64> {
+    let mut args: Vec<&str> = SIMULATE_CIRCULATION.to_vec();
+    args.extend_from_slice(&["--mu0", "0.142353,2.356194,0"]);
+    args.extend_from_slice(extra);
+    let (code, out, err) = lie(&args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    let last = out.lines().last().unwrap();
+    last.split(',').map(|x| x.parse().unwrap()).collect()
+}
+
+fn path_error(a: &[f64], b: &[f64]) -> f64 {
+    (4..7).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max)
+}
+
+#[test]
+fn the_path_converges_at_the_order_of_the_method() {
+    let reference = end_state(&[
+        "--t-end", "1", "--dt", "0.5", "--method", "dopri", "--atol", "1e-13", "--rtol", "1e-13",
+    ]);
+    // RK4: the path is fourth order (it was second: one exponential per step).
+    let e1 = path_error(
+        &end_state(&["--t-end", "1", "--dt", "0.04", "--every", "25"]),
+        &reference,
+    );
+    let e2 = path_error(
+        &end_state(&["--t-end", "1", "--dt", "0.02", "--every", "50"]),
+        &reference,
+    );
+    assert!(e1 / e2 > 12.0, "rk4: {e1:e} then {e2:e}");
+    // The implicit midpoint rule: second order.
+    let m = |dt: &str| {
+        path_error(
+            &end_state(&["--t-end", "1", "--dt", dt, "--method", "midpoint"]),
+            &reference,
+        )
+    };
+    let (m1, m2) = (m("0.02"), m("0.01"));
+    assert!(
+        (3.5..4.5).contains(&(m1 / m2)),
+        "midpoint: {m1:e} then {m2:e}"
+    );
+    // Dormand–Prince: the path does not depend on the output interval (it was θ = 8.46 with
+    // --dt 5 at t = 60 against the converged −16.3725).
+    let coarse = end_state(&["--t-end", "60", "--dt", "5", "--method", "dopri"]);
+    let fine = end_state(&["--t-end", "60", "--dt", "0.5", "--method", "dopri"]);
+    assert!(path_error(&coarse, &fine) < 1e-7, "{coarse:?} vs {fine:?}");
+    assert!((coarse[6] + 16.3725).abs() < 1e-3, "{coarse:?}");
+}
+
+#[test]
+fn runs_that_cannot_be_followed_are_refused_not_printed() {
+    let run = |extra: &[&str]| {
+        let mut args: Vec<&str> = SIMULATE_CIRCULATION.to_vec();
+        args.extend_from_slice(extra);
+        lie(&args)
+    };
+    // A stiff problem under dopri: refused early, with the way out.
+    let (code, _, err) = lie(&[
+        "simulate",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--param",
+        "Gamma=1e8",
+        "--body",
+        "ellipse:1,0.5",
+        "--mu0",
+        "0.142353,2.356194,0",
+        "--t-end",
+        "60",
+        "--dt",
+        "0.5",
+        "--method",
+        "dopri",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("stiff") && err.contains("--method midpoint"),
+        "{err}"
+    );
+    // A divergent splitting: the energy's drift stops it.
+    let (code, out, err) = run(&[
+        "--mu0",
+        "0.142353,2.356194,0",
+        "--t-end",
+        "1000",
+        "--dt",
+        "50",
+        "--method",
+        "splitting",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("the energy H went from"), "{err}");
+    assert!(out.lines().count() <= 2, "{out}");
+    // A state too large for floating point: no `inf` as data.
+    let (code, out, err) = run(&["--mu0", "1e160,0,0", "--t-end", "1", "--dt", "0.5"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        !out.contains("inf") && err.contains("not a finite number"),
+        "{out}{err}"
+    );
+    // Masses past the range of floating point are refused, not printed as invalid JSON.
+    for args in [
+        &[
+            "body", "ellipse", "--a", "1e100", "--b", "1", "--format", "json",
+        ][..],
+        &[
+            "body", "circle", "--r", "1", "--rho", "1e308", "--format", "json",
+        ][..],
+    ] {
+        let (code, out, err) = lie(args);
+        assert_eq!(code, 1, "{args:?}: {out}");
+        assert!(err.contains("range of floating point"), "{err}");
+    }
+    // A thin ellipse under the implicit midpoint rule: Newton's converged steps are accepted.
+    let (code, _, err) = lie(&[
+        "simulate",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--param",
+        "Gamma=1",
+        "--body",
+        "ellipse:1,0.001",
+        "--mu0",
+        "0.142353,2.356194,0",
+        "--t-end",
+        "10",
+        "--dt",
+        "0.01",
+        "--method",
+        "midpoint",
+        "--every",
+        "100",
+    ]);
+    assert_eq!(code, 0, "{err}");
+}
+
+#[test]
+fn repeated_or_ignored_options_are_said() {
+    let run = |extra: &[&str]| {
+        let mut args: Vec<&str> = SIMULATE_CIRCULATION.to_vec();
+        args.extend_from_slice(&["--mu0", "0.1,1,0", "--t-end", "1", "--dt", "0.5"]);
+        args.extend_from_slice(extra);
+        lie(&args)
+    };
+    let (code, _, err) = run(&["--param", "Gamma=2"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("--param Gamma is given twice"), "{err}");
+    let (code, _, err) = run(&["--atol", "1e-6"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("warning: --atol and --rtol apply to --method dopri"),
+        "{err}"
+    );
+    let (_, _, err) = run(&["--method", "dopri", "--atol", "1e-6"]);
+    assert!(!err.contains("warning"), "{err}");
+}
+
+#[test]
+fn a_reader_that_stops_early_stops_the_run() {
+    use std::io::{BufRead, BufReader};
+    // A run of 10⁹ steps; the reader takes two lines and goes.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_lie"))
+        .args(SIMULATE_CIRCULATION)
+        .args([
+            "--mu0", "0.1,1,0", "--t-end", "1e6", "--dt", "0.001", "--every", "2000",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
+    assert!(lines.next().unwrap().unwrap().starts_with("t,Pi"));
+    assert!(lines.next().unwrap().unwrap().starts_with("0,"));
+    drop(lines);
+    let start = std::time::Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            assert!(status.success(), "{status}");
+            break;
+        }
+        if start.elapsed() > std::time::Duration::from_secs(60) {
+            child.kill().unwrap();
+            panic!("the run went on after its reader stopped");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}

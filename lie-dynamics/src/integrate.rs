@@ -143,9 +143,13 @@ pub fn rk4_step<const N: usize, F: VectorField<N>>(f: &F, y: &[f64; N], h: f64) 
     std::array::from_fn(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
 }
 
+/// A few units of round-off: the smallest relative correction Newton's iteration is asked for.
+const ROUND_OFF: f64 = 8.0 * f64::EPSILON;
+
 /// One step of the implicit midpoint rule `y₁ = y₀ + h f((y₀ + y₁)/2)`, solved by Newton's method
 /// on `G(y₁) = y₁ − y₀ − h f(m)`, `G′ = I − (h/2) f′(m)`, until the correction is below
-/// `tol · (1 + ‖y₁‖)`; it keeps every quadratic invariant of the flow.
+/// `max(tol, 8ε) · (1 + ‖y₁‖)`, or has stopped shrinking within 1000 units of round-off of that;
+/// it keeps every quadratic invariant of the flow.
 pub fn midpoint_step<const N: usize, F: VectorField<N>>(
     f: &F,
     y: &[f64; N],
@@ -173,10 +177,15 @@ pub fn midpoint_step<const N: usize, F: VectorField<N>>(
             norm = norm.max(d[i].abs());
             size = size.max(y1[i].abs());
         }
-        last = norm;
-        if norm <= tol * (1.0 + size) {
+        // Converged: below the tolerance, which is never taken below a few units of round-off
+        // (a correction of 1e-15·(1 + |y|) cannot be reached where |y₁| is large); or stalled at
+        // the level of round-off, where Newton's corrections stop shrinking.
+        let floor = (1.0 + size) * ROUND_OFF;
+        if norm <= tol.max(ROUND_OFF) * (1.0 + size) || (norm >= 0.5 * last && norm <= 1e3 * floor)
+        {
             return Ok(y1);
         }
+        last = norm;
     }
     Err(NewtonFailure { residual: last })
 }
@@ -291,6 +300,8 @@ pub struct DopriResult<const N: usize> {
     pub accepted: usize,
     /// Steps rejected.
     pub rejected: usize,
+    /// The step the controller would try next: continue a run in pieces with it as `h_init`.
+    pub h_next: f64,
 }
 
 /// Integrates from `t0` through the increasing output times `t_out` with the adaptive
@@ -302,6 +313,37 @@ pub fn dopri<const N: usize, F: VectorField<N>>(
     t_out: &[f64],
     opts: &DopriOptions,
 ) -> Result<DopriResult<N>, IntegrateError> {
+    let p = dopri_until(f, y0, t0, t_out, opts)?;
+    if p.result.states.len() < t_out.len() {
+        return Err(IntegrateError::TooManySteps {
+            t: p.t,
+            limit: opts.max_steps,
+        });
+    }
+    Ok(p.result)
+}
+
+/// Where [`dopri_until`] stopped.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DopriProgress<const N: usize> {
+    /// The states at the output times reached (all of them when the budget sufficed), the step
+    /// counts and the next step.
+    pub result: DopriResult<N>,
+    /// The time reached.
+    pub t: f64,
+    /// The state there.
+    pub y: [f64; N],
+}
+
+/// [`dopri`] that stops when its budget of `opts.max_steps` steps is spent, returning how far it
+/// got, so that a caller can judge the pace (a stiff problem) and continue or refuse.
+pub fn dopri_until<const N: usize, F: VectorField<N>>(
+    f: &F,
+    y0: &[f64; N],
+    t0: f64,
+    t_out: &[f64],
+    opts: &DopriOptions,
+) -> Result<DopriProgress<N>, IntegrateError> {
     check_state(y0)?;
     for (v, what) in [
         (opts.atol, "the absolute tolerance"),
@@ -317,13 +359,10 @@ pub fn dopri<const N: usize, F: VectorField<N>>(
     let mut h = opts.h_init;
     let mut out = Vec::with_capacity(t_out.len());
     let (mut accepted, mut rejected) = (0usize, 0usize);
-    for &target in t_out {
+    'outputs: for &target in t_out {
         while t < target {
             if accepted + rejected >= opts.max_steps {
-                return Err(IntegrateError::TooManySteps {
-                    t,
-                    limit: opts.max_steps,
-                });
+                break 'outputs;
             }
             let remaining = target - t;
             let step = h.min(opts.h_max).min(remaining);
@@ -363,10 +402,15 @@ pub fn dopri<const N: usize, F: VectorField<N>>(
         }
         out.push(y);
     }
-    Ok(DopriResult {
-        states: out,
-        accepted,
-        rejected,
+    Ok(DopriProgress {
+        result: DopriResult {
+            states: out,
+            accepted,
+            rejected,
+            h_next: h,
+        },
+        t,
+        y,
     })
 }
 

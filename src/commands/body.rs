@@ -47,6 +47,17 @@ pub fn body(
     let m = shape
         .masses(rho, density)
         .map_err(|e| invalid(e.to_string()))?;
+    // A value past the range of floating point is no answer: refuse it rather than print `inf`.
+    let values = [m.area, m.mass, m.inertia]
+        .into_iter()
+        .chain(m.conformal_centre)
+        .chain(m.added.iter().flatten().copied())
+        .chain(m.body.iter().flatten().copied());
+    if values.into_iter().any(|x| !x.is_finite()) {
+        return Err(invalid(format!(
+            "the masses are past the range of floating point (about 1.8e308) for this body at ρ = {rho:e} and body density {density:e}; scale the body or the densities down"
+        )));
+    }
     Ok(render_body(
         &label,
         rho,

@@ -15,7 +15,10 @@ fn simulate_and_draw(
     what: &str,
     out: &mut String,
 ) -> Result<(), CliError> {
-    let traj = crate::simulate::simulate(opts).map_err(invalid)?;
+    let (traj, warnings) = crate::simulate::simulate(opts).map_err(invalid)?;
+    for w in warnings {
+        out.push_str(&format!("  warning: {w}\n"));
+    }
     let last = traj
         .samples
         .last()

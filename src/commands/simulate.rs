@@ -6,7 +6,10 @@ use crate::commands::body::body_outline;
 use crate::error::{invalid, CliError};
 use crate::input::{load, numbers, parse_body, pick_systems};
 use crate::plot::FigureInfo;
-use crate::simulate::{MassSpec, Method, SimOptions, Trajectory};
+use std::io::Write;
+use std::ops::ControlFlow;
+
+use crate::simulate::{MassSpec, Method, Sample, SimOptions, Sink, Trajectory};
 
 /// The simulation a command line asks for, and what its figures should say.
 pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
@@ -37,6 +40,12 @@ pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
         }
         (None, None) => MassSpec::None,
     };
+    if (a.atol.is_some() || a.rtol.is_some()) && !matches!(a.method, SimMethod::Dopri) {
+        eprintln!(
+            "warning: --atol and --rtol apply to --method dopri; {} takes the fixed step --dt",
+            format!("{:?}", a.method).to_lowercase()
+        );
+    }
     let method = match a.method {
         SimMethod::Rk4 => Method::Rk4,
         SimMethod::Dopri => Method::Dopri,
@@ -77,30 +86,102 @@ pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
             params,
             mass,
             every: a.every as usize,
-            tol: (a.atol, a.rtol),
+            tol: (a.atol.unwrap_or(1e-10), a.rtol.unwrap_or(1e-10)),
             progress,
         },
         info,
     ))
 }
 
-/// Runs a simulation, with a progress bar on a terminal.
+/// Runs a simulation and keeps every sample, with a progress bar on a terminal; warnings go to
+/// standard error.
 pub fn run_simulation(opts: &SimOptions) -> Result<Trajectory, CliError> {
-    let traj = crate::simulate::simulate(opts).map_err(invalid)?;
-    if opts.progress.is_some() {
-        eprint!("\r{}\r", " ".repeat(48));
+    let result = crate::simulate::simulate(opts);
+    clear_progress(opts);
+    let (traj, warnings) = result.map_err(invalid)?;
+    for w in warnings {
+        eprintln!("warning: {w}");
     }
     Ok(traj)
 }
 
-/// `lie simulate`: the trajectory as CSV or JSON.
+fn clear_progress(opts: &SimOptions) {
+    if opts.progress.is_some() {
+        eprint!("\r{}\r", " ".repeat(48));
+    }
+}
+
+/// Writes samples to standard output as they come, as CSV or JSON; a closed pipe stops the run.
+struct Stream {
+    out: std::io::BufWriter<std::io::StdoutLock<'static>>,
+    format: SimFormat,
+    rows: usize,
+    /// The reader closed the pipe: stop quietly.
+    broken: bool,
+    error: Option<std::io::Error>,
+}
+
+impl Stream {
+    fn write(&mut self, text: &str) -> ControlFlow<()> {
+        match self.out.write_all(text.as_bytes()) {
+            Ok(()) => ControlFlow::Continue(()),
+            Err(e) => {
+                if e.kind() == std::io::ErrorKind::BrokenPipe {
+                    self.broken = true;
+                } else {
+                    self.error = Some(e);
+                }
+                ControlFlow::Break(())
+            }
+        }
+    }
+}
+
+impl Sink for Stream {
+    fn start(&mut self, layout: &Trajectory) -> ControlFlow<()> {
+        match self.format {
+            SimFormat::Csv => self.write(&layout.csv_header()),
+            SimFormat::Json => self.write(&layout.json_head()),
+        }
+    }
+    fn sample(&mut self, layout: &Trajectory, s: &Sample) -> ControlFlow<()> {
+        let text = match self.format {
+            SimFormat::Csv => layout.csv_line(s),
+            SimFormat::Json if self.rows == 0 => layout.json_row(s),
+            SimFormat::Json => format!(", {}", layout.json_row(s)),
+        };
+        self.rows += 1;
+        self.write(&text)
+    }
+    fn warning(&mut self, message: &str) {
+        eprintln!("warning: {message}");
+    }
+}
+
+/// `lie simulate`: the trajectory as CSV or JSON, written as it is computed (so `| head` stops
+/// the run); the output is complete only when the exit code is 0.
 pub fn simulate(run: &SimArgs, format: SimFormat) -> Result<String, CliError> {
     let (opts, _) = sim_options(run)?;
-    let traj = run_simulation(&opts)?;
-    Ok(match format {
-        SimFormat::Csv => traj.to_csv(),
-        SimFormat::Json => traj.to_json(),
-    })
+    let mut sink = Stream {
+        out: std::io::BufWriter::new(std::io::stdout().lock()),
+        format,
+        rows: 0,
+        broken: false,
+        error: None,
+    };
+    let result = crate::simulate::simulate_into(&opts, &mut sink);
+    clear_progress(&opts);
+    result.map_err(invalid)?;
+    if let Some(e) = sink.error.take() {
+        return Err(CliError::Output(e));
+    }
+    if matches!(format, SimFormat::Json) && !sink.broken {
+        let _ = sink.write(Trajectory::JSON_TAIL);
+    }
+    match sink.out.flush() {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Output(e)),
+        _ => Ok(String::new()),
+    }
 }
 
 /// `lie plot`: the figures, written to `out`.
