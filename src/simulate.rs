@@ -563,10 +563,10 @@ impl lie_dynamics::VectorField<6> for WithPath<'_> {
 }
 
 /// One fixed step `(y, h) ↦ y₁`.
-type Step<const M: usize> = dyn Fn(&[f64; M], f64) -> Result<[f64; M], String>;
+type Step<'a, const M: usize> = dyn Fn(&[f64; M], f64) -> Result<[f64; M], String> + 'a;
 
 /// Keeps the state at a time; `Break` ends the run early.
-type Record<const M: usize> = dyn FnMut(f64, &[f64; M]) -> Result<ControlFlow<()>, String>;
+type Record<'a, const M: usize> = dyn FnMut(f64, &[f64; M]) -> Result<ControlFlow<()>, String> + 'a;
 
 /// The output times `dt, 2 dt, …, t_end`.
 fn output_time(o: &SimOptions, k: usize, total: usize) -> f64 {
@@ -584,8 +584,8 @@ fn drive<const M: usize, F: lie_dynamics::VectorField<M>>(
     f: &F,
     y0: [f64; M],
     total: usize,
-    step: &Step<M>,
-    record: &mut Record<M>,
+    step: &Step<'_, M>,
+    record: &mut Record<'_, M>,
 ) -> Result<(), String> {
     let every = o.every.max(1);
     if record(0.0, &y0)?.is_break() {
