@@ -665,3 +665,55 @@ fn a_reader_that_stops_early_stops_the_run() {
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
 }
+
+#[test]
+fn numeric_code_is_refused_where_it_cannot_be_right() {
+    let dir = std::env::temp_dir().join(format!("lie-f64-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let big = dir.join("big.lie");
+    std::fs::write(
+        &big,
+        format!(
+            "algebra A {{ basis a, b; [a, b] = b; }}\nsystem S on A {{ hamiltonian 1{}*mu_a^2; }}\n",
+            "0".repeat(400)
+        ),
+    )
+    .unwrap();
+    let big = big.to_str().unwrap();
+    // Rust code would hold a literal rustc rejects; the exact formats stay exact.
+    let (code, out, err) = lie(&["derive", big, "--format", "rust"]);
+    assert_eq!((code, out.as_str()), (1, ""), "{err}");
+    assert!(err.contains("beyond the range of f64"), "{err}");
+    let (code, _, err) = lie(&["derive", big, "--format", "sympy"]);
+    assert_eq!(code, 0, "{err}");
+    // A simulation says why, not "take a smaller --dt".
+    let (code, _, err) = lie(&[
+        "simulate", big, "--system", "S", "--mu0", "1,1", "--t-end", "1", "--dt", "0.1",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("beyond the range of floating point"), "{err}");
+    // Two systems whose Rust functions would share a name.
+    let dup = dir.join("dup.lie");
+    std::fs::write(
+        &dup,
+        "algebra A { basis a, b; [a, b] = b; }\n\
+         system FooBar on A { hamiltonian mu_a^2; }\n\
+         system Foo_bar on A { hamiltonian mu_b^2; }\n",
+    )
+    .unwrap();
+    let dup = dup.to_str().unwrap();
+    for sub in [
+        &["derive", dup, "--format", "rust"][..],
+        &["casimirs", dup, "--degree", "1", "--format", "rust"][..],
+    ] {
+        let (code, _, err) = lie(sub);
+        assert_eq!(code, 1, "{sub:?}: {err}");
+        assert!(
+            err.contains("`FooBar` and `Foo_bar` would both be the Rust function"),
+            "{err}"
+        );
+    }
+    let (code, _, err) = lie(&["derive", dup, "--format", "rust", "--system", "Foo_bar"]);
+    assert_eq!(code, 0, "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

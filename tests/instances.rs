@@ -343,3 +343,34 @@ fn symplectic_leaves_are_affine_orbits() {
     check_leaves(&Charged::tensor(), &[1.5], 16);
     check_leaves(&Kirchhoff::tensor(), &[], 17);
 }
+
+mod keyword_parameters {
+    lie::spec! {
+        /// se(2) with a magnetic term whose parameter is named like a Rust keyword.
+        pub algebra Plane {
+            basis Omega, Vx, Vy;
+            [Omega, Vx] = Vy;
+            [Omega, Vy] = -Vx;
+        }
+        /// The parameters become raw identifiers: `r#type`, `r#match`.
+        pub system Keyworded on Plane {
+            magnetic (Vx, Vy) = type + 2*match;
+            hamiltonian kinetic;
+        }
+    }
+
+    #[test]
+    fn a_parameter_named_like_a_keyword_is_a_raw_identifier() {
+        let m = [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]];
+        let s = Keyworded::new(0.5, 0.25, m).unwrap();
+        assert_eq!((s.r#type, s.r#match), (0.5, 0.25));
+        // The magnetic term is (type + 2 match) Vx*∧Vy* = 1 · Vx*∧Vy*: Π̇ has no magnetic part, and
+        // Ṗx = … + B Vy with B = 1 (the same as a circulation Γ = 1).
+        let c = super::Circulation::new(1.0, m).unwrap();
+        let mu = [0.3, -0.2, 0.7];
+        let (a, b) = (s.rhs(&mu), c.rhs(&mu));
+        for i in 0..3 {
+            assert!((a[i] - b[i]).abs() < 1e-15, "{a:?} vs {b:?}");
+        }
+    }
+}

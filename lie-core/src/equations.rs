@@ -255,6 +255,17 @@ impl Equations {
         &self.lie_poisson[i] + &self.magnetic[i]
     }
 
+    /// True when floating-point code can evaluate these equations, their Jacobian, the
+    /// Hamiltonian and its gradient: every coefficient fits the range of `f64`
+    /// ([`Polynomial::fits_f64`]). The generators of numeric code refuse equations that do not.
+    pub fn fits_f64(&self) -> bool {
+        let h = match self.hamiltonian() {
+            Hamiltonian::Kinetic => true,
+            Hamiltonian::Polynomial(h) => h.fits_f64(),
+        };
+        h && (0..self.len()).all(|i| self.rhs(i).fits_f64() && self.gradient(i).fits_f64())
+    }
+
     /// The Lie–Poisson part of `μ̇_i`.
     pub fn lie_poisson_part(&self, i: usize) -> &Polynomial {
         &self.lie_poisson[i]

@@ -30,3 +30,11 @@ pub(crate) fn eval_sum<'a>(
     }
     Some(s)
 }
+
+/// True when `c · (1 + e)` is a finite `f64` for every term `c · x^e…` (the coefficients of the
+/// polynomial and of its first derivatives fit the range of floating point).
+pub(crate) fn terms_fit_f64(terms: impl Iterator<Item = (f64, u32)>) -> bool {
+    terms
+        .into_iter()
+        .all(|(c, e)| (c * (1.0 + f64::from(e))).is_finite())
+}

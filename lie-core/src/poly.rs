@@ -387,6 +387,17 @@ impl Polynomial {
         )
     }
 
+    /// True when floating-point code can evaluate the polynomial and its first derivatives: every
+    /// coefficient, times one more than its largest exponent, is a finite `f64`. Generated code
+    /// (the macro's, `--format rust`, compiled fields) refuses a polynomial that does not fit.
+    pub fn fits_f64(&self) -> bool {
+        crate::float::terms_fit_f64(
+            self.terms
+                .iter()
+                .map(|(m, c)| (c.to_f64(), m.0.iter().map(|(_, e)| *e).max().unwrap_or(0))),
+        )
+    }
+
     /// A printable form with variable names from `names`: terms in canonical order, `*` between
     /// factors, `^` for powers, rationals as `p/q`.
     pub fn display<'a>(&'a self, names: &'a Symbols) -> PolyDisplay<'a> {

@@ -58,6 +58,8 @@ pub enum FieldError {
     MissingMass,
     /// The mass matrix was refused.
     Mass(crate::numeric::MassMatrixError),
+    /// A coefficient of the equations or the Hamiltonian is beyond the range of `f64`.
+    BeyondF64,
 }
 
 impl fmt::Display for FieldError {
@@ -78,6 +80,10 @@ impl fmt::Display for FieldError {
                 "a kinetic Hamiltonian needs a mass matrix (H = ½ μᵀ M⁻¹ μ)"
             ),
             FieldError::Mass(e) => write!(f, "{e}"),
+            FieldError::BeyondF64 => write!(
+                f,
+                "a coefficient of the equations or the Hamiltonian is beyond the range of floating point (about 1.8e308), which the numeric code computes in; scale the system"
+            ),
         }
     }
 }
@@ -118,6 +124,9 @@ impl<const N: usize> CompiledField<N> {
                 expected: c.parameters.len(),
                 found: params.len(),
             });
+        }
+        if !eq.fits_f64() {
+            return Err(FieldError::BeyondF64);
         }
         let kinetic = matches!(eq.hamiltonian(), Hamiltonian::Kinetic);
         let minv = if kinetic {

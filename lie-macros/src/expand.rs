@@ -36,25 +36,121 @@ pub fn expand(krate: TokenStream, input: TokenStream) -> TokenStream {
     };
     match lie_spec::resolve(&spec) {
         Ok(model) => generate(&krate, &spec, &model),
-        Err(errs) => {
-            let mut out = TokenStream::new();
-            for e in errs {
-                out.extend(syn::Error::new(e.span, e.message).to_compile_error());
-            }
-            for item in &spec.items {
-                let name = &item.name;
-                let vis = &item.vis;
-                out.extend(quote! {
-                    #[allow(dead_code)]
-                    #vis struct #name;
-                });
-            }
-            out
-        }
+        Err(errs) => with_stubs(
+            &spec,
+            errs.into_iter().map(|e| syn::Error::new(e.span, e.message)),
+        ),
     }
 }
 
+/// The errors as `compile_error!`s, then a stub item per declared name so that no cascade follows.
+fn with_stubs(spec: &Spec, errs: impl IntoIterator<Item = syn::Error>) -> TokenStream {
+    let mut out = TokenStream::new();
+    for e in errs {
+        out.extend(e.to_compile_error());
+    }
+    for item in &spec.items {
+        let (name, vis) = (&item.name, &item.vis);
+        out.extend(quote! {
+            #[allow(dead_code)]
+            #vis struct #name;
+        });
+    }
+    out
+}
+
+/// Rust's keywords: a parameter so named becomes a raw identifier (`r#type`).
+const KEYWORDS: &[&str] = &[
+    "abstract", "as", "async", "await", "become", "box", "break", "const", "continue", "do", "dyn",
+    "else", "enum", "extern", "false", "final", "fn", "for", "gen", "if", "impl", "in", "let",
+    "loop", "macro", "match", "mod", "move", "mut", "override", "priv", "pub", "ref", "return",
+    "static", "struct", "trait", "true", "try", "type", "typeof", "unsafe", "unsized", "use",
+    "virtual", "where", "while", "yield",
+];
+
+/// The keywords that cannot be raw identifiers.
+const NOT_RAW: &[&str] = &["self", "Self", "super", "crate", "_"];
+
+/// The identifier of a parameter's field and argument.
+fn param_ident(name: &str) -> proc_macro2::Ident {
+    if KEYWORDS.contains(&name) {
+        proc_macro2::Ident::new_raw(name, proc_macro2::Span::call_site())
+    } else {
+        format_ident!("{}", name)
+    }
+}
+
+/// The span of the first mention of parameter `name` in a system's declaration.
+fn param_span(item: &lie_spec::ast::Item, name: &str) -> proc_macro2::Span {
+    if let ItemKind::System(d) = &item.kind {
+        for m in &d.magnetic {
+            for t in &m.rhs.terms {
+                if let Some(id) = t.name.as_ref().filter(|id| *id == name) {
+                    return id.span();
+                }
+            }
+        }
+    }
+    item.name.span()
+}
+
+/// What generated code cannot express, as errors at the tokens they are about: coefficients past
+/// the range of f64 (the numeric code computes in it) and parameter names Rust cannot take.
+fn numeric_errors(spec: &Spec, model: &Model) -> Vec<syn::Error> {
+    let mut errs = Vec::new();
+    for item in &spec.items {
+        let name = item.name.to_string();
+        match &item.kind {
+            ItemKind::System(_) => {
+                let Some(s) = model.systems.iter().find(|s| s.name == name) else {
+                    continue;
+                };
+                for p in &s.tensor.coordinates().parameters {
+                    let why = if NOT_RAW.contains(&p.as_str()) {
+                        Some(format!(
+                            "`{p}` cannot name a field in Rust; rename the parameter"
+                        ))
+                    } else if p == "mass" && matches!(s.hamiltonian, Hamiltonian::Kinetic) {
+                        Some("`mass` is the mass-matrix argument of the generated `new` of a kinetic system; rename the parameter (say `m`)".to_string())
+                    } else {
+                        None
+                    };
+                    if let Some(why) = why {
+                        errs.push(syn::Error::new(param_span(item, p), why));
+                    }
+                }
+                if !s.fits_f64() {
+                    errs.push(syn::Error::new(
+                        item.name.span(),
+                        format!("`{name}` has a coefficient beyond the range of f64 (about 1.8e308), which its generated code computes in; scale the system"),
+                    ));
+                }
+            }
+            _ => {
+                let Some(a) = model.algebra(&name) else {
+                    continue;
+                };
+                let big = a
+                    .algebra
+                    .nonzero_brackets()
+                    .any(|(_, _, v)| v.iter().any(|(_, c)| !c.to_f64().is_finite()));
+                if big {
+                    errs.push(syn::Error::new(
+                        item.name.span(),
+                        format!("`{name}` has a structure constant beyond the range of f64 (about 1.8e308), which its generated bracket computes in; scale the basis"),
+                    ));
+                }
+            }
+        }
+    }
+    errs
+}
+
 fn generate(krate: &TokenStream, spec: &Spec, model: &Model) -> TokenStream {
+    let errs = numeric_errors(spec, model);
+    if !errs.is_empty() {
+        return with_stubs(spec, errs);
+    }
     let mut out = TokenStream::new();
     for item in &spec.items {
         let name = item.name.to_string();
@@ -257,11 +353,8 @@ fn system_item(
     let coords = s.tensor.coordinates();
     let n = coords.dual.len();
     let p = coords.parameters.len();
-    let params: Vec<proc_macro2::Ident> = coords
-        .parameters
-        .iter()
-        .map(|x| format_ident!("{}", x))
-        .collect();
+    let params: Vec<proc_macro2::Ident> =
+        coords.parameters.iter().map(|x| param_ident(x)).collect();
     let param_names = coords.parameters.iter().map(|x| str_lit(x));
     let param_names2 = param_names.clone();
     let kinetic = matches!(s.hamiltonian, Hamiltonian::Kinetic);
@@ -387,8 +480,8 @@ fn system_item(
                 /// definite; `H = ½ μᵀ M⁻¹ μ`).
                 pub fn new(#(#params: f64,)* mass: [[f64; #n]; #n])
                     -> ::core::result::Result<Self, #krate::__private::lie_dynamics::numeric::MassMatrixError> {
-                    let inv = #krate::__private::lie_dynamics::numeric::spd_inverse(&mass)?;
-                    Ok(Self { #(#params,)* __mass: mass, __mass_inv: inv })
+                    let __inv = #krate::__private::lie_dynamics::numeric::spd_inverse(&mass)?;
+                    Ok(Self { #(#params,)* __mass: mass, __mass_inv: __inv })
                 }
             },
             quote! {

@@ -90,6 +90,11 @@ impl SystemModel {
     pub fn equations(&self) -> Equations {
         Equations::derive(&self.tensor, &self.hamiltonian)
     }
+
+    /// True when floating-point code can evaluate the system ([`Equations::fits_f64`]).
+    pub fn fits_f64(&self) -> bool {
+        self.equations().fits_f64()
+    }
 }
 
 /// Everything a spec declares, checked.

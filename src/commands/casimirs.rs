@@ -16,11 +16,17 @@ pub fn casimirs(
     let model = load(file)?;
     let systems = pick_systems(&model, system)?;
     let mut parts = Vec::new();
+    if matches!(format, OutFormat::Rust) {
+        crate::commands::derive::rust_names(&systems, "casimirs")?;
+    }
     for s in &systems {
         let c = s
             .tensor
             .casimirs(degree)
             .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
+        if matches!(format, OutFormat::Rust) && !c.iter().all(|p| p.fits_f64()) {
+            return Err(crate::commands::derive::beyond_f64(&s.name));
+        }
         let mut text = render_casimirs(&s.name, s.tensor.coordinates(), degree, &c, format.into());
         if matches!(format, OutFormat::Text) && !c.is_empty() {
             // Each Casimir is conserved by the system's Hamiltonian: dC/dt = {C, H} = 0.
