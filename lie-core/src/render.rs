@@ -138,6 +138,7 @@ pub fn display_name(name: &str, style: Style) -> String {
                 _ => name.to_string(),
             },
         },
+        Style::Latex if !latex_shaped(name) => latex_mathrm(name),
         Style::Latex => {
             let (head, rest) = match split_greek(name) {
                 Some((_, tex, rest)) => (tex.to_string(), rest),
@@ -156,11 +157,87 @@ pub fn display_name(name: &str, style: Style) -> String {
             let rest = rest.strip_prefix('_').unwrap_or(rest);
             if rest.is_empty() {
                 head
+            } else if rest.chars().all(|c| c.is_ascii_digit()) {
+                // An index: `P12` is `P_{12}`, not `P_{1_{2}}`.
+                format!("{head}_{{{rest}}}")
             } else {
                 format!("{head}_{{{}}}", display_name(rest, Style::Latex))
             }
         }
     }
+}
+
+/// True when a name's underscores all separate non-empty parts (`P_x`, `mu_Omega`), the shape the
+/// LaTeX style turns into subscripts; `P__x`, `_a`, `x__`, `b_` are not.
+fn latex_shaped(name: &str) -> bool {
+    !name.is_empty() && name.split('_').all(|part| !part.is_empty())
+}
+
+/// A name as upright text, underscores escaped: always valid TeX, and distinct for distinct names.
+fn latex_mathrm(name: &str) -> String {
+    format!("\\mathrm{{{}}}", name.replace('_', "\\_"))
+}
+
+/// The LaTeX forms of a list of names that appear together: [`display_name`]'s, except that names
+/// whose forms would coincide (`P_12` and `P12` both give `P_{12}`) are written upright in full,
+/// so that distinct names stay distinct.
+pub fn latex_names(names: &[String]) -> Vec<String> {
+    let forms: Vec<String> = names
+        .iter()
+        .map(|n| display_name(n, Style::Latex))
+        .collect();
+    forms
+        .iter()
+        .zip(names)
+        .map(|(f, n)| {
+            if forms.iter().filter(|g| *g == f).count() > 1 {
+                latex_mathrm(n)
+            } else {
+                f.clone()
+            }
+        })
+        .collect()
+}
+
+/// Python's keywords and the names a SymPy module of this crate imports: a variable so named would
+/// break the module or shadow the import.
+const PYTHON_RESERVED: &[&str] = &[
+    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue",
+    "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if", "import",
+    "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try", "while",
+    "with", "yield", "Rational", "symbols", "Symbol", "sympy",
+];
+
+/// The Python variables of the names of a SymPy module: a name itself where it is an ASCII
+/// identifier that is no keyword and shadows no import; otherwise a safe ASCII spelling
+/// (`lambda_`; `_u1d431` for `𝐱`, since Python folds `𝐱` into `x` by NFKC), made distinct from
+/// every other. The SymPy symbols keep the names as declared.
+pub fn python_names(names: &[String]) -> Vec<String> {
+    let mut out: Vec<String> = Vec::with_capacity(names.len());
+    for n in names {
+        let ascii = n.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+            && !n.starts_with(|c: char| c.is_ascii_digit());
+        let mut v = if !ascii {
+            n.chars()
+                .map(|c| {
+                    if c.is_ascii_alphanumeric() || c == '_' {
+                        c.to_string()
+                    } else {
+                        format!("_u{:x}", c as u32)
+                    }
+                })
+                .collect()
+        } else if PYTHON_RESERVED.contains(&n.as_str()) {
+            format!("{n}_")
+        } else {
+            n.clone()
+        };
+        while out.contains(&v) || (v != *n && names.contains(&v)) {
+            v.push('_');
+        }
+        out.push(v);
+    }
+    out
 }
 
 /// `\dot{P}_{x}` for `P_{x}`: the dot goes on the head of a subscripted name.
@@ -250,7 +327,8 @@ pub fn styled_vars(coords: &Coordinates, style: Style) -> Vec<String> {
             .chain((0..coords.parameters.len()).map(|r| format!("params[{r}]")))
             .chain((0..coords.gradient.len()).map(|j| format!("grad[{j}]")))
             .collect(),
-        _ => coords
+        Style::Latex => latex_names(coords.symbols().names()),
+        Style::Sympy | Style::Text => coords
             .symbols()
             .names()
             .iter()
@@ -400,7 +478,7 @@ impl Equations {
                     let _ = writeln!(
                         out,
                         "  {} &= {}{end}",
-                        latex_dot(&display_name(&c.dual[i], Style::Latex)),
+                        latex_dot(&styled_vars(c, Style::Latex)[i]),
                         expr(&self.rhs(i), Style::Latex)
                     );
                 }
@@ -419,11 +497,17 @@ impl Equations {
                         .collect()
                 };
                 let list: Vec<&str> = used.iter().map(|s| s.as_str()).collect();
-                let _ = writeln!(out, "{} = symbols(\"{}\")", list.join(", "), list.join(" "));
+                let py = python_names(all.names());
+                let _ = writeln!(
+                    out,
+                    "{} = symbols(\"{}\")",
+                    py[..list.len()].join(", "),
+                    list.join(" ")
+                );
                 let _ = writeln!(out);
                 let _ = writeln!(out, "equations = {{");
-                for i in 0..n {
-                    let _ = writeln!(out, "    {}: {},", c.dual[i], sympy_exact(&self.rhs(i), c));
+                for (i, v) in py.iter().take(n).enumerate() {
+                    let _ = writeln!(out, "    {v}: {},", sympy_exact(&self.rhs(i), c));
                 }
                 let _ = writeln!(out, "}}");
             }
@@ -491,7 +575,7 @@ impl Equations {
 
 /// A SymPy expression with exact rationals (`Rational(p, q)`) for use in a Python module.
 fn sympy_exact(p: &Polynomial, c: &Coordinates) -> String {
-    let vars = styled_vars(c, Style::Sympy);
+    let vars = python_names(c.symbols().names());
     if p.is_zero() {
         return "0".to_string();
     }
@@ -568,7 +652,13 @@ pub fn render_casimirs(
             );
             let _ = writeln!(out, "from sympy import Rational, symbols");
             let _ = writeln!(out);
-            let _ = writeln!(out, "{} = symbols(\"{}\")", list.join(", "), list.join(" "));
+            let py = python_names(names.names());
+            let _ = writeln!(
+                out,
+                "{} = symbols(\"{}\")",
+                py[..list.len()].join(", "),
+                list.join(" ")
+            );
             let _ = writeln!(out);
             let _ = writeln!(out, "casimirs = [");
             for p in casimirs {
@@ -614,4 +704,57 @@ pub fn render_casimirs(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(v: &[&str]) -> Vec<String> {
+        v.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn python_variables_are_safe_and_distinct() {
+        let given = names(&["lambda", "Rational", "𝐱", "x", "lambda_", "symbols", "Px"]);
+        let py = python_names(&given);
+        assert_eq!(py[0], "lambda__", "lambda_ is taken by another name");
+        assert_eq!(py[1], "Rational_");
+        assert_eq!(py[2], "_u1d431", "Python would fold 𝐱 into x");
+        assert_eq!(&py[3..], ["x", "lambda_", "symbols_", "Px"]);
+        for (k, v) in py.iter().enumerate() {
+            assert!(
+                v.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'),
+                "{v}"
+            );
+            assert!(!PYTHON_RESERVED.contains(&v.as_str()), "{v}");
+            assert!(!py[..k].contains(v), "{v} twice");
+        }
+    }
+
+    /// Every `_` is a subscript `_{` or an escaped `\_`.
+    fn valid_underscores(tex: &str) -> bool {
+        let b = tex.as_bytes();
+        (0..b.len())
+            .all(|i| b[i] != b'_' || b.get(i + 1) == Some(&b'{') || (i > 0 && b[i - 1] == b'\\'))
+    }
+
+    #[test]
+    fn latex_names_are_valid_and_distinct() {
+        let given = names(&[
+            "P__x", "_a", "x__", "b_", "b", "P_12", "P12", "Px", "mu_Omega", "m1",
+        ]);
+        let tex = latex_names(&given);
+        for (k, t) in tex.iter().enumerate() {
+            assert!(valid_underscores(t), "{} gives {t}", given[k]);
+            assert!(
+                !tex[..k].contains(t),
+                "{} and another name both give {t}",
+                given[k]
+            );
+        }
+        // The usual shapes keep their subscripts.
+        assert_eq!(&tex[7..], ["P_{x}", "\\mu_{\\Omega}", "m_{1}"]);
+        assert_eq!(display_name("I12", Style::Latex), "I_{12}");
+    }
 }

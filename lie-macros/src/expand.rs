@@ -51,8 +51,13 @@ fn with_stubs(spec: &Spec, errs: impl IntoIterator<Item = syn::Error>) -> TokenS
     }
     for item in &spec.items {
         let (name, vis) = (&item.name, &item.vis);
+        let text = name.to_string();
+        if KEYWORDS.contains(&text.as_str()) || NOT_RAW.contains(&text.as_str()) {
+            // No stub can carry this name; the error above says so.
+            continue;
+        }
         out.extend(quote! {
-            #[allow(dead_code)]
+            #[allow(dead_code, non_camel_case_types)]
             #vis struct #name;
         });
     }
@@ -100,6 +105,13 @@ fn numeric_errors(spec: &Spec, model: &Model) -> Vec<syn::Error> {
     let mut errs = Vec::new();
     for item in &spec.items {
         let name = item.name.to_string();
+        if KEYWORDS.contains(&name.as_str()) || NOT_RAW.contains(&name.as_str()) {
+            errs.push(syn::Error::new(
+                item.name.span(),
+                format!("`{name}` is a Rust keyword, and the item becomes a type of that name; rename it"),
+            ));
+            continue;
+        }
         match &item.kind {
             ItemKind::System(_) => {
                 let Some(s) = model.systems.iter().find(|s| s.name == name) else {

@@ -276,8 +276,9 @@ fn parse_number(input: ParseStream) -> syn::Result<(Rational, Span)> {
     Ok((p, span))
 }
 
+/// A name: any identifier, keywords included; a raw identifier `r#match` is the name `match`.
 fn parse_name(input: ParseStream) -> syn::Result<Ident> {
-    Ident::parse_any(input)
+    Ident::parse_any(input).map(|id| id.unraw())
 }
 
 impl Parse for LinComb {

@@ -1,0 +1,8 @@
+lie::spec! {
+    algebra type {
+        basis a, b;
+        [a, b] = b;
+    }
+}
+
+fn main() {}
