@@ -43,6 +43,34 @@ pub fn expand(krate: TokenStream, input: TokenStream) -> TokenStream {
     }
 }
 
+/// The most terms the straight-line code of one system may have (its `rhs`, `jacobian` and
+/// `gradient`); so(12) with a kinetic Hamiltonian would have 94 116, which took the compiler past
+/// 8 GB of memory.
+const MAX_GENERATED_TERMS: usize = 50_000;
+
+/// The number of terms the straight-line code of a system has: the right-hand side, its Jacobian
+/// (through `g = M⁻¹ μ`, a sum over `j` for every entry, in the kinetic case) and the gradient.
+fn generated_terms(s: &SystemModel) -> usize {
+    let eq = s.equations();
+    let c = s.tensor.coordinates();
+    let n = c.dual.len();
+    let kinetic = matches!(s.hamiltonian, Hamiltonian::Kinetic);
+    let mut total = if kinetic { n * n } else { 0 };
+    for i in 0..n {
+        let f = eq.rhs(i);
+        total += f.terms().count();
+        for k in 0..n {
+            total += f.derivative(c.mu(k)).terms().count();
+        }
+        if kinetic {
+            for j in 0..n {
+                total += n * f.derivative(c.grad(j)).terms().count();
+            }
+        }
+    }
+    total
+}
+
 /// The errors as `compile_error!`s, then a stub item per declared name so that no cascade follows.
 fn with_stubs(spec: &Spec, errs: impl IntoIterator<Item = syn::Error>) -> TokenStream {
     let mut out = TokenStream::new();
@@ -130,6 +158,17 @@ fn numeric_errors(spec: &Spec, model: &Model) -> Vec<syn::Error> {
                     if let Some(why) = why {
                         errs.push(syn::Error::new(param_span(item, p), why));
                     }
+                }
+                let size = generated_terms(s);
+                if size > MAX_GENERATED_TERMS {
+                    errs.push(syn::Error::new(
+                        item.name.span(),
+                        format!(
+                            "the straight-line code of `{name}` (dimension {}) would have {size} terms; the macro generates at most {MAX_GENERATED_TERMS}. For a system this large, compile its equations at run time with `lie::field::CompiledField`",
+                            s.tensor.dim()
+                        ),
+                    ));
+                    continue;
                 }
                 if !s.fits_f64() {
                     errs.push(syn::Error::new(
