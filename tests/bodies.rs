@@ -205,3 +205,75 @@ fn polygons_up_to_the_point_limit_are_solved_and_larger_ones_refused() {
         "{msg}"
     );
 }
+
+fn polygon_masses(points: &[[f64; 2]]) -> lie::body::BodyMasses {
+    Shape::Polygon(points.to_vec()).masses(1.0, 1.0).unwrap()
+}
+
+fn relative(a: &Mass, b: &Mass) -> f64 {
+    let scale = b.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    max_diff(a, b) / scale
+}
+
+fn moved(p: &[[f64; 2]], d: [f64; 2]) -> Vec<[f64; 2]> {
+    p.iter().map(|q| [q[0] + d[0], q[1] + d[1]]).collect()
+}
+
+#[test]
+fn a_body_far_from_the_origin_is_solved_as_at_the_origin() {
+    let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    let at_origin = polygon_masses(&square);
+    // Corners at 10⁶ were refused as collinear.
+    let far = polygon_masses(&moved(&square, [1e6, 1e6]));
+    assert!(
+        relative(&far.added, &at_origin.added) < 1e-9,
+        "{:?}",
+        far.added
+    );
+    let c = far.conformal_centre;
+    assert!(
+        (c[0] - 1e6 - at_origin.conformal_centre[0]).abs() < 1e-6,
+        "{c:?}"
+    );
+    // A pentagon moved by 10⁵ and 10⁶ keeps its tensor (it changed by 1e-5 and 5e-4).
+    let pentagon: Vec<[f64; 2]> = (0..5)
+        .map(|k| {
+            let t = 2.0 * std::f64::consts::PI * k as f64 / 5.0;
+            [t.cos(), 0.7 * t.sin()]
+        })
+        .collect();
+    let base = polygon_masses(&pentagon);
+    for d in [1e5, 1e6] {
+        let m = polygon_masses(&moved(&pentagon, [d, -0.5 * d]));
+        assert!(
+            relative(&m.added, &base.added) < 1e-9,
+            "moved by {d}: {:?}",
+            m.added
+        );
+    }
+}
+
+#[test]
+fn collinear_points_are_merged_and_folds_refused() {
+    let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    // Points along the sides were refused as "outline crosses itself".
+    let with_points = [
+        [0.0, 0.0],
+        [0.25, 0.0],
+        [0.5, 0.0],
+        [1.0, 0.0],
+        [1.0, 1.0],
+        [0.0, 1.0],
+        [0.0, 0.5],
+    ];
+    assert_eq!(check_polygon(&with_points).unwrap().len(), 4);
+    let a = polygon_masses(&with_points);
+    let b = polygon_masses(&square);
+    assert_eq!(a.added, b.added, "the same four edges, the same panels");
+    // An outline that turns straight back on itself.
+    let fold = [[0.0, 0.0], [1.0, 0.0], [0.5, 0.0], [0.5, 1.0]];
+    assert!(matches!(
+        check_polygon(&fold),
+        Err(BodyError::SelfIntersecting { .. })
+    ));
+}

@@ -445,37 +445,94 @@ pub fn check_polygon(points: &[[f64; 2]]) -> Result<Vec<[f64; 2]>, BodyError> {
             return Err(BodyError::RepeatedPoint { index: i + 1 });
         }
     }
-    let (area, _, _) = polygon_moments(&p);
-    let scale = p
+    // Every test is made about the middle of the bounding box and relative to the body's size,
+    // so that a body far from the origin is judged as the same body at the origin.
+    let (lo, hi) = p.iter().fold(
+        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+        |(lo, hi), q| {
+            (
+                [lo[0].min(q[0]), lo[1].min(q[1])],
+                [hi[0].max(q[0]), hi[1].max(q[1])],
+            )
+        },
+    );
+    let mid = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
+    let size = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    if size <= 0.0 {
+        return Err(BodyError::Degenerate);
+    }
+    // Points relative to the middle, with their place in the file (from 1).
+    let mut q: Vec<(usize, [f64; 2])> = p
         .iter()
-        .map(|q| q[0].abs().max(q[1].abs()))
-        .fold(0.0, f64::max);
-    if area.abs() <= 1e-12 * scale * scale {
+        .enumerate()
+        .map(|(i, x)| (i + 1, [x[0] - mid[0], x[1] - mid[1]]))
+        .collect();
+    let cross = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
+        (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    };
+    let len = |a: [f64; 2], b: [f64; 2]| (b[0] - a[0]).hypot(b[1] - a[1]);
+    // Merge points that lie on the straight line through their neighbours: one edge, not two.
+    // A point where the outline turns straight back is a fold, which crosses itself.
+    let mut k = 0;
+    while k < q.len() && q.len() > 3 {
+        let m = q.len();
+        let (a, b, c) = (q[(k + m - 1) % m].1, q[k].1, q[(k + 1) % m].1);
+        let straight = cross(a, b, c).abs() <= 1e-12 * len(a, b) * len(b, c);
+        let forward = (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]) > 0.0;
+        if straight && !forward {
+            return Err(BodyError::SelfIntersecting {
+                a: q[(k + m - 1) % m].0,
+                b: q[k].0,
+            });
+        }
+        if straight {
+            q.remove(k);
+            k = k.saturating_sub(1);
+        } else {
+            k += 1;
+        }
+    }
+    let mut r: Vec<[f64; 2]> = q.iter().map(|x| x.1).collect();
+    let (area, _, _) = polygon_moments(&r);
+    if area.abs() <= 1e-12 * size * size {
         return Err(BodyError::Degenerate);
     }
     if area < 0.0 {
-        p.reverse();
+        r.reverse();
+        q.reverse();
     }
-    // Edge crossings (O(n²); edges sharing a vertex are skipped).
-    let n = p.len();
-    let orient = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
-        (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    // Edge crossings (O(n²); edges sharing a vertex are skipped). Edges on one line cross only
+    // where they overlap.
+    let n = r.len();
+    let on_segment = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
+        c[0] >= a[0].min(b[0])
+            && c[0] <= a[0].max(b[0])
+            && c[1] >= a[1].min(b[1])
+            && c[1] <= a[1].max(b[1])
     };
     for i in 0..n {
-        let (a, b) = (p[i], p[(i + 1) % n]);
+        let (a, b) = (r[i], r[(i + 1) % n]);
         for k in i + 2..n {
             if i == 0 && k == n - 1 {
                 continue;
             }
-            let (c, d) = (p[k], p[(k + 1) % n]);
-            let (o1, o2) = (orient(a, b, c), orient(a, b, d));
-            let (o3, o4) = (orient(c, d, a), orient(c, d, b));
-            if o1 * o2 <= 0.0 && o3 * o4 <= 0.0 {
-                return Err(BodyError::SelfIntersecting { a: i + 1, b: k + 1 });
+            let (c, d) = (r[k], r[(k + 1) % n]);
+            let (o1, o2) = (cross(a, b, c), cross(a, b, d));
+            let (o3, o4) = (cross(c, d, a), cross(c, d, b));
+            let proper = o1 * o2 < 0.0 && o3 * o4 < 0.0;
+            let touching = (o1 == 0.0 && on_segment(a, b, c))
+                || (o2 == 0.0 && on_segment(a, b, d))
+                || (o3 == 0.0 && on_segment(c, d, a))
+                || (o4 == 0.0 && on_segment(c, d, b));
+            if proper || touching {
+                return Err(BodyError::SelfIntersecting {
+                    a: q[i].0.min(q[k].0),
+                    b: q[i].0.max(q[k].0),
+                });
             }
         }
     }
-    Ok(p)
+    Ok(r.iter().map(|x| [x[0] + mid[0], x[1] + mid[1]]).collect())
 }
 
 /// The panel method splits a polygon's edges until it has at least this many panels.
@@ -852,16 +909,24 @@ impl Shape {
             }
             Shape::Polygon(points) => {
                 let p = check_polygon(points)?;
-                let panels = refine(&p, MIN_PANELS);
+                // The panel method works about the centroid (a body far from the origin is
+                // solved as well as one at it); the results are moved back.
+                let o = p[0];
+                let about_o: Vec<[f64; 2]> = p.iter().map(|q| [q[0] - o[0], q[1] - o[1]]).collect();
+                let (_, g0, _) = polygon_moments(&about_o);
+                let g = [g0[0] + o[0], g0[1] + o[1]];
+                let local: Vec<[f64; 2]> = p.iter().map(|q| [q[0] - g[0], q[1] - g[1]]).collect();
+                let panels = refine(&local, MIN_PANELS);
                 let sol = panel_solution(&panels, rho);
                 let c = sol.conformal_centre;
-                let shifted: Vec<[f64; 2]> = p.iter().map(|q| [q[0] - c[0], q[1] - c[1]]).collect();
+                let shifted: Vec<[f64; 2]> =
+                    local.iter().map(|q| [q[0] - c[0], q[1] - c[1]]).collect();
                 let (area, centroid, polar) = polygon_moments(&shifted);
                 let (body, mass, inertia) = body_mass_about(area, centroid, polar, body_density);
                 Ok(BodyMasses {
                     added: move_origin(&sol.added, c),
                     body,
-                    conformal_centre: c,
+                    conformal_centre: [c[0] + g[0], c[1] + g[1]],
                     area,
                     mass,
                     inertia,
