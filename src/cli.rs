@@ -137,6 +137,10 @@ pub enum BodyShape {
     Polygon {
         /// The CSV file.
         file: String,
+        /// The panels of the fine solve (at least; graded toward the corners). The method also
+        /// solves with half as many and reports the difference as the error estimate.
+        #[arg(long, default_value_t = 400)]
+        panels: usize,
     },
 }
 

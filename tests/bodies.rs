@@ -188,7 +188,7 @@ fn polygons_up_to_the_point_limit_are_solved_and_larger_ones_refused() {
     let m = Shape::Polygon(ellipse_points(a, b, MAX_POINTS))
         .masses(1.0, 0.0)
         .unwrap();
-    // Second order from 5e-4 at 256 points: far below it at 4000.
+    // Second order from 5e-4 at 256 points: far below it at 2000.
     assert!(max_diff(&m.added, &exact) < 1e-5, "{:?}", m.added);
     let e = Shape::Polygon(ellipse_points(a, b, MAX_POINTS + 1))
         .masses(1.0, 0.0)
@@ -201,7 +201,7 @@ fn polygons_up_to_the_point_limit_are_solved_and_larger_ones_refused() {
     );
     let msg = e.to_string();
     assert!(
-        msg.contains("at most 4000") && msg.contains("resample"),
+        msg.contains("at most 2000") && msg.contains("resample"),
         "{msg}"
     );
 }
@@ -276,4 +276,67 @@ fn collinear_points_are_merged_and_folds_refused() {
         check_polygon(&fold),
         Err(BodyError::SelfIntersecting { .. })
     ));
+}
+
+/// The largest entrywise difference relative to the largest entry of `reference`, and the largest
+/// error estimate relative to the same scale.
+fn against(m: &lie::body::BodyMasses, reference: &Mass) -> (f64, f64) {
+    let scale = reference
+        .iter()
+        .flatten()
+        .fold(0.0f64, |a, x| a.max(x.abs()));
+    let est = m
+        .error
+        .unwrap()
+        .iter()
+        .flatten()
+        .fold(0.0f64, |a, x| a.max(*x));
+    (max_diff(&m.added, reference) / scale, est / scale)
+}
+
+#[test]
+fn a_square_to_1e_4_with_an_honest_error_estimate() {
+    let square = [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]];
+    let converged = lie::body::polygon_masses(&square, 1600, 1.0, 1.0).unwrap();
+    // Its own estimate is small (the reference is good to a few 1e-6; the estimate is
+    // conservative).
+    assert!(against(&converged, &converged.added).1 < 6e-5);
+    // The default resolution (400 panels, graded, with Richardson) is within 1e-4 of it; uniform
+    // panels were 0.72 % off at 400. The time is in `cargo bench -p lie-bodies --bench bodies`.
+    let m = polygon_masses(&square);
+    let (err, est) = against(&m, &converged.added);
+    assert!(err < 1e-4, "relative error {err:e}");
+    assert!(
+        est >= err,
+        "the estimate {est:e} must bound the error {err:e}"
+    );
+    for n in [100, 200, 800] {
+        let m = lie::body::polygon_masses(&square, n, 1.0, 1.0).unwrap();
+        let (err, est) = against(&m, &converged.added);
+        assert!(
+            est >= err,
+            "{n} panels: the estimate {est:e} must bound the error {err:e}"
+        );
+    }
+    // The user may ask for a resolution within the method's range.
+    assert!(matches!(
+        lie::body::polygon_masses(&square, 10, 1.0, 1.0),
+        Err(BodyError::Panels { .. })
+    ));
+}
+
+#[test]
+fn the_error_estimate_bounds_the_error_on_ellipse_polygons() {
+    for n in [24, 48, 96] {
+        let pts = ellipse_points(1.0, 0.5, n);
+        let converged = lie::body::polygon_masses(&pts, 1600, 1.0, 1.0).unwrap();
+        for panels in [100, 200, 400] {
+            let m = lie::body::polygon_masses(&pts, panels, 1.0, 1.0).unwrap();
+            let (err, est) = against(&m, &converged.added);
+            assert!(
+                est >= err,
+                "{n} points, {panels} panels: the estimate {est:e} must bound the error {err:e}"
+            );
+        }
+    }
 }

@@ -1,5 +1,6 @@
-//! The panel method on polygons sampled from an ellipse, by the number of panels, and the
-//! conformal-map formula for a Joukowski airfoil.
+//! The panel method on polygons sampled from an ellipse, by the number of panels; a square at the
+//! default resolution (graded panels, two solves, Richardson); and the conformal-map formula for
+//! a Joukowski airfoil.
 //!
 //! `cargo bench -p lie-bodies --bench bodies` runs the criterion group, then prints the fitted
 //! exponent of time ∝ N^k.
@@ -33,6 +34,12 @@ fn main() {
         });
     }
     g.finish();
+    // The unit square at the default resolution: 400 graded panels and 200 for the error
+    // estimate, combined by Richardson (within 1e-4 of the converged tensor, tests/bodies.rs).
+    let square = [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]];
+    c.bench_function("square_default_resolution", |b| {
+        b.iter(|| black_box(Shape::Polygon(square.to_vec()).masses(1.0, 1.0)))
+    });
     c.bench_function("joukowski_conformal_map", |b| {
         b.iter(|| {
             black_box(

@@ -73,6 +73,15 @@ pub enum BodyError {
     },
     /// Points that are all on one line (zero area).
     Degenerate,
+    /// A panel count outside the range the method takes.
+    Panels {
+        /// The count asked for.
+        count: usize,
+        /// The fewest.
+        min: usize,
+        /// The most.
+        max: usize,
+    },
     /// Two edges cross.
     SelfIntersecting {
         /// First edge (from 1; edge k joins point k and point k + 1).
@@ -111,6 +120,10 @@ impl fmt::Display for BodyError {
             BodyError::RepeatedPoint { index } => write!(
                 f,
                 "point {index} repeats the point before it; remove it (the outline closes by itself)"
+            ),
+            BodyError::Panels { count, min, max } => write!(
+                f,
+                "{count} panels (with every edge split for the fine solve); the panel method takes {min} to {max}: ask for fewer, or resample the outline with fewer points"
             ),
             BodyError::Degenerate => write!(
                 f,
@@ -201,6 +214,10 @@ pub struct BodyMasses {
     pub inertia: f64,
     /// How the added mass was found: `closed form`, `conformal map` or `panels (N)`.
     pub method: String,
+    /// For the panel method: an estimate of the error of each entry of `added`, the change from
+    /// half the panels (see [`polygon_masses`]); `None` where the added mass is exact up to
+    /// round-off (closed forms, conformal maps).
+    pub error: Option<Mass>,
 }
 
 impl BodyMasses {
@@ -538,10 +555,78 @@ pub fn check_polygon(points: &[[f64; 2]]) -> Result<Vec<[f64; 2]>, BodyError> {
 /// The panel method splits a polygon's edges until it has at least this many panels.
 pub const MIN_PANELS: usize = 400;
 
-/// The most points a polygon may have: the panel method then uses at most
-/// `MAX_POINTS + MIN_PANELS` panels: seconds of work (a dense LU where GMRES does not converge)
-/// and under half a gigabyte of matrices.
-pub const MAX_POINTS: usize = 4000;
+/// The most panels of one solve: a dense matrix of 4400² entries is 155 MB, and a dense LU where
+/// GMRES does not converge takes seconds.
+pub const MAX_PANELS: usize = 4400;
+
+/// The most points a polygon may have: each edge is at least one panel of the coarse solve and two
+/// of the fine one, so with the default resolution the fine solve has at most [`MAX_PANELS`].
+pub const MAX_POINTS: usize = 2000;
+
+/// A corner where the outline turns by more than this many radians is sharp: the panels of the
+/// edges that meet there are graded toward it.
+pub const SHARP_TURN: f64 = 0.3;
+
+/// The grading exponent toward sharp corners: the node at fraction s of an edge sits at s^2 of it
+/// from a sharp end (and symmetrically when both ends are sharp).
+pub const GRADING: f64 = 2.0;
+
+/// Splits the edges of a counter-clockwise polygon into panels, at least `n` in all, each edge's
+/// share in proportion to its length. Toward a sharp corner ([`SHARP_TURN`]) the panels are
+/// graded by [`GRADING`], where the potential's derivatives are singular; an edge of fewer than
+/// four panels, or between two smooth corners, is split equally. Every vertex is kept.
+pub fn refine_graded(p: &[[f64; 2]], n: usize) -> Vec<[f64; 2]> {
+    let counts = panel_counts(p, n);
+    let grade: Vec<bool> = counts.iter().map(|&k| k >= 4).collect();
+    graded_nodes(p, &counts, &grade)
+}
+
+/// The panels of each edge for at least `n` in all, in proportion to the edges' lengths.
+fn panel_counts(p: &[[f64; 2]], n: usize) -> Vec<usize> {
+    let m = p.len();
+    let edge = |i: usize| {
+        let b = p[(i + 1) % m];
+        (b[0] - p[i][0]).hypot(b[1] - p[i][1])
+    };
+    let perimeter: f64 = (0..m).map(edge).sum();
+    let h = perimeter / n.max(1) as f64;
+    (0..m)
+        .map(|i| ((edge(i) / h).ceil() as usize).max(1))
+        .collect()
+}
+
+/// The nodes of `counts[i]` panels on each edge `i`, graded toward its sharp ends where
+/// `grade[i]`.
+fn graded_nodes(p: &[[f64; 2]], counts: &[usize], grade: &[bool]) -> Vec<[f64; 2]> {
+    let m = p.len();
+    let sharp = |v: usize| {
+        let (a, b, c) = (p[(v + m - 1) % m], p[v], p[(v + 1) % m]);
+        let (u, w) = ([b[0] - a[0], b[1] - a[1]], [c[0] - b[0], c[1] - b[1]]);
+        let turn = (u[0] * w[1] - u[1] * w[0]).atan2(u[0] * w[0] + u[1] * w[1]);
+        turn.abs() > SHARP_TURN
+    };
+    let mut out = Vec::new();
+    for i in 0..m {
+        let b = p[(i + 1) % m];
+        let k = counts[i];
+        let (start, end) = (grade[i] && sharp(i), grade[i] && sharp((i + 1) % m));
+        let g = |s: f64| match (start, end) {
+            (true, true) if s <= 0.5 => 0.5 * (2.0 * s).powf(GRADING),
+            (true, true) => 1.0 - 0.5 * (2.0 * (1.0 - s)).powf(GRADING),
+            (true, false) => s.powf(GRADING),
+            (false, true) => 1.0 - (1.0 - s).powf(GRADING),
+            (false, false) => s,
+        };
+        for q in 0..k {
+            let t = g(q as f64 / k as f64);
+            out.push([
+                p[i][0] + t * (b[0] - p[i][0]),
+                p[i][1] + t * (b[1] - p[i][1]),
+            ]);
+        }
+    }
+    out
+}
 
 /// Splits the edges of a polygon into equal panels of length at most perimeter / `n`, keeping
 /// every vertex.
@@ -829,6 +914,7 @@ impl Shape {
                     mass: body[1][1],
                     inertia: body[0][0],
                     method: "closed form".into(),
+                    error: None,
                 })
             }
             Shape::Plate { c } => {
@@ -845,6 +931,7 @@ impl Shape {
                     mass: 0.0,
                     inertia: 0.0,
                     method: "closed form".into(),
+                    error: None,
                 })
             }
             Shape::Joukowski { epsilon, delta } => {
@@ -905,36 +992,87 @@ impl Shape {
                     mass,
                     inertia,
                     method: "conformal map".into(),
+                    error: None,
                 })
             }
-            Shape::Polygon(points) => {
-                let p = check_polygon(points)?;
-                // The panel method works about the centroid (a body far from the origin is
-                // solved as well as one at it); the results are moved back.
-                let o = p[0];
-                let about_o: Vec<[f64; 2]> = p.iter().map(|q| [q[0] - o[0], q[1] - o[1]]).collect();
-                let (_, g0, _) = polygon_moments(&about_o);
-                let g = [g0[0] + o[0], g0[1] + o[1]];
-                let local: Vec<[f64; 2]> = p.iter().map(|q| [q[0] - g[0], q[1] - g[1]]).collect();
-                let panels = refine(&local, MIN_PANELS);
-                let sol = panel_solution(&panels, rho);
-                let c = sol.conformal_centre;
-                let shifted: Vec<[f64; 2]> =
-                    local.iter().map(|q| [q[0] - c[0], q[1] - c[1]]).collect();
-                let (area, centroid, polar) = polygon_moments(&shifted);
-                let (body, mass, inertia) = body_mass_about(area, centroid, polar, body_density);
-                Ok(BodyMasses {
-                    added: move_origin(&sol.added, c),
-                    body,
-                    conformal_centre: [c[0] + g[0], c[1] + g[1]],
-                    area,
-                    mass,
-                    inertia,
-                    method: format!("panel method, {} panels", panels.len()),
-                })
-            }
+            Shape::Polygon(points) => polygon_masses(points, MIN_PANELS, rho, body_density),
         }
     }
+}
+
+/// The masses of a polygon by the panel method with at least `panels` panels (graded toward its
+/// corners, [`refine_graded`]), in a fluid of density `rho`. The method is second order, so it is
+/// also solved with half the panels and the two are combined by Richardson's rule,
+/// `M = M_N + (M_N − M_{N/2})/3`; [`BodyMasses::error`] is `|M_N − M_{N/2}|`, which bounds the
+/// error of `M` where the two resolutions are in the method's asymptotic range (by a factor of 3
+/// or more; tests check it on squares and on ellipse polygons from 24 points and 100 panels up). `panels` is at least
+/// [`MIN_PANELS`] / 4; the fine solve may have at most [`MAX_PANELS`].
+pub fn polygon_masses(
+    points: &[[f64; 2]],
+    panels: usize,
+    rho: f64,
+    body_density: f64,
+) -> Result<BodyMasses, BodyError> {
+    positive("the fluid density", rho)?;
+    let (lo, hi) = (MIN_PANELS / 4, MAX_PANELS);
+    if !(lo..=hi).contains(&panels) {
+        return Err(BodyError::Panels {
+            count: panels,
+            min: lo,
+            max: hi,
+        });
+    }
+    let p = check_polygon(points)?;
+    // The panel method works about the centroid (a body far from the origin is solved as well as
+    // one at it); the results are moved back.
+    let o = p[0];
+    let about_o: Vec<[f64; 2]> = p.iter().map(|q| [q[0] - o[0], q[1] - o[1]]).collect();
+    let (_, g0, _) = polygon_moments(&about_o);
+    let g = [g0[0] + o[0], g0[1] + o[1]];
+    let local: Vec<[f64; 2]> = p.iter().map(|q| [q[0] - g[0], q[1] - g[1]]).collect();
+    // Every edge of the fine mesh has exactly twice the panels of the coarse one, graded alike,
+    // so that the two are one method at two resolutions.
+    let half = panel_counts(&local, panels.div_ceil(2));
+    let double: Vec<usize> = half.iter().map(|k| 2 * k).collect();
+    let grade: Vec<bool> = half.iter().map(|&k| k >= 2).collect();
+    let total: usize = double.iter().sum();
+    if total > MAX_PANELS {
+        return Err(BodyError::Panels {
+            count: total,
+            min: lo,
+            max: hi,
+        });
+    }
+    let fine = graded_nodes(&local, &double, &grade);
+    let coarse = graded_nodes(&local, &half, &grade);
+    let (sf, sc) = (panel_solution(&fine, rho), panel_solution(&coarse, rho));
+    let about_centre = |s: &PanelSolution| move_origin(&s.added, s.conformal_centre);
+    let (af, ac) = (about_centre(&sf), about_centre(&sc));
+    let richardson = |f: f64, c: f64| f + (f - c) / 3.0;
+    let added: Mass =
+        std::array::from_fn(|i| std::array::from_fn(|j| richardson(af[i][j], ac[i][j])));
+    let error: Mass = std::array::from_fn(|i| std::array::from_fn(|j| (af[i][j] - ac[i][j]).abs()));
+    let c = [
+        richardson(sf.conformal_centre[0], sc.conformal_centre[0]),
+        richardson(sf.conformal_centre[1], sc.conformal_centre[1]),
+    ];
+    let shifted: Vec<[f64; 2]> = local.iter().map(|q| [q[0] - c[0], q[1] - c[1]]).collect();
+    let (area, centroid, polar) = polygon_moments(&shifted);
+    let (body, mass, inertia) = body_mass_about(area, centroid, polar, body_density);
+    Ok(BodyMasses {
+        added,
+        body,
+        conformal_centre: [c[0] + g[0], c[1] + g[1]],
+        area,
+        mass,
+        inertia,
+        method: format!(
+            "panel method, {} and {} panels graded toward the corners, Richardson",
+            fine.len(),
+            coarse.len()
+        ),
+        error: Some(error),
+    })
 }
 
 /// Reads a polygon from CSV text: one `x,y` pair per line; blank lines, `#` comments and a header

@@ -13,15 +13,18 @@ pub fn body(
     body_density: Option<f64>,
     format: BodyFormat,
 ) -> Result<String, CliError> {
-    let (label, shape) = match shape {
-        BodyShape::Circle { r } => (format!("circle r = {r}"), Shape::Circle { r }),
-        BodyShape::Ellipse { a, b } => {
-            (format!("ellipse a = {a}, b = {b}"), Shape::Ellipse { a, b })
-        }
-        BodyShape::Plate { c } => (format!("flat plate c = {c}"), Shape::Plate { c }),
+    let (label, shape, panels) = match shape {
+        BodyShape::Circle { r } => (format!("circle r = {r}"), Shape::Circle { r }, None),
+        BodyShape::Ellipse { a, b } => (
+            format!("ellipse a = {a}, b = {b}"),
+            Shape::Ellipse { a, b },
+            None,
+        ),
+        BodyShape::Plate { c } => (format!("flat plate c = {c}"), Shape::Plate { c }, None),
         BodyShape::Joukowski { epsilon, delta } => (
             format!("Joukowski airfoil ε = {epsilon}, δ = {delta}"),
             Shape::Joukowski { epsilon, delta },
+            None,
         ),
         BodyShape::KarmanTrefftz {
             epsilon,
@@ -34,19 +37,23 @@ pub fn body(
                 delta,
                 tau,
             },
+            None,
         ),
-        BodyShape::Polygon { file } => {
+        BodyShape::Polygon { file, panels } => {
             let p = read_polygon(&file)?;
             (
                 format!("polygon {file} ({} points)", p.len()),
                 Shape::Polygon(p),
+                Some(panels),
             )
         }
     };
     let density = body_density.unwrap_or(rho);
-    let m = shape
-        .masses(rho, density)
-        .map_err(|e| invalid(e.to_string()))?;
+    let m = match (&shape, panels) {
+        (Shape::Polygon(p), Some(n)) => lie::body::polygon_masses(p, n, rho, density),
+        _ => shape.masses(rho, density),
+    }
+    .map_err(|e| invalid(e.to_string()))?;
     // A value past the range of floating point is no answer: refuse it rather than print `inf`.
     let values = [m.area, m.mass, m.inertia]
         .into_iter()
@@ -79,7 +86,7 @@ pub fn render_body(label: &str, rho: f64, density: f64, m: &BodyMasses, json: bo
             format!("[{}]", rows.join(", "))
         };
         return format!(
-            "{{\"shape\": {}, \"method\": {}, \"fluid_density\": {rho}, \"body_density\": {density}, \"area\": {}, \"conformal_centre\": [{}, {}], \"mass\": {}, \"inertia\": {}, \"added_mass\": {}, \"body_mass_matrix\": {}, \"mass_matrix\": {}}}\n",
+            "{{\"shape\": {}, \"method\": {}, \"fluid_density\": {rho}, \"body_density\": {density}, \"area\": {}, \"conformal_centre\": [{}, {}], \"mass\": {}, \"inertia\": {}, \"added_mass\": {}, \"body_mass_matrix\": {}, \"mass_matrix\": {}, \"added_mass_error\": {}}}\n",
             lie::render::json_string(label),
             lie::render::json_string(&m.method),
             m.area,
@@ -89,7 +96,8 @@ pub fn render_body(label: &str, rho: f64, density: f64, m: &BodyMasses, json: bo
             m.inertia,
             mat(&m.added),
             mat(&m.body),
-            mat(&total)
+            mat(&total),
+            m.error.as_ref().map_or("null".to_string(), mat)
         );
     }
     let mut out = String::new();
@@ -106,11 +114,18 @@ pub fn render_body(label: &str, rho: f64, density: f64, m: &BodyMasses, json: bo
         "body mass m = {:.9}, moment of inertia about the conformal centre I = {:.9}\n",
         m.mass, m.inertia
     ));
-    for (title, a) in [
-        ("added-mass tensor M_fluid", &m.added),
+    let error = m.error.unwrap_or_default();
+    let mut tables = vec![("added-mass tensor M_fluid", &m.added)];
+    if m.error.is_some() {
+        tables.push((
+            "estimated error of M_fluid (the change from half the panels)",
+            &error,
+        ));
+    }
+    for (title, a) in tables.into_iter().chain([
         ("body mass matrix M_body", &m.body),
         ("M = M_body + M_fluid", &total),
-    ] {
+    ]) {
         out.push_str(&format!("{title} in (Ω, Vx, Vy):\n"));
         // Values below the printed precision print as 0 (not -0.000000000); JSON keeps them.
         let t = |x: f64| if x.abs() < 5e-10 { 0.0 } else { x };
