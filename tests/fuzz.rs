@@ -273,3 +273,182 @@ fn the_crash_corpus_stays_fixed() {
         }
     }
 }
+
+/// The numeric mode: the arguments of `lie simulate` and `lie body`, mutated (numbers replaced by
+/// extreme, tiny, negative, non-finite or scaled values; methods, shapes and options swapped,
+/// dropped or repeated), run in process. Beyond no panic and no input over 20 s, an accepted run
+/// must hand out only finite samples and a body only finite masses: a wrong answer with exit 0 is
+/// a failure. Runs longer than 10⁵ steps are skipped (the documented limit is 10⁹ steps; such a
+/// run is slow by request, not by fault).
+mod numeric {
+    use super::*;
+    use clap::Parser;
+    use lie_cli::cli::{Cli, Command};
+    use lie_cli::simulate::{Sample, Sink, Trajectory};
+    use std::ops::ControlFlow;
+
+    const BASES: [&str; 6] = [
+        "simulate examples/specs/circulation.lie --system Circulation --param Gamma=1 --body ellipse:1,0.5 --mu0 0.142353,2.356194,0 --t-end 2 --dt 0.01",
+        "simulate examples/specs/circulation.lie --system Circulation --param Gamma=1 --mass 1,2,3 --mu0 0.1,1,0 --t-end 2 --dt 0.05 --method midpoint",
+        "simulate examples/specs/circulation.lie --system Circulation --param Gamma=1 --mass 1,2,3 --mu0 0.1,1,0 --t-end 5 --dt 0.5 --method dopri",
+        "simulate examples/specs/so3.lie --system So3 --mass 1,2,3 --mu0 1,0.1,0.2 --t-end 3 --dt 0.1 --method splitting",
+        "body polygon tests/bodies/pentagon.csv --panels 100",
+        "body joukowski --epsilon 0.1 --delta 0.05 --format json",
+    ];
+
+    const VALUES: [&str; 16] = [
+        "0", "-0", "-1", "1e-300", "1e300", "1e308", "-1e308", "NaN", "inf", "-inf", "1e-9", "3",
+        "1e9", "0.5", "2.5e-7", "12345678901234567890",
+    ];
+
+    const SWAPS: [&str; 16] = [
+        "rk4", "dopri", "midpoint", "splitting", "--every", "--atol", "--rtol", "--param",
+        "Gamma=1e8", "circle:1", "ellipse:1,1e-9", "joukowski:0.1,0.05", "karman-trefftz:0.1,0.05,3",
+        "--body", "--mass", "--format",
+    ];
+
+    fn mutate_number(rng: &mut Rng, x: &str) -> String {
+        match rng.below(4) {
+            0 => VALUES[rng.below(VALUES.len())].to_string(),
+            1 => x
+                .parse::<f64>()
+                .map_or(x.to_string(), |v| format!("{}", v * 10f64.powi(rng.below(61) as i32 - 30))),
+            2 => format!("-{x}"),
+            _ => x.to_string(),
+        }
+    }
+
+    fn mutate(rng: &mut Rng, base: &str) -> Vec<String> {
+        let mut args: Vec<String> = base.split(' ').map(String::from).collect();
+        for _ in 0..1 + rng.below(3) {
+            let k = 1 + rng.below(args.len() - 1);
+            match rng.below(5) {
+                // A number inside the argument (lists like 0.1,1,0 and KIND:a,b too).
+                0 | 1 => {
+                    let (head, list) = match args[k].split_once(':') {
+                        Some((h, l)) => (format!("{h}:"), l.to_string()),
+                        None => (String::new(), args[k].clone()),
+                    };
+                    let mut parts: Vec<String> = list.split(',').map(String::from).collect();
+                    let p = rng.below(parts.len());
+                    let (name, value) = match parts[p].split_once('=') {
+                        Some((n, v)) => (format!("{n}="), v.to_string()),
+                        None => (String::new(), parts[p].clone()),
+                    };
+                    parts[p] = format!("{name}{}", mutate_number(rng, &value));
+                    args[k] = format!("{head}{}", parts.join(","));
+                }
+                2 => args[k] = SWAPS[rng.below(SWAPS.len())].to_string(),
+                3 => {
+                    args.remove(k);
+                }
+                _ => {
+                    let a = args[k].clone();
+                    args.insert(k, a);
+                }
+            }
+        }
+        args
+    }
+
+    /// Every sample handed out must be finite.
+    struct Finite(usize);
+
+    impl Sink for Finite {
+        fn start(&mut self, _: &Trajectory) -> ControlFlow<()> {
+            ControlFlow::Continue(())
+        }
+        fn sample(&mut self, layout: &Trajectory, s: &Sample) -> ControlFlow<()> {
+            let row = layout.row(s);
+            assert!(
+                row.iter().all(|x| x.is_finite()),
+                "a non-finite sample was accepted: {row:?}"
+            );
+            self.0 += 1;
+            ControlFlow::Continue(())
+        }
+        fn warning(&mut self, _: &str) {}
+    }
+
+    fn steps(args: &[String]) -> f64 {
+        let at = |flag: &str| {
+            args.iter()
+                .position(|a| a == flag)
+                .and_then(|i| args.get(i + 1))
+                .and_then(|v| v.parse::<f64>().ok())
+        };
+        match (at("--t-end"), at("--dt")) {
+            (Some(t), Some(h)) if h > 0.0 => t / h,
+            _ => 0.0,
+        }
+    }
+
+    fn exercise(args: &[String]) {
+        let argv = std::iter::once("lie".to_string()).chain(args.iter().cloned());
+        let Ok(cli) = Cli::try_parse_from(argv) else {
+            return;
+        };
+        match cli.command {
+            Some(Command::Simulate { run, .. }) => {
+                if steps(args) > 1e5 {
+                    return;
+                }
+                if let Ok((opts, _)) = lie_cli::commands::simulate::sim_options(&run) {
+                    let _ = lie_cli::simulate::simulate_into(&opts, &mut Finite(0));
+                }
+            }
+            Some(Command::Body {
+                shape,
+                rho,
+                body_density,
+                format,
+            }) => {
+                if let Ok(out) = lie_cli::commands::body::body(shape, rho, body_density, format) {
+                    let lower = out.to_lowercase();
+                    assert!(
+                        !lower.contains("inf") && !lower.contains("nan"),
+                        "a non-finite mass was accepted: {out}"
+                    );
+                }
+            }
+            _ => {}
+        }
+    }
+
+    #[test]
+    fn fuzz_the_numeric_arguments() {
+        let secs: u64 = std::env::var("LIE_FUZZ_NUMERIC_SECONDS")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(10);
+        let seed: u64 = std::env::var("LIE_FUZZ_SEED")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(0x5eed);
+        std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).unwrap();
+        let mut rng = Rng(seed | 1);
+        let start = Instant::now();
+        let (mut runs, mut slowest) = (0usize, (Duration::ZERO, String::new()));
+        while start.elapsed() < Duration::from_secs(secs) {
+            let base = BASES[rng.below(BASES.len())];
+            let args = mutate(&mut rng, base);
+            let line = args.join(" ");
+            let began = Instant::now();
+            let outcome = catch_unwind(AssertUnwindSafe(|| exercise(&args)));
+            let took = began.elapsed();
+            if outcome.is_err() {
+                panic!("numeric input panicked or was accepted wrong: lie {line}");
+            }
+            assert!(took <= SLOW, "numeric input took {took:?}: lie {line}");
+            if took > slowest.0 {
+                slowest = (took, line);
+            }
+            runs += 1;
+        }
+        eprintln!(
+            "numeric fuzz: seed {seed}, {runs} inputs in {secs} s; slowest {:?}: lie {}",
+            slowest.0, slowest.1
+        );
+        assert!(runs > 0);
+    }
+}
