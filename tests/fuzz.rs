@@ -297,22 +297,49 @@ mod numeric {
     ];
 
     const VALUES: [&str; 16] = [
-        "0", "-0", "-1", "1e-300", "1e300", "1e308", "-1e308", "NaN", "inf", "-inf", "1e-9", "3",
-        "1e9", "0.5", "2.5e-7", "12345678901234567890",
+        "0",
+        "-0",
+        "-1",
+        "1e-300",
+        "1e300",
+        "1e308",
+        "-1e308",
+        "NaN",
+        "inf",
+        "-inf",
+        "1e-9",
+        "3",
+        "1e9",
+        "0.5",
+        "2.5e-7",
+        "12345678901234567890",
     ];
 
     const SWAPS: [&str; 16] = [
-        "rk4", "dopri", "midpoint", "splitting", "--every", "--atol", "--rtol", "--param",
-        "Gamma=1e8", "circle:1", "ellipse:1,1e-9", "joukowski:0.1,0.05", "karman-trefftz:0.1,0.05,3",
-        "--body", "--mass", "--format",
+        "rk4",
+        "dopri",
+        "midpoint",
+        "splitting",
+        "--every",
+        "--atol",
+        "--rtol",
+        "--param",
+        "Gamma=1e8",
+        "circle:1",
+        "ellipse:1,1e-9",
+        "joukowski:0.1,0.05",
+        "karman-trefftz:0.1,0.05,3",
+        "--body",
+        "--mass",
+        "--format",
     ];
 
     fn mutate_number(rng: &mut Rng, x: &str) -> String {
         match rng.below(4) {
             0 => VALUES[rng.below(VALUES.len())].to_string(),
-            1 => x
-                .parse::<f64>()
-                .map_or(x.to_string(), |v| format!("{}", v * 10f64.powi(rng.below(61) as i32 - 30))),
+            1 => x.parse::<f64>().map_or(x.to_string(), |v| {
+                format!("{}", v * 10f64.powi(rng.below(61) as i32 - 30))
+            }),
             2 => format!("-{x}"),
             _ => x.to_string(),
         }

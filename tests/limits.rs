@@ -206,3 +206,28 @@ fn conservation_past_the_expansion_limit_is_decided_by_structure() {
         "{line}"
     );
 }
+
+#[test]
+fn a_negative_number_after_an_operator_is_negative() {
+    // `a + -2*b` was refused ("`-2` is not a decimal integer"): the tokenizer reads `-2` after an
+    // operator as one literal.
+    let m = lie_spec::load(
+        "algebra A { basis a, b; [a, b] = a + -2*b; }\n\
+         algebra B { basis a, b; [a, b] = a - -2*b; }\n\
+         system S on A { hamiltonian mu_a^2 + -3/2*mu_b; }",
+    )
+    .unwrap();
+    let q = |n: i64| lie::Rational::from(n);
+    let a = &m.algebra("A").unwrap().algebra;
+    assert_eq!(a.bracket_basis(0, 1), [(0, q(1)), (1, q(-2))]);
+    let b = &m.algebra("B").unwrap().algebra;
+    assert_eq!(b.bracket_basis(0, 1), [(0, q(1)), (1, q(2))]);
+    let s = m.system("S").unwrap();
+    let names = s.tensor.coordinates().symbols();
+    match &s.hamiltonian {
+        lie::Hamiltonian::Polynomial(h) => {
+            assert_eq!(h.display(&names).to_string(), "mu_a^2 - 3/2*mu_b")
+        }
+        other => panic!("{other:?}"),
+    }
+}

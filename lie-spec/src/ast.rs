@@ -240,7 +240,10 @@ fn parse_int(input: ParseStream) -> syn::Result<(Rational, Span)> {
         ));
     }
     let text = lit.token().to_string();
-    if !text.bytes().all(|b| b.is_ascii_digit() || b == b'_') {
+    // The tokenizer reads `-2` after an operator (`a + -2*b`) as one negative literal: the sign
+    // is the literal's, as it would be a separate `-`.
+    let unsigned = text.strip_prefix('-').unwrap_or(&text);
+    if unsigned.is_empty() || !unsigned.bytes().all(|b| b.is_ascii_digit() || b == b'_') {
         return Err(syn::Error::new(
             lit.span(),
             format!("`{text}` is not a decimal integer; write the number in decimal digits"),
