@@ -527,3 +527,69 @@ fn checking_constructors_locate_each_error_at_its_declaration() {
     assert!(matches!(errs[0].error, CocycleError::NotCocycle { .. }));
     assert_eq!(errs[0].origin, Some('q'));
 }
+
+/// so(4) in a basis whose coefficients run to hundreds of digits: exact work on it is costly.
+fn so4_in_a_long_basis() -> Algebra {
+    let so4 = families::so(4);
+    let n = so4.dim();
+    // A dense matrix of 40-digit entries: invertible (diagonally dominant).
+    let big: Rational = "1234567890123456789012345678901234567891".parse().unwrap();
+    let rows: Vec<Vec<Rational>> = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| {
+                    let r = &big + &Rational::from((7 * i + 3 * j) as i64);
+                    if i == j {
+                        &r * &Rational::from(100)
+                    } else {
+                        r
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let p = Matrix::from_rows(rows).unwrap();
+    so4.change_basis((0..n).map(|k| format!("f{k}")), &p)
+        .unwrap()
+}
+
+#[test]
+fn exact_work_on_long_coefficients_is_bounded_and_the_same_within_the_bound() {
+    let a = so4_in_a_long_basis();
+    assert!(a
+        .nonzero_brackets()
+        .any(|(_, _, v)| v.iter().any(|(_, c)| c.words() > 4)));
+    // Within a generous budget: the same answers as without one.
+    assert_eq!(
+        a.check_jacobi_within(u64::MAX / 2).unwrap(),
+        a.check_jacobi()
+    );
+    let h = a.second_cohomology_within(u64::MAX / 2).unwrap();
+    assert_eq!(h, a.second_cohomology());
+    assert_eq!(h.dim(), families::so(4).second_cohomology().dim());
+    // A small budget is refused with the work spent, which passes it.
+    let spent = a.check_jacobi_within(1000).unwrap_err();
+    assert!(spent > 1000, "{spent}");
+    let spent = a.second_cohomology_within(1000).unwrap_err();
+    assert!(spent > 1000, "{spent}");
+    // The spec path: past the budget, an error at the algebra, never a long run.
+    let names: Vec<String> = a.names().to_vec();
+    let brackets = a
+        .nonzero_brackets()
+        .map(|(i, j, v)| (i, j, v.to_vec(), ()))
+        .collect::<Vec<_>>();
+    let errs = Algebra::from_brackets_at_within(names, brackets, 1000).unwrap_err();
+    assert!(
+        matches!(errs[0].error, AlgebraError::TooMuchWork { limit: 1000 }),
+        "{errs:?}"
+    );
+    // Through the spec language, whose budget is MAX_EXACT_WORK: this one fits and reloads.
+    let text = lie_spec::print_algebra("Long", &a, &[], &[]);
+    let m = lie_spec::load(&text).unwrap();
+    assert_eq!(m.algebra("Long").unwrap().algebra, a);
+    // The standard families need little.
+    for g in [families::so(8), families::gl(6), families::sp(3)] {
+        assert!(g.second_cohomology_within(100_000).is_ok());
+        assert!(g.check_jacobi_within(10_000_000).is_ok());
+    }
+}

@@ -82,6 +82,12 @@ pub enum AlgebraError {
     },
     /// The Jacobi identity fails on a triple.
     Jacobi(JacobiFailure),
+    /// Checking the Jacobi identity would take more than `limit` word operations (long
+    /// coefficients cost the square of their length).
+    TooMuchWork {
+        /// The budget.
+        limit: u64,
+    },
     /// Data of the wrong size (structure-constant arrays, matrices, elements).
     Shape {
         /// What was being read.
@@ -161,6 +167,10 @@ impl fmt::Display for AlgebraError {
                 "the structure constants are not antisymmetric: [{a}, {b}] + [{b}, {a}] = {residual} (it must be 0)"
             ),
             AlgebraError::Jacobi(j) => write!(f, "{j}"),
+            AlgebraError::TooMuchWork { limit } => write!(
+                f,
+                "checking the Jacobi identity would take more than {limit} word operations (exact products of coefficients cost the square of their length); declare the algebra in a basis with shorter coefficients"
+            ),
             AlgebraError::Shape {
                 what,
                 expected,
@@ -359,6 +369,16 @@ impl Algebra {
         names: Vec<String>,
         brackets: impl IntoIterator<Item = (usize, usize, SparseVec, O)>,
     ) -> Result<Algebra, Vec<Located<AlgebraError, O>>> {
+        Algebra::from_brackets_at_within(names, brackets, u64::MAX)
+    }
+
+    /// [`Algebra::from_brackets_at`] with the Jacobi check held to `limit` word operations
+    /// ([`Algebra::check_jacobi_within`]); past it, [`AlgebraError::TooMuchWork`].
+    pub fn from_brackets_at_within<O: Clone>(
+        names: Vec<String>,
+        brackets: impl IntoIterator<Item = (usize, usize, SparseVec, O)>,
+        limit: u64,
+    ) -> Result<Algebra, Vec<Located<AlgebraError, O>>> {
         let n = names.len();
         let mut errs: Vec<Located<AlgebraError, O>> = check_names(&names)
             .into_iter()
@@ -423,7 +443,12 @@ impl Algebra {
             names,
             table: table.into_iter().map(Option::unwrap_or_default).collect(),
         };
-        let fails = alg.check_jacobi();
+        let fails = alg.check_jacobi_within(limit).map_err(|_| {
+            vec![Located {
+                error: AlgebraError::TooMuchWork { limit },
+                origin: None,
+            }]
+        })?;
         if fails.is_empty() {
             return Ok(alg);
         }
@@ -705,6 +730,19 @@ impl Algebra {
     /// must vanish. Pairs and columns with no non-zero term are skipped, so the cost follows the
     /// number of non-zero structure constants rather than `n³`.
     pub fn check_jacobi(&self) -> Vec<JacobiFailure> {
+        self.check_jacobi_within(u64::MAX)
+            .expect("an unlimited check always finishes")
+    }
+
+    /// [`Algebra::check_jacobi`] within a budget of `limit` word operations (each product of
+    /// structure constants costs the square of the words its factors take); past it, the work
+    /// spent so far is returned as the error. Short coefficients cost 1 per product.
+    pub fn check_jacobi_within(&self, limit: u64) -> Result<Vec<JacobiFailure>, u64> {
+        let mut work = 0u64;
+        let cost = |a: &Rational, b: &Rational| {
+            let w = 1 + a.words() + b.words();
+            w * w
+        };
         let n = self.dim();
         // Non-zero neighbours of each element.
         let nbrs: Vec<Vec<usize>> = (0..n)
@@ -750,6 +788,7 @@ impl Algebra {
                             if acc[*m].is_zero() {
                                 touched.push(*m);
                             }
+                            work = work.saturating_add(cost(a, b));
                             acc[*m].add_mul(a, b);
                         }
                     }
@@ -759,6 +798,7 @@ impl Algebra {
                             if acc[*m].is_zero() {
                                 touched.push(*m);
                             }
+                            work = work.saturating_add(cost(a, b));
                             acc[*m].add_mul(&-a, b);
                         }
                     }
@@ -768,8 +808,12 @@ impl Algebra {
                             if acc[*m].is_zero() {
                                 touched.push(*m);
                             }
+                            work = work.saturating_add(cost(a, b));
                             acc[*m].add_mul(&-a, b);
                         }
+                    }
+                    if work > limit {
+                        return Err(work);
                     }
                     if !touched.is_empty() {
                         touched.sort_unstable();
@@ -798,7 +842,7 @@ impl Algebra {
                 }
             }
         }
-        fails
+        Ok(fails)
     }
 
     /// A printable form of an element given as a sparse vector (`2*Vx - Vy`, or `0`).

@@ -8,6 +8,11 @@ use crate::cocycle::{coboundary_row, coboundary_space, for_each_active_triple, T
 use crate::linalg::Echelon;
 use crate::Algebra;
 
+/// The word operations the spec language and the `lie` command allow one exact check or
+/// computation on an algebra (the Jacobi identity, H²): about 3 s of elimination on coefficients of
+/// a hundred digits. The standard families need far less (so(8), gl(6): under 10⁴).
+pub const MAX_EXACT_WORK: u64 = 100_000_000;
+
 /// The second cohomology of an algebra: dimensions and an explicit basis of classes.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SecondCohomology {
@@ -38,16 +43,59 @@ impl Algebra {
     }
 
     fn cocycle_echelon(&self) -> Echelon {
+        self.cocycle_echelon_within(u64::MAX)
+    }
+
+    fn cocycle_echelon_within(&self, limit: u64) -> Echelon {
         let n = self.dim();
         let np = n * n.saturating_sub(1) / 2;
-        let mut e = Echelon::new(np);
+        let mut e = Echelon::new(np).with_work_limit(limit);
         for_each_active_triple(self, |i, j, k| {
+            if e.exhausted() {
+                return;
+            }
             let row = coboundary_row(self, i, j, k);
             if !row.is_empty() {
                 e.insert(row);
             }
         });
         e
+    }
+
+    /// [`Algebra::second_cohomology`] within a budget of `limit` word operations of exact
+    /// elimination (each row operation costs, per entry, the square of the words its factors
+    /// take); past it, the work spent so far is returned as the error. Algebras with short
+    /// coefficients need little: se(2) a few hundred, gl(4) a few tens of thousands.
+    pub fn second_cohomology_within(&self, limit: u64) -> Result<SecondCohomology, u64> {
+        let e = self.cocycle_echelon_within(limit);
+        if e.exhausted() {
+            return Err(e.work());
+        }
+        // The rest (the kernel of an echelon form already found, and B², of dimension at most
+        // dim g) costs at most as much again; it is charged to the same budget.
+        let z = e.kernel();
+        let dim_cocycles = z.len();
+        let mut b = coboundary_space(self).with_work_limit(limit.saturating_sub(e.work()));
+        let dim_coboundaries = b.rank();
+        let mut basis = Vec::new();
+        for v in z {
+            let r = b.reduce(&v);
+            if b.exhausted() {
+                return Err(e.work().saturating_add(b.work()));
+            }
+            if r.is_empty() {
+                continue;
+            }
+            let lead = r[0].1.recip().expect("no zero entries");
+            let r = crate::linalg::scale(&r, &lead);
+            b.insert(r.clone());
+            basis.push(TwoForm::from_pair_vector(self.dim(), &r));
+        }
+        Ok(SecondCohomology {
+            dim_cocycles,
+            dim_coboundaries,
+            basis,
+        })
     }
 
     /// The second cohomology `H²(g, ℝ)`: its dimension and a basis of cocycle classes.

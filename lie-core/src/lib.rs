@@ -43,7 +43,7 @@ pub use cocycle::{
     check_cocycle, coboundary, coboundary_potential, format_dual, pair_index, pairs, two_forms_at,
     Cocycle, CocycleError, TwoForm,
 };
-pub use cohomology::SecondCohomology;
+pub use cohomology::{SecondCohomology, MAX_EXACT_WORK};
 pub use declared::{
     algebra_from_constants, polynomial_from_constants, two_form_from_constants, DeclaredAlgebra,
 };

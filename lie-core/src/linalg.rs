@@ -91,6 +91,21 @@ pub struct Echelon {
     pivot_row: Vec<Option<usize>>,
     tracking: bool,
     inserted: usize,
+    /// Word operations spent so far, and the most allowed ([`Echelon::with_work_limit`]).
+    work: std::cell::Cell<u64>,
+    limit: u64,
+}
+
+/// The word operations one row operation `v − f·row` costs: per entry of the row, the square of
+/// the words the factors take (schoolbook multiplication and the gcd of the result).
+fn row_op_cost(f: &Rational, row: &[(usize, Rational)]) -> u64 {
+    let fw = 1 + f.words();
+    row.iter()
+        .map(|(_, x)| {
+            let w = fw + x.words();
+            w.saturating_mul(w)
+        })
+        .fold(0u64, u64::saturating_add)
 }
 
 impl Echelon {
@@ -103,7 +118,28 @@ impl Echelon {
             pivot_row: vec![None; ncols],
             tracking: false,
             inserted: 0,
+            work: std::cell::Cell::new(0),
+            limit: u64::MAX,
         }
+    }
+
+    /// The same form with a budget of `limit` word operations: past it, every further reduction
+    /// stops at once and [`Echelon::exhausted`] is true, so that the caller refuses instead of
+    /// computing without bound (long coefficients make each operation cost their length squared).
+    /// Results read after exhaustion are meaningless.
+    pub fn with_work_limit(mut self, limit: u64) -> Echelon {
+        self.limit = limit;
+        self
+    }
+
+    /// The word operations spent so far.
+    pub fn work(&self) -> u64 {
+        self.work.get()
+    }
+
+    /// True when the budget of [`Echelon::with_work_limit`] is spent.
+    pub fn exhausted(&self) -> bool {
+        self.work.get() > self.limit
     }
 
     /// An empty echelon form that records each row as a combination of the inserted vectors.
@@ -141,6 +177,16 @@ impl Echelon {
             let c = v[i].0;
             if let Some(r) = self.pivot_row[c] {
                 let f = v[i].1.clone();
+                if self.limit != u64::MAX {
+                    let spent = self
+                        .work
+                        .get()
+                        .saturating_add(row_op_cost(&f, &self.rows[r]));
+                    self.work.set(spent);
+                    if spent > self.limit {
+                        break;
+                    }
+                }
                 v = axpy(&v, &-&f, &self.rows[r]);
                 if self.tracking {
                     comb = axpy(&comb, &f, &self.tags[r]);
@@ -181,7 +227,7 @@ impl Echelon {
         let id = self.inserted;
         self.inserted += 1;
         let (rem, comb) = self.reduce_impl(v, false);
-        if rem.is_empty() {
+        if rem.is_empty() || self.exhausted() {
             return false;
         }
         let lead = rem[0].1.recip().expect("sparse vectors hold no zeros");
@@ -203,6 +249,8 @@ impl Echelon {
         order.sort_by_key(|r| self.rows[*r].first().map(|e| e.0));
         let mut done = self.clone();
         done.tracking = false;
+        // Reading off the reduced form is not charged: it costs no more than building the form.
+        done.limit = u64::MAX;
         for &r in order.iter().rev() {
             let row = done.rows[r].clone();
             let head = row[0].clone();

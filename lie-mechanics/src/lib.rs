@@ -28,7 +28,8 @@ pub use lie_core::{
     CocycleError, Conserved, Coordinates, DeclaredAlgebra, Equations, ExtensionError, Hamiltonian,
     JacobiFailure, Located, Magnetic, MassError, Matrix, Monomial, PairOrigins, ParseRationalError,
     PoissonError, PoissonTensor, PolyDisplay, Polynomial, Rational, SchoutenFailure,
-    SecondCohomology, Sign, SparseVec, Symbols, TwoForm, MAX_CASIMIR_UNKNOWNS, MAX_RATE_WORK,
+    SecondCohomology, Sign, SparseVec, Symbols, TwoForm, MAX_CASIMIR_UNKNOWNS, MAX_EXACT_WORK,
+    MAX_RATE_WORK,
 };
 
 /// Rigid bodies in planar potential flow: added masses from closed forms, conformal maps and the

@@ -307,7 +307,8 @@ fn resolve_algebra(
     // Self brackets, contradicting repeats and the Jacobi identity are lie-core's checks; each
     // error comes back with the index of the declaration it is about.
     let brackets = vecs.into_iter();
-    let result = Algebra::from_brackets_at(basis.clone(), brackets);
+    let result =
+        Algebra::from_brackets_at_within(basis.clone(), brackets, lie_core::MAX_EXACT_WORK);
     let model = match result {
         Ok(_) if names_failed => None,
         Ok(algebra) => Some(AlgebraModel {

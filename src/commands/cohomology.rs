@@ -29,7 +29,16 @@ pub fn cohomology(
     };
     let mut out = String::new();
     for a in algebras {
-        let h = a.algebra.second_cohomology();
+        let h = a
+            .algebra
+            .second_cohomology_within(lie::MAX_EXACT_WORK)
+            .map_err(|_| {
+                invalid(format!(
+                    "the second cohomology of `{}` would take more than {} word operations of exact elimination (products of long coefficients cost the square of their length); declare the algebra in a basis with shorter coefficients",
+                    a.name,
+                    lie::MAX_EXACT_WORK
+                ))
+            })?;
         let names = a.algebra.names();
         match format {
             CohomologyFormat::Text => {
