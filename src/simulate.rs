@@ -288,7 +288,7 @@ pub const MAX_DRIFT: f64 = 0.5;
 pub const WARN_DRIFT: f64 = 1e-3;
 
 /// The most steps the adaptive method takes in a run.
-pub const MAX_DOPRI_STEPS: usize = 2_000_000;
+pub const MAX_DOPRI_STEPS: usize = 1_000_000;
 
 /// The steps the adaptive method takes between two judgements of its pace.
 const DOPRI_SLICE: usize = 20_000;
