@@ -374,3 +374,40 @@ mod keyword_parameters {
         }
     }
 }
+
+mod hamiltonian_parameters {
+    lie::spec! {
+        /// so(3).
+        pub algebra Body {
+            basis e1, e2, e3;
+            dual m1, m2, m3;
+            [e1, e2] = e3;
+            [e2, e3] = e1;
+            [e3, e1] = e2;
+        }
+        /// A rigid body whose first inertia is a parameter (`a` = 1/I₁) and a torque `g` about e3:
+        /// names in the Hamiltonian that are not coordinates are parameters.
+        pub system Weighted on Body {
+            hamiltonian 1/2*a*m1^2 + 1/2*m2^2 + 1/2*m3^2 + g*m3;
+        }
+    }
+
+    #[test]
+    fn a_parameter_in_the_hamiltonian_is_a_field_and_enters_the_equations() {
+        let s = Weighted::new(2.0, 0.1);
+        assert_eq!((s.a, s.g), (2.0, 0.1));
+        let m = [1.0, 0.5, 0.2];
+        // μ̇ = μ × ∇H with ∇H = (a m1, m2, m3 + g), by hand.
+        let grad = [s.a * m[0], m[1], m[2] + s.g];
+        let want = [
+            m[1] * grad[2] - m[2] * grad[1],
+            m[2] * grad[0] - m[0] * grad[2],
+            m[0] * grad[1] - m[1] * grad[0],
+        ];
+        let got = s.rhs(&m);
+        for i in 0..3 {
+            assert!((got[i] - want[i]).abs() < 1e-15, "{got:?} vs {want:?}");
+        }
+        assert_eq!(Weighted::tensor().coordinates().parameters, ["a", "g"]);
+    }
+}

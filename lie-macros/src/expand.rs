@@ -522,7 +522,7 @@ fn system_item(
     let (fields, ctor, mass_api) = if kinetic {
         (
             quote! {
-                #(#[doc = "A parameter of the magnetic term."] pub #params: f64,)*
+                #(#[doc = "A parameter of the system."] pub #params: f64,)*
                 __mass: [[f64; #n]; #n],
                 __mass_inv: [[f64; #n]; #n],
             },
@@ -545,7 +545,7 @@ fn system_item(
     } else {
         (
             quote! {
-                #(#[doc = "A parameter of the magnetic term."] pub #params: f64,)*
+                #(#[doc = "A parameter of the system."] pub #params: f64,)*
             },
             quote! {
                 /// The system with the given parameters.

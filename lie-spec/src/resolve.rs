@@ -541,7 +541,7 @@ fn poly_of(
             None => {
                 errs.push(SpecError::new(
                     id.span(),
-                    format!("`{id}` is not a coordinate of this system; a Hamiltonian is a polynomial in {listing}"),
+                    format!("`{id}` is not a coordinate of this system; a Hamiltonian is a polynomial in {listing} (a basis element is a velocity ∂H/∂μ, not a coordinate; any other name is a parameter)"),
                 ));
                 return None;
             }
@@ -728,6 +728,19 @@ fn resolve_system(
             }
         }
     }
+    // Then the names of a polynomial Hamiltonian that are neither coordinates nor basis elements
+    // (a basis name there stays an error: the Hamiltonian is a function on g*), in order of first
+    // appearance: a parameter may stand in the Hamiltonian alone (`1/2*a*m1^2`).
+    if let Some(HamiltonianDecl::Polynomial(e)) = &d.hamiltonian {
+        let mut names = Vec::new();
+        expression_names(e, &mut names);
+        for id in names {
+            let s = id.to_string();
+            if !basis.contains(&s) && !alg.dual.contains(&s) && !params.contains(&s) {
+                params.push(s);
+            }
+        }
+    }
     let mut per_param = vec![TwoForm::zero(n); params.len()];
     let mut constant = TwoForm::zero(n);
     let mut seen: BTreeMap<(usize, usize), usize> = BTreeMap::new();
@@ -849,6 +862,28 @@ fn resolve_system(
         tensor,
         hamiltonian,
     })
+}
+
+/// The variable names of an expression, in order of appearance (with repeats). The depth is
+/// bounded by the parser's nesting limit.
+fn expression_names<'a>(e: &'a Expr, out: &mut Vec<&'a Ident>) {
+    match e {
+        Expr::Num(..) => {}
+        Expr::Var(id) => out.push(id),
+        Expr::Neg(x) | Expr::Pow(x, ..) => expression_names(x, out),
+        Expr::Sum(first, rest) => {
+            expression_names(first, out);
+            for (_, x) in rest {
+                expression_names(x, out);
+            }
+        }
+        Expr::Product(first, rest) => {
+            expression_names(first, out);
+            for (_, x) in rest {
+                expression_names(x, out);
+            }
+        }
+    }
 }
 
 /// Checks a parsed spec and builds its model, or returns every error found.

@@ -7,7 +7,7 @@ lie::spec! {
         [e3, e1] = e2;
     }
     system Bad on So3 {
-        hamiltonian 1/2*m1^2 + 1/2*m4^2;
+        hamiltonian 1/2*m1^2 + 1/2*e2^2;
     }
 }
 
