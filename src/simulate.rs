@@ -273,11 +273,11 @@ pub fn simulate_into(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, 
         ($($k:literal),*) => {
             match n {
                 $($k => run::<$k>(o, sink),)*
-                _ => Err(format!("`lie simulate` handles systems of dimension 1 to 8; `{}` has dimension {n}", o.system.name)),
+                _ => Err(format!("`lie simulate` handles systems of dimension 1 to 12; `{}` has dimension {n}", o.system.name)),
             }
         };
     }
-    dispatch!(1, 2, 3, 4, 5, 6, 7, 8)
+    dispatch!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
 }
 
 /// A relative drift of the energy or a Casimir past which a run is stopped (exit 1): the

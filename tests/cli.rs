@@ -717,3 +717,53 @@ fn numeric_code_is_refused_where_it_cannot_be_right() {
     assert_eq!(code, 0, "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn simulate_takes_systems_up_to_dimension_12() {
+    let dir = std::env::temp_dir().join(format!("lie-dim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // h(11): [P_i, Q_i] = Z, with H = ½ Σ (p_i² + q_i²) + ½ z².
+    let k = 5;
+    let basis: Vec<String> = (1..=k)
+        .map(|i| format!("P{i}"))
+        .chain((1..=k).map(|i| format!("Q{i}")))
+        .chain(["Z".to_string()])
+        .collect();
+    let brackets: String = (1..=k).map(|i| format!("[P{i}, Q{i}] = Z; ")).collect();
+    let h: Vec<String> = basis.iter().map(|b| format!("1/2*mu_{b}^2")).collect();
+    let spec = format!(
+        "algebra H11 {{ basis {}; {brackets}}}\nsystem S on H11 {{ hamiltonian {}; }}\n",
+        basis.join(", "),
+        h.join(" + ")
+    );
+    let file = dir.join("h11.lie");
+    std::fs::write(&file, spec).unwrap();
+    let mu0 = vec!["0.1"; 11].join(",");
+    let (code, out, err) = lie(&[
+        "simulate",
+        file.to_str().unwrap(),
+        "--system",
+        "S",
+        "--mu0",
+        &mu0,
+        "--t-end",
+        "1",
+        "--dt",
+        "0.1",
+        "--method",
+        "midpoint",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let header = out.lines().next().unwrap();
+    assert_eq!(
+        header.split(',').count(),
+        1 + 11 + 1 + casimir_columns(header),
+        "{header}"
+    );
+    assert_eq!(out.lines().count(), 12);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn casimir_columns(header: &str) -> usize {
+    header.split(',').filter(|c| c.starts_with('C')).count()
+}
