@@ -738,7 +738,7 @@ fn simulate_takes_systems_up_to_dimension_12() {
     );
     let file = dir.join("h11.lie");
     std::fs::write(&file, spec).unwrap();
-    let mu0 = vec!["0.1"; 11].join(",");
+    let mu0 = ["0.1"; 11].join(",");
     let (code, out, err) = lie(&[
         "simulate",
         file.to_str().unwrap(),
