@@ -472,6 +472,8 @@ impl Equations {
             }
             Format::Latex => {
                 let _ = writeln!(out, "% {name}");
+                // Display math, ready to paste into a document that loads amsmath.
+                let _ = writeln!(out, "\\[");
                 let _ = writeln!(out, "\\begin{{aligned}}");
                 for i in 0..n {
                     let end = if i + 1 < n { " \\\\" } else { "" };
@@ -483,6 +485,7 @@ impl Equations {
                     );
                 }
                 let _ = writeln!(out, "\\end{{aligned}}");
+                let _ = writeln!(out, "\\]");
             }
             Format::Sympy => {
                 let all = c.symbols();
@@ -633,12 +636,14 @@ pub fn render_casimirs(
         }
         Format::Latex => {
             let _ = writeln!(out, "% {name}: Casimirs of degree at most {degree}");
+            let _ = writeln!(out, "\\[");
             let _ = writeln!(out, "\\begin{{aligned}}");
             for (k, p) in casimirs.iter().enumerate() {
                 let end = if k + 1 < casimirs.len() { " \\\\" } else { "" };
                 let _ = writeln!(out, "  C_{{{}}} &= {}{end}", k + 1, expr(p, Style::Latex));
             }
             let _ = writeln!(out, "\\end{{aligned}}");
+            let _ = writeln!(out, "\\]");
         }
         Format::Sympy => {
             let names = coords.symbols();
@@ -756,5 +761,24 @@ mod tests {
         // The usual shapes keep their subscripts.
         assert_eq!(&tex[7..], ["P_{x}", "\\mu_{\\Omega}", "m_{1}"]);
         assert_eq!(display_name("I12", Style::Latex), "I_{12}");
+    }
+
+    #[test]
+    fn latex_is_display_math_ready_to_paste() {
+        use crate::{families, Equations, Hamiltonian, PoissonTensor, Sign};
+        let dual = names(&["Pi", "Px", "Py"]);
+        let t = PoissonTensor::lie_poisson(&families::se2(), Sign::Minus, dual).unwrap();
+        let eq = Equations::derive(&t, &Hamiltonian::Kinetic);
+        let c = t.casimirs(2).unwrap();
+        for text in [
+            eq.render("Se2", Format::Latex),
+            render_casimirs("Se2", t.coordinates(), 2, &c, Format::Latex),
+        ] {
+            let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with('%')).collect();
+            assert_eq!(lines.first(), Some(&"\\["), "{text}");
+            assert_eq!(lines.last(), Some(&"\\]"), "{text}");
+            assert_eq!(lines[1], "\\begin{aligned}");
+            assert_eq!(lines[lines.len() - 2], "\\end{aligned}");
+        }
     }
 }
