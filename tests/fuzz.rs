@@ -243,16 +243,18 @@ fn peak_memory_kib() -> Option<u64> {
     line.split_whitespace().nth(1)?.parse().ok()
 }
 
+/// A number from the environment, or `default`.
+fn env_u64(name: &str, default: u64) -> u64 {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
 #[test]
 fn fuzz_the_parser_and_the_command_path() {
-    let secs: u64 = std::env::var("LIE_FUZZ_SECONDS")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(10);
-    let seed: u64 = std::env::var("LIE_FUZZ_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0x5eed);
+    let secs = env_u64("LIE_FUZZ_SECONDS", 10);
+    let seed = env_u64("LIE_FUZZ_SEED", 0x5eed);
     let run = fuzz_for(Duration::from_secs(secs), seed);
     let memory = peak_memory_kib().map_or("unknown".to_string(), |k| format!("{} MiB", k / 1024));
     eprintln!(
@@ -444,14 +446,8 @@ mod numeric {
 
     #[test]
     fn fuzz_the_numeric_arguments() {
-        let secs: u64 = std::env::var("LIE_FUZZ_NUMERIC_SECONDS")
-            .ok()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(10);
-        let seed: u64 = std::env::var("LIE_FUZZ_SEED")
-            .ok()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(0x5eed);
+        let secs = env_u64("LIE_FUZZ_NUMERIC_SECONDS", 10);
+        let seed = env_u64("LIE_FUZZ_SEED", 0x5eed);
         std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).unwrap();
         let mut rng = Rng(seed | 1);
         let start = Instant::now();

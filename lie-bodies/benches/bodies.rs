@@ -10,6 +10,7 @@ use std::hint::black_box;
 use criterion::{BenchmarkId, Criterion};
 use lie_bodies::{panel_solution, Shape};
 
+#[path = "../../lie-core/benches/common/mod.rs"]
 mod common;
 use common::{fit_exponent, median_time};
 

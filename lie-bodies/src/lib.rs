@@ -631,26 +631,7 @@ fn graded_nodes(p: &[[f64; 2]], counts: &[usize], grade: &[bool]) -> Vec<[f64; 2
 /// Splits the edges of a polygon into equal panels of length at most perimeter / `n`, keeping
 /// every vertex.
 pub fn refine(p: &[[f64; 2]], n: usize) -> Vec<[f64; 2]> {
-    let m = p.len();
-    let edge = |i: usize| {
-        let b = p[(i + 1) % m];
-        (b[0] - p[i][0]).hypot(b[1] - p[i][1])
-    };
-    let perimeter: f64 = (0..m).map(edge).sum();
-    let h = perimeter / n.max(1) as f64;
-    let mut out = Vec::new();
-    for i in 0..m {
-        let b = p[(i + 1) % m];
-        let k = ((edge(i) / h).ceil() as usize).max(1);
-        for q in 0..k {
-            let t = q as f64 / k as f64;
-            out.push([
-                p[i][0] + t * (b[0] - p[i][0]),
-                p[i][1] + t * (b[1] - p[i][1]),
-            ]);
-        }
-    }
-    out
+    graded_nodes(p, &panel_counts(p, n), &vec![false; p.len()])
 }
 
 /// The result of the boundary-element solution for a polygon.

@@ -739,9 +739,15 @@ impl Algebra {
     /// spent so far is returned as the error. Short coefficients cost 1 per product.
     pub fn check_jacobi_within(&self, limit: u64) -> Result<Vec<JacobiFailure>, u64> {
         let mut work = 0u64;
+        // Counting costs a look at both factors per product: only when there is a budget.
+        let counting = limit != u64::MAX;
         let cost = |a: &Rational, b: &Rational| {
-            let w = 1 + a.words() + b.words();
-            w * w
+            if counting {
+                let w = 1 + a.words() + b.words();
+                w * w
+            } else {
+                0
+            }
         };
         let n = self.dim();
         // Non-zero neighbours of each element.
