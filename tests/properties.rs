@@ -132,7 +132,7 @@ proptest! {
         let mut h = Polynomial::zero();
         for (k, c) in coeffs.iter().enumerate() {
             let (i, j) = (k % n, (k * 7 + 3) % n);
-            h.add_term(Monomial::from_pairs([(i, 1), (j, 1 + (k % 2) as u32)]), &Rational::from(*c));
+            h.add_term(Monomial::from_pairs([(i, 1), (j, 1 + (k % 2) as i32)]), &Rational::from(*c));
         }
         let eq = Equations::derive(&t, &Hamiltonian::Polynomial(h.clone()));
         prop_assert!(eq.energy_rate().is_zero());

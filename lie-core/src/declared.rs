@@ -55,7 +55,7 @@ pub fn two_form_from_constants(dim: usize, values: &[(usize, usize, &str)]) -> c
 }
 
 /// Builds a polynomial from `(&[(variable, exponent)], "p/q")` terms.
-pub fn polynomial_from_constants(terms: &[(&[(usize, u32)], &str)]) -> crate::Polynomial {
+pub fn polynomial_from_constants(terms: &[(&[(usize, i32)], &str)]) -> crate::Polynomial {
     crate::Polynomial::from_terms(terms.iter().map(|(m, c)| {
         (
             crate::Monomial::from_pairs(m.iter().copied()),

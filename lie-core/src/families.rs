@@ -35,6 +35,11 @@ fn build(names: Vec<String>, mats: Vec<Matrix>) -> Algebra {
 
 /// gl(n): all n × n matrices, basis `E_ij`.
 pub fn gl(n: usize) -> Algebra {
+    let (names, mats) = gl_matrices(n);
+    build(names, mats)
+}
+
+fn gl_matrices(n: usize) -> (Vec<String>, Vec<Matrix>) {
     let mut names = Vec::new();
     let mut mats = Vec::new();
     for i in 0..n {
@@ -43,11 +48,16 @@ pub fn gl(n: usize) -> Algebra {
             mats.push(unit(n, &[(i, j, 1)]));
         }
     }
-    build(names, mats)
+    (names, mats)
 }
 
 /// sl(n): traceless n × n matrices, basis `E_ij` (i ≠ j) and `H_i = E_ii - E_{i+1,i+1}`.
 pub fn sl(n: usize) -> Algebra {
+    let (names, mats) = sl_matrices(n);
+    build(names, mats)
+}
+
+fn sl_matrices(n: usize) -> (Vec<String>, Vec<Matrix>) {
     let mut names = Vec::new();
     let mut mats = Vec::new();
     for i in 0..n {
@@ -62,12 +72,17 @@ pub fn sl(n: usize) -> Algebra {
         names.push(format!("H{}", i + 1));
         mats.push(unit(n, &[(i, i, 1), (i + 1, i + 1, -1)]));
     }
-    build(names, mats)
+    (names, mats)
 }
 
 /// sl(2, ℝ) with its standard basis `H, E, F`: `[H, E] = 2E`, `[H, F] = -2F`, `[E, F] = H`.
 pub fn sl2() -> Algebra {
-    build(
+    let (names, mats) = sl2_matrices();
+    build(names, mats)
+}
+
+fn sl2_matrices() -> (Vec<String>, Vec<Matrix>) {
+    (
         vec!["H".into(), "E".into(), "F".into()],
         vec![
             unit(2, &[(0, 0, 1), (1, 1, -1)]),
@@ -79,6 +94,11 @@ pub fn sl2() -> Algebra {
 
 /// so(n): antisymmetric n × n matrices, basis `L_ij = E_ij - E_ji` for i < j.
 pub fn so(n: usize) -> Algebra {
+    let (names, mats) = so_matrices(n);
+    build(names, mats)
+}
+
+fn so_matrices(n: usize) -> (Vec<String>, Vec<Matrix>) {
     let mut names = Vec::new();
     let mut mats = Vec::new();
     for i in 0..n {
@@ -87,13 +107,18 @@ pub fn so(n: usize) -> Algebra {
             mats.push(unit(n, &[(i, j, 1), (j, i, -1)]));
         }
     }
-    build(names, mats)
+    (names, mats)
 }
 
 /// so(3) in the basis of infinitesimal rotations about the axes, `[e1, e2] = e3` and cyclic
 /// (the hat map of the free rigid body).
 pub fn so3() -> Algebra {
-    build(
+    let (names, mats) = so3_matrices();
+    build(names, mats)
+}
+
+fn so3_matrices() -> (Vec<String>, Vec<Matrix>) {
+    (
         vec!["e1".into(), "e2".into(), "e3".into()],
         vec![
             unit(3, &[(2, 1, 1), (1, 2, -1)]),
@@ -106,6 +131,11 @@ pub fn so3() -> Algebra {
 /// sp(2n, ℝ): matrices X with Xᵀ J + J X = 0 for J = [[0, I], [-I, 0]], that is
 /// X = [[A, B], [C, -Aᵀ]] with B, C symmetric. Basis `A_ij`, `B_ij` (i ≤ j), `C_ij` (i ≤ j).
 pub fn sp(n: usize) -> Algebra {
+    let (names, mats) = sp_matrices(n);
+    build(names, mats)
+}
+
+fn sp_matrices(n: usize) -> (Vec<String>, Vec<Matrix>) {
     let m = 2 * n;
     let mut names = Vec::new();
     let mut mats = Vec::new();
@@ -135,12 +165,17 @@ pub fn sp(n: usize) -> Algebra {
             });
         }
     }
-    build(names, mats)
+    (names, mats)
 }
 
 /// se(n): the Euclidean algebra, (n+1) × (n+1) matrices [[ω, v], [0, 0]] with ω in so(n).
 /// Basis `L_ij` (rotations, i < j) then `T_i` (translations).
 pub fn se(n: usize) -> Algebra {
+    let (names, mats) = se_matrices(n);
+    build(names, mats)
+}
+
+fn se_matrices(n: usize) -> (Vec<String>, Vec<Matrix>) {
     let m = n + 1;
     let mut names = Vec::new();
     let mut mats = Vec::new();
@@ -154,13 +189,18 @@ pub fn se(n: usize) -> Algebra {
         names.push(format!("T{}", i + 1));
         mats.push(unit(m, &[(i, n, 1)]));
     }
-    build(names, mats)
+    (names, mats)
 }
 
 /// se(2) in the paper's basis `Omega, Vx, Vy` and matrix representation:
 /// `[Omega, Vx] = Vy`, `[Omega, Vy] = -Vx`, `[Vx, Vy] = 0`.
 pub fn se2() -> Algebra {
-    build(
+    let (names, mats) = se2_matrices();
+    build(names, mats)
+}
+
+fn se2_matrices() -> (Vec<String>, Vec<Matrix>) {
+    (
         vec!["Omega".into(), "Vx".into(), "Vy".into()],
         vec![
             unit(3, &[(0, 1, -1), (1, 0, 1)]),
@@ -172,7 +212,12 @@ pub fn se2() -> Algebra {
 
 /// se(3) in the basis of rotations `e1, e2, e3` (as in [`so3`]) and translations `t1, t2, t3`.
 pub fn se3() -> Algebra {
-    build(
+    let (names, mats) = se3_matrices();
+    build(names, mats)
+}
+
+fn se3_matrices() -> (Vec<String>, Vec<Matrix>) {
+    (
         ["e1", "e2", "e3", "t1", "t2", "t3"]
             .iter()
             .map(|s| s.to_string())
@@ -191,6 +236,11 @@ pub fn se3() -> Algebra {
 /// The Heisenberg algebra h(2k+1): basis `P_i, Q_i, Z` with `[P_i, Q_j] = δ_ij Z`, as strictly
 /// upper-triangular (k+2) × (k+2) matrices.
 pub fn heisenberg(k: usize) -> Algebra {
+    let (names, mats) = heisenberg_matrices(k);
+    build(names, mats)
+}
+
+fn heisenberg_matrices(k: usize) -> (Vec<String>, Vec<Matrix>) {
     let m = k + 2;
     let mut names = Vec::new();
     let mut mats = Vec::new();
@@ -204,12 +254,17 @@ pub fn heisenberg(k: usize) -> Algebra {
     }
     names.push("Z".into());
     mats.push(unit(m, &[(0, m - 1, 1)]));
-    build(names, mats)
+    (names, mats)
 }
 
 /// The three-dimensional Heisenberg algebra h3 with basis `X, Y, Z` and `[X, Y] = Z`.
 pub fn h3() -> Algebra {
-    build(
+    let (names, mats) = h3_matrices();
+    build(names, mats)
+}
+
+fn h3_matrices() -> (Vec<String>, Vec<Matrix>) {
+    (
         vec!["X".into(), "Y".into(), "Z".into()],
         vec![
             unit(3, &[(0, 1, 1)]),
@@ -221,6 +276,11 @@ pub fn h3() -> Algebra {
 
 /// The upper-triangular n × n matrices b(n), basis `E_ij` for i ≤ j (solvable, not nilpotent).
 pub fn upper_triangular(n: usize) -> Algebra {
+    let (names, mats) = upper_triangular_matrices(n);
+    build(names, mats)
+}
+
+fn upper_triangular_matrices(n: usize) -> (Vec<String>, Vec<Matrix>) {
     let mut names = Vec::new();
     let mut mats = Vec::new();
     for i in 0..n {
@@ -229,11 +289,16 @@ pub fn upper_triangular(n: usize) -> Algebra {
             mats.push(unit(n, &[(i, j, 1)]));
         }
     }
-    build(names, mats)
+    (names, mats)
 }
 
 /// The strictly upper-triangular n × n matrices n(n), basis `E_ij` for i < j (nilpotent).
 pub fn strictly_upper_triangular(n: usize) -> Algebra {
+    let (names, mats) = strictly_upper_triangular_matrices(n);
+    build(names, mats)
+}
+
+fn strictly_upper_triangular_matrices(n: usize) -> (Vec<String>, Vec<Matrix>) {
     let mut names = Vec::new();
     let mut mats = Vec::new();
     for i in 0..n {
@@ -242,7 +307,7 @@ pub fn strictly_upper_triangular(n: usize) -> Algebra {
             mats.push(unit(n, &[(i, j, 1)]));
         }
     }
-    build(names, mats)
+    (names, mats)
 }
 
 /// The oscillator algebra: se(2) (basis `Omega, Vx, Vy`) centrally extended by `Vx* ∧ Vy*`, with
@@ -252,6 +317,193 @@ pub fn oscillator() -> Algebra {
     match se2.central_extension(&["A"], &[crate::TwoForm::wedge(3, 1, 2)]) {
         Ok(e) => e.algebra,
         Err(e) => unreachable!("Vx*∧Vy* is a cocycle on se(2): {e:?}"),
+    }
+}
+
+/// The largest matrix size the spec language's families take (`gl(12)`, dimension 144): building a
+/// family computes every commutator of its basis matrices exactly, which grows as the seventh
+/// power of the size for gl(n).
+pub const MAX_FAMILY_SIZE: usize = 12;
+
+/// A standard family by the name the spec language gives it, with its argument.
+///
+/// The argument is the size of the defining matrices (`gl(3)`: 3 × 3 matrices; `sp(4)`: sp(4, ℝ),
+/// 4 × 4 matrices), except for `heisenberg(d)` and `abelian(d)`, where it is the dimension.
+/// Where the crate has a named low-dimensional form its basis is used, being the one mechanics
+/// writes: `so(3)` is [`so3`] (`e1, e2, e3`, the hat map), `se(2)` is [`se2`] (`Omega, Vx, Vy`),
+/// `se(3)` is [`se3`], `sl(2)` is [`sl2`] (`H, E, F`), `heisenberg(3)` is [`h3`] (`X, Y, Z`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Family {
+    /// gl(n), [`gl`].
+    Gl(usize),
+    /// sl(n), [`sl`] (or [`sl2`]).
+    Sl(usize),
+    /// so(n), [`so`] (or [`so3`]).
+    So(usize),
+    /// sp(2n, ℝ) of `2n × 2n` matrices; the field holds `2n`. [`sp`].
+    Sp(usize),
+    /// se(n), [`se`] (or [`se2`], [`se3`]).
+    Se(usize),
+    /// The Heisenberg algebra of odd dimension `2k + 1`; the field holds the dimension.
+    /// [`heisenberg`] (or [`h3`]).
+    Heisenberg(usize),
+    /// Upper-triangular n × n matrices, [`upper_triangular`].
+    Upper(usize),
+    /// Strictly upper-triangular n × n matrices, [`strictly_upper_triangular`].
+    StrictlyUpper(usize),
+    /// The oscillator algebra, [`oscillator`] (no argument).
+    Oscillator,
+    /// The abelian algebra ℝⁿ with basis `a1, …, an`; its matrices are the diagonal units.
+    Abelian(usize),
+}
+
+/// Why a family could not be named.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum FamilyError {
+    /// No family has this name.
+    Unknown {
+        /// The name given.
+        name: String,
+    },
+    /// The argument is missing, superfluous, or not one the family takes.
+    Argument {
+        /// The family.
+        family: String,
+        /// What the family takes, in words.
+        expected: String,
+    },
+}
+
+impl std::fmt::Display for FamilyError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FamilyError::Unknown { name } => write!(
+                f,
+                "`{name}` is not a family; the families are {}",
+                Family::NAMES.join(", ")
+            ),
+            FamilyError::Argument { family, expected } => {
+                write!(f, "`{family}` takes {expected}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for FamilyError {}
+
+impl Family {
+    /// The names the spec language knows, each with its argument.
+    pub const NAMES: [&'static str; 10] = [
+        "gl(n)",
+        "sl(n)",
+        "so(n)",
+        "sp(2n)",
+        "se(n)",
+        "heisenberg(2k+1)",
+        "upper(n)",
+        "strictly_upper(n)",
+        "oscillator",
+        "abelian(n)",
+    ];
+
+    /// The family `name(arg)`; `arg` is `None` when no argument is written.
+    pub fn named(name: &str, arg: Option<usize>) -> Result<Family, FamilyError> {
+        let bad = |expected: String| FamilyError::Argument {
+            family: name.to_string(),
+            expected,
+        };
+        let size = |lo: usize| -> Result<usize, FamilyError> {
+            match arg {
+                Some(n) if (lo..=MAX_FAMILY_SIZE).contains(&n) => Ok(n),
+                _ => Err(bad(format!(
+                    "a matrix size from {lo} to {MAX_FAMILY_SIZE}, as in `{name}(3)`"
+                ))),
+            }
+        };
+        Ok(match name {
+            "gl" => Family::Gl(size(1)?),
+            "sl" => Family::Sl(size(2)?),
+            "so" => Family::So(size(2)?),
+            "se" => Family::Se(size(1)?),
+            "upper" => Family::Upper(size(1)?),
+            "strictly_upper" => Family::StrictlyUpper(size(2)?),
+            "sp" => match arg {
+                Some(n) if n >= 2 && n % 2 == 0 && n <= MAX_FAMILY_SIZE => Family::Sp(n),
+                _ => return Err(bad(format!(
+                    "an even matrix size from 2 to {MAX_FAMILY_SIZE}, as in `sp(4)` for sp(4, ℝ)"
+                ))),
+            },
+            "heisenberg" => match arg {
+                Some(d) if d >= 3 && d % 2 == 1 && d <= 2 * MAX_FAMILY_SIZE + 1 => {
+                    Family::Heisenberg(d)
+                }
+                _ => {
+                    return Err(bad(format!(
+                        "an odd dimension from 3 to {}, as in `heisenberg(3)`",
+                        2 * MAX_FAMILY_SIZE + 1
+                    )))
+                }
+            },
+            "abelian" => match arg {
+                Some(d) if (1..=MAX_FAMILY_SIZE * MAX_FAMILY_SIZE).contains(&d) => {
+                    Family::Abelian(d)
+                }
+                _ => {
+                    return Err(bad(format!(
+                        "a dimension from 1 to {}, as in `abelian(3)`",
+                        MAX_FAMILY_SIZE * MAX_FAMILY_SIZE
+                    )))
+                }
+            },
+            "oscillator" => match arg {
+                None => Family::Oscillator,
+                Some(_) => return Err(bad("no argument: write `oscillator`".to_string())),
+            },
+            _ => {
+                return Err(FamilyError::Unknown {
+                    name: name.to_string(),
+                })
+            }
+        })
+    }
+
+    /// The basis names and the defining matrices (`None` for the oscillator algebra, which is
+    /// built as a central extension).
+    fn parts(&self) -> Option<(Vec<String>, Vec<Matrix>)> {
+        Some(match *self {
+            Family::Gl(n) => gl_matrices(n),
+            Family::Sl(2) => sl2_matrices(),
+            Family::Sl(n) => sl_matrices(n),
+            Family::So(3) => so3_matrices(),
+            Family::So(n) => so_matrices(n),
+            Family::Sp(m) => sp_matrices(m / 2),
+            Family::Se(2) => se2_matrices(),
+            Family::Se(3) => se3_matrices(),
+            Family::Se(n) => se_matrices(n),
+            Family::Heisenberg(3) => h3_matrices(),
+            Family::Heisenberg(d) => heisenberg_matrices(d / 2),
+            Family::Upper(n) => upper_triangular_matrices(n),
+            Family::StrictlyUpper(n) => strictly_upper_triangular_matrices(n),
+            Family::Abelian(d) => (
+                (1..=d).map(|i| format!("a{i}")).collect(),
+                (0..d).map(|i| unit(d, &[(i, i, 1)])).collect(),
+            ),
+            Family::Oscillator => return None,
+        })
+    }
+
+    /// The algebra.
+    pub fn algebra(&self) -> Algebra {
+        match self.parts() {
+            Some((names, mats)) => build(names, mats),
+            None => oscillator(),
+        }
+    }
+
+    /// The defining (standard) representation: one matrix per basis element, in basis order;
+    /// `None` for the oscillator algebra.
+    pub fn matrices(&self) -> Option<Vec<Matrix>> {
+        self.parts().map(|(_, m)| m)
     }
 }
 
@@ -270,5 +522,49 @@ mod tests {
         assert_eq!(upper_triangular(3).dim(), 6);
         assert_eq!(strictly_upper_triangular(4).dim(), 6);
         assert_eq!(gl(10).names()[1], "E1_2");
+    }
+
+    #[test]
+    fn named_families_are_the_constructors() {
+        let f = |n: &str, a: Option<usize>| Family::named(n, a).unwrap().algebra();
+        assert_eq!(f("so", Some(3)), so3());
+        assert_eq!(f("so", Some(4)), so(4));
+        assert_eq!(f("se", Some(2)), se2());
+        assert_eq!(f("se", Some(4)), se(4));
+        assert_eq!(f("sp", Some(4)), sp(2));
+        assert_eq!(f("heisenberg", Some(5)), heisenberg(2));
+        assert_eq!(f("heisenberg", Some(3)), h3());
+        assert_eq!(f("oscillator", None), oscillator());
+        assert!(f("abelian", Some(3)).is_abelian());
+        // The matrices are a representation: the algebra they span is the family itself.
+        for (n, a) in [
+            ("so", 3),
+            ("se", 3),
+            ("sl", 2),
+            ("gl", 2),
+            ("heisenberg", 5),
+        ] {
+            let fam = Family::named(n, Some(a)).unwrap();
+            let alg = fam.algebra();
+            let m = fam.matrices().unwrap();
+            let again = Algebra::from_matrices(alg.names().to_vec(), &m).unwrap();
+            assert_eq!(again, alg, "{n}({a})");
+        }
+        for (n, a) in [
+            ("sp", Some(3)),
+            ("heisenberg", Some(4)),
+            ("so", None),
+            ("gl", Some(13)),
+        ] {
+            assert!(
+                matches!(Family::named(n, a), Err(FamilyError::Argument { .. })),
+                "{n}"
+            );
+        }
+        let e = Family::named("su", Some(2)).unwrap_err().to_string();
+        assert!(
+            e.contains("`su` is not a family") && e.contains("gl(n)"),
+            "{e}"
+        );
     }
 }

@@ -17,14 +17,14 @@ pub(crate) fn big_quotient(r: &num_rational::BigRational) -> f64 {
 
 /// `Σ c · Π x_v^e` at `point`; `None` when a variable index is past the end of `point`.
 pub(crate) fn eval_sum<'a>(
-    terms: impl Iterator<Item = (f64, &'a [(usize, u32)])>,
+    terms: impl Iterator<Item = (f64, &'a [(usize, i32)])>,
     point: &[f64],
 ) -> Option<f64> {
     let mut s = 0.0;
     for (c, m) in terms {
         let mut t = c;
         for (v, e) in m {
-            t *= point.get(*v)?.powi(i32::try_from(*e).ok()?);
+            t *= point.get(*v)?.powi(*e);
         }
         s += t;
     }

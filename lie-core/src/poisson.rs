@@ -426,7 +426,9 @@ pub(crate) fn monomials_up_to(n: usize, d: u32) -> Vec<Monomial> {
         out: &mut Vec<Monomial>,
     ) {
         if !cur.is_empty() {
-            out.push(Monomial::from_pairs(cur.iter().copied()));
+            out.push(Monomial::from_pairs(
+                cur.iter().map(|(v, e)| (*v, *e as i32)),
+            ));
         }
         if left == 0 {
             return;

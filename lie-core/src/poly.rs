@@ -12,12 +12,18 @@ use std::ops::{Add, Mul, Neg, Sub};
 
 use crate::Rational;
 
-/// A monomial: `(variable, exponent)` pairs sorted by variable, every exponent positive.
+/// A monomial: `(variable, exponent)` pairs sorted by variable, every exponent non-zero.
 ///
-/// Monomials are ordered by total degree (higher first), then lexicographically with lower
-/// variable indices first and higher powers first, which is the order terms are printed in.
+/// An exponent may be negative: a parameter in a denominator (`M1^2/I1` is `M1² · I1⁻¹`), so
+/// the coefficients of a [`Polynomial`] in the coordinates are Laurent polynomials in the
+/// parameters. The layers above allow negative exponents only on parameters (variables that are
+/// never differentiated or solved for); [`Monomial::is_polynomial`] tells the two apart.
+///
+/// Monomials are ordered by degree (the sum of the positive exponents, higher first), then
+/// lexicographically with lower variable indices first and higher powers first, which is the
+/// order terms are printed in.
 #[derive(Clone, PartialEq, Eq, Hash, Default, Debug)]
-pub struct Monomial(Vec<(usize, u32)>);
+pub struct Monomial(Vec<(usize, i32)>);
 
 impl Monomial {
     /// The constant monomial 1.
@@ -30,23 +36,24 @@ impl Monomial {
         Monomial(vec![(var, 1)])
     }
 
-    /// A monomial from `(variable, exponent)` pairs in any order (zero exponents dropped).
+    /// A monomial from `(variable, exponent)` pairs in any order (exponents of one variable are
+    /// added; zero exponents dropped).
     ///
     /// # Panics
     ///
-    /// If the exponents of one variable add up past `u32::MAX`.
-    pub fn from_pairs(pairs: impl IntoIterator<Item = (usize, u32)>) -> Monomial {
-        let mut m: BTreeMap<usize, u32> = BTreeMap::new();
+    /// If the exponents of one variable add up beyond the range of `i32`.
+    pub fn from_pairs(pairs: impl IntoIterator<Item = (usize, i32)>) -> Monomial {
+        let mut m: BTreeMap<usize, i32> = BTreeMap::new();
         for (v, e) in pairs {
             let x = m.entry(v).or_insert(0);
             *x = x
                 .checked_add(e)
-                .expect("a monomial exponent above u32::MAX");
+                .expect("a monomial exponent beyond the range of i32");
         }
-        Monomial(m.into_iter().filter(|(_, e)| *e > 0).collect())
+        Monomial(m.into_iter().filter(|(_, e)| *e != 0).collect())
     }
 
-    /// The total degree.
+    /// The degree: the sum of the positive exponents (a factor in a denominator counts 0).
     ///
     /// # Panics
     ///
@@ -54,29 +61,65 @@ impl Monomial {
     pub fn degree(&self) -> u32 {
         self.0
             .iter()
-            .try_fold(0u32, |d, (_, e)| d.checked_add(*e))
+            .filter(|(_, e)| *e > 0)
+            .try_fold(0u32, |d, (_, e)| d.checked_add(e.unsigned_abs()))
             .expect("a monomial degree above u32::MAX")
     }
 
     /// The `(variable, exponent)` pairs.
-    pub fn factors(&self) -> &[(usize, u32)] {
+    pub fn factors(&self) -> &[(usize, i32)] {
         &self.0
     }
 
-    /// The exponent of `var`.
-    pub fn exponent(&self, var: usize) -> u32 {
+    /// The exponent of `var` (0 when it does not occur).
+    pub fn exponent(&self, var: usize) -> i32 {
         self.0
             .iter()
             .find(|(v, _)| *v == var)
             .map_or(0, |(_, e)| *e)
     }
 
+    /// True when no exponent is negative.
+    pub fn is_polynomial(&self) -> bool {
+        self.0.iter().all(|(_, e)| *e > 0)
+    }
+
+    /// The factors with a positive exponent (the numerator).
+    pub fn numerator(&self) -> impl Iterator<Item = (usize, u32)> + '_ {
+        self.0
+            .iter()
+            .filter(|(_, e)| *e > 0)
+            .map(|(v, e)| (*v, e.unsigned_abs()))
+    }
+
+    /// The factors with a negative exponent, as positive powers (the denominator).
+    pub fn denominator(&self) -> impl Iterator<Item = (usize, u32)> + '_ {
+        self.0
+            .iter()
+            .filter(|(_, e)| *e < 0)
+            .map(|(v, e)| (*v, e.unsigned_abs()))
+    }
+
+    /// The inverse monomial (every exponent negated).
+    ///
+    /// # Panics
+    ///
+    /// If an exponent is `i32::MIN`.
+    pub fn inverse(&self) -> Monomial {
+        Monomial(
+            self.0
+                .iter()
+                .map(|(v, e)| (*v, e.checked_neg().expect("an exponent of i32::MIN")))
+                .collect(),
+        )
+    }
+
     /// The product of two monomials.
     ///
     /// # Panics
     ///
-    /// If an exponent would pass `u32::MAX` (never silently wrapped). Specs cannot reach this:
-    /// their Hamiltonians have degree at most 256.
+    /// If an exponent would leave the range of `i32` (never silently wrapped). Specs cannot
+    /// reach this: their Hamiltonians have degree at most 256.
     pub fn mul(&self, other: &Monomial) -> Monomial {
         let (a, b) = (&self.0, &other.0);
         let mut out = Vec::with_capacity(a.len() + b.len());
@@ -90,7 +133,10 @@ impl Monomial {
                 j += 1;
             } else {
                 let e = a[i].1.checked_add(b[j].1);
-                out.push((a[i].0, e.expect("a monomial exponent above u32::MAX")));
+                let e = e.expect("a monomial exponent beyond the range of i32");
+                if e != 0 {
+                    out.push((a[i].0, e));
+                }
                 i += 1;
                 j += 1;
             }
@@ -98,16 +144,16 @@ impl Monomial {
         Monomial(out)
     }
 
-    /// The monomial with the exponent of `var` lowered by one, and that exponent; `None` when
-    /// `var` does not occur.
-    pub fn lower(&self, var: usize) -> Option<(Monomial, u32)> {
+    /// The monomial with the exponent of `var` lowered by one, and that exponent (the factor
+    /// of the derivative); `None` when `var` does not occur.
+    pub fn lower(&self, var: usize) -> Option<(Monomial, i32)> {
         let pos = self.0.iter().position(|(v, _)| *v == var)?;
         let e = self.0[pos].1;
         let mut m = self.0.clone();
         if e == 1 {
             m.remove(pos);
         } else {
-            m[pos].1 -= 1;
+            m[pos].1 = e.checked_sub(1)?;
         }
         Some((Monomial(m), e))
     }
@@ -339,11 +385,17 @@ impl Polynomial {
     }
 
     /// `self` with `x_var` replaced by `value`.
+    ///
+    /// # Panics
+    ///
+    /// If `x_var` occurs with a negative exponent (a polynomial cannot be substituted into a
+    /// denominator).
     pub fn substitute(&self, var: usize, value: &Polynomial) -> Polynomial {
         let mut out = Polynomial::zero();
         let mut powers: Vec<Polynomial> = vec![Polynomial::constant(Rational::ONE)];
         for (m, c) in &self.terms {
-            let e = m.exponent(var) as usize;
+            let e = usize::try_from(m.exponent(var))
+                .expect("a variable in a denominator cannot be substituted");
             while powers.len() <= e {
                 let next = powers.last().expect("non-empty") * value;
                 powers.push(next);
@@ -366,13 +418,15 @@ impl Polynomial {
     }
 
     /// The exact value at a rational point (`point[i]` is the value of `x_i`); `None` when the
-    /// point is too short.
+    /// point is too short, or a variable in a denominator is 0 there.
     pub fn eval(&self, point: &[Rational]) -> Option<Rational> {
         let mut s = Rational::ZERO;
         for (m, c) in &self.terms {
             let mut t = c.clone();
             for (v, e) in &m.0 {
-                t *= &point.get(*v)?.pow(*e);
+                let x = point.get(*v)?;
+                let x = if *e < 0 { x.recip()? } else { x.clone() };
+                t *= &x.pow(e.unsigned_abs());
             }
             s += &t;
         }
@@ -387,15 +441,37 @@ impl Polynomial {
         )
     }
 
+    /// True when no exponent is negative (no parameter in a denominator).
+    pub fn is_polynomial(&self) -> bool {
+        self.terms.keys().all(Monomial::is_polynomial)
+    }
+
+    /// The variables that occur in a denominator, in increasing order.
+    pub fn denominator_variables(&self) -> Vec<usize> {
+        let mut v: Vec<usize> = self
+            .terms
+            .keys()
+            .flat_map(|m| m.denominator().map(|(v, _)| v))
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    }
+
+    /// `self · m` for a monomial `m` (exponents added; dividing by `m` is multiplying by
+    /// `m.inverse()`).
+    pub fn mul_monomial(&self, m: &Monomial) -> Polynomial {
+        Polynomial::from_terms(self.terms.iter().map(|(t, c)| (t.mul(m), c.clone())))
+    }
+
     /// True when floating-point code can evaluate the polynomial and its first derivatives: every
     /// coefficient, times one more than its largest exponent, is a finite `f64`. Generated code
     /// (the macro's, `--format rust`, compiled fields) refuses a polynomial that does not fit.
     pub fn fits_f64(&self) -> bool {
-        crate::float::terms_fit_f64(
-            self.terms
-                .iter()
-                .map(|(m, c)| (c.to_f64(), m.0.iter().map(|(_, e)| *e).max().unwrap_or(0))),
-        )
+        crate::float::terms_fit_f64(self.terms.iter().map(|(m, c)| {
+            let e = m.0.iter().map(|(_, e)| e.unsigned_abs()).max();
+            (c.to_f64(), e.unwrap_or(0))
+        }))
     }
 
     /// A printable form with variable names from `names`: terms in canonical order, `*` between
@@ -426,17 +502,23 @@ impl fmt::Display for PolyDisplay<'_> {
                 (_, false) => write!(f, " + ")?,
             }
             let mut first = true;
-            if !a.is_one() || m.0.is_empty() {
+            if !a.is_one() || m.numerator().next().is_none() {
                 write!(f, "{a}")?;
                 first = false;
             }
-            for (v, e) in &m.0 {
+            for (v, e) in m.numerator() {
                 if !first {
                     write!(f, "*")?;
                 }
                 first = false;
-                write!(f, "{}", self.names.name(*v))?;
-                if *e > 1 {
+                write!(f, "{}", self.names.name(v))?;
+                if e > 1 {
+                    write!(f, "^{e}")?;
+                }
+            }
+            for (v, e) in m.denominator() {
+                write!(f, "/{}", self.names.name(v))?;
+                if e > 1 {
                     write!(f, "^{e}")?;
                 }
             }
@@ -568,15 +650,51 @@ mod tests {
     }
 
     #[test]
-    #[should_panic(expected = "a monomial exponent above u32::MAX")]
+    #[should_panic(expected = "a monomial exponent beyond the range of i32")]
     fn exponents_never_wrap() {
-        let big = Monomial::from_pairs([(0, u32::MAX)]);
+        let big = Monomial::from_pairs([(0, i32::MAX)]);
         let _ = big.mul(&Monomial::var(0));
     }
 
     #[test]
     #[should_panic(expected = "a monomial degree above u32::MAX")]
     fn degrees_never_wrap() {
-        let _ = Monomial::from_pairs([(0, u32::MAX), (1, 1)]).degree();
+        let _ = Monomial::from_pairs([(0, i32::MAX), (1, i32::MAX), (2, i32::MAX)]).degree();
+    }
+
+    #[test]
+    fn laurent_monomials_in_a_denominator() {
+        // H = 1/2*x^2/a with a parameter a: ∂H/∂x = x/a, and x·a⁻¹·a = x.
+        let x = Polynomial::var(0);
+        let inv_a = Monomial::from_pairs([(1, -1)]);
+        let names = Symbols::new(["x", "a"]);
+        let h = (&x * &x)
+            .scale(&Rational::new(1, 2).unwrap())
+            .mul_monomial(&inv_a);
+        assert_eq!(h.display(&names).to_string(), "1/2*x^2/a");
+        assert!(!h.is_polynomial());
+        assert_eq!(h.denominator_variables(), vec![1]);
+        assert_eq!(h.degree(), Some(2));
+        assert_eq!(h.derivative(0).display(&names).to_string(), "x/a");
+        assert_eq!(h.derivative(1).display(&names).to_string(), "-1/2*x^2/a^2");
+        assert_eq!(
+            h.mul_monomial(&inv_a.inverse()),
+            (&x * &x).scale(&Rational::new(1, 2).unwrap())
+        );
+        let third = Rational::new(1, 3).unwrap();
+        assert_eq!(
+            h.eval(&[Rational::from(2), third]).unwrap(),
+            Rational::from(6)
+        );
+        // At a = 0 the value is undefined, not a wrong number.
+        assert_eq!(h.eval(&[Rational::from(2), Rational::ZERO]), None);
+        assert!((h.eval_f64(&[2.0, 0.25]).unwrap() - 8.0).abs() < 1e-12);
+        assert_eq!(
+            Polynomial::term(Rational::ONE, inv_a.clone())
+                .display(&names)
+                .to_string(),
+            "1/a"
+        );
+        assert_eq!(Monomial::var(1).mul(&inv_a), Monomial::one());
     }
 }

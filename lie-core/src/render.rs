@@ -11,7 +11,7 @@ use std::fmt::Write as _;
 
 use crate::equations::Equations;
 use crate::poisson::Coordinates;
-use crate::{Polynomial, Rational};
+use crate::{Monomial, Polynomial, Rational};
 
 /// An output style for expressions.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -285,36 +285,71 @@ pub fn render_polynomial(p: &Polynomial, style: Style, vars: &[String]) -> Strin
             (_, true) => minus,
             (_, false) => plus,
         });
-        let a = c.abs();
-        let mut factors: Vec<String> = Vec::new();
-        let constant = m.factors().is_empty();
-        if !a.is_one() || constant {
-            factors.push(match style {
-                Style::Latex if !a.is_integer() => {
-                    format!("\\frac{{{}}}{{{}}}", a.numer_string(), a.denom_string())
-                }
-                Style::Rust => rust_number(&a),
-                _ => a.to_string(),
-            });
+        out.push_str(&render_term(&c.abs(), m, style, vars));
+    }
+    out
+}
+
+/// One term `a · m` (`a > 0`) in a style: the numerator's factors, then the denominator's (the
+/// parameters with negative exponents) after a `/`, or as a `\frac` in LaTeX.
+fn render_term(a: &Rational, m: &Monomial, style: Style, vars: &[String]) -> String {
+    let power = |v: usize, e: u32| {
+        let name = vars.get(v).cloned().unwrap_or_else(|| format!("x{v}"));
+        match (style, e) {
+            (_, 1) => name,
+            (Style::Text, e) => format!("{name}{}", superscript(e)),
+            (Style::Latex, e) => format!("{name}^{{{e}}}"),
+            (Style::Sympy, e) => format!("{name}**{e}"),
+            (Style::Rust, 2) => format!("{name} * {name}"),
+            (Style::Rust, e) => format!("{name}.powi({e})"),
         }
-        for (v, e) in m.factors() {
-            let name = vars.get(*v).cloned().unwrap_or_else(|| format!("x{v}"));
-            factors.push(match (style, *e) {
-                (_, 1) => name,
-                (Style::Text, e) => format!("{name}{}", superscript(e)),
-                (Style::Latex, e) => format!("{name}^{{{e}}}"),
-                (Style::Sympy, e) => format!("{name}**{e}"),
-                (Style::Rust, 2) => format!("{name} * {name}"),
-                (Style::Rust, e) => format!("{name}.powi({e})"),
-            });
+    };
+    let sep = match style {
+        Style::Text => "·",
+        Style::Latex => " ",
+        Style::Sympy => "*",
+        Style::Rust => " * ",
+    };
+    let num: Vec<String> = m.numerator().map(|(v, e)| power(v, e)).collect();
+    let den: Vec<String> = m.denominator().map(|(v, e)| power(v, e)).collect();
+    if style == Style::Latex && !den.is_empty() {
+        let mut top = Vec::new();
+        if a.numer_string() != "1" || num.is_empty() {
+            top.push(a.numer_string());
         }
-        let sep = match style {
-            Style::Text => "·",
-            Style::Latex => " ",
-            Style::Sympy => "*",
-            Style::Rust => " * ",
-        };
-        out.push_str(&factors.join(sep));
+        top.extend(num);
+        let mut bottom = Vec::new();
+        if !a.is_integer() {
+            bottom.push(a.denom_string());
+        }
+        bottom.extend(den);
+        return format!("\\frac{{{}}}{{{}}}", top.join(sep), bottom.join(sep));
+    }
+    let mut factors: Vec<String> = Vec::new();
+    if !a.is_one() || num.is_empty() {
+        factors.push(match style {
+            Style::Latex if !a.is_integer() => {
+                format!("\\frac{{{}}}{{{}}}", a.numer_string(), a.denom_string())
+            }
+            Style::Rust => rust_number(a),
+            _ => a.to_string(),
+        });
+    }
+    factors.extend(num);
+    let mut out = factors.join(sep);
+    let slash = if style == Style::Rust { " / " } else { "/" };
+    match den.len() {
+        0 => {}
+        1 if !den[0].contains(sep) => {
+            out.push_str(slash);
+            out.push_str(&den[0]);
+        }
+        _ => {
+            out.push_str(slash);
+            out.push('(');
+            out.push_str(&den.join(sep));
+            out.push(')');
+        }
     }
     out
 }
@@ -591,22 +626,24 @@ fn sympy_exact(p: &Polynomial, c: &Coordinates) -> String {
             (_, false) => " + ",
         });
         let a = coef.abs();
-        let mut factors = Vec::new();
-        if !a.is_one() || m.factors().is_empty() {
-            factors.push(if a.is_integer() {
+        let term = render_term(&Rational::ONE, m, Style::Sympy, &vars);
+        if a.is_one() {
+            out.push_str(&term);
+        } else {
+            out.push_str(&if a.is_integer() {
                 a.to_string()
             } else {
                 format!("Rational({}, {})", a.numer_string(), a.denom_string())
             });
+            // `render_term` of 1·m is "1", "1/I1", or the factors: joined by `*` either way.
+            match term.strip_prefix('1') {
+                Some(rest) if rest.is_empty() || rest.starts_with('/') => out.push_str(rest),
+                _ => {
+                    out.push('*');
+                    out.push_str(&term);
+                }
+            }
         }
-        for (v, e) in m.factors() {
-            factors.push(if *e == 1 {
-                vars[*v].clone()
-            } else {
-                format!("{}**{e}", vars[*v])
-            });
-        }
-        out.push_str(&factors.join("*"));
     }
     out
 }

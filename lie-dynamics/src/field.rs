@@ -13,12 +13,7 @@ impl Terms {
     fn of(p: &Polynomial) -> Terms {
         Terms(
             p.terms()
-                .map(|(m, c)| {
-                    (
-                        c.to_f64(),
-                        m.factors().iter().map(|(v, e)| (*v, *e as i32)).collect(),
-                    )
-                })
+                .map(|(m, c)| (c.to_f64(), m.factors().to_vec()))
                 .collect(),
         )
     }
@@ -60,6 +55,11 @@ pub enum FieldError {
     Mass(crate::numeric::MassMatrixError),
     /// A coefficient of the equations or the Hamiltonian is beyond the range of `f64`.
     BeyondF64,
+    /// A parameter that stands in a denominator of the Hamiltonian was given the value 0.
+    ZeroDenominator {
+        /// The parameter's name.
+        parameter: String,
+    },
 }
 
 impl fmt::Display for FieldError {
@@ -80,6 +80,10 @@ impl fmt::Display for FieldError {
                 "a kinetic Hamiltonian needs a mass matrix (H = ½ μᵀ M⁻¹ μ)"
             ),
             FieldError::Mass(e) => write!(f, "{e}"),
+            FieldError::ZeroDenominator { parameter } => write!(
+                f,
+                "the parameter {parameter} stands in a denominator of the Hamiltonian, so it must not be 0"
+            ),
             FieldError::BeyondF64 => write!(
                 f,
                 "a coefficient of the equations or the Hamiltonian is beyond the range of floating point (about 1.8e308), which the numeric code computes in; scale the system"
@@ -127,6 +131,18 @@ impl<const N: usize> CompiledField<N> {
         }
         if !eq.fits_f64() {
             return Err(FieldError::BeyondF64);
+        }
+        if let Hamiltonian::Polynomial(h) = eq.hamiltonian() {
+            for v in h.denominator_variables() {
+                let Some(r) = v.checked_sub(c.param(0)) else {
+                    continue;
+                };
+                if params.get(r) == Some(&0.0) {
+                    return Err(FieldError::ZeroDenominator {
+                        parameter: c.parameters[r].clone(),
+                    });
+                }
+            }
         }
         let kinetic = matches!(eq.hamiltonian(), Hamiltonian::Kinetic);
         let minv = if kinetic {

@@ -206,7 +206,7 @@ fn generate(krate: &TokenStream, spec: &Spec, model: &Model) -> TokenStream {
     for item in &spec.items {
         let name = item.name.to_string();
         match &item.kind {
-            ItemKind::Algebra(_) | ItemKind::Extend(_) => {
+            ItemKind::Algebra(_) | ItemKind::Extend(_) | ItemKind::Compose(_) => {
                 let a = model.algebra(&name).expect("resolved");
                 out.extend(algebra_item(krate, item, a));
             }
@@ -292,7 +292,7 @@ fn poly_expr(p: &Polynomial, var: &dyn Fn(usize) -> TokenStream) -> TokenStream 
                         f.push(x);
                     }
                     e => {
-                        let e = *e as i32;
+                        let e = *e;
                         f.push(quote!((#x).powi(#e)));
                     }
                 }

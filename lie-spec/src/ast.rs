@@ -23,6 +23,11 @@ mod kw {
     syn::custom_keyword!(minus);
     syn::custom_keyword!(plus);
     syn::custom_keyword!(on);
+    syn::custom_keyword!(semidirect);
+    syn::custom_keyword!(matrices);
+    syn::custom_keyword!(standard);
+    syn::custom_keyword!(adjoint);
+    syn::custom_keyword!(coadjoint);
 }
 
 /// A whole spec: a sequence of items.
@@ -54,6 +59,63 @@ pub enum ItemKind {
     Extend(ExtendDecl),
     /// `system NAME on ALGEBRA { bracket …; magnetic (a, b) = …; hamiltonian …; }`
     System(SystemDecl),
+    /// `algebra NAME = <building blocks> [{ basis …; dual …; X = [[…]]; }]`: a family, a direct
+    /// sum, a semidirect product or an algebra of matrices.
+    Compose(ComposeDecl),
+}
+
+/// An algebra built from blocks, with its optional renaming and matrices.
+#[derive(Clone, Debug)]
+pub struct ComposeDecl {
+    /// The construction.
+    pub expr: AlgExpr,
+    /// `basis a, b, …;`: new names for the whole basis, in order.
+    pub basis: Option<NameList>,
+    /// `dual x, y, …;`
+    pub dual: Option<NameList>,
+    /// `X = [[…], …];`: the matrix of a basis element (of `matrices`, or the representation of
+    /// `semidirect(…, matrices)`), in source order.
+    pub matrices: Vec<MatrixDecl>,
+}
+
+/// `NAME = [[a, b], [c, d]];`
+#[derive(Clone, Debug)]
+pub struct MatrixDecl {
+    /// The basis element.
+    pub name: Ident,
+    /// The rows, each entry with its span.
+    pub rows: Vec<Vec<(Rational, Span)>>,
+    /// The span of the matrix.
+    pub span: Span,
+}
+
+/// A building-block expression: `A + B + …` of terms.
+#[derive(Clone, Debug)]
+pub enum AlgExpr {
+    /// An algebra declared before, by name.
+    Name(Ident),
+    /// A family `so(3)`, `heisenberg(5)`, `oscillator`: its name and argument.
+    Family(Ident, Option<(usize, Span)>),
+    /// `A + B + …`: the direct sum, bases side by side.
+    Sum(Vec<AlgExpr>),
+    /// `semidirect(G, REP)`: `G ⋉ V` for a representation of `G` on `V`.
+    Semidirect(Box<AlgExpr>, Rep, Span),
+    /// `matrices`: the algebra spanned by the matrices given in the braces.
+    Matrices(Span),
+}
+
+/// The representation of a semidirect product.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rep {
+    /// `standard`: the defining matrices of a family (or of a `matrices` algebra).
+    Standard,
+    /// `adjoint`: `ρ(x) = ad_x` on a copy of the algebra.
+    Adjoint,
+    /// `coadjoint`: `ρ(x) = −ad_xᵀ` on a copy of the dual.
+    Coadjoint,
+    /// `matrices`: the matrices given in the braces, one per basis element of `G` (an element
+    /// not given acts as 0).
+    Matrices,
 }
 
 /// A list of names after a keyword, with the keyword's span.
@@ -513,6 +575,134 @@ fn parse_atom(input: ParseStream, depth: usize) -> syn::Result<Expr> {
     Ok(Expr::Num(n, s))
 }
 
+fn parse_alg_sum(input: ParseStream, depth: usize) -> syn::Result<AlgExpr> {
+    let mut terms = vec![parse_alg_term(input, depth)?];
+    while input.peek(Token![+]) {
+        input.parse::<Token![+]>()?;
+        terms.push(parse_alg_term(input, depth)?);
+    }
+    Ok(if terms.len() == 1 {
+        terms.pop().expect("one term")
+    } else {
+        AlgExpr::Sum(terms)
+    })
+}
+
+fn parse_alg_term(input: ParseStream, depth: usize) -> syn::Result<AlgExpr> {
+    if depth >= MAX_NESTING {
+        return Err(input.error(format!(
+            "building blocks nest more than {MAX_NESTING} deep here; name the inner algebras"
+        )));
+    }
+    if input.peek(syn::token::Paren) {
+        let content;
+        parenthesized!(content in input);
+        let e = parse_alg_sum(&content, depth + 1)?;
+        if !content.is_empty() {
+            return Err(content.error("expected `)`"));
+        }
+        return Ok(e);
+    }
+    if input.peek(kw::semidirect) && input.peek2(syn::token::Paren) {
+        let k: kw::semidirect = input.parse()?;
+        let content;
+        parenthesized!(content in input);
+        let base = parse_alg_sum(&content, depth + 1)?;
+        let expected = "expected `semidirect(G, REP)` with REP one of `standard`, `adjoint`, `coadjoint`, `matrices`";
+        content
+            .parse::<Token![,]>()
+            .map_err(|e| syn::Error::new(e.span(), expected))?;
+        let rep = if content.peek(kw::standard) {
+            content.parse::<kw::standard>()?;
+            Rep::Standard
+        } else if content.peek(kw::adjoint) {
+            content.parse::<kw::adjoint>()?;
+            Rep::Adjoint
+        } else if content.peek(kw::coadjoint) {
+            content.parse::<kw::coadjoint>()?;
+            Rep::Coadjoint
+        } else if content.peek(kw::matrices) {
+            content.parse::<kw::matrices>()?;
+            Rep::Matrices
+        } else {
+            return Err(content.error(expected));
+        };
+        if !content.is_empty() {
+            return Err(content.error(expected));
+        }
+        return Ok(AlgExpr::Semidirect(Box::new(base), rep, k.span));
+    }
+    if input.peek(kw::matrices) && !input.peek2(syn::token::Paren) {
+        let k: kw::matrices = input.parse()?;
+        return Ok(AlgExpr::Matrices(k.span));
+    }
+    if input.peek(Ident::peek_any) {
+        let name = parse_name(input)?;
+        if input.peek(syn::token::Paren) {
+            let content;
+            parenthesized!(content in input);
+            let (n, span) = parse_int(&content)?;
+            let arg = n
+                .numer_string()
+                .parse::<usize>()
+                .ok()
+                .filter(|_| n.is_integer() && !n.is_negative())
+                .ok_or_else(|| {
+                    syn::Error::new(
+                        span,
+                        format!("`{name}` takes a whole number, like `{name}(3)`"),
+                    )
+                })?;
+            if !content.is_empty() {
+                return Err(content.error(format!(
+                    "expected `)`: a family takes one number, like `{name}(3)`"
+                )));
+            }
+            return Ok(AlgExpr::Family(name, Some((arg, span))));
+        }
+        return Ok(AlgExpr::Name(name));
+    }
+    Err(input.error(
+        "expected a building block: an algebra's name, a family like `so(3)`, `A + B`, `semidirect(G, standard)` or `matrices`",
+    ))
+}
+
+fn parse_entry(input: ParseStream) -> syn::Result<(Rational, Span)> {
+    let mut negative = false;
+    while input.peek(Token![-]) {
+        input.parse::<Token![-]>()?;
+        negative = !negative;
+    }
+    let (r, span) = parse_number(input)?;
+    Ok((if negative { -r } else { r }, span))
+}
+
+fn parse_matrix(input: ParseStream, name: Ident) -> syn::Result<MatrixDecl> {
+    let span = input.span();
+    let outer;
+    bracketed!(outer in input);
+    let mut rows = Vec::new();
+    while !outer.is_empty() {
+        let inner;
+        bracketed!(inner in outer);
+        let mut row = Vec::new();
+        while !inner.is_empty() {
+            row.push(parse_entry(&inner)?);
+            if inner.is_empty() {
+                break;
+            }
+            inner.parse::<Token![,]>()?;
+        }
+        rows.push(row);
+        if outer.is_empty() {
+            break;
+        }
+        outer.parse::<Token![,]>()?;
+    }
+    end(input)?;
+    Ok(MatrixDecl { name, rows, span })
+}
+
 /// A whole polynomial expression (the grammar of a `hamiltonian` right-hand side).
 #[derive(Clone, Debug)]
 pub struct PolyExpr(pub Expr);
@@ -556,12 +746,50 @@ impl Parse for Item {
             let name = parse_name(input)?;
             if input.peek(Token![=]) {
                 input.parse::<Token![=]>()?;
-                input.parse::<kw::extend>().map_err(|e| {
-                    syn::Error::new(
-                        e.span(),
-                        "expected `extend`, as in `algebra Osc = extend Se2 { … }`",
-                    )
-                })?;
+                if !input.peek(kw::extend) {
+                    let expr = parse_alg_sum(input, 0)?;
+                    let mut d = ComposeDecl {
+                        expr,
+                        basis: None,
+                        dual: None,
+                        matrices: Vec::new(),
+                    };
+                    if input.peek(Token![;]) {
+                        input.parse::<Token![;]>()?;
+                    } else if input.peek(syn::token::Brace) {
+                        let content;
+                        braced!(content in input);
+                        while !content.is_empty() {
+                            let span = content.span();
+                            if content.peek(kw::basis) && !content.peek2(Token![=]) {
+                                content.parse::<kw::basis>()?;
+                                name_list(&content, span, &mut d.basis, "basis")?;
+                            } else if content.peek(kw::dual) && !content.peek2(Token![=]) {
+                                content.parse::<kw::dual>()?;
+                                name_list(&content, span, &mut d.dual, "dual")?;
+                            } else if content.peek(Ident::peek_any) && content.peek2(Token![=]) {
+                                let name = parse_name(&content)?;
+                                content.parse::<Token![=]>()?;
+                                d.matrices.push(parse_matrix(&content, name)?);
+                            } else {
+                                return Err(content.error(
+                                    "expected `basis …;`, `dual …;` or a matrix `X = [[…], …];`",
+                                ));
+                            }
+                        }
+                    } else {
+                        return Err(input.error(
+                            "expected `;` or `{ basis …; dual …; }` after the building blocks",
+                        ));
+                    }
+                    return Ok(Item {
+                        docs,
+                        vis,
+                        name,
+                        kind: ItemKind::Compose(d),
+                    });
+                }
+                input.parse::<kw::extend>()?;
                 let base = parse_name(input)?;
                 let content;
                 braced!(content in input);

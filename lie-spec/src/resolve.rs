@@ -5,16 +5,18 @@
 use std::collections::BTreeMap;
 
 use lie_core::{
-    Algebra, AlgebraError, Cocycle, Equations, Hamiltonian, Monomial, PoissonTensor, Polynomial,
-    Rational, Sign, SparseVec, TwoForm,
+    Algebra, AlgebraError, Cocycle, Equations, Hamiltonian, PoissonTensor, Polynomial, Rational,
+    Sign, SparseVec, TwoForm,
 };
 use proc_macro2::Span;
 use syn::Ident;
 
 use crate::ast::{
-    AlgebraDecl, Expr, ExtendDecl, HamiltonianDecl, Item, ItemKind, MulOp, PairDecl, Spec,
-    SystemDecl,
+    AlgExpr, AlgebraDecl, ComposeDecl, Expr, ExtendDecl, HamiltonianDecl, Item, ItemKind, MulOp,
+    PairDecl, Rep, Spec, SystemDecl,
 };
+use lie_core::families::Family;
+use lie_core::linalg::Matrix;
 
 /// A mistake in a spec, at a place.
 #[derive(Clone, Debug)]
@@ -57,6 +59,9 @@ pub struct AlgebraModel {
     pub dual: Vec<String>,
     /// For an extension: the base, the cocycles (one per central element) and whether it splits.
     pub extension: Option<ExtensionModel>,
+    /// The defining matrices (one per basis element), for an algebra built from a family, from
+    /// `matrices`, or as a direct sum of such: what `semidirect(…, standard)` acts by.
+    pub matrices: Option<Vec<lie_core::linalg::Matrix>>,
 }
 
 /// How an extension item was built.
@@ -317,6 +322,7 @@ fn resolve_algebra(
             algebra,
             dual,
             extension: None,
+            matrices: None,
         }),
         Err(es) => {
             for e in es {
@@ -346,6 +352,379 @@ fn resolve_algebra(
 
 fn basis_names_of(a: &AlgebraModel) -> &[String] {
     a.algebra.names()
+}
+
+/// The algebra names a building-block expression refers to (bounded by the parser's nesting
+/// limit).
+fn block_names<'a>(e: &'a AlgExpr, out: &mut Vec<&'a Ident>) {
+    match e {
+        AlgExpr::Name(id) => out.push(id),
+        AlgExpr::Family(..) | AlgExpr::Matrices(_) => {}
+        AlgExpr::Sum(v) => v.iter().for_each(|x| block_names(x, out)),
+        AlgExpr::Semidirect(b, ..) => block_names(b, out),
+    }
+}
+
+/// An algebra built from blocks: positional internal names (`x0, x1, …`, so that summands with
+/// the same names can be put side by side), the names it would print with, and its defining
+/// matrices where it has them.
+struct Block {
+    algebra: Algebra,
+    names: Vec<String>,
+    matrices: Option<Vec<Matrix>>,
+}
+
+fn internal(a: &Algebra, prefix: &str) -> Algebra {
+    a.renamed((0..a.dim()).map(|i| format!("{prefix}{i}")))
+        .expect("positional names are distinct identifiers")
+}
+
+fn block_diagonal(parts: &[Vec<Matrix>]) -> Vec<Matrix> {
+    let size: usize = parts
+        .iter()
+        .map(|p| p.first().map_or(0, Matrix::nrows))
+        .sum();
+    let mut out = Vec::new();
+    let mut off = 0;
+    for p in parts {
+        let m = p.first().map_or(0, Matrix::nrows);
+        for x in p {
+            let mut big = Matrix::zeros(size, size);
+            for r in 0..m {
+                for c in 0..m {
+                    big.set(off + r, off + c, x.get(r, c).clone());
+                }
+            }
+            out.push(big);
+        }
+        off += m;
+    }
+    out
+}
+
+/// The matrices of the `X = [[…]];` lines for the basis `names` (an element not given acts as
+/// 0), all square of one size; `None` after reporting a mistake.
+fn rep_matrices(
+    d: &ComposeDecl,
+    names: &[String],
+    at: Span,
+    errs: &mut Vec<SpecError>,
+) -> Option<Vec<Matrix>> {
+    let Some(size) = d.matrices.first().map(|m| m.rows.len()) else {
+        errs.push(SpecError::new(
+            at,
+            "no matrices are given; write one per basis element in the braces, like `J = [[0, -1], [1, 0]];`",
+        ));
+        return None;
+    };
+    let before = errs.len();
+    let mut out: Vec<Option<Matrix>> = vec![None; names.len()];
+    for m in &d.matrices {
+        let s = m.name.to_string();
+        let Some(i) = names.iter().position(|n| *n == s) else {
+            errs.push(SpecError::new(
+                m.name.span(),
+                format!(
+                    "`{s}` is not a basis element of the algebra acting; its basis is {}",
+                    names.join(", ")
+                ),
+            ));
+            continue;
+        };
+        if out[i].is_some() {
+            errs.push(SpecError::new(
+                m.name.span(),
+                format!("the matrix of `{s}` is given twice; give it once"),
+            ));
+            continue;
+        }
+        if m.rows.len() != size || m.rows.iter().any(|r| r.len() != size) {
+            errs.push(SpecError::new(
+                m.span,
+                format!("the matrix of `{s}` is not {size} × {size} like the first one; every matrix must be square of one size"),
+            ));
+            continue;
+        }
+        let mut x = Matrix::zeros(size, size);
+        for (r, row) in m.rows.iter().enumerate() {
+            for (c, (v, _)) in row.iter().enumerate() {
+                x.set(r, c, v.clone());
+            }
+        }
+        out[i] = Some(x);
+    }
+    if errs.len() > before || size == 0 {
+        if size == 0 {
+            errs.push(SpecError::new(at, "a matrix must have at least one row"));
+        }
+        return None;
+    }
+    Some(
+        out.into_iter()
+            .map(|m| m.unwrap_or_else(|| Matrix::zeros(size, size)))
+            .collect(),
+    )
+}
+
+fn build_block(
+    e: &AlgExpr,
+    d: &ComposeDecl,
+    known: &[AlgebraModel],
+    errs: &mut Vec<SpecError>,
+) -> Option<Block> {
+    match e {
+        AlgExpr::Name(id) => {
+            let s = id.to_string();
+            if let Some(a) = known.iter().find(|a| a.name == s) {
+                return Some(Block {
+                    algebra: internal(&a.algebra, "x"),
+                    names: a.algebra.names().to_vec(),
+                    matrices: a.matrices.clone(),
+                });
+            }
+            match Family::named(&s, None) {
+                Ok(f) => build_family(f),
+                Err(lie_core::families::FamilyError::Unknown { .. }) => {
+                    let names: Vec<&str> = known.iter().map(|a| a.name.as_str()).collect();
+                    errs.push(SpecError::new(
+                        id.span(),
+                        format!(
+                            "`{s}` is neither an algebra declared before this item{} nor a family ({})",
+                            if names.is_empty() { String::new() } else { format!(" ({})", names.join(", ")) },
+                            Family::NAMES.join(", ")
+                        ),
+                    ));
+                    None
+                }
+                Err(err) => {
+                    errs.push(SpecError::new(id.span(), err.to_string()));
+                    None
+                }
+            }
+        }
+        AlgExpr::Family(id, arg) => match Family::named(&id.to_string(), arg.map(|(n, _)| n)) {
+            Ok(f) => build_family(f),
+            Err(err) => {
+                let span = match (&err, arg) {
+                    (lie_core::families::FamilyError::Argument { .. }, Some((_, s))) => *s,
+                    _ => id.span(),
+                };
+                errs.push(SpecError::new(span, err.to_string()));
+                None
+            }
+        },
+        AlgExpr::Sum(parts) => {
+            let blocks: Vec<Option<Block>> = parts
+                .iter()
+                .map(|p| build_block(p, d, known, errs))
+                .collect();
+            let blocks: Vec<Block> = blocks.into_iter().collect::<Option<_>>()?;
+            let mut acc: Option<Algebra> = None;
+            for (k, b) in blocks.iter().enumerate() {
+                let a = internal(&b.algebra, &format!("s{k}_"));
+                acc = Some(match acc {
+                    None => a,
+                    Some(x) => x.direct_sum(&a).expect("prefixed names are distinct"),
+                });
+            }
+            let algebra = internal(&acc.expect("a sum has terms"), "x");
+            let mats: Option<Vec<Vec<Matrix>>> =
+                blocks.iter().map(|b| b.matrices.clone()).collect();
+            Some(Block {
+                algebra,
+                names: blocks.iter().flat_map(|b| b.names.clone()).collect(),
+                matrices: mats.map(|m| block_diagonal(&m)),
+            })
+        }
+        AlgExpr::Semidirect(base, rep, span) => {
+            let b = build_block(base, d, known, errs)?;
+            let n = b.algebra.dim();
+            let rho: Vec<Matrix> = match rep {
+                Rep::Standard => match &b.matrices {
+                    Some(m) => m.clone(),
+                    None => {
+                        errs.push(SpecError::new(
+                            *span,
+                            "this algebra has no standard representation (only families, `matrices` and their sums do); use `adjoint`, `coadjoint` or `matrices`",
+                        ));
+                        return None;
+                    }
+                },
+                Rep::Adjoint => (0..n).map(|i| b.algebra.ad_basis(i)).collect(),
+                Rep::Coadjoint => (0..n)
+                    .map(|i| {
+                        let t = b.algebra.ad_basis(i).transpose();
+                        let mut m = Matrix::zeros(n, n);
+                        for r in 0..n {
+                            for c in 0..n {
+                                m.set(r, c, -t.get(r, c));
+                            }
+                        }
+                        m
+                    })
+                    .collect(),
+                Rep::Matrices => rep_matrices(d, &b.names, *span, errs)?,
+            };
+            let m = rho.first().map_or(0, Matrix::nrows);
+            let module: Vec<String> = (0..m).map(|q| format!("v_{q}")).collect();
+            match b.algebra.semidirect_product(&rho, module) {
+                Ok(a) => {
+                    let mut names = b.names.clone();
+                    names.extend((1..=m).map(|q| format!("v{q}")));
+                    Some(Block {
+                        algebra: internal(&a, "x"),
+                        names,
+                        matrices: None,
+                    })
+                }
+                Err(es) => {
+                    let shown: Vec<String> = es
+                        .errors()
+                        .iter()
+                        .map(|e| match e {
+                            AlgebraError::NotARepresentation { a, b: bb } => {
+                                let ix = |x: &str| x[1..].parse::<usize>().ok().and_then(|i| b.names.get(i)).cloned();
+                                format!(
+                                    "the matrices are not a representation: ρ([{0}, {1}]) ≠ [ρ({0}), ρ({1})]",
+                                    ix(a).unwrap_or_else(|| a.clone()),
+                                    ix(bb).unwrap_or_else(|| bb.clone())
+                                )
+                            }
+                            other => other.to_string(),
+                        })
+                        .collect();
+                    errs.push(SpecError::new(*span, shown.join("; ")));
+                    None
+                }
+            }
+        }
+        AlgExpr::Matrices(span) => {
+            let names: Vec<String> = d.matrices.iter().map(|m| m.name.to_string()).collect();
+            let mats = rep_matrices(d, &names, *span, errs)?;
+            match Algebra::from_matrices(names.clone(), &mats) {
+                Ok(a) => Some(Block {
+                    algebra: internal(&a, "x"),
+                    names,
+                    matrices: Some(mats),
+                }),
+                Err(es) => {
+                    for e in es.errors() {
+                        errs.push(SpecError::new(*span, format!("{e}")));
+                    }
+                    None
+                }
+            }
+        }
+    }
+}
+
+fn build_family(f: Family) -> Option<Block> {
+    let a = f.algebra();
+    Some(Block {
+        algebra: internal(&a, "x"),
+        names: a.names().to_vec(),
+        matrices: f.matrices(),
+    })
+}
+
+fn resolve_compose(
+    item: &Item,
+    d: &ComposeDecl,
+    known: &[AlgebraModel],
+    errs: &mut Vec<SpecError>,
+) -> Option<AlgebraModel> {
+    let before = errs.len();
+    // Matrix lines belong to exactly one `matrices` in the expression.
+    fn uses(e: &AlgExpr) -> usize {
+        match e {
+            AlgExpr::Matrices(_) | AlgExpr::Semidirect(_, Rep::Matrices, _) => 1,
+            AlgExpr::Semidirect(b, ..) => uses(b),
+            AlgExpr::Sum(v) => v.iter().map(uses).sum(),
+            AlgExpr::Name(_) | AlgExpr::Family(..) => 0,
+        }
+    }
+    match (uses(&d.expr), d.matrices.first()) {
+        (0, Some(m)) => errs.push(SpecError::new(
+            m.span,
+            "matrices are given but nothing takes them; use `matrices` or `semidirect(G, matrices)`",
+        )),
+        (k, _) if k > 1 => errs.push(SpecError::new(
+            item.name.span(),
+            "`matrices` is used more than once in this item; declare each matrix algebra as an item of its own",
+        )),
+        _ => {}
+    }
+    if errs.len() > before {
+        return None;
+    }
+    let b = build_block(&d.expr, d, known, errs)?;
+    let basis: Vec<String> = match &d.basis {
+        Some(list) => {
+            let ids: Vec<&Ident> = list.names.iter().collect();
+            check_unique(&ids, "basis", errs);
+            if list.names.len() != b.algebra.dim() {
+                errs.push(SpecError::new(
+                    list.span,
+                    format!(
+                        "`basis` names {} elements but the algebra has dimension {} (its basis is {}); give one name per element",
+                        list.names.len(),
+                        b.algebra.dim(),
+                        b.names.join(", ")
+                    ),
+                ));
+            }
+            names_of(&list.names)
+        }
+        None => {
+            let mut dup: Vec<&String> = Vec::new();
+            for (k, n) in b.names.iter().enumerate() {
+                if b.names[..k].contains(n) && !dup.contains(&n) {
+                    dup.push(n);
+                }
+            }
+            if !dup.is_empty() {
+                let dup: Vec<&str> = dup.iter().map(|s| s.as_str()).collect();
+                errs.push(SpecError::new(
+                    item.name.span(),
+                    format!(
+                        "the blocks of `{}` share the names {}; name all {} basis elements in braces, `{{ basis …; }}`",
+                        item.name,
+                        dup.join(", "),
+                        b.algebra.dim()
+                    ),
+                ));
+            }
+            b.names.clone()
+        }
+    };
+    let dual = dual_names(&basis, d.dual.as_ref(), errs);
+    if let Some(dl) = &d.dual {
+        let ids: Vec<&Ident> = dl.names.iter().collect();
+        check_unique(&ids, "dual", errs);
+    }
+    if errs.len() > before {
+        return None;
+    }
+    let algebra = match b.algebra.renamed(basis) {
+        Ok(a) => a,
+        Err(es) => {
+            for e in es.errors() {
+                errs.push(SpecError::new(
+                    item.name.span(),
+                    format!("in `{}`: {e}", item.name),
+                ));
+            }
+            return None;
+        }
+    };
+    Some(AlgebraModel {
+        name: item.name.to_string(),
+        docs: item.docs.clone(),
+        algebra,
+        dual,
+        extension: None,
+        matrices: b.matrices,
+    })
 }
 
 fn resolve_extend(
@@ -513,6 +892,7 @@ fn resolve_extend(
                     cocycles,
                     split: ext.is_split(),
                 }),
+                matrices: None,
             })
         }
         Err(es) => {
@@ -527,9 +907,46 @@ fn resolve_extend(
     }
 }
 
+/// `a / x`: `x` must be a non-zero number times a product of powers of variables that may stand
+/// in a denominator (`divisible`: the parameters), so the quotient is exact and the coefficients
+/// stay Laurent polynomials in the parameters.
+fn divide(
+    a: &Polynomial,
+    x: &Polynomial,
+    span: Span,
+    divisible: &dyn Fn(usize) -> bool,
+    errs: &mut Vec<SpecError>,
+) -> Option<Polynomial> {
+    let mut terms = x.terms();
+    let (Some((m, c)), None) = (terms.next(), terms.next()) else {
+        errs.push(SpecError::new(
+            span,
+            if x.is_zero() {
+                "division by zero; divide by a non-zero number".to_string()
+            } else {
+                "a denominator must be a number times a product of parameters, like `M1^2/(2*I1)`; \
+                 a sum there is not taken (declare it as one parameter, `J` for `I1 + I2`)"
+                    .to_string()
+            },
+        ));
+        return None;
+    };
+    if m.factors().iter().any(|(v, _)| !divisible(*v)) {
+        errs.push(SpecError::new(
+            span,
+            "a coordinate may not stand in a denominator: a Hamiltonian is a polynomial in the \
+             coordinates, with parameters (and only they) also in denominators, like `M1^2/I1`",
+        ));
+        return None;
+    }
+    let inv = c.recip().expect("a term's coefficient is non-zero");
+    Some(a.scale(&inv).mul_monomial(&m.inverse()))
+}
+
 fn poly_of(
     e: &Expr,
     vars: &BTreeMap<String, usize>,
+    divisible: &dyn Fn(usize) -> bool,
     listing: &str,
     errs: &mut Vec<SpecError>,
     work: &mut u64,
@@ -546,11 +963,11 @@ fn poly_of(
                 return None;
             }
         },
-        Expr::Neg(a) => -poly_of(a, vars, listing, errs, work)?,
+        Expr::Neg(a) => -poly_of(a, vars, divisible, listing, errs, work)?,
         Expr::Sum(first, rest) => {
-            let mut acc = poly_of(first, vars, listing, errs, work);
+            let mut acc = poly_of(first, vars, divisible, listing, errs, work);
             for (minus, e) in rest {
-                let x = poly_of(e, vars, listing, errs, work);
+                let x = poly_of(e, vars, divisible, listing, errs, work);
                 if let (Some(a), Some(x)) = (acc.as_mut(), x) {
                     let sign = if *minus {
                         -Rational::ONE
@@ -565,41 +982,22 @@ fn poly_of(
             acc?
         }
         Expr::Product(first, rest) => {
-            let mut acc = poly_of(first, vars, listing, errs, work);
+            let mut acc = poly_of(first, vars, divisible, listing, errs, work);
             for (op, e) in rest {
-                let x = poly_of(e, vars, listing, errs, work);
+                let x = poly_of(e, vars, divisible, listing, errs, work);
                 let (Some(a), Some(x)) = (acc.as_ref(), x) else {
                     acc = None;
                     continue;
                 };
                 acc = match op {
                     MulOp::Mul => checked_product(a, &x, e.span(), errs, work),
-                    MulOp::Div(span) => match x.degree() {
-                        Some(0) => {
-                            let c = x.coefficient(&Monomial::one());
-                            Some(a.scale(&c.recip().expect("non-zero constant")))
-                        }
-                        None => {
-                            errs.push(SpecError::new(
-                                *span,
-                                "division by zero; divide by a non-zero number",
-                            ));
-                            None
-                        }
-                        Some(_) => {
-                            errs.push(SpecError::new(
-                                *span,
-                                "a Hamiltonian is a polynomial: divide only by numbers, like `x^2/2`",
-                            ));
-                            None
-                        }
-                    },
+                    MulOp::Div(span) => divide(a, &x, *span, divisible, errs),
                 };
             }
             acc?
         }
         Expr::Pow(a, n, span) => {
-            let x = poly_of(a, vars, listing, errs, work)?;
+            let x = poly_of(a, vars, divisible, listing, errs, work)?;
             let mut p = Polynomial::constant(Rational::ONE);
             for _ in 0..*n {
                 p = checked_product(&p, &x, *span, errs, work)?;
@@ -826,7 +1224,9 @@ fn resolve_system(
                     coords.parameters.join(", ")
                 ));
             }
-            match poly_of(e, &vars, &listing, errs, work) {
+            let params = coords.param(0)..coords.param(coords.parameters.len());
+            let divisible = |v: usize| params.contains(&v);
+            match poly_of(e, &vars, &divisible, &listing, errs, work) {
                 Some(p) => Hamiltonian::Polynomial(p),
                 None => return None,
             }
@@ -908,6 +1308,11 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
         // An item built on one that failed is not checked again: its error would only repeat.
         let on_failed = match &item.kind {
             ItemKind::Extend(d) => failed.contains(&d.base.to_string()),
+            ItemKind::Compose(d) => {
+                let mut used = Vec::new();
+                block_names(&d.expr, &mut used);
+                used.iter().any(|n| failed.contains(&n.to_string()))
+            }
             ItemKind::System(d) => failed.contains(&d.on.to_string()),
             ItemKind::Algebra(_) => false,
         };
@@ -924,6 +1329,11 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
             }
             ItemKind::Extend(d) => {
                 if let Some(a) = resolve_extend(item, d, &model.algebras, &mut errs) {
+                    model.algebras.push(a);
+                }
+            }
+            ItemKind::Compose(d) => {
+                if let Some(a) = resolve_compose(item, d, &model.algebras, &mut errs) {
                     model.algebras.push(a);
                 }
             }
@@ -945,7 +1355,8 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
 }
 
 /// Parses a polynomial in the named variables (variable `i` is `names[i]`), in the grammar of a
-/// Hamiltonian: `+ - * /` by numbers, `^` or `**` for powers, rationals as `p/q`. This reads back
+/// Hamiltonian: `+ - * /` by numbers and products of variables (a Laurent polynomial: any variable
+/// may stand in a denominator here), `^` or `**` for powers, rationals as `p/q`. This reads back
 /// the expressions the SymPy and JSON renderers print.
 /// Like [`crate::parse`], it clears the thread's span source map first.
 pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, crate::LoadError> {
@@ -959,7 +1370,7 @@ pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, crat
         .map(|(i, n)| (n.clone(), i))
         .collect();
     let mut errs = Vec::new();
-    match poly_of(&e.0, &vars, &names.join(", "), &mut errs, &mut 0) {
+    match poly_of(&e.0, &vars, &|_| true, &names.join(", "), &mut errs, &mut 0) {
         Some(p) if errs.is_empty() => Ok(p),
         _ => Err(crate::LoadError::invalid(&errs)),
     }

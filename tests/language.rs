@@ -1,0 +1,327 @@
+//! The spec language's building blocks and parameters in denominators, each checked against an
+//! answer reached another way: the core's constructors, the definition of the (co)adjoint
+//! representation, hand-written equations of motion.
+
+use lie::{families, Algebra, Hamiltonian, Rational};
+
+fn load(text: &str) -> lie_spec::Model {
+    match lie_spec::load(text) {
+        Ok(m) => m,
+        Err(e) => panic!("{:?}", e.errors()),
+    }
+}
+
+fn algebra(text: &str, name: &str) -> Algebra {
+    load(text).algebra(name).expect("declared").algebra.clone()
+}
+
+#[test]
+fn families_are_the_cores_constructors() {
+    let text = "algebra A = gl(3); algebra B = sl(3); algebra C = so(5); algebra D = sp(4);
+                algebra E = se(4); algebra F = heisenberg(5); algebra G = upper(3);
+                algebra H = strictly_upper(4); algebra I = oscillator; algebra J = so(3);
+                algebra K = se(2); algebra L = sl(2); algebra M = heisenberg(3);";
+    let m = load(text);
+    let expect = [
+        ("A", families::gl(3)),
+        ("B", families::sl(3)),
+        ("C", families::so(5)),
+        ("D", families::sp(2)),
+        ("E", families::se(4)),
+        ("F", families::heisenberg(2)),
+        ("G", families::upper_triangular(3)),
+        ("H", families::strictly_upper_triangular(4)),
+        ("I", families::oscillator()),
+        ("J", families::so3()),
+        ("K", families::se2()),
+        ("L", families::sl2()),
+        ("M", families::h3()),
+    ];
+    for (name, alg) in expect {
+        assert_eq!(m.algebra(name).unwrap().algebra, alg, "{name}");
+    }
+}
+
+#[test]
+fn a_renamed_family_keeps_its_brackets() {
+    let a = algebra(
+        "algebra So3 = so(3) { basis X, Y, Z; dual m1, m2, m3; }",
+        "So3",
+    );
+    assert_eq!(a, families::so3().renamed(["X", "Y", "Z"]).unwrap());
+    let m = load("algebra So3 = so(3) { basis X, Y, Z; dual m1, m2, m3; }");
+    assert_eq!(m.algebra("So3").unwrap().dual, ["m1", "m2", "m3"]);
+}
+
+#[test]
+fn the_standard_semidirect_product_of_so3_is_se3() {
+    let a = algebra(
+        "algebra Se3 = semidirect(so(3), standard) { basis e1, e2, e3, t1, t2, t3; }",
+        "Se3",
+    );
+    assert_eq!(a, families::se3());
+    // se(2) = so(2) ⋉ ℝ² the same way, against the core's se(n) built from (n+1)-matrices.
+    let b = algebra(
+        "algebra B = semidirect(so(2), standard) { basis L12, T1, T2; }",
+        "B",
+    );
+    assert_eq!(b, families::se(2));
+}
+
+#[test]
+fn direct_sums_put_the_blocks_side_by_side() {
+    let a = algebra(
+        "algebra S = so(3); algebra D = S + sl(2) + abelian(1);",
+        "D",
+    );
+    let expect = families::so3()
+        .direct_sum(&families::sl2())
+        .unwrap()
+        .direct_sum(&Algebra::abelian(["a1"]).unwrap())
+        .unwrap();
+    assert_eq!(a, expect);
+}
+
+/// `[x, v] = ρ(x) v` read off the algebra, against ad and −adᵀ computed from the base.
+#[test]
+fn adjoint_and_coadjoint_semidirect_products_follow_the_definition() {
+    for (rep, sign, transpose) in [("adjoint", 1, false), ("coadjoint", -1, true)] {
+        let text = format!("algebra G = semidirect(sl(2), {rep});");
+        let g = algebra(&text, "G");
+        let base = families::sl2();
+        let n = base.dim();
+        for i in 0..n {
+            for q in 0..n {
+                // [e_i, v_q] = Σ_r ρ(e_i)_{rq} v_r with ρ(e_i)_{rq} = c_{iq}^r (adjoint) or
+                // −c_{ir}^q (coadjoint).
+                for r in 0..n {
+                    let c = if transpose {
+                        base.structure_constant(i, r, q)
+                    } else {
+                        base.structure_constant(i, q, r)
+                    };
+                    let want = &c * &Rational::from(sign);
+                    assert_eq!(
+                        g.structure_constant(i, n + q, n + r),
+                        want,
+                        "{rep}: [e{i}, v{q}] on v{r}"
+                    );
+                }
+            }
+        }
+        // The module is abelian and the base keeps its brackets.
+        for q in n..2 * n {
+            for r in n..2 * n {
+                assert!(g.bracket_basis(q, r).is_empty());
+            }
+        }
+        assert_eq!(g.check_jacobi(), vec![]);
+    }
+}
+
+#[test]
+fn matrices_give_the_algebra_they_span() {
+    let a = algebra(
+        "algebra M = matrices { X = [[0, 1], [0, 0]]; Y = [[0, 0], [1, 0]]; H = [[1, 0], [0, -1]]; }",
+        "M",
+    );
+    // [X, Y] = H, [H, X] = 2X, [H, Y] = −2Y: sl(2) with E = X, F = Y.
+    let sl2 = families::sl2();
+    let renamed = sl2.renamed(["H", "X", "Y"]).unwrap();
+    for (i, j) in [(0, 1), (0, 2), (1, 2)] {
+        let (a1, b1) = (renamed.names()[i].as_str(), renamed.names()[j].as_str());
+        let (ia, ib) = (a.index(a1).unwrap(), a.index(b1).unwrap());
+        let got: Vec<(String, Rational)> = a
+            .bracket_basis(ia, ib)
+            .iter()
+            .map(|(k, c)| (a.names()[*k].clone(), c.clone()))
+            .collect();
+        let want: Vec<(String, Rational)> = renamed
+            .bracket_basis(i, j)
+            .iter()
+            .map(|(k, c)| (renamed.names()[*k].clone(), c.clone()))
+            .collect();
+        let mut got = got;
+        let mut want = want;
+        got.sort();
+        want.sort();
+        assert_eq!(got, want, "[{a1}, {b1}]");
+    }
+}
+
+/// The Galilei algebra of 2+1 dimensions as (so(2) ⊕ ℝ) ⋉ ℝ⁴ by matrices, against its brackets
+/// typed in: [J, K_i] = ε_ij K_j, [J, P_i] = ε_ij P_j, [H, K_i] = −P_i.
+#[test]
+fn a_semidirect_product_by_matrices_is_the_galilei_algebra() {
+    let text = "algebra Gal = semidirect(so(2) + abelian(1), matrices) {
+        basis J, H, K1, K2, P1, P2;
+        L12 = [[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1], [0, 0, -1, 0]];
+        a1 = [[0, 0, 0, 0], [0, 0, 0, 0], [-1, 0, 0, 0], [0, -1, 0, 0]];
+    }
+    algebra Typed {
+        basis J, H, K1, K2, P1, P2;
+        [J, K1] = -K2; [J, K2] = K1; [J, P1] = -P2; [J, P2] = P1;
+        [H, K1] = -P1; [H, K2] = -P2;
+    }";
+    let m = load(text);
+    assert_eq!(
+        m.algebra("Gal").unwrap().algebra,
+        m.algebra("Typed").unwrap().algebra
+    );
+}
+
+#[test]
+fn printed_blocks_parse_back_to_the_same_algebra() {
+    let text = "algebra Se3 = semidirect(so(3), standard) { basis e1, e2, e3, f1, f2, f3; dual M1, M2, M3, G1, G2, G3; }
+                algebra D = so(3) + so(3) { basis a1, a2, a3, b1, b2, b3; }
+                algebra C = semidirect(sl(2), coadjoint);";
+    let m = load(text);
+    for a in &m.algebras {
+        let printed = lie_spec::print_algebra(&a.name, &a.algebra, &a.dual, &a.docs);
+        let again = load(&printed);
+        let b = again.algebra(&a.name).unwrap();
+        assert_eq!(b.algebra, a.algebra, "{printed}");
+        assert_eq!(b.dual, a.dual);
+    }
+}
+
+const HEAVY_TOP: &str = "
+algebra Se3 = semidirect(so(3), standard) {
+    basis e1, e2, e3, f1, f2, f3;
+    dual M1, M2, M3, G1, G2, G3;
+}
+system HeavyTop on Se3 {
+    hamiltonian 1/2*M1^2/I1 + 1/2*M2^2/I2 + 1/2*M3^2/I3 + m*g*l*G3;
+}";
+
+/// The Euler–Poisson equations written by hand: Ṁ = M × Ω + m g l Γ × χ, Γ̇ = Γ × Ω with
+/// Ω_i = M_i / I_i and χ = e3.
+fn euler_poisson(x: &[f64; 6], p: &[f64; 6]) -> [f64; 6] {
+    let (m, gam) = ([x[0], x[1], x[2]], [x[3], x[4], x[5]]);
+    let om = [m[0] / p[0], m[1] / p[1], m[2] / p[2]];
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let mgl = p[3] * p[4] * p[5];
+    let a = cross(m, om);
+    let b = cross(gam, [0.0, 0.0, 1.0]);
+    let c = cross(gam, om);
+    [
+        a[0] + mgl * b[0],
+        a[1] + mgl * b[1],
+        a[2] + mgl * b[2],
+        c[0],
+        c[1],
+        c[2],
+    ]
+}
+
+#[test]
+fn a_parameter_in_a_denominator_gives_the_euler_poisson_equations() {
+    let model = load(HEAVY_TOP);
+    let s = model.system("HeavyTop").unwrap();
+    let eq = s.equations();
+    assert_eq!(
+        eq.coordinates().parameters,
+        ["I1", "I2", "I3", "m", "g", "l"]
+    );
+    assert!(eq.energy_rate().is_zero());
+    let Hamiltonian::Polynomial(h) = &s.hamiltonian else {
+        panic!("polynomial")
+    };
+    assert!(!h.is_polynomial());
+    // At several points and parameter values, exactly: the right-hand sides at rational
+    // points against the hand-written equations evaluated in f64 (the rationals are exact in
+    // binary, so the comparison is to rounding).
+    let points = [
+        (
+            [1.0, 0.5, -2.0, 0.25, 0.75, -1.0],
+            [1.0, 2.0, 4.0, 1.0, 9.75, 0.125],
+        ),
+        (
+            [-3.0, 1.5, 0.5, 1.0, -0.5, 2.0],
+            [0.5, 0.25, 8.0, 2.0, 1.0, 3.0],
+        ),
+    ];
+    for (x, p) in points {
+        let want = euler_poisson(&x, &p);
+        let point: Vec<f64> = x.iter().chain(p.iter()).copied().collect();
+        for (i, w) in want.iter().enumerate() {
+            let got = eq.rhs(i).eval_f64(&point).unwrap();
+            assert!((got - w).abs() < 1e-12, "rhs {i}: {got} vs {w}");
+        }
+    }
+    // The Casimirs of se(3)* do not depend on the Hamiltonian: |Γ|² and M·Γ.
+    let cas = s.tensor.casimirs(2).unwrap();
+    let names = eq.coordinates().symbols();
+    let shown: Vec<String> = cas.iter().map(|c| c.display(&names).to_string()).collect();
+    assert_eq!(shown, ["M1*G1 + M2*G2 + M3*G3", "G1^2 + G2^2 + G3^2"]);
+}
+
+#[test]
+fn denominators_take_parameters_only() {
+    for (h, what) in [
+        ("1/2*m1^2/m2", "a coordinate may not stand in a denominator"),
+        ("m1^2/(a + b)", "a sum there is not taken"),
+        ("m1^2/(a - a)", "division by zero"),
+        ("m1^2/(2*a*b^2)", ""),
+    ] {
+        let text = format!(
+            "algebra S = so(3) {{ dual m1, m2, m3; }} system T on S {{ hamiltonian {h}; }}"
+        );
+        match lie_spec::load(&text) {
+            Ok(m) if what.is_empty() => {
+                let s = m.system("T").unwrap();
+                let eq = s.equations();
+                let shown = eq.rhs(1).display(&eq.coordinates().symbols()).to_string();
+                // ṁ = m × ∇H with ∇H = (m1/(a b²), 0, 0).
+                assert_eq!(shown, "m1*m3/a/b^2");
+            }
+            Ok(_) => panic!("{h} was accepted"),
+            Err(e) => {
+                let msg = format!("{:?}", e.errors());
+                assert!(!what.is_empty() && msg.contains(what), "{h}: {msg}");
+            }
+        }
+    }
+}
+
+mod generated {
+    lie::spec! {
+        /// se(3) = so(3) ⋉ ℝ³, from building blocks.
+        pub algebra Se3 = semidirect(so(3), standard) {
+            basis e1, e2, e3, f1, f2, f3;
+            dual M1, M2, M3, G1, G2, G3;
+        }
+        /// The heavy top, its moments of inertia in denominators.
+        pub system HeavyTop on Se3 {
+            hamiltonian 1/2*M1^2/I1 + 1/2*M2^2/I2 + 1/2*M3^2/I3 + m*g*l*G3;
+        }
+    }
+
+    #[test]
+    fn the_macro_takes_blocks_and_denominators() {
+        assert_eq!(
+            Se3::algebra(),
+            lie::families::se3()
+                .renamed(["e1", "e2", "e3", "f1", "f2", "f3"])
+                .unwrap()
+        );
+        let p = [1.0, 2.0, 4.0, 1.0, 9.75, 0.125];
+        let top = HeavyTop::new(p[0], p[1], p[2], p[3], p[4], p[5]);
+        let x = [1.0, 0.5, -2.0, 0.25, 0.75, -1.0];
+        let want = super::euler_poisson(&x, &p);
+        let got = top.rhs(&x);
+        for i in 0..6 {
+            assert!((got[i] - want[i]).abs() < 1e-12, "{got:?} vs {want:?}");
+        }
+        // H at x, by hand.
+        let h = 0.5 * (x[0] * x[0] / p[0] + x[1] * x[1] / p[1] + x[2] * x[2] / p[2])
+            + p[3] * p[4] * p[5] * x[5];
+        assert!((top.energy(&x) - h).abs() < 1e-12);
+    }
+}
