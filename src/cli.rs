@@ -34,6 +34,9 @@ pub enum OutFormat {
     Json,
     /// Rust source for a right-hand-side function.
     Rust,
+    /// A Julia file: `<name>_rhs!(du, u, p, t)` for DifferentialEquations.jl, the energy, and
+    /// the names of `u` and `p`.
+    Julia,
 }
 
 impl From<OutFormat> for Format {
@@ -44,6 +47,7 @@ impl From<OutFormat> for Format {
             OutFormat::Sympy => Format::Sympy,
             OutFormat::Json => Format::Json,
             OutFormat::Rust => Format::Rust,
+            OutFormat::Julia => Format::Julia,
         }
     }
 }
@@ -206,6 +210,19 @@ pub enum Command {
         /// The output format.
         #[arg(long, value_enum, default_value = "text")]
         format: OutFormat,
+        /// The mass matrix of a kinetic Hamiltonian, exactly: the diagonal or all entries row by
+        /// row, as decimals or fractions (1.5, 3/2, 1e-3). The equations are then expanded in the
+        /// coordinates, H = ½ μᵀ M⁻¹ μ; without it they are written in the velocities ∂H/∂μ.
+        #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+        mass: Option<String>,
+        /// A body whose masses give M, as for `lie simulate` (its entries as `lie body` prints
+        /// them).
+        #[arg(long)]
+        body: Option<String>,
+        /// With --format latex: a whole document (article class, amsmath) instead of the display
+        /// math alone.
+        #[arg(long)]
+        standalone: bool,
     },
     /// A basis of the polynomial Casimirs of degree at most D with zero constant term.
     Casimirs {

@@ -1,6 +1,7 @@
 //! Reading the command's inputs: text files under a size limit (`-` is standard input), spec
 //! files, the systems named on the command line, lists of numbers, bodies and polygons.
 
+use lie::Rational;
 use std::io::Read;
 
 use lie::body::Shape;
@@ -100,6 +101,57 @@ pub fn numbers(what: &str, text: &str) -> Result<Vec<f64>, CliError> {
             })
         })
         .collect()
+}
+
+/// Comma-separated exact numbers: decimals with an optional exponent (`1.5`, `-2e-3`) or
+/// fractions (`3/2`), each read as the rational it denotes.
+pub fn exact_numbers(what: &str, text: &str) -> Result<Vec<Rational>, CliError> {
+    text.split(',')
+        .map(|x| {
+            exact_number(x.trim()).ok_or_else(|| {
+                invalid(format!(
+                    "{what}: `{}` is not a number; give comma-separated numbers like 1.5,3/2,2e-3",
+                    x.trim()
+                ))
+            })
+        })
+        .collect()
+}
+
+/// One exact number (see [`exact_numbers`]); exponents are taken up to ±400.
+fn exact_number(x: &str) -> Option<Rational> {
+    if let Some((p, q)) = x.split_once('/') {
+        let (p, q) = (exact_number(p.trim())?, exact_number(q.trim())?);
+        return p.checked_div(&q);
+    }
+    let (mantissa, exp) = match x.split_once(['e', 'E']) {
+        Some((m, e)) => (m, e.parse::<i32>().ok().filter(|e| e.abs() <= 400)?),
+        None => (x, 0),
+    };
+    let (sign, digits) = match mantissa.strip_prefix('-') {
+        Some(rest) => (-1, rest),
+        None => (1, mantissa.strip_prefix('+').unwrap_or(mantissa)),
+    };
+    let (int, frac) = digits.split_once('.').unwrap_or((digits, ""));
+    if int.is_empty() && frac.is_empty()
+        || !int.bytes().chain(frac.bytes()).all(|b| b.is_ascii_digit())
+        || int.len() + frac.len() > 400
+    {
+        return None;
+    }
+    let all = format!("{int}{frac}");
+    let m: Rational = all
+        .trim_start_matches('0')
+        .parse()
+        .unwrap_or(Rational::ZERO);
+    let shift = exp - frac.len() as i32;
+    let ten = Rational::from(10).pow(shift.unsigned_abs());
+    let v = if shift >= 0 {
+        &m * &ten
+    } else {
+        m.checked_div(&ten)?
+    };
+    Some(if sign < 0 { -v } else { v })
 }
 
 /// `ellipse:a,b`, `circle:r`, `joukowski:ε,δ`, `karman-trefftz:ε,δ,τ` or `polygon:FILE.csv`.

@@ -5,14 +5,15 @@
 
 use lie::render::{render_casimirs, Format};
 
-const SPECS: [&str; 6] = ["se2", "so3", "sl2", "h3", "osc", "circulation"];
+const SPECS: [&str; 7] = ["se2", "so3", "sl2", "h3", "osc", "circulation", "heavy_top"];
 
-const FORMATS: [(&str, Format); 5] = [
+const FORMATS: [(&str, Format); 6] = [
     ("text", Format::Text),
     ("latex", Format::Latex),
     ("sympy", Format::Sympy),
     ("json", Format::Json),
     ("rust", Format::Rust),
+    ("julia", Format::Julia),
 ];
 
 /// The plain system of every algebra, then the declared systems.

@@ -429,9 +429,11 @@ impl Family {
             "strictly_upper" => Family::StrictlyUpper(size(2)?),
             "sp" => match arg {
                 Some(n) if n >= 2 && n % 2 == 0 && n <= MAX_FAMILY_SIZE => Family::Sp(n),
-                _ => return Err(bad(format!(
+                _ => {
+                    return Err(bad(format!(
                     "an even matrix size from 2 to {MAX_FAMILY_SIZE}, as in `sp(4)` for sp(4, ℝ)"
-                ))),
+                )))
+                }
             },
             "heisenberg" => match arg {
                 Some(d) if d >= 3 && d % 2 == 1 && d <= 2 * MAX_FAMILY_SIZE + 1 => {

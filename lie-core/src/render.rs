@@ -39,10 +39,13 @@ pub enum Format {
     Json,
     /// Rust source for a right-hand-side function.
     Rust,
+    /// A Julia file: `rhs!(du, u, p, t)` in the in-place form of DifferentialEquations.jl, the
+    /// energy, and the names of `u` and `p`; exact rationals as `p//q`.
+    Julia,
 }
 
 impl Format {
-    /// Parses `text`, `latex`, `sympy`, `json` or `rust`.
+    /// Parses `text`, `latex`, `sympy`, `json`, `rust` or `julia`.
     pub fn parse(s: &str) -> Option<Format> {
         Some(match s {
             "text" => Format::Text,
@@ -50,6 +53,7 @@ impl Format {
             "sympy" => Format::Sympy,
             "json" => Format::Json,
             "rust" => Format::Rust,
+            "julia" => Format::Julia,
             _ => return None,
         })
     }
@@ -202,10 +206,55 @@ pub fn latex_names(names: &[String]) -> Vec<String> {
 /// Python's keywords and the names a SymPy module of this crate imports: a variable so named would
 /// break the module or shadow the import.
 const PYTHON_RESERVED: &[&str] = &[
-    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue",
-    "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if", "import",
-    "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try", "while",
-    "with", "yield", "Rational", "symbols", "Symbol", "sympy",
+    "False",
+    "None",
+    "True",
+    "and",
+    "as",
+    "assert",
+    "async",
+    "await",
+    "break",
+    "class",
+    "continue",
+    "def",
+    "del",
+    "elif",
+    "else",
+    "except",
+    "finally",
+    "for",
+    "from",
+    "global",
+    "if",
+    "import",
+    "in",
+    "is",
+    "lambda",
+    "nonlocal",
+    "not",
+    "or",
+    "pass",
+    "raise",
+    "return",
+    "try",
+    "while",
+    "with",
+    "yield",
+    "Rational",
+    "symbols",
+    "Symbol",
+    "sympy",
+    "Matrix",
+    // The names a module of equations or Casimirs defines.
+    "H",
+    "rhs",
+    "coordinates",
+    "parameters",
+    "equations",
+    "mass",
+    "_velocity",
+    "casimirs",
 ];
 
 /// The Python variables of the names of a SymPy module: a name itself where it is an ASCII
@@ -522,33 +571,8 @@ impl Equations {
                 let _ = writeln!(out, "\\end{{aligned}}");
                 let _ = writeln!(out, "\\]");
             }
-            Format::Sympy => {
-                let all = c.symbols();
-                let _ = writeln!(out, "# {name}: the equations of motion, exact, for SymPy.");
-                let _ = writeln!(out, "from sympy import Rational, symbols");
-                let _ = writeln!(out);
-                let used: Vec<&String> = if self.in_gradient() {
-                    all.names().iter().collect()
-                } else {
-                    all.names()[..c.dual.len() + c.parameters.len()]
-                        .iter()
-                        .collect()
-                };
-                let list: Vec<&str> = used.iter().map(|s| s.as_str()).collect();
-                let py = python_names(all.names());
-                let _ = writeln!(
-                    out,
-                    "{} = symbols(\"{}\")",
-                    py[..list.len()].join(", "),
-                    list.join(" ")
-                );
-                let _ = writeln!(out);
-                let _ = writeln!(out, "equations = {{");
-                for (i, v) in py.iter().take(n).enumerate() {
-                    let _ = writeln!(out, "    {v}: {},", sympy_exact(&self.rhs(i), c));
-                }
-                let _ = writeln!(out, "}}");
-            }
+            Format::Sympy => out.push_str(&self.sympy_module(name)),
+            Format::Julia => out.push_str(&self.julia_module(name)),
             Format::Json => {
                 let _ = write!(out, "{{\"system\": {}", json_string(name));
                 let _ = write!(out, ", \"coordinates\": {}", json_list(&c.dual));
@@ -611,9 +635,111 @@ impl Equations {
     }
 }
 
-/// A SymPy expression with exact rationals (`Rational(p, q)`) for use in a Python module.
-fn sympy_exact(p: &Polynomial, c: &Coordinates) -> String {
-    let vars = python_names(c.symbols().names());
+impl Equations {
+    /// The SymPy module of the equations: `coordinates` and `parameters` (lists of symbols), `H`,
+    /// and `rhs`, a closed ODE `d/dt coordinates = rhs` in the coordinates and parameters that
+    /// `lambdify(coordinates + parameters, rhs)` takes (and `equations`, the same as a dict).
+    ///
+    /// For a kinetic Hamiltonian, whose equations are in the velocities `∂H/∂μ`, the entries of
+    /// the symmetric mass matrix are symbols `mass_ij` (i ≤ j) listed in `parameters`, and the
+    /// velocities are bound to `M⁻¹ μ`, which SymPy inverts when the module is imported. With a
+    /// numeric mass matrix, make the Hamiltonian a polynomial first
+    /// ([`crate::Hamiltonian::kinetic_polynomial`]), as `lie derive --mass` does.
+    fn sympy_module(&self, name: &str) -> String {
+        let c = self.coordinates();
+        let n = self.len();
+        let kinetic = self.in_gradient();
+        let mut names: Vec<String> = c.symbols().names().to_vec();
+        let mut mass: Vec<(usize, usize)> = Vec::new();
+        if kinetic {
+            for i in 0..n {
+                for j in i..n {
+                    mass.push((i, j));
+                    names.push(if n < 10 {
+                        format!("mass_{}{}", i + 1, j + 1)
+                    } else {
+                        format!("mass_{}_{}", i + 1, j + 1)
+                    });
+                }
+            }
+        }
+        let py = python_names(&names);
+        let dual = &py[..n];
+        let params = &py[n..n + c.parameters.len()];
+        let grad = &py[n + c.parameters.len()..n + c.parameters.len() + c.gradient.len()];
+        let masses = &py[n + c.parameters.len() + c.gradient.len()..];
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "# {name}: the equations of motion, exact, for SymPy: d/dt coordinates = rhs."
+        );
+        let _ = writeln!(out, "from sympy import Matrix, Rational, symbols");
+        let _ = writeln!(out);
+        let declare = |out: &mut String, vars: &[String], syms: &[String]| {
+            if vars.is_empty() {
+                return;
+            }
+            // `symbols("x,")` is a tuple of one, as `x, = …` unpacks.
+            let comma = if vars.len() == 1 { "," } else { "" };
+            let _ = writeln!(
+                out,
+                "{}{comma} = symbols(\"{}{comma}\")",
+                vars.join(", "),
+                syms.join(" ")
+            );
+        };
+        declare(&mut out, dual, &c.dual);
+        declare(&mut out, params, &c.parameters);
+        let mass_syms: Vec<String> = names[names.len() - mass.len()..].to_vec();
+        declare(&mut out, masses, &mass_syms);
+        let _ = writeln!(out);
+        let _ = writeln!(out, "coordinates = [{}]", dual.join(", "));
+        let all_params: Vec<String> = params.iter().chain(masses).cloned().collect();
+        let _ = writeln!(out, "parameters = [{}]", all_params.join(", "));
+        let symbols = c.symbols();
+        let exact = |p: &Polynomial| sympy_exact_in(p, &py[..symbols.len()]);
+        if kinetic {
+            let at = |i: usize, j: usize| {
+                let k = mass
+                    .iter()
+                    .position(|&(a, b)| (a, b) == (i.min(j), i.max(j)))
+                    .expect("every pair");
+                masses[k].clone()
+            };
+            let rows: Vec<String> = (0..n)
+                .map(|i| {
+                    let r: Vec<String> = (0..n).map(|j| at(i, j)).collect();
+                    format!("[{}]", r.join(", "))
+                })
+                .collect();
+            let _ = writeln!(out);
+            let _ = writeln!(out, "# The mass matrix M (symmetric) and H = ½ μᵀ M⁻¹ μ.");
+            let _ = writeln!(out, "mass = Matrix([{}])", rows.join(", "));
+            let _ = writeln!(out, "_velocity = mass.inv() * Matrix(coordinates)");
+            let _ = writeln!(out, "H = (Matrix(coordinates).T * _velocity)[0, 0] / 2");
+            let _ = writeln!(
+                out,
+                "# The velocities ∂H/∂μ = M⁻¹ μ, in which the equations are written."
+            );
+            let comma = if grad.len() == 1 { "," } else { "" };
+            let _ = writeln!(out, "{}{comma} = list(_velocity)", grad.join(", "));
+        } else if let crate::Hamiltonian::Polynomial(h) = self.hamiltonian() {
+            let _ = writeln!(out, "H = {}", exact(h));
+        }
+        let _ = writeln!(out);
+        let _ = writeln!(out, "rhs = [");
+        for i in 0..n {
+            let _ = writeln!(out, "    {},  # d{}/dt", exact(&self.rhs(i)), c.dual[i]);
+        }
+        let _ = writeln!(out, "]");
+        let _ = writeln!(out, "equations = dict(zip(coordinates, rhs))");
+        out
+    }
+}
+
+/// A SymPy expression with exact rationals (`Rational(p, q)`); `vars[i]` is the Python name of
+/// variable `i`.
+fn sympy_exact_in(p: &Polynomial, vars: &[String]) -> String {
     if p.is_zero() {
         return "0".to_string();
     }
@@ -626,7 +752,7 @@ fn sympy_exact(p: &Polynomial, c: &Coordinates) -> String {
             (_, false) => " + ",
         });
         let a = coef.abs();
-        let term = render_term(&Rational::ONE, m, Style::Sympy, &vars);
+        let term = render_term(&Rational::ONE, m, Style::Sympy, vars);
         if a.is_one() {
             out.push_str(&term);
         } else {
@@ -646,6 +772,11 @@ fn sympy_exact(p: &Polynomial, c: &Coordinates) -> String {
         }
     }
     out
+}
+
+/// A SymPy expression with exact rationals (`Rational(p, q)`) for use in a Python module.
+fn sympy_exact(p: &Polynomial, c: &Coordinates) -> String {
+    sympy_exact_in(p, &python_names(c.symbols().names()))
 }
 
 /// Renders a list of Casimirs (polynomials in the layout of `coords`) in a format.
@@ -744,8 +875,273 @@ pub fn render_casimirs(
             let _ = writeln!(out, "    ]");
             let _ = writeln!(out, "}}");
         }
+        Format::Julia => {
+            let f = snake_case(name);
+            let names = julia_names(coords.symbols().names());
+            let _ = writeln!(
+                out,
+                "# {name}: polynomial Casimirs of degree at most {degree}, for Julia."
+            );
+            let _ = writeln!(out, "# u = [{}]", coords.dual.join(", "));
+            let _ = writeln!(out, "# p = [{}]", coords.parameters.join(", "));
+            let _ = writeln!(out, "function {f}_casimirs(u, p)");
+            julia_unpack(&mut out, &names, coords.dual.len(), coords.parameters.len());
+            let v: Vec<String> = casimirs.iter().map(|c| julia_expr(c, &names)).collect();
+            let _ = writeln!(out, "    return [{}]", v.join(", "));
+            let _ = writeln!(out, "end");
+        }
     }
     out
+}
+
+const JULIA_RESERVED: &[&str] = &[
+    "baremodule",
+    "begin",
+    "break",
+    "catch",
+    "const",
+    "continue",
+    "do",
+    "else",
+    "elseif",
+    "end",
+    "export",
+    "false",
+    "finally",
+    "for",
+    "function",
+    "global",
+    "if",
+    "import",
+    "let",
+    "local",
+    "macro",
+    "module",
+    "quote",
+    "return",
+    "struct",
+    "true",
+    "try",
+    "using",
+    "while",
+    "abstract",
+    "mutable",
+    "primitive",
+    "type",
+    "where",
+    "in",
+    "isa",
+    "outer",
+    // The arguments and locals of the generated functions.
+    "du",
+    "u",
+    "p",
+    "t",
+    "mass",
+    "velocity",
+];
+
+/// The Julia variables of the names: ASCII identifiers as they are unless reserved (then with a
+/// `_`), other names spelled in ASCII as in [`python_names`]; all distinct.
+pub fn julia_names(names: &[String]) -> Vec<String> {
+    let mut out: Vec<String> = Vec::with_capacity(names.len());
+    for n in names {
+        let ascii = n.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+            && !n.starts_with(|c: char| c.is_ascii_digit());
+        let mut v = if !ascii {
+            n.chars()
+                .map(|c| {
+                    if c.is_ascii_alphanumeric() || c == '_' {
+                        c.to_string()
+                    } else {
+                        format!("_u{:x}", c as u32)
+                    }
+                })
+                .collect()
+        } else if JULIA_RESERVED.contains(&n.as_str()) {
+            format!("{n}_")
+        } else {
+            n.clone()
+        };
+        while out.contains(&v) || (v != *n && names.contains(&v)) {
+            v.push('_');
+        }
+        out.push(v);
+    }
+    out
+}
+
+/// `a//b` for a Julia rational: `Int` when it fits in 64 bits, `big"…"` otherwise.
+fn julia_rational(a: &Rational) -> String {
+    let int = |s: String| {
+        if s.trim_start_matches('-').len() < 19 {
+            s
+        } else {
+            format!("big\"{s}\"")
+        }
+    };
+    if a.is_integer() {
+        int(a.numer_string())
+    } else {
+        format!("{}//{}", int(a.numer_string()), int(a.denom_string()))
+    }
+}
+
+/// A polynomial as a Julia expression in the variables `vars`.
+fn julia_expr(p: &Polynomial, vars: &[String]) -> String {
+    if p.is_zero() {
+        return "0".to_string();
+    }
+    let mut out = String::new();
+    for (k, (m, c)) in p.terms().enumerate() {
+        out.push_str(match (k, c.is_negative()) {
+            (0, true) => "-",
+            (0, false) => "",
+            (_, true) => " - ",
+            (_, false) => " + ",
+        });
+        let a = c.abs();
+        let power = |v: usize, e: u32| {
+            if e == 1 {
+                vars[v].clone()
+            } else {
+                format!("{}^{e}", vars[v])
+            }
+        };
+        let mut factors: Vec<String> = Vec::new();
+        let num: Vec<String> = m.numerator().map(|(v, e)| power(v, e)).collect();
+        if !a.is_one() || num.is_empty() {
+            let r = julia_rational(&a);
+            factors.push(if a.is_integer() { r } else { format!("({r})") });
+        }
+        factors.extend(num);
+        out.push_str(&factors.join("*"));
+        let den: Vec<String> = m.denominator().map(|(v, e)| power(v, e)).collect();
+        match den.len() {
+            0 => {}
+            1 => {
+                out.push('/');
+                out.push_str(&den[0]);
+            }
+            _ => {
+                let _ = write!(out, "/({})", den.join("*"));
+            }
+        }
+    }
+    out
+}
+
+/// `x, y, z = u` and `a, b = p` (nothing for an empty list).
+fn julia_unpack(out: &mut String, names: &[String], n: usize, params: usize) {
+    let comma = |k: usize| if k == 1 { "," } else { "" };
+    if n > 0 {
+        let _ = writeln!(out, "    {}{} = u", names[..n].join(", "), comma(n));
+    }
+    if params > 0 {
+        let _ = writeln!(
+            out,
+            "    {}{} = p",
+            names[n..n + params].join(", "),
+            comma(params)
+        );
+    }
+}
+
+impl Equations {
+    /// The Julia file of the equations (see [`Format::Julia`]). For a kinetic Hamiltonian the
+    /// entries of the symmetric mass matrix (`mass_ij`, i ≤ j, row by row) follow the
+    /// parameters in `p`, and the velocities are `M \\ u`.
+    fn julia_module(&self, name: &str) -> String {
+        let c = self.coordinates();
+        let n = self.len();
+        let f = snake_case(name);
+        let kinetic = self.in_gradient();
+        let mut all: Vec<String> = c.symbols().names().to_vec();
+        let mut mass_names = Vec::new();
+        if kinetic {
+            for i in 0..n {
+                for j in i..n {
+                    mass_names.push(format!("mass_{}_{}", i + 1, j + 1));
+                }
+            }
+            all.extend(mass_names.iter().cloned());
+        }
+        let names = julia_names(&all);
+        let np = c.parameters.len();
+        let vars = &names[..c.symbols().len()];
+        let mut out = String::new();
+        let _ = writeln!(out, "# {name}: the equations of motion, for Julia.");
+        let _ = writeln!(
+            out,
+            "# `{f}_rhs!(du, u, p, t)` is the in-place form DifferentialEquations.jl takes:"
+        );
+        let _ = writeln!(out, "# prob = ODEProblem({f}_rhs!, u0, (0.0, T), p).");
+        if kinetic {
+            let _ = writeln!(out, "using LinearAlgebra");
+        }
+        let list = |v: &[String]| {
+            let q: Vec<String> = v.iter().map(|s| json_string(s)).collect();
+            format!("[{}]", q.join(", "))
+        };
+        let mut pnames: Vec<String> = c.parameters.clone();
+        pnames.extend(mass_names.iter().cloned());
+        let _ = writeln!(out, "const {f}_coordinates = {}", list(&c.dual));
+        let _ = writeln!(out, "const {f}_parameters = String{}", list(&pnames));
+        let _ = writeln!(out);
+        let unpack = |out: &mut String| {
+            julia_unpack(out, &names, n, 0);
+            let pv: Vec<String> = names[n..n + np]
+                .iter()
+                .chain(&names[c.symbols().len()..])
+                .cloned()
+                .collect();
+            if !pv.is_empty() {
+                let comma = if pv.len() == 1 { "," } else { "" };
+                let _ = writeln!(out, "    {}{comma} = p", pv.join(", "));
+            }
+            if kinetic {
+                let m = &names[c.symbols().len()..];
+                let at = |i: usize, j: usize| {
+                    let (a, b) = (i.min(j), i.max(j));
+                    let k = a * n - a * (a + 1) / 2 + b;
+                    m[k].clone()
+                };
+                let rows: Vec<String> = (0..n)
+                    .map(|i| (0..n).map(|j| at(i, j)).collect::<Vec<_>>().join(" "))
+                    .collect();
+                let _ = writeln!(out, "    mass = [{}]", rows.join("; "));
+                let _ = writeln!(out, "    velocity = Symmetric(mass) \\ collect(u)");
+                let g = &names[n + np..n + np + n];
+                let comma = if n == 1 { "," } else { "" };
+                let _ = writeln!(out, "    {}{comma} = velocity", g.join(", "));
+            }
+        };
+        let _ = writeln!(out, "function {f}_energy(u, p)");
+        unpack(&mut out);
+        match self.hamiltonian() {
+            crate::Hamiltonian::Kinetic => {
+                let _ = writeln!(out, "    return dot(collect(u), velocity) / 2");
+            }
+            crate::Hamiltonian::Polynomial(h) => {
+                let _ = writeln!(out, "    return {}", julia_expr(h, vars));
+            }
+        }
+        let _ = writeln!(out, "end");
+        let _ = writeln!(out);
+        let _ = writeln!(out, "function {f}_rhs!(du, u, p, t)");
+        unpack(&mut out);
+        for i in 0..n {
+            let _ = writeln!(
+                out,
+                "    du[{}] = {}",
+                i + 1,
+                julia_expr(&self.rhs(i), vars)
+            );
+        }
+        let _ = writeln!(out, "    return nothing");
+        let _ = writeln!(out, "end");
+        out
+    }
 }
 
 #[cfg(test)]

@@ -46,9 +46,9 @@ pub fn casimirs(
         }
         parts.push(text);
     }
-    Ok(parts.join(if matches!(format, OutFormat::Json) {
-        ""
+    Ok(if matches!(format, OutFormat::Json) {
+        crate::commands::derive::json_document(&parts)
     } else {
-        "\n"
-    }))
+        parts.join("\n")
+    })
 }

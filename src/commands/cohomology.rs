@@ -28,6 +28,7 @@ pub fn cohomology(
         })?],
     };
     let mut out = String::new();
+    let mut objects: Vec<String> = Vec::new();
     for a in algebras {
         let h = a
             .algebra
@@ -71,14 +72,21 @@ pub fn cohomology(
                         format!("{{{}}}", entries.join(", "))
                     })
                     .collect();
-                out.push_str(&format!(
-                    "{{\"algebra\": {}, \"dim_h2\": {}, \"basis\": [{}]}}\n",
+                objects.push(format!(
+                    "{{\"algebra\": {}, \"dim_h2\": {}, \"basis\": [{}]}}",
                     json_string(&a.name),
                     h.dim(),
                     basis.join(", ")
                 ));
             }
         }
+    }
+    if matches!(format, CohomologyFormat::Json) {
+        out = format!(
+            "{{\"format_version\": {}, \"algebras\": [{}]}}\n",
+            crate::commands::derive::JSON_FORMAT_VERSION,
+            objects.join(", ")
+        );
     }
     Ok(out)
 }

@@ -1,28 +1,136 @@
-//! `lie derive`: the equations of motion of every system of a file, in one of five formats.
+//! `lie derive`: the equations of motion of every system of a file, in one of six formats.
 
 use crate::cli::OutFormat;
 use crate::error::{invalid, CliError};
-use crate::input::{load, pick_systems};
+use crate::input::{exact_numbers, load, parse_body, pick_systems};
+use lie::{Hamiltonian, Matrix, Rational};
+
+/// The options of `lie derive` beside the file, the system and the format.
+#[derive(Clone, Debug, Default)]
+pub struct Extras {
+    /// `--mass`: the mass matrix, exactly.
+    pub mass: Option<String>,
+    /// `--body`: a body whose masses give the mass matrix.
+    pub body: Option<String>,
+    /// `--standalone`: a whole LaTeX document.
+    pub standalone: bool,
+}
+
+/// The version of the JSON documents `lie derive` and `lie casimirs` write.
+pub const JSON_FORMAT_VERSION: u32 = 1;
+
+/// One JSON document holding one object per system: `{"format_version": 1, "systems": [...]}`.
+pub fn json_document(objects: &[String]) -> String {
+    let v: Vec<&str> = objects.iter().map(|o| o.trim_end()).collect();
+    format!(
+        "{{\"format_version\": {JSON_FORMAT_VERSION}, \"systems\": [{}]}}\n",
+        v.join(", ")
+    )
+}
+
+/// A LaTeX document around display math.
+pub fn latex_document(body: &str) -> String {
+    format!(
+        "\\documentclass{{article}}\n\\usepackage{{amsmath}}\n\\begin{{document}}\n{body}\\end{{document}}\n"
+    )
+}
+
+/// The mass matrix of `--mass` (exact) or `--body` (its entries as `lie body` prints them) for an
+/// n-dimensional system.
+fn exact_mass(x: &Extras, n: usize) -> Result<Option<Matrix>, CliError> {
+    let entries: Vec<Rational> = match (&x.mass, &x.body) {
+        (Some(m), _) => {
+            let v = exact_numbers("--mass", m)?;
+            if v.len() == n {
+                (0..n * n)
+                    .map(|k| {
+                        if k / n == k % n {
+                            v[k / n].clone()
+                        } else {
+                            Rational::ZERO
+                        }
+                    })
+                    .collect()
+            } else if v.len() == n * n {
+                v
+            } else {
+                return Err(invalid(format!(
+                    "--mass has {} values; give the {n} diagonal entries or all {} entries row by row",
+                    v.len(),
+                    n * n
+                )));
+            }
+        }
+        (None, Some(b)) => {
+            if n != 3 {
+                return Err(invalid(
+                    "--body describes a planar body; it needs a system on se(2)",
+                ));
+            }
+            let m = parse_body(b)?
+                .masses(1.0, 1.0)
+                .map_err(|e| invalid(e.to_string()))?
+                .total();
+            let mut v = Vec::new();
+            for x in m.iter().flatten() {
+                // The shortest decimal that reads back as the f64, exactly.
+                v.push(exact_numbers("--body", &format!("{x}"))?.remove(0));
+            }
+            v
+        }
+        (None, None) => return Ok(None),
+    };
+    let rows = (0..n)
+        .map(|i| entries[i * n..(i + 1) * n].to_vec())
+        .collect();
+    Ok(Matrix::from_rows(rows))
+}
 
 /// Runs the sub-command.
-pub fn derive(file: &str, system: Option<&str>, format: OutFormat) -> Result<String, CliError> {
+pub fn derive(
+    file: &str,
+    system: Option<&str>,
+    format: OutFormat,
+    extras: &Extras,
+) -> Result<String, CliError> {
     let model = load(file)?;
-    let systems = pick_systems(&model, system)?;
+    let mut systems = pick_systems(&model, system)?;
+    if extras.mass.is_some() || extras.body.is_some() {
+        for s in &mut systems {
+            if !matches!(s.hamiltonian, Hamiltonian::Kinetic) {
+                return Err(invalid(format!(
+                    "`{}` has a polynomial Hamiltonian; --mass and --body apply to `hamiltonian kinetic` only",
+                    s.name
+                )));
+            }
+            let n = s.tensor.dim();
+            let m = exact_mass(extras, n)?.expect("given");
+            let h = Hamiltonian::kinetic_polynomial(&m, n)
+                .map_err(|e| invalid(format!("`{}`: {e}", s.name)))?;
+            s.hamiltonian = Hamiltonian::Polynomial(h);
+        }
+    }
+    if extras.standalone && !matches!(format, OutFormat::Latex) {
+        return Err(invalid("--standalone applies to --format latex"));
+    }
     if matches!(format, OutFormat::Rust) {
         rust_names(&systems, "rhs")?;
         if let Some(s) = systems.iter().find(|s| !s.fits_f64()) {
             return Err(beyond_f64(&s.name));
         }
     }
+    if matches!(format, OutFormat::Julia) {
+        rust_names(&systems, "rhs!")?;
+    }
     let parts: Vec<String> = systems
         .iter()
         .map(|s| s.equations().render(&s.name, format.into()))
         .collect();
-    Ok(parts.join(if matches!(format, OutFormat::Json) {
-        ""
-    } else {
-        "\n"
-    }))
+    Ok(match format {
+        OutFormat::Json => json_document(&parts),
+        OutFormat::Latex if extras.standalone => latex_document(&parts.join("\n")),
+        _ => parts.join("\n"),
+    })
 }
 
 /// Refuses systems whose Rust functions (`<snake_case name>_<suffix>`) would share a name.

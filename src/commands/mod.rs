@@ -24,7 +24,19 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
             file,
             system,
             format,
-        } => derive::derive(&file, system.as_deref(), format),
+            mass,
+            body,
+            standalone,
+        } => derive::derive(
+            &file,
+            system.as_deref(),
+            format,
+            &derive::Extras {
+                mass,
+                body,
+                standalone,
+            },
+        ),
         Command::Casimirs {
             file,
             system,

@@ -1,0 +1,277 @@
+//! Exports that run as they are: the SymPy module is integrated by SciPy and compared with `lie
+//! simulate`; the LaTeX document is compiled where a TeX engine is installed; JSON is one
+//! document. A test that needs a tool says so, and passes, where the tool is missing.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn lie(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_lie"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+/// Runs `script` with python3; `None` (after saying why) when python3, SymPy or SciPy is missing.
+fn python(script: &str) -> Option<String> {
+    let probe = Command::new("python3")
+        .args(["-c", "import sympy, scipy"])
+        .output();
+    match probe {
+        Ok(o) if o.status.success() => {}
+        _ => {
+            eprintln!(
+                "skipped: python3 with sympy and scipy is not installed \
+                 (pip install -r tests/requirements.txt)"
+            );
+            return None;
+        }
+    }
+    let mut child = Command::new("python3")
+        .arg("-")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(script.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        out.status.success(),
+        "python failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    Some(String::from_utf8(out.stdout).unwrap())
+}
+
+/// The last row of `lie simulate` (dopri, tight tolerances) without the time column.
+fn simulated_end(args: &[&str]) -> Vec<f64> {
+    let mut all = vec![
+        "simulate", "--method", "dopri", "--atol", "1e-12", "--rtol", "1e-12", "--format", "csv",
+    ];
+    all.extend_from_slice(args);
+    let (code, out, err) = lie(&all);
+    assert_eq!(code, 0, "{err}");
+    let last = out.lines().last().unwrap();
+    last.split(',')
+        .skip(1)
+        .map(|x| x.parse().unwrap())
+        .collect()
+}
+
+/// Integrates the module's `rhs` with `solve_ivp` (DOP853, tight tolerances) from `mu0` with
+/// `params` (in the order of `parameters`) to `t_end`; prints the end state.
+fn integrate_module(module: &str, mu0: &str, params: &str, t_end: f64) -> Option<Vec<f64>> {
+    let script = format!(
+        "{module}\n\
+from sympy import lambdify\n\
+from scipy.integrate import solve_ivp\n\
+f = lambdify(coordinates + parameters, rhs, 'math')\n\
+p = [{params}]\n\
+assert len(p) == len(parameters), (len(p), parameters)\n\
+sol = solve_ivp(lambda t, y: f(*y, *p), (0.0, {t_end}), [{mu0}], method='DOP853', rtol=1e-12, atol=1e-12)\n\
+assert sol.success, sol.message\n\
+print(','.join(repr(float(x)) for x in sol.y[:, -1]))\n"
+    );
+    let out = python(&script)?;
+    Some(out.trim().split(',').map(|x| x.parse().unwrap()).collect())
+}
+
+#[test]
+fn the_sympy_module_of_the_circulation_system_integrates_with_scipy() {
+    // Symbolic mass matrix: its six entries follow Γ in `parameters`.
+    let (code, module, err) = lie(&[
+        "derive",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--format",
+        "sympy",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let Some(end) = integrate_module(&module, "0.2, 1.0, 0.3", "1.0, 2.0, 0, 0, 3.0, 0, 1.5", 5.0)
+    else {
+        return;
+    };
+    let want = simulated_end(&[
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--mu0",
+        "0.2,1.0,0.3",
+        "--t-end",
+        "5",
+        "--dt",
+        "5",
+        "--param",
+        "Gamma=1",
+        "--mass",
+        "2,3,1.5",
+    ]);
+    for i in 0..3 {
+        assert!((end[i] - want[i]).abs() < 1e-8, "{end:?} vs {want:?}");
+    }
+    // With --mass the module's equations are expanded in the coordinates: the same ODE.
+    let (code, module, err) = lie(&[
+        "derive",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--mass",
+        "2,3,1.5",
+        "--format",
+        "sympy",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!module.contains("mass"), "{module}");
+    let end = integrate_module(&module, "0.2, 1.0, 0.3", "1.0", 5.0).unwrap();
+    for i in 0..3 {
+        assert!((end[i] - want[i]).abs() < 1e-8, "{end:?} vs {want:?}");
+    }
+}
+
+#[test]
+fn the_sympy_module_of_the_heavy_top_takes_its_moments_of_inertia() {
+    let (code, module, err) = lie(&[
+        "derive",
+        "examples/specs/heavy_top.lie",
+        "--format",
+        "sympy",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    // Parameters in the order of the spec: I1, I2, I3, m, g, l.
+    let Some(end) = integrate_module(
+        &module,
+        "1.0, 0.5, 2.0, 0.0, 0.6, 0.8",
+        "1.0, 2.0, 3.0, 1.0, 9.8, 0.1",
+        2.0,
+    ) else {
+        return;
+    };
+    let want = simulated_end(&[
+        "examples/specs/heavy_top.lie",
+        "--system",
+        "HeavyTop",
+        "--mu0",
+        "1,0.5,2,0,0.6,0.8",
+        "--t-end",
+        "2",
+        "--dt",
+        "2",
+        "--param",
+        "I1=1",
+        "--param",
+        "I2=2",
+        "--param",
+        "I3=3",
+        "--param",
+        "m=1",
+        "--param",
+        "g=9.8",
+        "--param",
+        "l=0.1",
+    ]);
+    for i in 0..6 {
+        assert!((end[i] - want[i]).abs() < 1e-8, "{end:?} vs {want:?}");
+    }
+}
+
+#[test]
+fn names_that_python_or_the_module_use_are_escaped() {
+    let text = "algebra A { basis e1, e2, e3; dual lambda, H, rhs; [e1, e2] = e3; [e2, e3] = e1; [e3, e1] = e2; }
+                system S on A { hamiltonian 1/2*lambda^2 + 1/2*H^2/Rational + rhs; }";
+    let dir = std::env::temp_dir().join(format!("lie-exports-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("names.lie");
+    std::fs::write(&path, text).unwrap();
+    let (code, module, err) = lie(&["derive", path.to_str().unwrap(), "--format", "sympy"]);
+    assert_eq!(code, 0, "{err}");
+    let script = format!(
+        "{module}\nprint([str(c) for c in coordinates], [str(p) for p in parameters], len(rhs), str(H))\n"
+    );
+    if let Some(out) = python(&script) {
+        assert_eq!(
+            out.trim(),
+            "['lambda', 'H', 'rhs'] ['Rational'] 3 H**2/(2*Rational) + lambda**2/2 + rhs"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn json_is_one_document_with_a_format_version() {
+    // One system, or several, in one document.
+    let (code, out, err) = lie(&["derive", "examples/specs/osc.lie", "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON document");
+    assert_eq!(v["format_version"], 1);
+    assert_eq!(v["systems"].as_array().unwrap().len(), 1, "{out}");
+    let (code, out, err) = lie(&["derive", "examples/specs/h3.lie", "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON document");
+    assert!(!v["systems"].as_array().unwrap().is_empty(), "{out}");
+    let (code, out, _) = lie(&[
+        "casimirs",
+        "examples/specs/osc.lie",
+        "--degree",
+        "2",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON document");
+    assert_eq!(v["format_version"], 1);
+    let (code, out, _) = lie(&["cohomology", "examples/specs/osc.lie", "--format", "json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON document");
+    assert_eq!(v["algebras"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn the_latex_document_compiles_where_a_tex_engine_is_installed() {
+    let (code, doc, err) = lie(&[
+        "derive",
+        "examples/specs/heavy_top.lie",
+        "--format",
+        "latex",
+        "--standalone",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(doc.starts_with("\\documentclass{article}\n\\usepackage{amsmath}\n\\begin{document}\n"));
+    assert!(doc.ends_with("\\end{document}\n"));
+    let engine = ["pdflatex", "lualatex", "xelatex"].into_iter().find(|e| {
+        Command::new(e)
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| o.status.success())
+    });
+    let Some(engine) = engine else {
+        eprintln!("skipped: no TeX engine (pdflatex, lualatex, xelatex) is installed");
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("lie-latex-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("eq.tex"), &doc).unwrap();
+    let out = Command::new(engine)
+        .args(["-interaction=nonstopmode", "-halt-on-error", "eq.tex"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
