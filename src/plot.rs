@@ -1,7 +1,9 @@
-//! Figures of a simulation, as SVG and PNG (plotters): the body's path in the plane with its
-//! outline at intervals; the momentum components and the relative drift of H and of the Casimir;
-//! the intersections of the symplectic leaves with the (Π, Px)-plane, with the trajectory's
-//! projection (the paper's missing `fig:orbits`).
+//! Figures of a simulation, as SVG and antialiased PNG (plotters; the PNG is drawn at twice the
+//! size and averaged down). For every system: the coordinates against time, and the relative drift
+//! of H and of every Casimir. For a system on se(2) also the body's path in the plane with its
+//! outline at intervals, and, when its magnetic term is a circulation Γ e_x*∧e_y*, the symplectic
+//! leaves 2ΓΠ + ‖P‖² = C (surfaces of revolution about the Π axis) in the (‖P‖, Π) half-plane, on
+//! which the motion lies on its own leaf. Legends stand beside the data, never over it.
 
 use std::path::{Path, PathBuf};
 
@@ -19,8 +21,9 @@ pub struct FigureInfo {
     pub outline: Option<Vec<[f64; 2]>>,
     /// A prefix for the file names (`""` gives trajectory.svg, …).
     pub prefix: String,
-    /// The circulation Γ (for the leaves; 0 draws the cylinders ‖P‖ = const).
-    pub gamma: f64,
+    /// For a system on se(2) whose magnetic term is Γ e_x*∧e_y* (Γ = 0 without one): Γ, which
+    /// gives the leaves figure. `None` draws no leaves.
+    pub gamma: Option<f64>,
 }
 
 type Res = Result<(), String>;
@@ -44,11 +47,93 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-/// The poses' `x`, `y` and `θ`; the figures of a body need a system on se(2).
+/// A tick label: `0` for a value that is zero to the axis' resolution (never `-2.0e-28`), else
+/// three significant digits, in scientific notation when small or large.
+fn tick(v: f64, span: f64) -> String {
+    if v.abs() <= span * 1e-9 {
+        return "0".into();
+    }
+    if v.abs() < 1e-3 || v.abs() >= 1e4 {
+        format!("{v:.2e}")
+    } else {
+        let digits = (2 - v.abs().log10().floor() as i32).clamp(0, 6) as usize;
+        format!("{v:.digits$}")
+    }
+}
+
+/// The colours of up to 12 series, distinct and printable.
+const COLORS: [RGBColor; 12] = [
+    RGBColor(214, 39, 40),
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(0, 0, 0),
+    RGBColor(70, 70, 160),
+];
+
+/// How a legend entry is drawn.
+#[derive(Clone, Copy)]
+enum Mark {
+    Line,
+    Dot,
+}
+
+/// A legend in its own area (beside the chart): one row per entry.
+fn legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(String, RGBColor, Mark)],
+    k: u32,
+) -> Res
+where
+    DB::ErrorType: 'static,
+{
+    let k = k as i32;
+    let font = ("sans-serif", 15 * k).into_font();
+    for (row, (label, color, mark)) in entries.iter().enumerate() {
+        let y = (40 + 24 * row as i32) * k;
+        let x = 8 * k;
+        match mark {
+            Mark::Line => area
+                .draw(&PathElement::new(
+                    vec![(x, y), (x + 22 * k, y)],
+                    color.stroke_width(2 * k as u32),
+                ))
+                .map_err(err)?,
+            Mark::Dot => area
+                .draw(&Circle::new((x + 11 * k, y), 3 * k, color.filled()))
+                .map_err(err)?,
+        }
+        area.draw(&Text::new(
+            label.clone(),
+            (x + 30 * k, y - 8 * k),
+            font.clone(),
+        ))
+        .map_err(err)?;
+    }
+    Ok(())
+}
+
+/// Splits off a legend column of `width` pixels (times `k`) at the right.
+fn with_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    width: u32,
+    k: u32,
+) -> (DrawingArea<DB, Shift>, DrawingArea<DB, Shift>) {
+    let w = area.dim_in_pixel().0;
+    area.split_horizontally(w.saturating_sub(width * k))
+}
+
+/// The poses' `x`, `y` and `θ`.
 fn path(t: &Trajectory) -> Result<[Vec<f64>; 3], String> {
     let poses = t
         .poses()
-        .ok_or("the trajectory has no poses: the figures need a system on se(2)")?;
+        .ok_or("the trajectory has no poses: the path needs a system on se(2)")?;
     Ok([
         poses.iter().map(|g| g.x[0]).collect(),
         poses.iter().map(|g| g.x[1]).collect(),
@@ -56,23 +141,17 @@ fn path(t: &Trajectory) -> Result<[Vec<f64>; 3], String> {
     ])
 }
 
-/// The three momentum components (Π, Px, Py) of a system on se(2).
-fn momentum(t: &Trajectory) -> Result<[Vec<f64>; 3], String> {
-    if t.coordinates.len() != 3 {
-        return Err("the figures need a system on se(2)".into());
-    }
-    Ok([t.coordinate(0), t.coordinate(1), t.coordinate(2)])
-}
-
 fn draw_trajectory<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     t: &Trajectory,
     info: &FigureInfo,
+    k: u32,
 ) -> Res
 where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(err)?;
+    let (plot, side) = with_legend(root, 230, k);
     let [x, y, th] = path(t)?;
     let r = info.outline.as_ref().map_or(0.0, |o| {
         o.iter().map(|p| p[0].hypot(p[1])).fold(0.0, f64::max)
@@ -82,25 +161,31 @@ where
     // Equal scales on both axes.
     let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
     let half = ((x1 - x0).max(y1 - y0)) / 2.0;
-    let mut chart = ChartBuilder::on(root)
+    let mut chart = ChartBuilder::on(&plot)
         .caption(
-            format!("Body path in the plane — {}", info.title),
-            ("sans-serif", 22),
+            format!("The body's path in the plane — {}", info.title),
+            ("sans-serif", 20 * k),
         )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(55)
+        .margin(12 * k)
+        .x_label_area_size(40 * k)
+        .y_label_area_size(55 * k)
         .build_cartesian_2d((cx - half)..(cx + half), (cy - half)..(cy + half))
         .map_err(err)?;
+    let span = 2.0 * half;
     chart
         .configure_mesh()
         .x_desc("x (inertial frame)")
         .y_desc("y (inertial frame)")
+        .label_style(("sans-serif", 13 * k))
+        .axis_desc_style(("sans-serif", 15 * k))
+        .x_label_formatter(&|v| tick(*v, span))
+        .y_label_formatter(&|v| tick(*v, span))
         .draw()
         .map_err(err)?;
+    let mut entries = Vec::new();
     if let Some(outline) = &info.outline {
-        let k = (x.len() / 12).max(1);
-        for i in (0..x.len()).step_by(k) {
+        let step = (x.len() / 12).max(1);
+        for i in (0..x.len()).step_by(step) {
             let (s, c) = th[i].sin_cos();
             let pts: Vec<(f64, f64)> = outline
                 .iter()
@@ -111,37 +196,39 @@ where
                 })
                 .collect();
             chart
-                .draw_series(std::iter::once(PathElement::new(pts, BLACK.mix(0.5))))
+                .draw_series(std::iter::once(PathElement::new(
+                    pts,
+                    RGBColor(110, 110, 110).stroke_width(k),
+                )))
                 .map_err(err)?;
         }
-        chart
-            .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
-            .map_err(err)?
-            .label("body outline at intervals")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.5)));
+        entries.push((
+            "body outline at intervals".to_string(),
+            RGBColor(110, 110, 110),
+            Mark::Line,
+        ));
     }
     chart
         .draw_series(LineSeries::new(
             x.iter().copied().zip(y.iter().copied()),
-            BLUE.stroke_width(2),
+            COLORS[1].stroke_width(2 * k),
         ))
-        .map_err(err)?
-        .label("path of the conformal centre")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()
         .map_err(err)?;
+    entries.push((
+        "path of the conformal centre".to_string(),
+        COLORS[1],
+        Mark::Line,
+    ));
+    legend(&side, &entries, k)?;
     root.present().map_err(err)
 }
 
-fn draw_momentum<DB: DrawingBackend>(
+/// The coordinates against time, and the relative drift of H and of every Casimir.
+fn draw_coordinates<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     t: &Trajectory,
     info: &FigureInfo,
+    k: u32,
 ) -> Res
 where
     DB::ErrorType: 'static,
@@ -150,49 +237,52 @@ where
     let panels = root.split_evenly((2, 1));
     let time = t.times();
     let (t0, t1) = (time[0], *time.last().unwrap_or(&1.0));
-    let names = [("Pi", "Π", RED), ("Px", "Px", BLUE), ("Py", "Py", GREEN)];
-    let series: Vec<Vec<f64>> = momentum(t)?.into();
+    let t1 = t1.max(t0 + 1e-12);
+    let n = t.coordinates.len();
+    let series: Vec<Vec<f64>> = (0..n).map(|i| t.coordinate(i)).collect();
     let (y0, y1) = range(series.iter().flatten().copied());
-    let mut chart = ChartBuilder::on(&panels[0])
+    let (plot, side) = with_legend(&panels[0], 200, k);
+    let mut chart = ChartBuilder::on(&plot)
         .caption(
-            format!("Momentum in the body frame — {}", info.title),
-            ("sans-serif", 20),
+            format!("The coordinates against time — {}", info.title),
+            ("sans-serif", 20 * k),
         )
-        .margin(10)
-        .x_label_area_size(35)
-        .y_label_area_size(60)
-        .build_cartesian_2d(t0..t1.max(t0 + 1e-12), y0..y1)
+        .margin(10 * k)
+        .x_label_area_size(35 * k)
+        .y_label_area_size(60 * k)
+        .build_cartesian_2d(t0..t1, y0..y1)
         .map_err(err)?;
+    let (ts, ys) = (t1 - t0, y1 - y0);
     chart
         .configure_mesh()
         .x_desc("t")
-        .y_desc("momentum")
+        .y_desc("coordinate")
+        .label_style(("sans-serif", 13 * k))
+        .axis_desc_style(("sans-serif", 15 * k))
+        .x_label_formatter(&|v| tick(*v, ts))
+        .y_label_formatter(&|v| tick(*v, ys))
         .draw()
         .map_err(err)?;
-    for ((_, label, color), s) in names.iter().zip(&series) {
-        let c = *color;
+    let mut entries = Vec::new();
+    for (i, s) in series.iter().enumerate() {
+        let c = COLORS[i % COLORS.len()];
         chart
             .draw_series(LineSeries::new(
                 time.iter().copied().zip(s.iter().copied()),
-                c.stroke_width(2),
+                c.stroke_width(2 * k),
             ))
-            .map_err(err)?
-            .label(*label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+            .map_err(err)?;
+        entries.push((t.coordinates[i].clone(), c, Mark::Line));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
+    legend(&side, &entries, k)?;
 
-    let h = t.energies();
-    let mut drifts = vec![("H", h)];
-    if let Some(c) = t.casimir(0) {
-        drifts.push(("C1 (Casimir)", c));
+    let mut drifts = vec![("H".to_string(), t.energies())];
+    for c in 0..t.casimir_count {
+        if let Some(v) = t.casimir(c) {
+            drifts.push((format!("C{} (Casimir)", c + 1), v));
+        }
     }
-    let rel: Vec<(&str, Vec<f64>)> = drifts
+    let rel: Vec<(String, Vec<f64>)> = drifts
         .into_iter()
         .map(|(n, v)| {
             let v0 = v[0];
@@ -201,41 +291,57 @@ where
         })
         .collect();
     let (d0, d1) = range(rel.iter().flat_map(|(_, v)| v.iter().copied()));
-    let mut chart = ChartBuilder::on(&panels[1])
-        .caption(
-            "Relative drift of the energy and the Casimir",
-            ("sans-serif", 20),
+    let (plot, side) = with_legend(&panels[1], 200, k);
+    let what = if t.casimir_count == 0 {
+        "the energy H".to_string()
+    } else {
+        format!(
+            "H and the Casimir{} C1{}",
+            if t.casimir_count > 1 { "s" } else { "" },
+            if t.casimir_count > 1 {
+                format!("…C{}", t.casimir_count)
+            } else {
+                String::new()
+            }
         )
-        .margin(10)
-        .x_label_area_size(35)
-        .y_label_area_size(80)
-        .build_cartesian_2d(t0..t1.max(t0 + 1e-12), d0..d1)
+    };
+    let mut chart = ChartBuilder::on(&plot)
+        .caption(
+            format!("Relative drift of {what}, (X(t) − X(0)) / |X(0)|"),
+            ("sans-serif", 20 * k),
+        )
+        .margin(10 * k)
+        .x_label_area_size(35 * k)
+        .y_label_area_size(80 * k)
+        .build_cartesian_2d(t0..t1, d0..d1)
         .map_err(err)?;
+    let ds = d1 - d0;
     chart
         .configure_mesh()
         .x_desc("t")
-        .y_desc("(X(t) − X(0)) / |X(0)|")
-        .y_label_formatter(&|v| format!("{v:.1e}"))
+        .y_desc("relative drift")
+        .label_style(("sans-serif", 13 * k))
+        .axis_desc_style(("sans-serif", 15 * k))
+        .x_label_formatter(&|v| tick(*v, ts))
+        .y_label_formatter(&|v| tick(*v, ds))
         .draw()
         .map_err(err)?;
-    for ((label, v), color) in rel.iter().zip([MAGENTA, BLACK]) {
+    let mut entries = Vec::new();
+    for (i, (label, v)) in rel.iter().enumerate() {
+        let c = if i == 0 {
+            RGBColor(0, 0, 0)
+        } else {
+            COLORS[(i - 1) % COLORS.len()]
+        };
         chart
             .draw_series(LineSeries::new(
                 time.iter().copied().zip(v.iter().copied()),
-                color.stroke_width(2),
+                c.stroke_width(2 * k),
             ))
-            .map_err(err)?
-            .label(*label)
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            });
+            .map_err(err)?;
+        entries.push((label.clone(), c, Mark::Line));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
+    legend(&side, &entries, k)?;
     root.present().map_err(err)
 }
 
@@ -243,97 +349,145 @@ fn draw_leaves<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     t: &Trajectory,
     info: &FigureInfo,
+    k: u32,
 ) -> Res
 where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(err)?;
-    let [pi, px, py] = momentum(t)?;
-    let g = info.gamma;
-    // The Casimir C = 2ΓΠ + Px² + Py²; its level sets meet the plane Py = 0 in the parabolas
-    // Π = (C − Px²) / (2Γ) (for Γ = 0: the lines Px = ±√C).
-    let c_now = 2.0 * g * pi[0] + px[0] * px[0] + py[0] * py[0];
-    let pmax = px
-        .iter()
-        .chain(&py)
-        .map(|v| v.abs())
-        .fold(0.0, f64::max)
-        .max(1e-3)
-        * 1.6;
+    let g = info.gamma.unwrap_or(0.0);
+    let (pi, px, py) = (t.coordinate(0), t.coordinate(1), t.coordinate(2));
+    // ρ = ‖P‖: the leaves 2ΓΠ + ρ² = C are surfaces of revolution about the Π axis, so the
+    // half-plane (ρ, Π) shows each as one curve, and the motion lies on the curve of its own C.
+    let rho: Vec<f64> = px.iter().zip(&py).map(|(a, b)| a.hypot(*b)).collect();
+    let c_now = 2.0 * g * pi[0] + rho[0] * rho[0];
+    let rmax = rho.iter().copied().fold(0.0, f64::max).max(1e-3) * 1.5;
+    let step = 0.35 * rmax * rmax;
+    // Levels around the motion's; with Γ = 0 the leaves are the cylinders ρ = √C, so only C > 0.
     let levels: Vec<f64> = (-3..=3)
-        .map(|k| c_now + k as f64 * 0.35 * pmax * pmax)
+        .map(|q| c_now + q as f64 * step)
+        .filter(|c| g != 0.0 || *c > 0.0)
         .collect();
-    let mut curves: Vec<(f64, Vec<(f64, f64)>)> = Vec::new();
-    for &c in &levels {
-        let pts: Vec<(f64, f64)> = if g != 0.0 {
-            (0..=200)
-                .map(|q| {
-                    let p = -pmax + 2.0 * pmax * q as f64 / 200.0;
-                    (p, (c - p * p) / (2.0 * g))
-                })
-                .collect()
-        } else {
-            Vec::new()
-        };
-        curves.push((c, pts));
-    }
-    let (p0, p1) = (-pmax, pmax);
+    let curves: Vec<(f64, Vec<(f64, f64)>)> = levels
+        .iter()
+        .map(|&c| {
+            let pts = if g != 0.0 {
+                (0..=200)
+                    .map(|q| {
+                        let r = rmax * q as f64 / 200.0;
+                        (r, (c - r * r) / (2.0 * g))
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            (c, pts)
+        })
+        .collect();
     let (q0, q1) = range(
         curves
             .iter()
             .flat_map(|(_, v)| v.iter().map(|p| p.1))
             .chain(pi.iter().copied()),
     );
-    let mut chart = ChartBuilder::on(root)
-        .caption(
-            format!(
-                "Symplectic leaves ∩ (Π, Px)-plane: 2ΓΠ + ‖P‖² = C — {}",
-                info.title
-            ),
-            ("sans-serif", 20),
+    let (plot, side) = with_legend(root, 300, k);
+    let title = if g != 0.0 {
+        format!(
+            "Symplectic leaves 2ΓΠ + ‖P‖² = C in the (‖P‖, Π) half-plane — {}",
+            info.title
         )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(p0..p1, q0..q1)
+    } else {
+        format!(
+            "Symplectic leaves ‖P‖² = C (Γ = 0: cylinders about the Π axis) — {}",
+            info.title
+        )
+    };
+    let mut chart = ChartBuilder::on(&plot)
+        .caption(title, ("sans-serif", 18 * k))
+        .margin(12 * k)
+        .x_label_area_size(40 * k)
+        .y_label_area_size(60 * k)
+        .build_cartesian_2d(0.0..rmax, q0..q1)
         .map_err(err)?;
+    let qs = q1 - q0;
     chart
         .configure_mesh()
-        .x_desc("Px")
+        .x_desc("‖P‖ = √(Px² + Py²)")
         .y_desc("Π")
+        .label_style(("sans-serif", 13 * k))
+        .axis_desc_style(("sans-serif", 15 * k))
+        .x_label_formatter(&|v| tick(*v, rmax))
+        .y_label_formatter(&|v| tick(*v, qs))
         .draw()
         .map_err(err)?;
-    for (k, (c, pts)) in curves.iter().enumerate() {
-        let color = Palette99::pick(k).to_rgba();
-        let s = chart
-            .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
-            .map_err(err)?;
-        s.label(format!("leaf C = {c:.3}")).legend(move |(x, y)| {
-            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-        });
+    let mut entries = Vec::new();
+    for (i, (c, pts)) in curves.iter().enumerate() {
+        let color = COLORS[i % COLORS.len()];
+        if g != 0.0 {
+            chart
+                .draw_series(LineSeries::new(
+                    pts.iter().copied(),
+                    color.stroke_width(2 * k),
+                ))
+                .map_err(err)?;
+        } else {
+            let r = c.sqrt();
+            chart
+                .draw_series(LineSeries::new(
+                    [(r, q0), (r, q1)],
+                    color.stroke_width(2 * k),
+                ))
+                .map_err(err)?;
+        }
+        entries.push((format!("leaf C = {}", tick(*c, step)), color, Mark::Line));
     }
     chart
         .draw_series(
-            px.iter()
+            rho.iter()
                 .zip(&pi)
-                .step_by((px.len() / 400).max(1))
-                .map(|(a, b)| Circle::new((*a, *b), 2, BLACK.filled())),
+                .step_by((rho.len() / 400).max(1))
+                .map(|(a, b)| Circle::new((*a, *b), 2 * k, BLACK.filled())),
         )
-        .map_err(err)?
-        .label(format!("the motion, (Px, Π) along the run, C = {c_now:.3}"))
-        .legend(|(x, y)| Circle::new((x + 10, y), 3, BLACK.filled()));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::LowerRight)
-        .draw()
         .map_err(err)?;
+    entries.push((
+        format!("the motion (‖P‖, Π), C = {}", tick(c_now, step)),
+        RGBColor(0, 0, 0),
+        Mark::Dot,
+    ));
+    legend(&side, &entries, k)?;
     root.present().map_err(err)
 }
 
-/// Writes `trajectory`, `momentum` and `leaves` as SVG and PNG into `dir`; returns the paths.
-/// The figures need a system on se(2) (its poses and its three momentum components).
+/// Draws a figure as an antialiased PNG: at twice the size into memory, averaged down 2 × 2.
+fn png(
+    path: &Path,
+    (w, h): (u32, u32),
+    draw: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Res,
+) -> Res {
+    let mut big = vec![0u8; (4 * w * h * 3) as usize];
+    {
+        let area = BitMapBackend::with_buffer(&mut big, (2 * w, 2 * h)).into_drawing_area();
+        draw(&area)?;
+    }
+    let mut small = vec![0u8; (w * h * 3) as usize];
+    let row = (2 * w * 3) as usize;
+    for y in 0..h as usize {
+        for x in 0..w as usize {
+            for c in 0..3 {
+                let at =
+                    |dy: usize, dx: usize| big[(2 * y + dy) * row + (2 * x + dx) * 3 + c] as u32;
+                let s = at(0, 0) + at(0, 1) + at(1, 0) + at(1, 1);
+                small[(y * w as usize + x) * 3 + c] = ((s + 2) / 4) as u8;
+            }
+        }
+    }
+    let mut out = BitMapBackend::new(path, (w, h));
+    out.blit_bitmap((0, 0), (w, h), &small).map_err(err)?;
+    out.present().map_err(err)
+}
+
+/// Writes the figures of a run as SVG and PNG into `dir`; returns the paths: `coordinates` for
+/// every system, and for a system on se(2) `trajectory` and (with `info.gamma`) `leaves`.
 pub fn write_figures(
     dir: &Path,
     t: &Trajectory,
@@ -344,15 +498,19 @@ pub fn write_figures(
     macro_rules! emit {
         ($name:literal, $size:expr, $draw:ident) => {{
             let p = dir.join(format!("{}{}.svg", info.prefix, $name));
-            $draw(&SVGBackend::new(&p, $size).into_drawing_area(), t, info)?;
+            $draw(&SVGBackend::new(&p, $size).into_drawing_area(), t, info, 1)?;
             written.push(p);
             let p = dir.join(format!("{}{}.png", info.prefix, $name));
-            $draw(&BitMapBackend::new(&p, $size).into_drawing_area(), t, info)?;
+            png(&p, $size, |area| $draw(area, t, info, 2))?;
             written.push(p);
         }};
     }
-    emit!("trajectory", (900, 900), draw_trajectory);
-    emit!("momentum", (1000, 900), draw_momentum);
-    emit!("leaves", (1000, 800), draw_leaves);
+    emit!("coordinates", (1100, 900), draw_coordinates);
+    if t.has_pose {
+        emit!("trajectory", (1100, 900), draw_trajectory);
+        if info.gamma.is_some() && t.coordinates.len() == 3 {
+            emit!("leaves", (1200, 800), draw_leaves);
+        }
+    }
     Ok(written)
 }

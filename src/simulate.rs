@@ -210,7 +210,7 @@ pub fn on_se2(s: &SystemModel) -> bool {
 
 /// The circulation Γ of a system on se(2) whose magnetic term is Γ e_x*∧e_y*, at the given
 /// parameter values; `None` when the term has other components.
-fn circulation_of(s: &SystemModel, params: &[f64]) -> Option<f64> {
+pub fn circulation_of(s: &SystemModel, params: &[f64]) -> Option<f64> {
     let m = s.tensor.magnetic();
     let at = |i: usize, j: usize| {
         m.constant.get(i, j).to_f64()

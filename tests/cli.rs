@@ -135,7 +135,7 @@ fn the_main_job_runs_with_no_arguments() {
     );
     for f in [
         "trajectory",
-        "momentum",
+        "coordinates",
         "leaves",
         "joukowski_trajectory",
         "joukowski_leaves",
@@ -447,7 +447,8 @@ fn plot_reads_the_trajectory_by_meaning_not_by_column_name() {
     assert_eq!(code, 0, "{err}");
     assert_eq!(stdout.lines().count(), 6, "{stdout}");
     assert!(out.join("leaves.png").exists());
-    // Not on se(2), though a coordinate is named `x`: refused.
+    // Not on se(2), though a coordinate is named `x`: the coordinates and drifts only, no path
+    // and no leaves.
     let other = dir.join("other.lie");
     std::fs::write(
         &other,
@@ -455,6 +456,7 @@ fn plot_reads_the_trajectory_by_meaning_not_by_column_name() {
          system S on H { hamiltonian 1/2*x^2 + 1/2*y^2; }\n",
     )
     .unwrap();
+    let other_out = dir.join("other-figures");
     let (code, _, err) = lie(&[
         "plot",
         other.to_str().unwrap(),
@@ -467,10 +469,12 @@ fn plot_reads_the_trajectory_by_meaning_not_by_column_name() {
         "--dt",
         "0.1",
         "--out",
-        out.to_str().unwrap(),
+        other_out.to_str().unwrap(),
     ]);
-    assert_eq!(code, 1, "{err}");
-    assert!(err.contains("it needs a system on se(2)"), "{err}");
+    assert_eq!(code, 0, "{err}");
+    assert!(other_out.join("coordinates.png").exists());
+    assert!(!other_out.join("trajectory.png").exists());
+    assert!(!other_out.join("leaves.png").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

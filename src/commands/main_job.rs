@@ -144,7 +144,7 @@ pub fn main_job() -> Result<String, CliError> {
             b: body.b,
         }),
         prefix: String::new(),
-        gamma,
+        gamma: Some(gamma),
     };
     simulate_and_draw(&opts, &info, "integrated", &mut out)?;
     // A Joukowski airfoil with circulation, from its shape alone.
@@ -183,7 +183,7 @@ pub fn main_job() -> Result<String, CliError> {
         title: "Joukowski airfoil ε = 0.1, δ = 0.05, Γ = 1".into(),
         outline: body_outline(&foil),
         prefix: "joukowski_".into(),
-        gamma,
+        gamma: Some(gamma),
     };
     simulate_and_draw(
         &opts,

@@ -66,12 +66,23 @@ pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
     } else {
         None
     };
-    let gamma = params
+    let values: Vec<f64> = sys
+        .tensor
+        .coordinates()
+        .parameters
         .iter()
-        .find(|(n, _)| n == "Gamma")
-        .map_or(0.0, |(_, v)| *v);
+        .map(|p| params.iter().find(|(n, _)| n == p).map_or(0.0, |(_, v)| *v))
+        .collect();
+    let gamma = crate::simulate::on_se2(&sys)
+        .then(|| crate::simulate::circulation_of(&sys, &values))
+        .flatten();
+    let shown: Vec<String> = params.iter().map(|(n, v)| format!("{n} = {v}")).collect();
     let info = FigureInfo {
-        title: format!("{}, Γ = {gamma}", sys.name),
+        title: if shown.is_empty() {
+            sys.name.clone()
+        } else {
+            format!("{}, {}", sys.name, shown.join(", "))
+        },
         outline,
         prefix: String::new(),
         gamma,
@@ -188,11 +199,6 @@ pub fn simulate(run: &SimArgs, format: SimFormat) -> Result<String, CliError> {
 pub fn plot(run: &SimArgs, out: &str) -> Result<String, CliError> {
     let (opts, info) = sim_options(run)?;
     let traj = run_simulation(&opts)?;
-    if !traj.has_pose {
-        return Err(invalid(
-            "`lie plot` draws bodies in the plane; it needs a system on se(2)",
-        ));
-    }
     let written = crate::plot::write_figures(std::path::Path::new(out), &traj, &info)
         .map_err(|e| invalid(e.to_string()))?;
     Ok(written
