@@ -325,3 +325,77 @@ mod generated {
         assert!((top.energy(&x) - h).abs() < 1e-12);
     }
 }
+
+/// `{C, μ_i} = Σ_jk ∂C/∂μ_j c_ji^k μ_k` from the structure constants alone (the minus bracket).
+fn commutes_with_every_coordinate(g: &Algebra, c: &lie::Polynomial) -> bool {
+    let n = g.dim();
+    (0..n).all(|i| {
+        let mut s = lie::Polynomial::zero();
+        for j in 0..n {
+            let d = c.derivative(j);
+            for (k, v) in g.bracket_basis(j, i) {
+                s = &s + &(&d * &lie::Polynomial::var(*k)).scale(v);
+            }
+        }
+        s.is_zero()
+    })
+}
+
+#[test]
+fn the_galilei_and_bargmann_casimirs_are_the_known_ones() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/specs/galilei.lie"
+    ))
+    .unwrap();
+    let m = load(&text);
+    let parse = |s: &str, names: &[String]| lie_spec::parse_polynomial(s, names).unwrap();
+    // Galilei(2+1): ‖p‖² and the planar k ∧ p; Bargmann: the mass m, the mass shell
+    // 2hm − ‖p‖² and the spin jm + k ∧ p (literature: Lévy-Leblond; Bose 1995 for 2+1).
+    for (alg, known) in [
+        ("Galilei", vec!["p1^2 + p2^2", "k1*p2 - k2*p1"]),
+        (
+            "Bargmann",
+            vec!["m", "2*h*m - p1^2 - p2^2", "j*m + k1*p2 - k2*p1"],
+        ),
+    ] {
+        let a = m.algebra(alg).unwrap();
+        let sys = lie_spec::implicit_system(a);
+        let cas = sys.tensor.casimirs(3).unwrap();
+        let names = sys.tensor.coordinates().symbols().names().to_vec();
+        for k in &known {
+            let c = parse(k, &names);
+            assert!(commutes_with_every_coordinate(&a.algebra, &c), "{alg}: {k}");
+            // In the span of what `lie casimirs` found.
+            let mut monos: Vec<lie::Monomial> = Vec::new();
+            let mut vec_of = |p: &lie::Polynomial| {
+                let mut v = Vec::new();
+                for (mo, co) in p.terms() {
+                    let idx = monos.iter().position(|x| x == mo).unwrap_or_else(|| {
+                        monos.push(mo.clone());
+                        monos.len() - 1
+                    });
+                    v.push((idx, co.clone()));
+                }
+                lie::linalg::canonicalize(v)
+            };
+            let basis: Vec<_> = cas.iter().map(&mut vec_of).collect();
+            let target = vec_of(&c);
+            let mut e = lie::linalg::Echelon::new(monos.len());
+            for b in basis {
+                e.insert(b);
+            }
+            assert!(e.reduce(&target).is_empty(), "{alg}: {k} not among {cas:?}");
+        }
+        // And every Casimir found commutes, checked the second way.
+        for c in &cas {
+            assert!(
+                commutes_with_every_coordinate(&a.algebra, c),
+                "{alg}: {c:?}"
+            );
+        }
+    }
+    // H² of Galilei(2+1) is three-dimensional (mass, the exotic K1∧K2, and J∧H).
+    let g = &m.algebra("Galilei").unwrap().algebra;
+    assert_eq!(g.second_cohomology().dim(), 3);
+}

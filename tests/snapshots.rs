@@ -5,7 +5,16 @@
 
 use lie::render::{render_casimirs, Format};
 
-const SPECS: [&str; 7] = ["se2", "so3", "sl2", "h3", "osc", "circulation", "heavy_top"];
+const SPECS: [&str; 8] = [
+    "se2",
+    "so3",
+    "sl2",
+    "h3",
+    "osc",
+    "circulation",
+    "heavy_top",
+    "galilei",
+];
 
 const FORMATS: [(&str, Format); 6] = [
     ("text", Format::Text),
