@@ -399,3 +399,31 @@ fn the_galilei_and_bargmann_casimirs_are_the_known_ones() {
     let g = &m.algebra("Galilei").unwrap().algebra;
     assert_eq!(g.second_cohomology().dim(), 3);
 }
+
+#[test]
+fn param_declares_the_parameters_and_their_order() {
+    let text = "algebra S = so(3) { dual m1, m2, m3; }
+                system T on S { param g, I1; hamiltonian 1/2*m1^2/I1 + g*m3; }";
+    let m = load(text);
+    let eq = m.system("T").unwrap().equations();
+    assert_eq!(eq.coordinates().parameters, ["g", "I1"]);
+    // Without the declaration the order is that of appearance.
+    let text = "algebra S = so(3) { dual m1, m2, m3; }
+                system T on S { hamiltonian 1/2*m1^2/I1 + g*m3; }";
+    let eq = load(text).system("T").unwrap().equations();
+    assert_eq!(eq.coordinates().parameters, ["I1", "g"]);
+    for (bad, what) in [
+        ("param m1;", "is a basis or coordinate name"),
+        ("param a, a;", "used twice"),
+        ("param a; param b;", "`param` is given twice"),
+    ] {
+        let text = format!(
+            "algebra S = so(3) {{ dual m1, m2, m3; }} system T on S {{ {bad} hamiltonian m1^2; }}"
+        );
+        let e = lie_spec::load(&text)
+            .err()
+            .unwrap_or_else(|| panic!("{bad} accepted"));
+        let msg = format!("{:?}", e.errors());
+        assert!(msg.contains(what), "{bad}: {msg}");
+    }
+}

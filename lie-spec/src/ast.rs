@@ -24,6 +24,7 @@ mod kw {
     syn::custom_keyword!(plus);
     syn::custom_keyword!(on);
     syn::custom_keyword!(semidirect);
+    syn::custom_keyword!(param);
     syn::custom_keyword!(matrices);
     syn::custom_keyword!(standard);
     syn::custom_keyword!(adjoint);
@@ -162,6 +163,8 @@ pub struct SystemDecl {
     pub magnetic: Vec<PairDecl>,
     /// `hamiltonian …;`
     pub hamiltonian: Option<HamiltonianDecl>,
+    /// `param a, b;`: parameters declared, in this order, before those found in the values.
+    pub params: Option<NameList>,
 }
 
 /// `[a, b] = rhs` or `(a, b) = rhs`.
@@ -870,6 +873,7 @@ impl Parse for Item {
                 bracket: None,
                 magnetic: Vec::new(),
                 hamiltonian: None,
+                params: None,
             };
             while !content.is_empty() {
                 let span = content.span();
@@ -895,6 +899,9 @@ impl Parse for Item {
                 } else if content.peek(kw::magnetic) {
                     content.parse::<kw::magnetic>()?;
                     d.magnetic.push(pair(&content, false)?);
+                } else if content.peek(kw::param) && !content.peek2(Token![=]) {
+                    content.parse::<kw::param>()?;
+                    name_list(&content, span, &mut d.params, "param")?;
                 } else if content.peek(kw::hamiltonian) {
                     content.parse::<kw::hamiltonian>()?;
                     if d.hamiltonian.is_some() {
@@ -913,7 +920,7 @@ impl Parse for Item {
                     d.hamiltonian = Some(h);
                 } else {
                     return Err(content.error(
-                        "expected `bracket`, `magnetic (a, b) = …;` or `hamiltonian` in a system",
+                        "expected `bracket`, `param …;`, `magnetic (a, b) = …;` or `hamiltonian` in a system",
                     ));
                 }
             }

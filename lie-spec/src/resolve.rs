@@ -1109,8 +1109,24 @@ fn resolve_system(
     let sign = d.bracket.map_or(Sign::Minus, |(s, _)| s);
     let basis = alg.algebra.names().to_vec();
     let n = basis.len();
-    // Parameters: names in magnetic right-hand sides, in order of first appearance.
+    // Parameters: those declared with `param`, then the names in magnetic right-hand sides, in
+    // order of first appearance.
     let mut params: Vec<String> = Vec::new();
+    if let Some(list) = &d.params {
+        let ids: Vec<&Ident> = list.names.iter().collect();
+        check_unique(&ids, "parameter", errs);
+        for id in &list.names {
+            let s = id.to_string();
+            if basis.contains(&s) || alg.dual.contains(&s) {
+                errs.push(SpecError::new(
+                    id.span(),
+                    format!("`{s}` is a basis or coordinate name of `{on}`; a parameter needs a name of its own"),
+                ));
+            } else if !params.contains(&s) {
+                params.push(s);
+            }
+        }
+    }
     for decl in &d.magnetic {
         for t in &decl.rhs.terms {
             if let Some(id) = &t.name {
