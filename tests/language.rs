@@ -427,3 +427,29 @@ fn param_declares_the_parameters_and_their_order() {
         assert!(msg.contains(what), "{bad}: {msg}");
     }
 }
+
+/// The README's example of every building block loads as it is printed there.
+#[test]
+fn the_readmes_building_blocks_load() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let start = readme
+        .find("One example per block:")
+        .expect("the README shows the blocks");
+    let rest = &readme[start..];
+    let open = rest.find("```text\n").unwrap() + "```text\n".len();
+    let close = rest[open..].find("```").unwrap();
+    let block: String = rest[open..open + close]
+        .lines()
+        .map(|l| l.strip_prefix("  ").unwrap_or(l))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let m = load(&block);
+    assert_eq!(m.algebras.len(), 6);
+    assert_eq!(
+        m.algebra("Se3").unwrap().algebra,
+        families::se3()
+            .renamed(["e1", "e2", "e3", "f1", "f2", "f3"])
+            .unwrap()
+    );
+}
