@@ -140,10 +140,7 @@ fn exact_number(x: &str) -> Option<Rational> {
         return None;
     }
     let all = format!("{int}{frac}");
-    let m: Rational = all
-        .trim_start_matches('0')
-        .parse()
-        .unwrap_or(Rational::ZERO);
+    let m: Rational = all.parse().ok()?;
     let shift = exp - frac.len() as i32;
     let ten = Rational::from(10).pow(shift.unsigned_abs());
     let v = if shift >= 0 {

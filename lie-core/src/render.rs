@@ -262,6 +262,12 @@ const PYTHON_RESERVED: &[&str] = &[
 /// (`lambda_`; `_u1d431` for `𝐱`, since Python folds `𝐱` into `x` by NFKC), made distinct from
 /// every other. The SymPy symbols keep the names as declared.
 pub fn python_names(names: &[String]) -> Vec<String> {
+    safe_identifiers(names, PYTHON_RESERVED)
+}
+
+/// Each name as an ASCII identifier: itself when it is one and not `reserved`, `name_` when
+/// reserved, non-ASCII characters spelled `_u<hex>`; then made distinct from every other name.
+fn safe_identifiers(names: &[String], reserved: &[&str]) -> Vec<String> {
     let mut out: Vec<String> = Vec::with_capacity(names.len());
     for n in names {
         let ascii = n.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
@@ -276,7 +282,7 @@ pub fn python_names(names: &[String]) -> Vec<String> {
                     }
                 })
                 .collect()
-        } else if PYTHON_RESERVED.contains(&n.as_str()) {
+        } else if reserved.contains(&n.as_str()) {
             format!("{n}_")
         } else {
             n.clone()
@@ -740,34 +746,59 @@ impl Equations {
 /// A SymPy expression with exact rationals (`Rational(p, q)`); `vars[i]` is the Python name of
 /// variable `i`.
 fn sympy_exact_in(p: &Polynomial, vars: &[String]) -> String {
+    code_expr(p, vars, "**", &|a| {
+        if a.is_integer() {
+            a.to_string()
+        } else {
+            format!("Rational({}, {})", a.numer_string(), a.denom_string())
+        }
+    })
+}
+
+/// A polynomial as source code: `*` between factors, `pow` for powers, `number` for each
+/// coefficient's absolute value, the parameters in a denominator after a `/` (in parentheses
+/// when there are several, or the one is a power written with `*`).
+fn code_expr(
+    p: &Polynomial,
+    vars: &[String],
+    pow: &str,
+    number: &dyn Fn(&Rational) -> String,
+) -> String {
     if p.is_zero() {
         return "0".to_string();
     }
+    let power = |v: usize, e: u32| {
+        if e == 1 {
+            vars[v].clone()
+        } else {
+            format!("{}{pow}{e}", vars[v])
+        }
+    };
     let mut out = String::new();
-    for (k, (m, coef)) in p.terms().enumerate() {
-        out.push_str(match (k, coef.is_negative()) {
+    for (k, (m, c)) in p.terms().enumerate() {
+        out.push_str(match (k, c.is_negative()) {
             (0, true) => "-",
             (0, false) => "",
             (_, true) => " - ",
             (_, false) => " + ",
         });
-        let a = coef.abs();
-        let term = render_term(&Rational::ONE, m, Style::Sympy, vars);
-        if a.is_one() {
-            out.push_str(&term);
-        } else {
-            out.push_str(&if a.is_integer() {
-                a.to_string()
-            } else {
-                format!("Rational({}, {})", a.numer_string(), a.denom_string())
-            });
-            // `render_term` of 1·m is "1", "1/I1", or the factors: joined by `*` either way.
-            match term.strip_prefix('1') {
-                Some(rest) if rest.is_empty() || rest.starts_with('/') => out.push_str(rest),
-                _ => {
-                    out.push('*');
-                    out.push_str(&term);
-                }
+        let a = c.abs();
+        let mut factors: Vec<String> = Vec::new();
+        let num: Vec<String> = m.numerator().map(|(v, e)| power(v, e)).collect();
+        if !a.is_one() || num.is_empty() {
+            factors.push(number(&a));
+        }
+        factors.extend(num);
+        out.push_str(&factors.join("*"));
+        let den: Vec<String> = m.denominator().map(|(v, e)| power(v, e)).collect();
+        match den.as_slice() {
+            [] => {}
+            [one] if !one.contains('*') => {
+                out.push('/');
+                out.push_str(one);
+            }
+            _ => {
+                let _ = write!(out, "/({})", den.join("*"));
             }
         }
     }
@@ -944,31 +975,7 @@ const JULIA_RESERVED: &[&str] = &[
 /// The Julia variables of the names: ASCII identifiers as they are unless reserved (then with a
 /// `_`), other names spelled in ASCII as in [`python_names`]; all distinct.
 pub fn julia_names(names: &[String]) -> Vec<String> {
-    let mut out: Vec<String> = Vec::with_capacity(names.len());
-    for n in names {
-        let ascii = n.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
-            && !n.starts_with(|c: char| c.is_ascii_digit());
-        let mut v = if !ascii {
-            n.chars()
-                .map(|c| {
-                    if c.is_ascii_alphanumeric() || c == '_' {
-                        c.to_string()
-                    } else {
-                        format!("_u{:x}", c as u32)
-                    }
-                })
-                .collect()
-        } else if JULIA_RESERVED.contains(&n.as_str()) {
-            format!("{n}_")
-        } else {
-            n.clone()
-        };
-        while out.contains(&v) || (v != *n && names.contains(&v)) {
-            v.push('_');
-        }
-        out.push(v);
-    }
-    out
+    safe_identifiers(names, JULIA_RESERVED)
 }
 
 /// `a//b` for a Julia rational: `Int` when it fits in 64 bits, `big"…"` otherwise.
@@ -989,46 +996,14 @@ fn julia_rational(a: &Rational) -> String {
 
 /// A polynomial as a Julia expression in the variables `vars`.
 fn julia_expr(p: &Polynomial, vars: &[String]) -> String {
-    if p.is_zero() {
-        return "0".to_string();
-    }
-    let mut out = String::new();
-    for (k, (m, c)) in p.terms().enumerate() {
-        out.push_str(match (k, c.is_negative()) {
-            (0, true) => "-",
-            (0, false) => "",
-            (_, true) => " - ",
-            (_, false) => " + ",
-        });
-        let a = c.abs();
-        let power = |v: usize, e: u32| {
-            if e == 1 {
-                vars[v].clone()
-            } else {
-                format!("{}^{e}", vars[v])
-            }
-        };
-        let mut factors: Vec<String> = Vec::new();
-        let num: Vec<String> = m.numerator().map(|(v, e)| power(v, e)).collect();
-        if !a.is_one() || num.is_empty() {
-            let r = julia_rational(&a);
-            factors.push(if a.is_integer() { r } else { format!("({r})") });
+    code_expr(p, vars, "^", &|a| {
+        let r = julia_rational(a);
+        if a.is_integer() {
+            r
+        } else {
+            format!("({r})")
         }
-        factors.extend(num);
-        out.push_str(&factors.join("*"));
-        let den: Vec<String> = m.denominator().map(|(v, e)| power(v, e)).collect();
-        match den.len() {
-            0 => {}
-            1 => {
-                out.push('/');
-                out.push_str(&den[0]);
-            }
-            _ => {
-                let _ = write!(out, "/({})", den.join("*"));
-            }
-        }
-    }
-    out
+    })
 }
 
 /// `x, y, z = u` and `a, b = p` (nothing for an empty list).

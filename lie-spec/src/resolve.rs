@@ -483,7 +483,7 @@ fn build_block(
                 });
             }
             match Family::named(&s, None) {
-                Ok(f) => build_family(f),
+                Ok(f) => Some(build_family(f)),
                 Err(lie_core::families::FamilyError::Unknown { .. }) => {
                     let names: Vec<&str> = known.iter().map(|a| a.name.as_str()).collect();
                     errs.push(SpecError::new(
@@ -503,7 +503,7 @@ fn build_block(
             }
         }
         AlgExpr::Family(id, arg) => match Family::named(&id.to_string(), arg.map(|(n, _)| n)) {
-            Ok(f) => build_family(f),
+            Ok(f) => Some(build_family(f)),
             Err(err) => {
                 let span = match (&err, arg) {
                     (lie_core::families::FamilyError::Argument { .. }, Some((_, s))) => *s,
@@ -618,13 +618,13 @@ fn build_block(
     }
 }
 
-fn build_family(f: Family) -> Option<Block> {
+fn build_family(f: Family) -> Block {
     let a = f.algebra();
-    Some(Block {
+    Block {
         algebra: internal(&a, "x"),
         names: a.names().to_vec(),
         matrices: f.matrices(),
-    })
+    }
 }
 
 fn resolve_compose(
