@@ -341,6 +341,29 @@ fn commutes_with_every_coordinate(g: &Algebra, c: &lie::Polynomial) -> bool {
     })
 }
 
+/// True when `c` is a linear combination of `basis`.
+fn in_span(basis: &[lie::Polynomial], c: &lie::Polynomial) -> bool {
+    let mut monos: Vec<lie::Monomial> = Vec::new();
+    let mut vec_of = |p: &lie::Polynomial| {
+        let mut v = Vec::new();
+        for (mo, co) in p.terms() {
+            let idx = monos.iter().position(|x| x == mo).unwrap_or_else(|| {
+                monos.push(mo.clone());
+                monos.len() - 1
+            });
+            v.push((idx, co.clone()));
+        }
+        lie::linalg::canonicalize(v)
+    };
+    let rows: Vec<_> = basis.iter().map(&mut vec_of).collect();
+    let target = vec_of(c);
+    let mut e = lie::linalg::Echelon::new(monos.len());
+    for r in rows {
+        e.insert(r);
+    }
+    e.reduce(&target).is_empty()
+}
+
 #[test]
 fn the_galilei_and_bargmann_casimirs_are_the_known_ones() {
     let text = std::fs::read_to_string(concat!(
@@ -366,26 +389,7 @@ fn the_galilei_and_bargmann_casimirs_are_the_known_ones() {
         for k in &known {
             let c = parse(k, &names);
             assert!(commutes_with_every_coordinate(&a.algebra, &c), "{alg}: {k}");
-            // In the span of what `lie casimirs` found.
-            let mut monos: Vec<lie::Monomial> = Vec::new();
-            let mut vec_of = |p: &lie::Polynomial| {
-                let mut v = Vec::new();
-                for (mo, co) in p.terms() {
-                    let idx = monos.iter().position(|x| x == mo).unwrap_or_else(|| {
-                        monos.push(mo.clone());
-                        monos.len() - 1
-                    });
-                    v.push((idx, co.clone()));
-                }
-                lie::linalg::canonicalize(v)
-            };
-            let basis: Vec<_> = cas.iter().map(&mut vec_of).collect();
-            let target = vec_of(&c);
-            let mut e = lie::linalg::Echelon::new(monos.len());
-            for b in basis {
-                e.insert(b);
-            }
-            assert!(e.reduce(&target).is_empty(), "{alg}: {k} not among {cas:?}");
+            assert!(in_span(&cas, &c), "{alg}: {k} not among {cas:?}");
         }
         // And every Casimir found commutes, checked the second way.
         for c in &cas {
@@ -452,4 +456,77 @@ fn the_readmes_building_blocks_load() {
             .renamed(["e1", "e2", "e3", "f1", "f2", "f3"])
             .unwrap()
     );
+}
+
+/// The same in 3+1 dimensions: H²(Galilei) is one-dimensional (the mass), and the Bargmann
+/// algebra has the mass m, the mass shell 2hm − ‖p‖² and the spin ‖m j − k × p‖².
+#[test]
+fn the_galilei_and_bargmann_algebras_of_3_plus_1_dimensions() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/specs/galilei3.lie"
+    ))
+    .unwrap();
+    let m = load(&text);
+    let g = &m.algebra("Galilei").unwrap().algebra;
+    assert_eq!(g.dim(), 10);
+    assert_eq!(g.second_cohomology().dim(), 1);
+    let b = m.algebra("Bargmann").unwrap();
+    let sys = lie_spec::implicit_system(b);
+    let names = sys.tensor.coordinates().symbols().names().to_vec();
+    let spin = "(m*j1 - k2*p3 + k3*p2)^2 + (m*j2 - k3*p1 + k1*p3)^2 + (m*j3 - k1*p2 + k2*p1)^2";
+    let cas = sys.tensor.casimirs(4).unwrap();
+    for k in ["m", "2*h*m - p1^2 - p2^2 - p3^2", spin] {
+        let c = lie_spec::parse_polynomial(k, &names).unwrap();
+        assert!(commutes_with_every_coordinate(&b.algebra, &c), "{k}");
+        assert!(in_span(&cas, &c), "{k}");
+    }
+    // The spin without its boost term is not invariant: the check can fail.
+    let wrong = lie_spec::parse_polynomial("j1^2 + j2^2 + j3^2", &names).unwrap();
+    assert!(!commutes_with_every_coordinate(&b.algebra, &wrong));
+}
+
+/// Kirchhoff's equations for an ellipsoid, against Ṁ = M × Ω + P × V, Ṗ = P × Ω written by hand
+/// (Ω = M/I, V = P/m); the Casimirs ‖P‖² and M·P.
+#[test]
+fn kirchhoffs_equations_for_an_ellipsoid() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/specs/kirchhoff.lie"
+    ))
+    .unwrap();
+    let s = load(&text).system("Ellipsoid").unwrap();
+    let eq = s.equations();
+    assert_eq!(
+        eq.coordinates().parameters,
+        ["I1", "I2", "I3", "m1", "m2", "m3"]
+    );
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let x = [0.5, -1.0, 2.0, 1.5, 0.25, -0.75];
+    let p = [1.0, 2.0, 4.0, 3.0, 0.5, 8.0];
+    let (mm, pp) = ([x[0], x[1], x[2]], [x[3], x[4], x[5]]);
+    let om = [mm[0] / p[0], mm[1] / p[1], mm[2] / p[2]];
+    let v = [pp[0] / p[3], pp[1] / p[4], pp[2] / p[5]];
+    let (a, b, c) = (cross(mm, om), cross(pp, v), cross(pp, om));
+    let want = [a[0] + b[0], a[1] + b[1], a[2] + b[2], c[0], c[1], c[2]];
+    let point: Vec<f64> = x.iter().chain(&p).copied().collect();
+    for (i, w) in want.iter().enumerate() {
+        let got = eq.rhs(i).eval_f64(&point).unwrap();
+        assert!((got - w).abs() < 1e-12, "rhs {i}: {got} vs {w}");
+    }
+    let names = eq.coordinates().symbols();
+    let shown: Vec<String> = s
+        .tensor
+        .casimirs(2)
+        .unwrap()
+        .iter()
+        .map(|c| c.display(&names).to_string())
+        .collect();
+    assert_eq!(shown, ["M1*P1 + M2*P2 + M3*P3", "P1^2 + P2^2 + P3^2"]);
 }

@@ -5,7 +5,7 @@
 
 use lie::render::{render_casimirs, Format};
 
-const SPECS: [&str; 8] = [
+const SPECS: [&str; 10] = [
     "se2",
     "so3",
     "sl2",
@@ -14,6 +14,8 @@ const SPECS: [&str; 8] = [
     "circulation",
     "heavy_top",
     "galilei",
+    "galilei3",
+    "kirchhoff",
 ];
 
 const FORMATS: [(&str, Format); 6] = [
