@@ -259,8 +259,8 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "csv")]
         format: SimFormat,
     },
-    /// Simulate as `simulate` does and write the figures (trajectory, momentum and drifts, leaves)
-    /// as SVG and PNG.
+    /// Simulate as `simulate` does and write the figures as SVG and PNG: the coordinates and the
+    /// drift of H and the Casimirs for any system; the path and the leaves for systems on se(2).
     Plot {
         /// What to simulate.
         #[command(flatten)]
@@ -284,6 +284,36 @@ pub enum Command {
         /// The output format.
         #[arg(long, value_enum, default_value = "text", global = true)]
         format: BodyFormat,
+    },
+    /// The stability of a point: whether it is an equilibrium (the residual), the dimension of
+    /// its symplectic leaf, the eigenvalues of the linearization on the leaf, the energy–Casimir
+    /// test (multipliers and the definiteness of the second variation), and one verdict:
+    /// nonlinearly stable, spectrally stable, unstable, or not an equilibrium. Exit 0 whatever
+    /// the verdict.
+    Stability {
+        /// The spec file (`-` reads standard input).
+        file: String,
+        /// The system (or the plain system of an algebra).
+        #[arg(long)]
+        system: String,
+        /// The point, one exact value per coordinate (decimals or fractions: 0,1/3,2.5).
+        #[arg(long, allow_hyphen_values = true)]
+        at: String,
+        /// A parameter value, exact, like I1=1/3 (repeat for several).
+        #[arg(long = "param")]
+        params: Vec<String>,
+        /// The mass matrix of a kinetic Hamiltonian, exactly (the diagonal or all entries).
+        #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+        mass: Option<String>,
+        /// A body whose masses give M (systems on se(2)).
+        #[arg(long)]
+        body: Option<String>,
+        /// The largest degree of the Casimirs the energy–Casimir test uses.
+        #[arg(long, default_value_t = 2)]
+        degree: u32,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: CohomologyFormat,
     },
     /// Print an algebra (typically an extension) as spec text that parses again.
     Extend {

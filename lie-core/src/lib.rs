@@ -33,6 +33,7 @@ mod poisson;
 mod poly;
 mod rational;
 pub mod render;
+pub mod stability;
 mod structure;
 
 pub use algebra::{

@@ -10,6 +10,7 @@ pub mod field;
 pub mod groups;
 pub mod integrate;
 pub mod numeric;
+pub mod stability;
 mod vector_field;
 
 pub use affine::{numeric_rank, AffineCoadjoint};

@@ -38,6 +38,14 @@ pub use lie_core::{
 pub use lie_bodies as body;
 pub use lie_dynamics::{field, groups, integrate, numeric};
 pub use lie_dynamics::{numeric_rank, AffineCoadjoint, VectorField};
+
+/// Equilibria and their stability: the exact analysis of a point (residual, the leaf's tangent
+/// space, the restricted linearization, the energy–Casimir test) and, with the eigenvalues of
+/// the linearization, one verdict (`stability::stability`).
+pub mod stability {
+    pub use lie_core::stability::*;
+    pub use lie_dynamics::stability::*;
+}
 /// The spec language at run time: parse and check spec text into a `Model` (`lie-spec`; feature
 /// `spec-files`).
 #[cfg(feature = "spec-files")]

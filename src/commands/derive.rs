@@ -37,7 +37,7 @@ pub fn latex_document(body: &str) -> String {
 
 /// The mass matrix of `--mass` (exact) or `--body` (its entries as `lie body` prints them) for an
 /// n-dimensional system.
-fn exact_mass(x: &Extras, n: usize) -> Result<Option<Matrix>, CliError> {
+pub fn exact_mass(x: &Extras, n: usize) -> Result<Option<Matrix>, CliError> {
     let entries: Vec<Rational> = match (&x.mass, &x.body) {
         (Some(m), _) => {
             let v = exact_numbers("--mass", m)?;
@@ -86,6 +86,28 @@ fn exact_mass(x: &Extras, n: usize) -> Result<Option<Matrix>, CliError> {
     Ok(Matrix::from_rows(rows))
 }
 
+/// Makes the kinetic Hamiltonian of `s` the polynomial ½ μᵀ M⁻¹ μ of the exact mass matrix of
+/// `--mass` or `--body`; refuses them for a polynomial Hamiltonian.
+pub fn with_mass(s: &mut lie_spec::SystemModel, extras: &Extras) -> Result<(), CliError> {
+    if !matches!(s.hamiltonian, Hamiltonian::Kinetic) {
+        return Err(invalid(format!(
+            "`{}` has a polynomial Hamiltonian; --mass and --body apply to `hamiltonian kinetic` only",
+            s.name
+        )));
+    }
+    let n = s.tensor.dim();
+    let Some(m) = exact_mass(extras, n)? else {
+        return Err(invalid(format!(
+            "`{}` has a kinetic Hamiltonian: give its mass matrix with --mass (the diagonal or all entries) or --body",
+            s.name
+        )));
+    };
+    let h = Hamiltonian::kinetic_polynomial(&m, n)
+        .map_err(|e| invalid(format!("`{}`: {e}", s.name)))?;
+    s.hamiltonian = Hamiltonian::Polynomial(h);
+    Ok(())
+}
+
 /// Runs the sub-command.
 pub fn derive(
     file: &str,
@@ -97,17 +119,7 @@ pub fn derive(
     let mut systems = pick_systems(&model, system)?;
     if extras.mass.is_some() || extras.body.is_some() {
         for s in &mut systems {
-            if !matches!(s.hamiltonian, Hamiltonian::Kinetic) {
-                return Err(invalid(format!(
-                    "`{}` has a polynomial Hamiltonian; --mass and --body apply to `hamiltonian kinetic` only",
-                    s.name
-                )));
-            }
-            let n = s.tensor.dim();
-            let m = exact_mass(extras, n)?.expect("given");
-            let h = Hamiltonian::kinetic_polynomial(&m, n)
-                .map_err(|e| invalid(format!("`{}`: {e}", s.name)))?;
-            s.hamiltonian = Hamiltonian::Polynomial(h);
+            with_mass(s, extras)?;
         }
     }
     if extras.standalone && !matches!(format, OutFormat::Latex) {

@@ -8,6 +8,7 @@ pub mod derive;
 pub mod extend;
 pub mod main_job;
 pub mod simulate;
+pub mod stability;
 
 use crate::cli::{Cli, Command};
 use crate::error::CliError;
@@ -57,5 +58,27 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
             format,
         } => body::body(shape, rho, body_density, format),
         Command::Extend { file, algebra } => extend::extend(&file, &algebra),
+        Command::Stability {
+            file,
+            system,
+            at,
+            params,
+            mass,
+            body,
+            degree,
+            format,
+        } => stability::stability(
+            &file,
+            &system,
+            &at,
+            &params,
+            &derive::Extras {
+                mass,
+                body,
+                standalone: false,
+            },
+            degree,
+            format,
+        ),
     }
 }

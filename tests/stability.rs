@@ -1,0 +1,368 @@
+//! Stability verdicts on classical results, each reached a second way: the eigenvalues of the exact
+//! restricted linearization against those of the compiled field's Jacobian, and the
+//! energy–Casimir verdict against a perturbed simulation that stays near the equilibrium or
+//! leaves it.
+
+use lie::field::CompiledField;
+use lie::stability::{stability, Definiteness, Verdict};
+use lie::{Hamiltonian, Rational, VectorField};
+
+fn load(path: &str) -> lie_spec::Model {
+    let text = std::fs::read_to_string(format!("{}/{path}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    lie_spec::load(&text).unwrap()
+}
+
+fn q(n: i64, d: i64) -> Rational {
+    Rational::new(n, d).unwrap()
+}
+
+fn f(v: &[Rational]) -> Vec<f64> {
+    v.iter().map(Rational::to_f64).collect()
+}
+
+/// The eigenvalues of the compiled field's Jacobian at `mu` (nalgebra), without the zeros of the
+/// directions across the leaves, largest real part first.
+fn jacobian_eigenvalues<const N: usize, F: VectorField<N>>(
+    field: &F,
+    mu: &[f64; N],
+    zeros: usize,
+) -> Vec<(f64, f64)> {
+    let j = field.jacobian(mu);
+    let m = nalgebra::DMatrix::from_fn(N, N, |a, b| j[a][b]);
+    let mut ev: Vec<(f64, f64)> = m
+        .complex_eigenvalues()
+        .iter()
+        .map(|z| (z.re, z.im))
+        .collect();
+    ev.sort_by(|a, b| a.0.hypot(a.1).total_cmp(&b.0.hypot(b.1)));
+    let rest = &ev[zeros..];
+    assert!(
+        ev[..zeros].iter().all(|(re, im)| re.hypot(*im) < 1e-9),
+        "{ev:?}"
+    );
+    let mut rest = rest.to_vec();
+    rest.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
+    rest
+}
+
+/// The same eigenvalues, as multisets (each matched to the nearest one not yet taken).
+fn same_spectrum(a: &[(f64, f64)], b: &[(f64, f64)]) {
+    assert_eq!(a.len(), b.len(), "{a:?} vs {b:?}");
+    let mut free: Vec<(f64, f64)> = b.to_vec();
+    for x in a {
+        let (k, d) = free
+            .iter()
+            .enumerate()
+            .map(|(k, y)| (k, (x.0 - y.0).hypot(x.1 - y.1)))
+            .min_by(|p, q| p.1.total_cmp(&q.1))
+            .unwrap();
+        assert!(d < 1e-9, "{a:?} vs {b:?}");
+        free.remove(k);
+    }
+}
+
+/// The largest distance from `mu0` over a run from `mu0 + delta` (RK4).
+fn excursion<const N: usize, F: VectorField<N>>(
+    field: &F,
+    mu0: [f64; N],
+    delta: [f64; N],
+    t_end: f64,
+) -> f64 {
+    let mut y: [f64; N] = std::array::from_fn(|i| mu0[i] + delta[i]);
+    let dt = 0.01;
+    let mut far = 0.0f64;
+    for _ in 0..(t_end / dt) as usize {
+        y = lie::integrate::rk4_step(field, &y, dt);
+        let d = y
+            .iter()
+            .zip(&mu0)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum::<f64>()
+            .sqrt();
+        far = far.max(d);
+    }
+    far
+}
+
+#[test]
+fn the_free_rigid_body_is_stable_about_its_major_and_minor_axes_only() {
+    let m = load("examples/specs/so3.lie");
+    let s = m.system("RigidBody").unwrap();
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    let field = CompiledField::<3>::new(&eq, &[], None).unwrap();
+    // H = m1²/2 + m2²/4 + m3²/6: I = (1, 2, 3).
+    let (i1, i2, i3): (f64, f64, f64) = (1.0, 2.0, 3.0);
+    for (axis, want) in [
+        (0, Verdict::NonlinearlyStable),
+        (1, Verdict::Unstable),
+        (2, Verdict::NonlinearlyStable),
+    ] {
+        let mut at = vec![Rational::ZERO; 3];
+        at[axis] = q(3, 2);
+        let r = stability(&s.tensor, &eq, &cas, &at, &[]).unwrap();
+        assert_eq!(r.verdict, want, "axis {axis}");
+        assert_eq!(r.analysis.leaf_dimension, 2);
+        let mu: [f64; 3] = std::array::from_fn(|i| at[i].to_f64());
+        same_spectrum(&r.eigenvalues, &jacobian_eigenvalues(&field, &mu, 1));
+        // A perturbation of 10⁻³ stays within 10⁻² over t = 200 about a stable axis, and grows to
+        // order one about the intermediate one.
+        let far = excursion(&field, mu, [1e-3, 1e-3, 1e-3], 200.0);
+        if want == Verdict::NonlinearlyStable {
+            assert!(far < 1e-2, "axis {axis}: {far}");
+        } else {
+            assert!(far > 0.5, "axis {axis}: {far}");
+        }
+    }
+    // The growth rate about the intermediate axis: √((1/I1 − 1/I2)(1/I2 − 1/I3))·|m|.
+    let at = [Rational::ZERO, q(3, 2), Rational::ZERO];
+    let r = stability(&s.tensor, &eq, &cas, &at, &[]).unwrap();
+    let rate = ((1.0 / i1 - 1.0 / i2) * (1.0 / i2 - 1.0 / i3)).sqrt() * 1.5;
+    assert!(
+        (r.eigenvalues[0].0 - rate).abs() < 1e-12,
+        "{:?}",
+        r.eigenvalues
+    );
+    // Away from the axes: not an equilibrium, with the residual.
+    let r = stability(
+        &s.tensor,
+        &eq,
+        &cas,
+        &[q(1, 2), q(1, 2), Rational::ZERO],
+        &[],
+    )
+    .unwrap();
+    assert_eq!(r.verdict, Verdict::NotAnEquilibrium);
+    assert_eq!(f(&r.analysis.residual), [0.0, 0.0, -0.125]);
+}
+
+/// An elliptic cylinder without circulation (Kirchhoff): translating broadside (along the axis of
+/// the larger mass) is stable, end-on unstable.
+#[test]
+fn kirchhoffs_ellipse_is_stable_broadside_and_unstable_end_on() {
+    let m = load("examples/specs/circulation.lie");
+    let mut s = m.system("Circulation").unwrap();
+    // M = diag(I, m1, m2) = (1, 1, 4): the larger mass along y.
+    let mass = lie::Matrix::from_i64(&[&[1, 0, 0], &[0, 1, 0], &[0, 0, 4]]).unwrap();
+    s.hamiltonian = Hamiltonian::Polynomial(Hamiltonian::kinetic_polynomial(&mass, 3).unwrap());
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    let params = [Rational::ZERO];
+    let field = CompiledField::<3>::new(&eq, &[0.0], None).unwrap();
+    for (at, want) in [
+        ([0, 0, 1], Verdict::NonlinearlyStable),
+        ([0, 1, 0], Verdict::Unstable),
+    ] {
+        let at: Vec<Rational> = at.iter().map(|x| Rational::from(*x)).collect();
+        let r = stability(&s.tensor, &eq, &cas, &at, &params).unwrap();
+        assert_eq!(r.verdict, want, "{at:?}");
+        let mu: [f64; 3] = std::array::from_fn(|i| at[i].to_f64());
+        same_spectrum(&r.eigenvalues, &jacobian_eigenvalues(&field, &mu, 1));
+        let far = excursion(&field, mu, [1e-3, 1e-3, 1e-3], 100.0);
+        if want == Verdict::NonlinearlyStable {
+            assert!(far < 1e-2, "{far}");
+        } else {
+            assert!(far > 0.5, "{far}");
+        }
+    }
+}
+
+/// The Lagrange top (I1 = I2): the sleeping top is stable iff M3² > 4 m g l I1.
+#[test]
+fn the_sleeping_lagrange_top_is_stable_iff_it_spins_fast() {
+    let m = load("examples/specs/heavy_top.lie");
+    let s = m.system("HeavyTop").unwrap();
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    // I1 = I2 = 1, I3 = 2, m g l = 1: the threshold is M3 = 2.
+    let params = [q(1, 1), q(1, 1), q(2, 1), q(1, 1), q(1, 1), q(1, 1)];
+    let pf = f(&params);
+    let field = CompiledField::<6>::new(&eq, &pf, None).unwrap();
+    for (m3, want) in [
+        (q(3, 1), Verdict::NonlinearlyStable),
+        (q(5, 2), Verdict::NonlinearlyStable),
+        (q(3, 2), Verdict::Unstable),
+        (q(1, 1), Verdict::Unstable),
+    ] {
+        let at = [
+            Rational::ZERO,
+            Rational::ZERO,
+            m3.clone(),
+            Rational::ZERO,
+            Rational::ZERO,
+            Rational::ONE,
+        ];
+        let r = stability(&s.tensor, &eq, &cas, &at, &params).unwrap();
+        assert_eq!(r.verdict, want, "M3 = {m3}");
+        assert_eq!(r.analysis.leaf_dimension, 4);
+        let mu: [f64; 6] = std::array::from_fn(|i| at[i].to_f64());
+        same_spectrum(&r.eigenvalues, &jacobian_eigenvalues(&field, &mu, 2));
+        let far = excursion(&field, mu, [1e-3, -1e-3, 0.0, 1e-3, 0.0, 0.0], 60.0);
+        if want == Verdict::NonlinearlyStable {
+            assert!(far < 2e-2, "M3 = {m3}: {far}");
+        } else {
+            assert!(far > 0.3, "M3 = {m3}: {far}");
+        }
+        // Below the threshold the linearization grows at √(mgl/I1 − M3²/(4 I1²)).
+        if want == Verdict::Unstable {
+            let m3f = m3.to_f64();
+            let rate = (1.0 - m3f * m3f / 4.0).sqrt();
+            assert!(
+                (r.eigenvalues[0].0 - rate).abs() < 1e-6,
+                "{:?}",
+                r.eigenvalues
+            );
+        }
+    }
+}
+
+#[test]
+fn second_variations_are_classified_exactly() {
+    let m = load("examples/specs/so3.lie");
+    let s = m.system("RigidBody").unwrap();
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    let ec = |at: [i64; 3]| {
+        let at: Vec<Rational> = at.iter().map(|x| Rational::from(*x)).collect();
+        let r = stability(&s.tensor, &eq, &cas, &at, &[]).unwrap();
+        r.analysis.energy_casimir.unwrap()
+    };
+    // H = Σ m_i²/(2 I_i) on the sphere: a maximum at the minor axis, a minimum at the major.
+    assert_eq!(
+        ec([1, 0, 0]).second_variation,
+        Definiteness::NegativeDefinite
+    );
+    assert_eq!(ec([0, 1, 0]).second_variation, Definiteness::Indefinite);
+    assert_eq!(
+        ec([0, 0, 1]).second_variation,
+        Definiteness::PositiveDefinite
+    );
+    assert_eq!(ec([0, 0, 2]).multipliers, Some(vec![q(-1, 6)]));
+    // The origin is a point leaf: nothing to linearize, and stable.
+    let r = stability(&s.tensor, &eq, &cas, &[Rational::ZERO; 3], &[]).unwrap();
+    assert_eq!(r.analysis.leaf_dimension, 0);
+    assert_eq!(r.verdict, Verdict::NonlinearlyStable);
+}
+
+fn lie(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lie"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn the_command_prints_one_document_and_exits_0_whatever_the_verdict() {
+    let (code, out, err) = lie(&[
+        "stability",
+        "examples/specs/so3.lie",
+        "--system",
+        "RigidBody",
+        "--at",
+        "0,3/2,0",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["verdict"], "unstable");
+    assert_eq!(v["equilibrium"], true);
+    assert_eq!(v["leaf_dimension"], 2);
+    assert_eq!(v["point"][1], "3/2");
+    assert_eq!(v["energy_casimir"]["second_variation"], "indefinite");
+    assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 2);
+    let (code, out, _) = lie(&[
+        "stability",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--at",
+        "0,0,1",
+        "--param",
+        "Gamma=0",
+        "--mass",
+        "1,1,4",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.ends_with("verdict: nonlinearly stable\n"), "{out}");
+    // Invalid arguments exit 1, an unparsable file 2.
+    for (args, want) in [
+        (
+            vec![
+                "examples/specs/so3.lie",
+                "--system",
+                "RigidBody",
+                "--at",
+                "0,1",
+            ],
+            "--at has 2 values",
+        ),
+        (
+            vec![
+                "examples/specs/circulation.lie",
+                "--system",
+                "Circulation",
+                "--at",
+                "0,0,1",
+                "--param",
+                "Gamma=0",
+            ],
+            "give its mass matrix",
+        ),
+        (
+            vec![
+                "examples/specs/circulation.lie",
+                "--system",
+                "Circulation",
+                "--at",
+                "0,0,1",
+                "--mass",
+                "1,1,4",
+            ],
+            "--param Gamma=VALUE",
+        ),
+        (
+            vec![
+                "examples/specs/heavy_top.lie",
+                "--system",
+                "HeavyTop",
+                "--at",
+                "0,0,1,0,0,1",
+                "--param",
+                "I1=0",
+                "--param",
+                "I2=1",
+                "--param",
+                "I3=1",
+                "--param",
+                "m=1",
+                "--param",
+                "g=1",
+                "--param",
+                "l=1",
+            ],
+            "a parameter in a denominator is 0",
+        ),
+    ] {
+        let mut all = vec!["stability"];
+        all.extend(args);
+        let (code, _, err) = lie(&all);
+        assert_eq!(code, 1, "{err}");
+        assert!(err.contains(want), "{err}");
+    }
+    let (code, _, _) = lie(&[
+        "stability",
+        "tests/bad/lone_sign.lie",
+        "--system",
+        "S",
+        "--at",
+        "0",
+    ]);
+    assert_eq!(code, 2);
+}
