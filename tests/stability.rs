@@ -366,3 +366,80 @@ fn the_command_prints_one_document_and_exits_0_whatever_the_verdict() {
     ]);
     assert_eq!(code, 2);
 }
+
+/// Minimal generators and the count of invariants against the known degrees of the basic
+/// invariants (Chevalley): so(4) ≅ so(3) ⊕ so(3) has two quadratic ones, sl(3) one of degree 2
+/// and one of degree 3; the Bargmann algebra of 3+1 dimensions has three (m, the mass shell, the
+/// spin); r₃ with [a, b] = b, [a, c] = 2c has an invariant b²/c that is not polynomial.
+#[test]
+fn generators_and_the_count_of_invariants() {
+    let cases: [(&str, &str, u32, &[u32], usize); 4] = [
+        ("algebra G = so(4);", "G", 4, &[2, 2], 2),
+        ("algebra G = sl(3);", "G", 3, &[2, 3], 2),
+        (
+            &std::fs::read_to_string(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/examples/specs/galilei3.lie"
+            ))
+            .unwrap(),
+            "Bargmann",
+            4,
+            &[1, 2, 4],
+            3,
+        ),
+        (
+            "algebra G { basis a, b, c; [a, b] = b; [a, c] = 2*c; }",
+            "G",
+            4,
+            &[],
+            1,
+        ),
+    ];
+    for (text, name, degree, want_degrees, invariants) in cases {
+        let m = lie_spec::load(text).unwrap();
+        let s = m.system(name).unwrap();
+        let cas = s.tensor.casimirs(degree).unwrap();
+        let gens = lie::casimir_generators(&cas, s.tensor.coordinates(), degree);
+        let mut degrees: Vec<u32> = gens.iter().map(|g| g.degree().unwrap()).collect();
+        degrees.sort();
+        assert_eq!(degrees, want_degrees, "{name}");
+        let count = s.tensor.invariant_count(&gens);
+        assert_eq!(count.independent_invariants, invariants, "{name}");
+        assert_eq!(count.generic_rank + invariants, s.tensor.dim());
+        // The generators found are functionally independent exactly when they are as many as
+        // their degrees say; r₃ has none, so its invariant is not polynomial.
+        assert_eq!(count.found, want_degrees.len(), "{name}");
+    }
+}
+
+#[test]
+fn casimirs_say_when_an_invariant_is_not_polynomial() {
+    let dir = std::env::temp_dir().join(format!("lie-invariants-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("r3.lie");
+    std::fs::write(
+        &path,
+        "algebra R { basis a, b, c; [a, b] = b; [a, c] = 2*c; }\n",
+    )
+    .unwrap();
+    let p = path.to_str().unwrap();
+    let (code, out, err) = lie(&["casimirs", p, "--degree", "4"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("R: 0 polynomial Casimirs of degree ≤ 4"),
+        "{out}"
+    );
+    assert!(
+        out.contains(
+            "1 more invariant exists near a generic point; none is polynomial up to degree 4"
+        ),
+        "{out}"
+    );
+    let (code, out, _) = lie(&["casimirs", p, "--degree", "2", "--format", "json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["systems"][0]["generic_rank"], 2);
+    assert_eq!(v["systems"][0]["independent_invariants"], 1);
+    assert_eq!(v["systems"][0]["generators"].as_array().unwrap().len(), 0);
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -11,7 +11,7 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
-use crate::linalg::{canonicalize, Echelon};
+use crate::linalg::{canonicalize, Echelon, SparseVec};
 use crate::poisson::{casimir_kernel, monomial_count, CentralValue, PoissonTensor, Sign};
 use crate::{Monomial, Polynomial, Rational};
 
@@ -222,5 +222,197 @@ fn check_size(variables: usize, degree: u32) -> Result<(), CasimirError> {
             variables,
             unknowns,
         }),
+    }
+}
+
+/// Deterministic points with small rational coordinates, none of them zero (for generic ranks:
+/// a rank reached at some point is a lower bound of the generic rank, and by the Schwartz–Zippel
+/// lemma equal to it at all but a thin set of points; the largest over several points is taken).
+fn sample_points(len: usize, count: usize) -> Vec<Vec<Rational>> {
+    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    (0..count)
+        .map(|_| {
+            (0..len)
+                .map(|_| {
+                    state = state
+                        .wrapping_mul(6_364_136_223_846_793_005)
+                        .wrapping_add(1_442_695_040_888_963_407);
+                    let a = ((state >> 33) % 29) as i64 - 14;
+                    let b = ((state >> 13) % 7) as i64 + 2;
+                    Rational::new(if a == 0 { 15 } else { a } * b + 1, b)
+                        .expect("non-zero denominator")
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// How many points the generic ranks are sampled at.
+const SAMPLES: usize = 4;
+
+/// The rank of the gradients (in the dual coordinates) of `polys` at `point` (layout values).
+fn gradient_rank(polys: &[Polynomial], coords: &crate::Coordinates, point: &[Rational]) -> usize {
+    let n = coords.dual.len();
+    let mut e = Echelon::new(n);
+    for p in polys {
+        let g: Option<Vec<Rational>> = (0..n)
+            .map(|j| p.derivative(coords.mu(j)).eval(point))
+            .collect();
+        if let Some(g) = g {
+            e.insert(crate::linalg::sparse_from_dense(&g));
+        }
+    }
+    e.rank()
+}
+
+/// The invariants a Casimir search can and cannot account for.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct InvariantCount {
+    /// The generic rank of Λ (its rank at generic points and parameter values).
+    pub generic_rank: usize,
+    /// `dim − generic rank`: the number of functionally independent Casimirs near a generic
+    /// point (local invariants, not necessarily polynomial).
+    pub independent_invariants: usize,
+    /// How many of them the polynomials given account for (the rank of their gradients at
+    /// generic points).
+    pub found: usize,
+}
+
+impl PoissonTensor {
+    /// The generic rank of Λ: the largest rank at a few deterministic rational points (with
+    /// rational parameter values), computed exactly.
+    pub fn generic_rank(&self) -> usize {
+        let c = self.coordinates();
+        let n = self.dim();
+        let len = n + c.parameters.len() + c.gradient.len();
+        sample_points(len, SAMPLES)
+            .iter()
+            .map(|pt| {
+                let mut e = Echelon::new(n);
+                for i in 0..n {
+                    let row: Option<Vec<Rational>> =
+                        (0..n).map(|j| self.entry(i, j).eval(pt)).collect();
+                    if let Some(row) = row {
+                        e.insert(crate::linalg::sparse_from_dense(&row));
+                    }
+                }
+                e.rank()
+            })
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// The count of invariants: the generic rank of Λ, `dim − rank`, and how many of them the
+    /// Casimirs `casimirs` account for.
+    pub fn invariant_count(&self, casimirs: &[Polynomial]) -> InvariantCount {
+        let c = self.coordinates();
+        let n = self.dim();
+        let rank = self.generic_rank();
+        let len = n + c.parameters.len() + c.gradient.len();
+        let found = sample_points(len, SAMPLES)
+            .iter()
+            .map(|pt| gradient_rank(casimirs, c, pt))
+            .max()
+            .unwrap_or(0);
+        InvariantCount {
+            generic_rank: rank,
+            independent_invariants: n - rank,
+            found,
+        }
+    }
+}
+
+/// A minimal set of generators of the Casimirs `casimirs` (a basis up to total degree
+/// `degree`, as [`PoissonTensor::casimirs`] gives it): in increasing degree, each Casimir that is
+/// not a linear combination of products of the generators kept before it (times monomials in the
+/// parameters, which are constants for fixed parameter values) within the degree. So(3)'s
+/// `m1² + m2² + m3²` and its square give the generator `m1² + m2² + m3²` alone.
+pub fn casimir_generators(
+    casimirs: &[Polynomial],
+    coords: &crate::Coordinates,
+    degree: u32,
+) -> Vec<Polynomial> {
+    let params: Vec<usize> = (0..coords.parameters.len())
+        .map(|r| coords.param(r))
+        .collect();
+    let param_monos: Vec<Monomial> = std::iter::once(Monomial::one())
+        .chain(
+            crate::poisson::monomials_up_to(params.len(), degree)
+                .into_iter()
+                .map(|m| Monomial::from_pairs(m.factors().iter().map(|(v, e)| (params[*v], *e)))),
+        )
+        .collect();
+    let mut order: Vec<&Polynomial> = casimirs.iter().collect();
+    order.sort_by_key(|p| p.degree());
+    // The span of every product of generators within the degree, times parameter monomials, as
+    // vectors over the monomials of degree ≤ `degree` in the layout's variables.
+    let vars = coords.dual.len() + params.len();
+    let Some(cols) = monomial_count(vars, degree).and_then(|c| usize::try_from(c).ok()) else {
+        return order.into_iter().cloned().collect();
+    };
+    let mut index: std::collections::HashMap<Monomial, usize> = std::collections::HashMap::new();
+    let mut vec_of = |q: &Polynomial| -> SparseVec {
+        canonicalize(
+            q.terms()
+                .map(|(m, c)| {
+                    let next = index.len();
+                    (*index.entry(m.clone()).or_insert(next), c.clone())
+                })
+                .collect(),
+        )
+    };
+    let mut span = Echelon::new(cols);
+    let mut gens: Vec<Polynomial> = Vec::new();
+    for p in order {
+        if span.contains(&vec_of(p)) {
+            continue;
+        }
+        gens.push(p.clone());
+        // The products that contain the new generator: it times nondecreasing runs of the
+        // generators (each multiset once), while within the degree.
+        let mut frontier: Vec<(Polynomial, usize)> = vec![(p.clone(), 0)];
+        while let Some((q, from)) = frontier.pop() {
+            let d = q.degree().unwrap_or(0);
+            for pm in &param_monos {
+                if pm.degree() + d <= degree {
+                    span.insert(vec_of(&q.mul_monomial(pm)));
+                }
+            }
+            for (i, g) in gens.iter().enumerate().skip(from) {
+                if g.degree().unwrap_or(0) + d <= degree {
+                    frontier.push((&q * g, i));
+                }
+            }
+        }
+    }
+    gens
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{families, Sign};
+
+    #[test]
+    fn so3_has_one_generator_and_its_rank_leaves_one_invariant() {
+        let dual: Vec<String> = ["m1", "m2", "m3"].map(String::from).to_vec();
+        let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, dual).unwrap();
+        let c = t.casimirs(4).unwrap();
+        assert_eq!(c.len(), 2);
+        let g = casimir_generators(&c, t.coordinates(), 4);
+        assert_eq!(g.len(), 1);
+        assert_eq!(
+            g[0].display(&t.coordinates().symbols()).to_string(),
+            "m1^2 + m2^2 + m3^2"
+        );
+        let count = t.invariant_count(&g);
+        assert_eq!(
+            count,
+            InvariantCount {
+                generic_rank: 2,
+                independent_invariants: 1,
+                found: 1
+            }
+        );
     }
 }

@@ -39,7 +39,9 @@ mod structure;
 pub use algebra::{
     is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,
 };
-pub use casimirs::{primitive, CasimirError, MAX_CASIMIR_UNKNOWNS};
+pub use casimirs::{
+    casimir_generators, primitive, CasimirError, InvariantCount, MAX_CASIMIR_UNKNOWNS,
+};
 pub use cocycle::{
     check_cocycle, coboundary, coboundary_potential, format_dual, pair_index, pairs, two_forms_at,
     Cocycle, CocycleError, TwoForm,

@@ -28,6 +28,59 @@ pub fn casimirs(
             return Err(crate::commands::derive::beyond_f64(&s.name));
         }
         let mut text = render_casimirs(&s.name, s.tensor.coordinates(), degree, &c, format.into());
+        let gens = lie::casimir_generators(&c, s.tensor.coordinates(), degree);
+        let count = s.tensor.invariant_count(&gens);
+        let missing = count.independent_invariants.saturating_sub(count.found);
+        if matches!(format, OutFormat::Json) {
+            let shown: Vec<String> = gens
+                .iter()
+                .map(|g| {
+                    let v =
+                        lie::render::styled_vars(s.tensor.coordinates(), lie::render::Style::Sympy);
+                    lie::render::json_string(&lie::render::render_polynomial(
+                        g,
+                        lie::render::Style::Sympy,
+                        &v,
+                    ))
+                })
+                .collect();
+            let body = text.trim_end().trim_end_matches('}').to_string();
+            text = format!(
+                "{body}, \"generators\": [{}], \"generic_rank\": {}, \"independent_invariants\": {}}}\n",
+                shown.join(", "),
+                count.generic_rank,
+                count.independent_invariants
+            );
+        }
+        if matches!(format, OutFormat::Text) {
+            let labels: Vec<String> = gens
+                .iter()
+                .filter_map(|g| c.iter().position(|x| x == g).map(|k| format!("C{}", k + 1)))
+                .collect();
+            text.push_str(&format!(
+                "generators (no products of lower ones): {}\n",
+                if labels.is_empty() {
+                    "none".to_string()
+                } else {
+                    labels.join(", ")
+                }
+            ));
+            text.push_str(&format!(
+                "generic rank of Λ: {} of {}, so {} independent invariant{} near a generic point; the generators give {}\n",
+                count.generic_rank,
+                s.tensor.dim(),
+                count.independent_invariants,
+                if count.independent_invariants == 1 { "" } else { "s" },
+                count.found
+            ));
+            if missing > 0 {
+                text.push_str(&format!(
+                    "{missing} more invariant{} exist{} near a generic point; none is polynomial up to degree {degree}\n",
+                    if missing == 1 { "" } else { "s" },
+                    if missing == 1 { "s" } else { "" }
+                ));
+            }
+        }
         if matches!(format, OutFormat::Text) && !c.is_empty() {
             // Each Casimir is conserved by the system's Hamiltonian: dC/dt = {C, H} = 0.
             let eq = s.equations();
