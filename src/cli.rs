@@ -315,6 +315,43 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "text")]
         format: CohomologyFormat,
     },
+    /// The equilibria on a symplectic leaf — the leaf through a point (--at) or the level set of
+    /// the Casimirs' generators (--casimir) — each with its stability as `lie stability` gives it.
+    /// Found by Newton's method from 64 deterministic starts; each snapped to a rational point and
+    /// judged exactly where the equations vanish there exactly, numerically otherwise.
+    Equilibria {
+        /// The spec file (`-` reads standard input).
+        file: String,
+        /// The system (or the plain system of an algebra).
+        #[arg(long)]
+        system: String,
+        /// A point of the leaf, one exact value per coordinate.
+        #[arg(
+            long,
+            allow_hyphen_values = true,
+            conflicts_with = "casimir",
+            required_unless_present = "casimir"
+        )]
+        at: Option<String>,
+        /// The values of the generating Casimirs (in the order `lie casimirs` lists them), exact.
+        #[arg(long, allow_hyphen_values = true)]
+        casimir: Option<String>,
+        /// A parameter value, exact, like I1=1/3 (repeat for several).
+        #[arg(long = "param")]
+        params: Vec<String>,
+        /// The mass matrix of a kinetic Hamiltonian, exactly (the diagonal or all entries).
+        #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+        mass: Option<String>,
+        /// A body whose masses give M (systems on se(2)).
+        #[arg(long)]
+        body: Option<String>,
+        /// The largest degree of the Casimirs.
+        #[arg(long, default_value_t = 2)]
+        degree: u32,
+        /// The output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: CohomologyFormat,
+    },
     /// Print an algebra (typically an extension) as spec text that parses again.
     Extend {
         /// The spec file (`-` reads standard input).

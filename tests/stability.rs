@@ -443,3 +443,103 @@ fn casimirs_say_when_an_invariant_is_not_polynomial() {
     assert_eq!(v["systems"][0]["generators"].as_array().unwrap().len(), 0);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The equilibria on a leaf: exactly where they are rational, numerically where not, and the two
+/// agree on the kind of each.
+#[test]
+fn equilibria_on_a_leaf_exactly_and_numerically() {
+    use lie::stability::{equilibria_on_level, Found};
+    let m = load("examples/specs/so3.lie");
+    let s = m.system("RigidBody").unwrap();
+    let eq = s.equations();
+    let cas = lie::casimir_generators(&s.tensor.casimirs(2).unwrap(), s.tensor.coordinates(), 2);
+    assert_eq!(cas.len(), 1);
+    // |m|² = 9/4: the six points ±3/2 on the axes, rational, judged exactly.
+    let found =
+        equilibria_on_level(&s.tensor, &eq, &cas, &[2.25], Some(&[q(9, 4)]), &[], 1.5).unwrap();
+    assert_eq!(found.len(), 6);
+    let mut kinds = Vec::new();
+    for f in &found {
+        let Found::Exact(mu, r) = f else {
+            panic!("{f:?} not exact")
+        };
+        let axis = mu.iter().position(|x| !x.is_zero()).unwrap();
+        assert_eq!(mu[axis].abs(), q(3, 2));
+        kinds.push((axis, r.verdict));
+    }
+    kinds.sort_by_key(|k| k.0);
+    assert_eq!(
+        kinds.iter().map(|k| k.1).collect::<Vec<_>>(),
+        [
+            Verdict::NonlinearlyStable,
+            Verdict::NonlinearlyStable,
+            Verdict::Unstable,
+            Verdict::Unstable,
+            Verdict::NonlinearlyStable,
+            Verdict::NonlinearlyStable
+        ]
+    );
+    // |m|² = 2: the points ±√2 on the axes are irrational, so judged numerically, with the same
+    // verdicts, and they are equilibria of the compiled field on that level.
+    let found =
+        equilibria_on_level(&s.tensor, &eq, &cas, &[2.0], Some(&[q(2, 1)]), &[], 1.5).unwrap();
+    assert_eq!(found.len(), 6);
+    let field = CompiledField::<3>::new(&eq, &[], None).unwrap();
+    for f in &found {
+        let Found::Numeric(mu, r) = f else {
+            panic!("{f:?} is not numeric")
+        };
+        let x: [f64; 3] = [mu[0], mu[1], mu[2]];
+        assert!(field.rhs(&x).iter().all(|v| v.abs() < 1e-12));
+        assert!((x.iter().map(|v| v * v).sum::<f64>() - 2.0).abs() < 1e-12);
+        let axis = (0..3)
+            .max_by(|a, b| x[*a].abs().total_cmp(&x[*b].abs()))
+            .unwrap();
+        let want = if axis == 1 {
+            Verdict::Unstable
+        } else {
+            Verdict::NonlinearlyStable
+        };
+        assert_eq!(r.verdict, want, "{mu:?}");
+        assert_eq!(r.leaf_dimension, 2);
+    }
+}
+
+#[test]
+fn the_equilibria_command_writes_one_document() {
+    let (code, out, err) = lie(&[
+        "equilibria",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--casimir",
+        "1",
+        "--param",
+        "Gamma=0",
+        "--mass",
+        "1,1,4",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["method"], "exact");
+    assert_eq!(v["leaf"]["values"][0], "1");
+    let eqs = v["equilibria"].as_array().unwrap();
+    assert_eq!(eqs.len(), 4);
+    let stable = eqs
+        .iter()
+        .filter(|e| e["verdict"] == "nonlinearly stable")
+        .count();
+    assert_eq!(stable, 2, "{out}");
+    let (code, _, err) = lie(&[
+        "equilibria",
+        "examples/specs/so3.lie",
+        "--system",
+        "RigidBody",
+        "--casimir",
+        "1,2",
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("1 generating Casimir"), "{err}");
+}

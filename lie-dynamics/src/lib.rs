@@ -6,6 +6,7 @@
 #![warn(missing_docs)]
 
 mod affine;
+pub mod equilibria;
 pub mod field;
 pub mod groups;
 pub mod integrate;

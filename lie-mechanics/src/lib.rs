@@ -41,9 +41,11 @@ pub use lie_dynamics::{numeric_rank, AffineCoadjoint, VectorField};
 
 /// Equilibria and their stability: the exact analysis of a point (residual, the leaf's tangent
 /// space, the restricted linearization, the energy–Casimir test) and, with the eigenvalues of
-/// the linearization, one verdict (`stability::stability`).
+/// the linearization, one verdict (`stability::stability`); the equilibria on a level set of the
+/// Casimirs (`stability::equilibria_on_level`).
 pub mod stability {
     pub use lie_core::stability::*;
+    pub use lie_dynamics::equilibria::*;
     pub use lie_dynamics::stability::*;
 }
 /// The spec language at run time: parse and check spec text into a `Model` (`lie-spec`; feature

@@ -48,7 +48,16 @@ pub fn exact_params(given: &[String], names: &[String]) -> Result<Vec<Rational>,
 }
 
 fn number(x: f64) -> String {
-    format!("{x:.6}")
+    // No "-0.000000" for a value that rounds to zero.
+    let s = format!("{x:.6}");
+    if s.trim_start_matches('-')
+        .bytes()
+        .all(|b| b == b'0' || b == b'.')
+    {
+        s.trim_start_matches('-').to_string()
+    } else {
+        s
+    }
 }
 
 /// Runs the sub-command.
@@ -181,6 +190,16 @@ fn text(
 }
 
 fn json(name: &str, mu: &[Rational], r: &Stability) -> String {
+    format!(
+        "{{\"format_version\": {}, \"system\": {}, {}}}\n",
+        crate::commands::derive::JSON_FORMAT_VERSION,
+        json_string(name),
+        json_fields(mu, r)
+    )
+}
+
+/// The fields of one stability object (without braces).
+fn json_fields(mu: &[Rational], r: &Stability) -> String {
     let a = &r.analysis;
     let strings = |v: &[Rational]| {
         let s: Vec<String> = v.iter().map(|x| json_string(&x.to_string())).collect();
@@ -202,9 +221,7 @@ fn json(name: &str, mu: &[Rational], r: &Stability) -> String {
         ),
     };
     format!(
-        "{{\"format_version\": {}, \"system\": {}, \"point\": {}, \"equilibrium\": {}, \"residual\": {}, \"leaf_dimension\": {}, \"eigenvalues\": [{}], \"energy_casimir\": {ec}, \"verdict\": {}}}\n",
-        crate::commands::derive::JSON_FORMAT_VERSION,
-        json_string(name),
+        "\"point\": {}, \"exact\": true, \"equilibrium\": {}, \"residual\": {}, \"leaf_dimension\": {}, \"eigenvalues\": [{}], \"energy_casimir\": {ec}, \"verdict\": {}",
         strings(mu),
         a.is_equilibrium(),
         strings(&a.residual),
@@ -212,4 +229,198 @@ fn json(name: &str, mu: &[Rational], r: &Stability) -> String {
         ev.join(", "),
         json_string(r.verdict.as_str())
     )
+}
+
+fn numeric_fields(mu: &[f64], r: &lie::stability::NumericStability) -> String {
+    let nums = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let ev: Vec<String> = r
+        .eigenvalues
+        .iter()
+        .map(|(a, b)| format!("[{a}, {b}]"))
+        .collect();
+    format!(
+        "\"point\": [{}], \"exact\": false, \"equilibrium\": true, \"residual\": {}, \"leaf_dimension\": {}, \"eigenvalues\": [{}], \"energy_casimir\": {{\"multipliers\": [{}], \"second_variation\": {}}}, \"verdict\": {}",
+        nums(mu),
+        r.residual,
+        r.leaf_dimension,
+        ev.join(", "),
+        nums(&r.multipliers),
+        json_string(r.second_variation.as_str()),
+        json_string(r.verdict.as_str())
+    )
+}
+
+/// Runs `lie equilibria`.
+#[allow(clippy::too_many_arguments)]
+pub fn equilibria(
+    file: &str,
+    system: &str,
+    at: Option<&str>,
+    casimir: Option<&str>,
+    params: &[String],
+    extras: &Extras,
+    degree: u32,
+    format: CohomologyFormat,
+) -> Result<String, CliError> {
+    use lie::stability::{equilibria_on_level, Found};
+    let model = load(file)?;
+    let mut s = pick_systems(&model, Some(system))?.remove(0);
+    if matches!(s.hamiltonian, Hamiltonian::Kinetic)
+        || extras.mass.is_some()
+        || extras.body.is_some()
+    {
+        with_mass(&mut s, extras)?;
+    }
+    let coords = s.tensor.coordinates().clone();
+    let p = exact_params(params, &coords.parameters)?;
+    let all = s
+        .tensor
+        .casimirs(degree)
+        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
+    let gens = lie::casimir_generators(&all, &coords, degree);
+    let n = coords.dual.len();
+    let layout = |mu: &[Rational]| {
+        let mut v = mu.to_vec();
+        v.extend_from_slice(&p);
+        v.resize(
+            n + coords.parameters.len() + coords.gradient.len(),
+            Rational::ZERO,
+        );
+        v
+    };
+    let (levels, scale): (Vec<Rational>, f64) = match (at, casimir) {
+        (Some(at), _) => {
+            let mu = exact_numbers("--at", at)?;
+            if mu.len() != n {
+                return Err(invalid(format!(
+                    "--at has {} values but `{}` has {n} coordinates ({})",
+                    mu.len(),
+                    s.name,
+                    coords.dual.join(", ")
+                )));
+            }
+            let pt = layout(&mu);
+            let lv = gens
+                .iter()
+                .map(|c| {
+                    c.eval(&pt)
+                        .ok_or_else(|| invalid("a parameter in a denominator is 0"))
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            let scale = mu.iter().map(|x| x.to_f64().abs()).fold(1.0, f64::max);
+            (lv, scale)
+        }
+        (None, Some(c)) => {
+            let lv = exact_numbers("--casimir", c)?;
+            if lv.len() != gens.len() {
+                return Err(invalid(format!(
+                    "--casimir has {} values but `{}` has {} generating Casimir{} of degree ≤ {degree} (see lie casimirs)",
+                    lv.len(),
+                    s.name,
+                    gens.len(),
+                    if gens.len() == 1 { "" } else { "s" }
+                )));
+            }
+            let scale = lv
+                .iter()
+                .map(|x| x.to_f64().abs().sqrt())
+                .fold(1.0, f64::max);
+            (lv, scale)
+        }
+        (None, None) => return Err(invalid("give the leaf with --at or --casimir")),
+    };
+    let lf: Vec<f64> = levels.iter().map(Rational::to_f64).collect();
+    let eq = s.equations();
+    let found = equilibria_on_level(&s.tensor, &eq, &gens, &lf, Some(&levels), &p, scale)
+        .map_err(|e| invalid(e.to_string()))?;
+    let exact = found.iter().all(|f| matches!(f, Found::Exact(..)));
+    let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
+    let show =
+        |c: &lie::Polynomial| lie::render::render_polynomial(c, lie::render::Style::Text, &vars);
+    Ok(match format {
+        CohomologyFormat::Text => {
+            let leaf: Vec<String> = gens
+                .iter()
+                .zip(&levels)
+                .map(|(c, l)| format!("{} = {l}", show(c)))
+                .collect();
+            let mut out = format!(
+                "system {}, on the leaf {}: {} equilibri{} found ({})\n",
+                s.name,
+                if leaf.is_empty() {
+                    "(no Casimirs)".to_string()
+                } else {
+                    leaf.join(", ")
+                },
+                found.len(),
+                if found.len() == 1 { "um" } else { "a" },
+                if exact {
+                    "each verified exactly"
+                } else {
+                    "some only numerically"
+                }
+            );
+            for f in &found {
+                match f {
+                    Found::Exact(mu, r) => out.push_str(&format!(
+                        "  ({}) = ({}): {}; eigenvalues on the leaf {}; second variation {}\n",
+                        coords.dual.join(", "),
+                        list(mu),
+                        r.verdict.as_str(),
+                        if r.eigenvalues.is_empty() { "none".to_string() } else { eigen_text(&r.eigenvalues) },
+                        r.analysis
+                            .energy_casimir
+                            .as_ref()
+                            .map_or("—", |e| e.second_variation.as_str())
+                    )),
+                    Found::Numeric(mu, r) => out.push_str(&format!(
+                        "  ({}) ≈ ({}) (numerically, residual {:.1e}): {}; eigenvalues on the leaf {}; second variation {}\n",
+                        coords.dual.join(", "),
+                        mu.iter().map(|x| number(*x)).collect::<Vec<_>>().join(", "),
+                        r.residual,
+                        r.verdict.as_str(),
+                        eigen_text(&r.eigenvalues),
+                        r.second_variation.as_str()
+                    )),
+                }
+            }
+            out.push_str("(Newton's method from 64 starts: what they converged to, not a proof that there are no others)\n");
+            out
+        }
+        CohomologyFormat::Json => {
+            let objs: Vec<String> = found
+                .iter()
+                .map(|f| match f {
+                    Found::Exact(mu, r) => format!("{{{}}}", json_fields(mu, r)),
+                    Found::Numeric(mu, r) => format!("{{{}}}", numeric_fields(mu, r)),
+                })
+                .collect();
+            let cs: Vec<String> = gens
+                .iter()
+                .map(|c| {
+                    let v = lie::render::styled_vars(&coords, lie::render::Style::Sympy);
+                    json_string(&lie::render::render_polynomial(
+                        c,
+                        lie::render::Style::Sympy,
+                        &v,
+                    ))
+                })
+                .collect();
+            let ls: Vec<String> = levels.iter().map(|l| json_string(&l.to_string())).collect();
+            format!(
+                "{{\"format_version\": {}, \"system\": {}, \"leaf\": {{\"casimirs\": [{}], \"values\": [{}]}}, \"method\": {}, \"equilibria\": [{}]}}\n",
+                crate::commands::derive::JSON_FORMAT_VERSION,
+                json_string(&s.name),
+                cs.join(", "),
+                ls.join(", "),
+                json_string(if exact { "exact" } else { "numeric" }),
+                objs.join(", ")
+            )
+        }
+    })
 }

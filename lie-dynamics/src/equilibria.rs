@@ -1,0 +1,389 @@
+//! Equilibria on a level set of the Casimirs: the critical points of H there, ∇H + Σ λ_i ∇C_i = 0
+//! with C_i = c_i, found by Newton's method from deterministic starting points, then each
+//! snapped to nearby rationals and, where the equations vanish there exactly, judged exactly
+//! (`lie_core::stability`); otherwise judged in floating point, with the residual.
+//!
+//! The search is not a proof that no other equilibrium exists on the leaf: it reports what its
+//! starts converged to.
+
+use nalgebra::{DMatrix, DVector};
+
+use lie_core::stability::Definiteness;
+use lie_core::{Equations, Hamiltonian, PoissonTensor, Polynomial, Rational};
+
+use crate::stability::{stability, Stability, Verdict, GROWTH_TOLERANCE};
+
+/// How many starting points the search takes.
+pub const STARTS: usize = 64;
+
+/// An equilibrium judged in floating point (it has no nearby rational point where the equations
+/// vanish exactly).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NumericStability {
+    /// The largest |f_i| at the point.
+    pub residual: f64,
+    /// The dimension of the leaf (the numeric rank of Λ, relative tolerance 10⁻⁹).
+    pub leaf_dimension: usize,
+    /// The eigenvalues of the linearization on the leaf, largest real part first.
+    pub eigenvalues: Vec<(f64, f64)>,
+    /// The multipliers λ_i.
+    pub multipliers: Vec<f64>,
+    /// The definiteness of the second variation on the leaf (eigenvalues within 10⁻⁹ of the
+    /// largest count as zero).
+    pub second_variation: Definiteness,
+    /// The verdict.
+    pub verdict: Verdict,
+}
+
+/// One equilibrium found.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Found {
+    /// At a rational point, verified and judged exactly.
+    Exact(Vec<Rational>, Stability),
+    /// In floating point.
+    Numeric(Vec<f64>, NumericStability),
+}
+
+/// Why the search could not run.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum EquilibriaError {
+    /// A kinetic Hamiltonian: make it a polynomial first.
+    Kinetic,
+    /// Values of the wrong number.
+    Length,
+}
+
+impl std::fmt::Display for EquilibriaError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            EquilibriaError::Kinetic => write!(f, "a kinetic Hamiltonian needs its mass matrix"),
+            EquilibriaError::Length => {
+                write!(f, "give one value per Casimir and one per parameter")
+            }
+        }
+    }
+}
+
+impl std::error::Error for EquilibriaError {}
+
+struct Problem<'a> {
+    n: usize,
+    point_len: usize,
+    params: &'a [f64],
+    grad_h: Vec<Polynomial>,
+    hess_h: Vec<Vec<Polynomial>>,
+    cas: &'a [Polynomial],
+    grad_c: Vec<Vec<Polynomial>>,
+    hess_c: Vec<Vec<Vec<Polynomial>>>,
+    levels: &'a [f64],
+}
+
+impl Problem<'_> {
+    fn point(&self, mu: &[f64]) -> Vec<f64> {
+        let mut p = mu.to_vec();
+        p.extend_from_slice(self.params);
+        p.resize(self.point_len, 0.0);
+        p
+    }
+
+    fn ev(p: &Polynomial, at: &[f64]) -> f64 {
+        p.eval_f64(at).unwrap_or(f64::NAN)
+    }
+
+    /// F(μ, λ) and its Jacobian.
+    fn system(&self, x: &[f64]) -> (DVector<f64>, DMatrix<f64>) {
+        let (n, k) = (self.n, self.cas.len());
+        let at = self.point(&x[..n]);
+        let lam = &x[n..];
+        let mut f = DVector::zeros(n + k);
+        let mut jac = DMatrix::zeros(n + k, n + k);
+        for j in 0..n {
+            let mut v = Self::ev(&self.grad_h[j], &at);
+            for (i, l) in lam.iter().enumerate() {
+                v += l * Self::ev(&self.grad_c[i][j], &at);
+            }
+            f[j] = v;
+            for m in 0..n {
+                let mut h = Self::ev(&self.hess_h[j][m], &at);
+                for (i, l) in lam.iter().enumerate() {
+                    h += l * Self::ev(&self.hess_c[i][j][m], &at);
+                }
+                jac[(j, m)] = h;
+            }
+            for i in 0..k {
+                let g = Self::ev(&self.grad_c[i][j], &at);
+                jac[(j, n + i)] = g;
+                jac[(n + i, j)] = g;
+            }
+        }
+        for i in 0..k {
+            f[n + i] = Self::ev(&self.cas[i], &at) - self.levels[i];
+        }
+        (f, jac)
+    }
+
+    fn newton(&self, mut x: Vec<f64>, scale: f64) -> Option<Vec<f64>> {
+        for _ in 0..200 {
+            let (f, jac) = self.system(&x);
+            let norm = f.norm();
+            if !norm.is_finite() {
+                return None;
+            }
+            if norm < 1e-13 * scale {
+                return Some(x);
+            }
+            let step = jac.clone().lu().solve(&(-&f)).or_else(|| {
+                // A singular Jacobian: a least-squares step instead.
+                jac.clone().svd(true, true).solve(&(-&f), 1e-12).ok()
+            })?;
+            // Damped: halve the step until the residual decreases.
+            let mut t = 1.0;
+            loop {
+                let y: Vec<f64> = x.iter().zip(step.iter()).map(|(a, d)| a + t * d).collect();
+                let (fy, _) = self.system(&y);
+                if fy.norm() < norm || t < 1e-6 {
+                    x = y;
+                    break;
+                }
+                t *= 0.5;
+            }
+        }
+        let (f, _) = self.system(&x);
+        (f.norm() < 1e-10 * scale).then_some(x)
+    }
+}
+
+/// The nearest rational with denominator at most `max_den` (continued fractions), if it is
+/// within `tol` of `x`.
+fn snap(x: f64, max_den: i64, tol: f64) -> Option<Rational> {
+    if !x.is_finite() || x.abs() > 1e12 {
+        return None;
+    }
+    let (mut h0, mut h1, mut k0, mut k1) = (0i64, 1i64, 1i64, 0i64);
+    let mut y = x;
+    for _ in 0..40 {
+        let a = y.floor();
+        let ai = a as i64;
+        let h2 = ai.checked_mul(h1)?.checked_add(h0)?;
+        let k2 = ai.checked_mul(k1)?.checked_add(k0)?;
+        if k2 > max_den {
+            break;
+        }
+        (h0, h1, k0, k1) = (h1, h2, k1, k2);
+        if (x - h1 as f64 / k1 as f64).abs() <= tol {
+            return Rational::new(h1, k1);
+        }
+        let frac = y - a;
+        if frac.abs() < 1e-300 {
+            break;
+        }
+        y = 1.0 / frac;
+    }
+    ((x - h1 as f64 / k1 as f64).abs() <= tol && k1 != 0).then(|| Rational::new(h1, k1))?
+}
+
+/// Deterministic pseudo-random numbers in [−1, 1].
+fn starts(len: usize, count: usize) -> Vec<Vec<f64>> {
+    let mut s: u64 = 0x2545_f491_4f6c_dd1d;
+    (0..count)
+        .map(|_| {
+            (0..len)
+                .map(|_| {
+                    s = s
+                        .wrapping_mul(6_364_136_223_846_793_005)
+                        .wrapping_add(1_442_695_040_888_963_407);
+                    ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The equilibria on the level set `C_i = levels[i]` of the Casimirs `casimirs` (independent ones:
+/// the generators), with parameter values `params` (exact; they are also used in floating
+/// point), searched within `|μ_i| ≲ scale`. Exact levels (`exact_levels`) let a snapped point
+/// be verified exactly; without them every equilibrium is judged numerically.
+pub fn equilibria_on_level(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    casimirs: &[Polynomial],
+    levels: &[f64],
+    exact_levels: Option<&[Rational]>,
+    params: &[Rational],
+    scale: f64,
+) -> Result<Vec<Found>, EquilibriaError> {
+    let c = tensor.coordinates();
+    let n = tensor.dim();
+    let Hamiltonian::Polynomial(h) = eq.hamiltonian() else {
+        return Err(EquilibriaError::Kinetic);
+    };
+    if levels.len() != casimirs.len() || params.len() != c.parameters.len() {
+        return Err(EquilibriaError::Length);
+    }
+    let pf: Vec<f64> = params.iter().map(Rational::to_f64).collect();
+    let d = |p: &Polynomial, j: usize| p.derivative(c.mu(j));
+    let grad = |p: &Polynomial| (0..n).map(|j| d(p, j)).collect::<Vec<_>>();
+    let hess = |p: &Polynomial| {
+        (0..n)
+            .map(|j| (0..n).map(|m| d(&d(p, j), m)).collect())
+            .collect::<Vec<Vec<_>>>()
+    };
+    let prob = Problem {
+        n,
+        point_len: n + c.parameters.len() + c.gradient.len(),
+        params: &pf,
+        grad_h: grad(h),
+        hess_h: hess(h),
+        cas: casimirs,
+        grad_c: casimirs.iter().map(grad).collect(),
+        hess_c: casimirs.iter().map(hess).collect(),
+        levels,
+    };
+    let k = casimirs.len();
+    let scale = scale.max(1e-3);
+    let mut found: Vec<Vec<f64>> = Vec::new();
+    for s in starts(n + k, STARTS) {
+        let x0: Vec<f64> = s
+            .iter()
+            .enumerate()
+            .map(|(i, v)| if i < n { v * scale } else { *v })
+            .collect();
+        if let Some(x) = prob.newton(x0, scale) {
+            let mu = x[..n].to_vec();
+            let near = |y: &Vec<f64>| {
+                y.iter()
+                    .zip(&mu)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max)
+                    < 1e-7 * scale
+            };
+            if !found.iter().any(near) {
+                found.push(x);
+            }
+        }
+    }
+    // A deterministic order: lexicographic in μ.
+    found.sort_by(|a, b| {
+        a[..n]
+            .iter()
+            .zip(&b[..n])
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|o| o.is_ne())
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    let mut out = Vec::new();
+    for x in found {
+        let mu = &x[..n];
+        // Snap to small rationals and verify exactly.
+        let exact: Option<Vec<Rational>> =
+            mu.iter().map(|v| snap(*v, 10_000, 1e-9 * scale)).collect();
+        if let (Some(q), Some(levels_q)) = (&exact, exact_levels) {
+            let mut point: Vec<Rational> = q.clone();
+            point.extend_from_slice(params);
+            point.resize(prob.point_len, Rational::ZERO);
+            let on_level = casimirs
+                .iter()
+                .zip(levels_q)
+                .all(|(cas, l)| cas.eval(&point).as_ref() == Some(l));
+            if on_level {
+                if let Ok(st) = stability(tensor, eq, casimirs, q, params) {
+                    if st.analysis.is_equilibrium() {
+                        out.push(Found::Exact(q.clone(), st));
+                        continue;
+                    }
+                }
+            }
+        }
+        out.push(Found::Numeric(
+            mu.to_vec(),
+            numeric_stability(tensor, eq, &prob, &x),
+        ));
+    }
+    Ok(out)
+}
+
+fn numeric_stability(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    prob: &Problem,
+    x: &[f64],
+) -> NumericStability {
+    let n = prob.n;
+    let at = prob.point(&x[..n]);
+    let residual = (0..n)
+        .map(|i| Problem::ev(&eq.rhs(i), &at).abs())
+        .fold(0.0, f64::max);
+    let lam = DMatrix::from_fn(n, n, |i, j| Problem::ev(&tensor.entry(i, j), &at));
+    let svd = lam.clone().svd(true, false);
+    let smax = svd.singular_values.iter().cloned().fold(0.0, f64::max);
+    let u = svd.u.expect("computed");
+    let cols: Vec<usize> = (0..n)
+        .filter(|&i| svd.singular_values[i] > 1e-9 * smax.max(1e-300))
+        .collect();
+    let r = cols.len();
+    let t = DMatrix::from_fn(n, r, |i, j| u[(i, cols[j])]);
+    let jac = DMatrix::from_fn(n, n, |i, k| {
+        Problem::ev(&eq.rhs(i).derivative(eq.coordinates().mu(k)), &at)
+    });
+    let a = t.transpose() * &jac * &t;
+    let mut ev: Vec<(f64, f64)> = a
+        .complex_eigenvalues()
+        .iter()
+        .map(|z| (z.re, z.im))
+        .collect();
+    let scale = ev
+        .iter()
+        .map(|(x, y)| x.hypot(*y))
+        .fold(0.0, f64::max)
+        .max(1.0);
+    for e in &mut ev {
+        if e.0.abs() < 1e-12 * scale {
+            e.0 = 0.0;
+        }
+        if e.1.abs() < 1e-12 * scale {
+            e.1 = 0.0;
+        }
+    }
+    ev.sort_by(|p, q| q.0.total_cmp(&p.0).then(q.1.total_cmp(&p.1)));
+    let lams: Vec<f64> = x[n..].to_vec();
+    let hess = DMatrix::from_fn(n, n, |j, m| {
+        let mut v = Problem::ev(&prob.hess_h[j][m], &at);
+        for (i, l) in lams.iter().enumerate() {
+            v += l * Problem::ev(&prob.hess_c[i][j][m], &at);
+        }
+        v
+    });
+    let q = t.transpose() * hess * &t;
+    let qe = q.symmetric_eigenvalues();
+    let qmax = qe.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let tol = 1e-9 * qmax.max(1e-300);
+    let second_variation = if qe.iter().any(|v| v.abs() <= tol) {
+        Definiteness::Degenerate
+    } else if qe.iter().all(|v| *v > 0.0) {
+        Definiteness::PositiveDefinite
+    } else if qe.iter().all(|v| *v < 0.0) {
+        Definiteness::NegativeDefinite
+    } else {
+        Definiteness::Indefinite
+    };
+    let rho = ev
+        .iter()
+        .map(|(a, b)| a.hypot(*b))
+        .fold(0.0, f64::max)
+        .max(1.0);
+    let verdict = if second_variation.is_definite() {
+        Verdict::NonlinearlyStable
+    } else if ev.iter().any(|(re, _)| *re > GROWTH_TOLERANCE * rho) {
+        Verdict::Unstable
+    } else {
+        Verdict::SpectrallyStable
+    };
+    NumericStability {
+        residual,
+        leaf_dimension: r,
+        eigenvalues: ev,
+        multipliers: lams,
+        second_variation,
+        verdict,
+    }
+}
