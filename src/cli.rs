@@ -268,6 +268,11 @@ pub enum Command {
         /// The folder to write the figures to.
         #[arg(long, default_value = "out")]
         out: String,
+        /// Also the phase portrait (three-dimensional systems with one Casimir): the leaf through
+        /// --mu0, motions on it to --t-end, and its equilibria marked by their verdict. Values are
+        /// read exactly (--mu0, --param, --mass).
+        #[arg(long)]
+        portrait: bool,
     },
     /// The masses of a body from its shape: the fluid's added-mass tensor, the conformal centre,
     /// the area, the body's mass and inertia, and M = M_body + M_fluid, in (Ω, Vx, Vy).

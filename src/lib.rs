@@ -10,6 +10,7 @@ pub mod error;
 pub mod input;
 pub mod paper;
 pub mod plot;
+pub mod portrait;
 pub mod simulate;
 
 pub use cli::Cli;

@@ -514,3 +514,127 @@ pub fn write_figures(
     }
     Ok(written)
 }
+
+fn verdict_color(v: &str) -> RGBColor {
+    match v {
+        "nonlinearly stable" => RGBColor(44, 160, 44),
+        "spectrally stable" => RGBColor(31, 119, 180),
+        "unstable" => RGBColor(214, 39, 40),
+        _ => RGBColor(127, 127, 127),
+    }
+}
+
+fn draw_portrait<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    p: &crate::portrait::Portrait,
+    k: u32,
+) -> Res
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(err)?;
+    let (plot, side) = with_legend(root, 260, k);
+    // The first coordinate stands up (plotters' y axis), the second runs across, the third in
+    // depth: the circulation leaves, paraboloids about the Π axis, open downwards.
+    let [(u0, u1), (x0, x1), (z0, z1)] = p.bounds;
+    let mut chart = ChartBuilder::on(&plot)
+        .caption(&p.title, ("sans-serif", 18 * k))
+        .margin(10 * k)
+        .build_cartesian_3d(x0..x1, u0..u1, z0..z1)
+        .map_err(err)?;
+    chart.with_projection(|mut pb| {
+        pb.yaw = 0.6;
+        pb.pitch = 0.35;
+        pb.scale = 0.85;
+        pb.into_matrix()
+    });
+    let (xs, us, zs) = (x1 - x0, u1 - u0, z1 - z0);
+    chart
+        .configure_axes()
+        .label_style(("sans-serif", 12 * k))
+        .x_formatter(&|v| tick(*v, xs))
+        .y_formatter(&|v| tick(*v, us))
+        .z_formatter(&|v| tick(*v, zs))
+        .draw()
+        .map_err(err)?;
+    let to = |q: &[f64; 3]| (q[1], q[0], q[2]);
+    chart
+        .draw_series(
+            p.cloud
+                .iter()
+                .map(|q| Circle::new(to(q), k, RGBColor(160, 160, 160).mix(0.5).filled())),
+        )
+        .map_err(err)?;
+    for (i, c) in p.curves.iter().enumerate() {
+        let color = if i == 0 {
+            RGBColor(0, 0, 0)
+        } else {
+            RGBColor(70, 70, 160)
+        };
+        chart
+            .draw_series(LineSeries::new(
+                c.iter().map(to),
+                color.stroke_width(if i == 0 { 2 * k } else { k }),
+            ))
+            .map_err(err)?;
+    }
+    chart
+        .draw_series(
+            p.equilibria
+                .iter()
+                .map(|(q, v)| Circle::new(to(q), 5 * k, verdict_color(v).filled())),
+        )
+        .map_err(err)?;
+    let mut entries = vec![
+        (
+            format!(
+                "{} up, {} across, {} in depth",
+                p.names[0], p.names[1], p.names[2]
+            ),
+            RGBColor(255, 255, 255),
+            Mark::Dot,
+        ),
+        (
+            "the leaf (points of it)".to_string(),
+            RGBColor(160, 160, 160),
+            Mark::Dot,
+        ),
+        (
+            "the motion from the initial point".to_string(),
+            RGBColor(0, 0, 0),
+            Mark::Line,
+        ),
+        (
+            "other motions on the leaf".to_string(),
+            RGBColor(70, 70, 160),
+            Mark::Line,
+        ),
+    ];
+    for v in ["nonlinearly stable", "spectrally stable", "unstable"] {
+        let n = p.equilibria.iter().filter(|(_, w)| w == v).count();
+        if n > 0 {
+            entries.push((
+                format!("equilibrium: {v} ({n})"),
+                verdict_color(v),
+                Mark::Dot,
+            ));
+        }
+    }
+    legend(&side, &entries, k)?;
+    root.present().map_err(err)
+}
+
+/// Writes `portrait.svg` and `portrait.png` (with `prefix`) into `dir`; returns the paths.
+pub fn write_portrait(
+    dir: &Path,
+    prefix: &str,
+    p: &crate::portrait::Portrait,
+) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
+    let size = (1200, 900);
+    let svg = dir.join(format!("{prefix}portrait.svg"));
+    draw_portrait(&SVGBackend::new(&svg, size).into_drawing_area(), p, 1)?;
+    let png_path = dir.join(format!("{prefix}portrait.png"));
+    png(&png_path, size, |area| draw_portrait(area, p, 2))?;
+    Ok(vec![svg, png_path])
+}

@@ -137,6 +137,7 @@ fn the_main_job_runs_with_no_arguments() {
         "trajectory",
         "coordinates",
         "leaves",
+        "portrait",
         "joukowski_trajectory",
         "joukowski_leaves",
     ] {

@@ -543,3 +543,39 @@ fn the_equilibria_command_writes_one_document() {
     assert_eq!(code, 1);
     assert!(err.contains("1 generating Casimir"), "{err}");
 }
+
+/// The portrait of Euler's sphere: its points lie on the leaf, its curves on level sets of H
+/// (checked along each), and its six equilibria carry the verdicts of the axes.
+#[test]
+fn the_portrait_draws_the_leaf_its_level_curves_and_its_equilibria() {
+    let m = load("examples/specs/so3.lie");
+    let s = m.system("RigidBody").unwrap();
+    let mu0 = [Rational::ONE, Rational::ONE, q(1, 2)];
+    let p = lie_cli::portrait::portrait_of(&s, &[], &mu0, 20.0, 0.01).unwrap();
+    assert!(p.title.contains("m1² + m2² + m3² = 9/4"), "{}", p.title);
+    assert!(p.cloud.len() > 1000);
+    for x in &p.cloud {
+        assert!((x.iter().map(|v| v * v).sum::<f64>() - 2.25).abs() < 1e-9);
+    }
+    let h = |x: &[f64; 3]| x[0] * x[0] / 2.0 + x[1] * x[1] / 4.0 + x[2] * x[2] / 6.0;
+    for c in &p.curves {
+        let h0 = h(&c[0]);
+        assert!(c.iter().all(|x| (h(x) - h0).abs() < 1e-6 * (1.0 + h0)));
+    }
+    assert_eq!(p.equilibria.len(), 6);
+    let unstable = p.equilibria.iter().filter(|(_, v)| v == "unstable").count();
+    assert_eq!(unstable, 2);
+    for (x, v) in &p.equilibria {
+        if v == "unstable" {
+            assert!((x[1].abs() - 1.5).abs() < 1e-12, "{x:?}");
+        }
+    }
+    // A system that is not three-dimensional is refused with the reason.
+    let top = load("examples/specs/heavy_top.lie")
+        .system("HeavyTop")
+        .unwrap();
+    let params = vec![Rational::ONE; 6];
+    let e =
+        lie_cli::portrait::portrait_of(&top, &params, &[Rational::ONE; 6], 1.0, 0.1).unwrap_err();
+    assert!(e.to_string().contains("three-dimensional"), "{e}");
+}

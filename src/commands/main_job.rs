@@ -147,6 +147,49 @@ pub fn main_job() -> Result<String, CliError> {
         gamma: Some(gamma),
     };
     simulate_and_draw(&opts, &info, "integrated", &mut out)?;
+    // The phase portrait on the leaf through μ₀: the paraboloid, the motions on it, and its
+    // relative equilibria with their verdicts (the masses exactly as `lie body` prints them).
+    let mut exact_sys = sys.clone();
+    crate::commands::derive::with_mass(
+        &mut exact_sys,
+        &crate::commands::derive::Extras {
+            mass: None,
+            body: Some(format!("ellipse:{},{}", body.a, body.b)),
+            standalone: false,
+        },
+    )?;
+    let mu0_exact = crate::input::exact_numbers(
+        "μ₀",
+        &mu0.iter()
+            .map(|x| format!("{x}"))
+            .collect::<Vec<_>>()
+            .join(","),
+    )?;
+    let gamma_exact = crate::input::exact_numbers("Γ", &format!("{gamma}"))?;
+    let portrait = crate::portrait::portrait_of(&exact_sys, &gamma_exact, &mu0_exact, 30.0, 0.01)?;
+    let verdicts: Vec<String> = portrait
+        .equilibria
+        .iter()
+        .map(|(q, v)| {
+            // No "-0.000000" for a coordinate that rounds to zero.
+            let c = |x: f64| format!("{:.6}", if x.abs() < 5e-7 { 0.0 } else { x });
+            format!("({}, {}, {}) {v}", c(q[0]), c(q[1]), c(q[2]))
+        })
+        .collect();
+    out.push_str(&format!(
+        "  relative equilibria on the leaf of μ₀ (lie equilibria): {}\n",
+        verdicts.join("; ")
+    ));
+    match crate::plot::write_portrait(std::path::Path::new("out"), "", &portrait) {
+        Ok(paths) => {
+            out.push_str("  portrait:");
+            for p in paths {
+                out.push_str(&format!(" {}", p.display()));
+            }
+            out.push('\n');
+        }
+        Err(e) => out.push_str(&format!("  portrait not written: {e}\n")),
+    }
     // A Joukowski airfoil with circulation, from its shape alone.
     let foil = lie::body::Shape::Joukowski {
         epsilon: 0.1,

@@ -50,7 +50,7 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
             format,
         } => cohomology::cohomology(&file, algebra.as_deref(), format),
         Command::Simulate { run, format } => simulate::simulate(&run, format),
-        Command::Plot { run, out } => simulate::plot(&run, &out),
+        Command::Plot { run, out, portrait } => simulate::plot(&run, &out, portrait),
         Command::Body {
             shape,
             rho,

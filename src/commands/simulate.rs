@@ -196,11 +196,18 @@ pub fn simulate(run: &SimArgs, format: SimFormat) -> Result<String, CliError> {
 }
 
 /// `lie plot`: the figures, written to `out`.
-pub fn plot(run: &SimArgs, out: &str) -> Result<String, CliError> {
+pub fn plot(run: &SimArgs, out: &str, portrait: bool) -> Result<String, CliError> {
     let (opts, info) = sim_options(run)?;
     let traj = run_simulation(&opts)?;
-    let written = crate::plot::write_figures(std::path::Path::new(out), &traj, &info)
+    let mut written = crate::plot::write_figures(std::path::Path::new(out), &traj, &info)
         .map_err(|e| invalid(e.to_string()))?;
+    if portrait {
+        let p = crate::portrait::portrait(run)?;
+        written.extend(
+            crate::plot::write_portrait(std::path::Path::new(out), &info.prefix, &p)
+                .map_err(|e| invalid(e.to_string()))?,
+        );
+    }
     Ok(written
         .iter()
         .map(|p| format!("wrote {}\n", p.display()))

@@ -1,0 +1,250 @@
+//! The phase portrait on a leaf (`lie plot --portrait`): for a three-dimensional system with one
+//! generating Casimir, the leaf through the initial point (drawn as points of it), trajectories
+//! on it — the level curves of H on the leaf — and its equilibria marked by their verdict.
+
+use lie::field::CompiledField;
+use lie::stability::{equilibria_on_level, Found};
+use lie::{Hamiltonian, Polynomial, Rational};
+
+use crate::cli::SimArgs;
+use crate::commands::derive::{with_mass, Extras};
+use crate::commands::stability::exact_params;
+use crate::error::{invalid, CliError};
+use crate::input::{exact_numbers, load, pick_systems};
+
+/// What the portrait figure draws.
+#[derive(Clone, Debug)]
+pub struct Portrait {
+    /// The title: the system, the leaf and its value.
+    pub title: String,
+    /// The three coordinate names.
+    pub names: [String; 3],
+    /// Points of the leaf.
+    pub cloud: Vec<[f64; 3]>,
+    /// Trajectories on the leaf; the first is the run's own.
+    pub curves: Vec<Vec<[f64; 3]>>,
+    /// The equilibria and their verdicts.
+    pub equilibria: Vec<([f64; 3], String)>,
+    /// The box drawn, per coordinate.
+    pub bounds: [(f64, f64); 3],
+}
+
+/// How many points of the leaf and how many trajectories are drawn.
+const CLOUD: usize = 4000;
+const CURVES: usize = 14;
+
+/// Computes the portrait of the leaf through `--mu0`, the trajectories run to `--t-end` with
+/// step `--dt` (RK4).
+pub fn portrait(a: &SimArgs) -> Result<Portrait, CliError> {
+    let model = load(&a.file)?;
+    let mut s = pick_systems(&model, Some(&a.system))?.remove(0);
+    if matches!(s.hamiltonian, Hamiltonian::Kinetic) {
+        with_mass(
+            &mut s,
+            &Extras {
+                mass: a.mass.clone(),
+                body: a.body.clone(),
+                standalone: false,
+            },
+        )?;
+    }
+    let params = exact_params(&a.params, &s.tensor.coordinates().parameters)?;
+    let mu0 = exact_numbers("--mu0", &a.mu0)?;
+    portrait_of(&s, &params, &mu0, a.t_end, a.dt)
+}
+
+/// The portrait of the leaf through `mu0` of a system with a polynomial Hamiltonian, with exact
+/// parameter values, the trajectories run to `t_end` with step `dt` (RK4).
+pub fn portrait_of(
+    s: &lie_spec::SystemModel,
+    params: &[Rational],
+    mu0: &[Rational],
+    t_end: f64,
+    dt: f64,
+) -> Result<Portrait, CliError> {
+    let coords = s.tensor.coordinates().clone();
+    if matches!(s.hamiltonian, Hamiltonian::Kinetic) {
+        return Err(invalid(format!(
+            "`{}` has a kinetic Hamiltonian: give its mass matrix (--mass or --body)",
+            s.name
+        )));
+    }
+    if coords.dual.len() != 3 {
+        return Err(invalid(format!(
+            "the portrait draws a leaf of a three-dimensional system; `{}` has dimension {}",
+            s.name,
+            coords.dual.len()
+        )));
+    }
+    if mu0.len() != 3 {
+        return Err(invalid(format!(
+            "--mu0 has {} values; `{}` has 3 coordinates",
+            mu0.len(),
+            s.name
+        )));
+    }
+    let all = s
+        .tensor
+        .casimirs(2)
+        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
+    let gens = lie::casimir_generators(&all, &coords, 2);
+    let [cas] = gens.as_slice() else {
+        return Err(invalid(format!(
+            "the portrait needs one Casimir of degree ≤ 2 whose levels are the leaves; `{}` has {}",
+            s.name,
+            gens.len()
+        )));
+    };
+    let len = 3 + coords.parameters.len() + coords.gradient.len();
+    let layout = |mu: &[Rational]| {
+        let mut v = mu.to_vec();
+        v.extend_from_slice(params);
+        v.resize(len, Rational::ZERO);
+        v
+    };
+    let level = cas
+        .eval(&layout(mu0))
+        .ok_or_else(|| invalid("a parameter in a denominator is 0"))?;
+    let eq = s.equations();
+    let pf: Vec<f64> = params.iter().map(Rational::to_f64).collect();
+    let m0: [f64; 3] = std::array::from_fn(|i| mu0[i].to_f64());
+    let (a_dt, a_t_end) = (dt, t_end);
+    let scale = m0.iter().map(|x| x.abs()).fold(1e-3, f64::max);
+    let found = equilibria_on_level(
+        &s.tensor,
+        &eq,
+        &gens,
+        &[level.to_f64()],
+        Some(std::slice::from_ref(&level)),
+        params,
+        scale,
+    )
+    .map_err(|e| invalid(e.to_string()))?;
+    let equilibria: Vec<([f64; 3], String)> = found
+        .iter()
+        .map(|f| match f {
+            Found::Exact(mu, r) => (
+                std::array::from_fn(|i| mu[i].to_f64()),
+                r.verdict.as_str().to_string(),
+            ),
+            Found::Numeric(mu, r) => ([mu[0], mu[1], mu[2]], r.verdict.as_str().to_string()),
+        })
+        .collect();
+    // The box: the initial point and the equilibria, padded.
+    let mut bounds = [(0.0f64, 0.0f64); 3];
+    for (k, b) in bounds.iter_mut().enumerate() {
+        let vals = std::iter::once(m0[k]).chain(equilibria.iter().map(|e| e.0[k]));
+        let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(v), h.max(v))
+        });
+        let pad = (0.3 * (hi - lo)).max(0.5 * scale);
+        *b = (lo - pad, hi + pad);
+    }
+    let at = |x: &[f64; 3]| {
+        let mut p = x.to_vec();
+        p.extend_from_slice(&pf);
+        p.resize(len, 0.0);
+        p
+    };
+    let grad: Vec<Polynomial> = (0..3).map(|j| cas.derivative(coords.mu(j))).collect();
+    let c0 = level.to_f64();
+    // Points of the box moved onto the leaf along ∇C (Newton on C = c).
+    let project = |mut x: [f64; 3]| -> Option<[f64; 3]> {
+        for _ in 0..40 {
+            let p = at(&x);
+            let r = cas.eval_f64(&p)? - c0;
+            let g: Vec<f64> = grad.iter().map(|q| q.eval_f64(&p).unwrap_or(0.0)).collect();
+            let g2: f64 = g.iter().map(|v| v * v).sum();
+            if g2 < 1e-300 {
+                return None;
+            }
+            if r.abs() < 1e-12 * (1.0 + c0.abs()) {
+                return Some(x);
+            }
+            for k in 0..3 {
+                x[k] -= r / g2 * g[k];
+            }
+        }
+        None
+    };
+    let inside = |x: &[f64; 3]| (0..3).all(|k| x[k] >= bounds[k].0 && x[k] <= bounds[k].1);
+    let mut state: u64 = 0x853c_49e6_748f_ea9b;
+    let mut uniform = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut cloud = Vec::new();
+    for _ in 0..CLOUD * 4 {
+        let x: [f64; 3] =
+            std::array::from_fn(|k| bounds[k].0 + (bounds[k].1 - bounds[k].0) * uniform());
+        if let Some(y) = project(x).filter(inside) {
+            cloud.push(y);
+            if cloud.len() == CLOUD {
+                break;
+            }
+        }
+    }
+    let field = CompiledField::<3>::new(&eq, &pf, None).map_err(|e| invalid(e.to_string()))?;
+    if !(a_dt.is_finite() && a_dt > 0.0 && a_t_end.is_finite() && a_t_end > 0.0) {
+        return Err(invalid("--dt and --t-end must be positive numbers"));
+    }
+    let steps = ((a_t_end / a_dt).ceil() as usize).min(200_000);
+    let run = |start: [f64; 3]| {
+        let mut y = start;
+        let mut pts = vec![y];
+        for _ in 0..steps {
+            y = lie::integrate::rk4_step(&field, &y, a_dt);
+            if !y.iter().all(|v| v.is_finite()) || !inside(&y) {
+                break;
+            }
+            pts.push(y);
+        }
+        pts
+    };
+    let mut curves = vec![run(m0)];
+    let stride = (cloud.len() / CURVES).max(1);
+    for seed in cloud.iter().step_by(stride).take(CURVES) {
+        curves.push(run(*seed));
+    }
+    let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
+    let shown = lie::render::render_polynomial(cas, lie::render::Style::Text, &vars);
+    Ok(Portrait {
+        title: {
+            let exact = level.to_string();
+            let value = if exact.len() <= 12 {
+                format!("= {exact}")
+            } else {
+                format!("≈ {:.6}", level.to_f64())
+            };
+            let ps: Vec<String> = coords
+                .parameters
+                .iter()
+                .zip(params)
+                .map(|(n, v)| {
+                    format!(
+                        "{} = {v}",
+                        lie::render::display_name(n, lie::render::Style::Text)
+                    )
+                })
+                .collect();
+            let at = if ps.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", ps.join(", "))
+            };
+            format!(
+                "{}: the leaf {shown} {value}{at}, motions on it, its equilibria",
+                s.name
+            )
+        },
+        names: std::array::from_fn(|i| {
+            lie::render::display_name(&coords.dual[i], lie::render::Style::Text)
+        }),
+        cloud,
+        curves,
+        equilibria,
+        bounds,
+    })
+}
