@@ -579,3 +579,58 @@ fn the_portrait_draws_the_leaf_its_level_curves_and_its_equilibria() {
         lie_cli::portrait::portrait_of(&top, &params, &[Rational::ONE; 6], 1.0, 0.1).unwrap_err();
     assert!(e.to_string().contains("three-dimensional"), "{e}");
 }
+
+/// The relative equilibria of the circulation case (the main job's ellipse, Γ = 1) on the leaf of
+/// its motion: translating broadside (±Py) and rotating in place are stable, end-on (±Px)
+/// unstable; each checked by a perturbed simulation.
+#[test]
+fn the_relative_equilibria_of_the_circulation_case() {
+    use lie::stability::{equilibria_on_level, Found};
+    let m = load("examples/specs/circulation.lie");
+    let mut s = m.system("Circulation").unwrap();
+    lie_cli::commands::derive::with_mass(
+        &mut s,
+        &lie_cli::commands::derive::Extras {
+            mass: None,
+            body: Some("ellipse:1,0.5".into()),
+            standalone: false,
+        },
+    )
+    .unwrap();
+    let eq = s.equations();
+    let gens = lie::casimir_generators(&s.tensor.casimirs(2).unwrap(), s.tensor.coordinates(), 2);
+    let gamma = [Rational::ONE];
+    // The leaf of μ₀ = M ξ₀ for ξ₀ = (0.2, 1, 0): C = 2ΓΠ + ‖P‖².
+    let mu0 = [0.142353, 2.356194, 0.0];
+    let c = 2.0 * mu0[0] + mu0[1] * mu0[1];
+    let found = equilibria_on_level(&s.tensor, &eq, &gens, &[c], None, &gamma, 2.4).unwrap();
+    assert_eq!(found.len(), 5, "{found:?}");
+    let field = CompiledField::<3>::new(&eq, &[1.0], None).unwrap();
+    for f in &found {
+        let Found::Numeric(mu, r) = f else {
+            panic!("irrational points are judged numerically")
+        };
+        let x = [mu[0], mu[1], mu[2]];
+        assert!(field.rhs(&x).iter().all(|v| v.abs() < 1e-10), "{x:?}");
+        let kind = if x[1].abs() > 1e-6 {
+            "end-on"
+        } else if x[2].abs() > 1e-6 {
+            "broadside"
+        } else {
+            "spinning"
+        };
+        let want = if kind == "end-on" {
+            Verdict::Unstable
+        } else {
+            Verdict::NonlinearlyStable
+        };
+        assert_eq!(r.verdict, want, "{kind} {x:?}");
+        // A perturbation along the leaf's tangent directions stays or leaves.
+        let far = excursion(&field, x, [0.0, 1e-3, 1e-3], 60.0);
+        if want == Verdict::NonlinearlyStable {
+            assert!(far < 5e-2, "{kind}: {far}");
+        } else {
+            assert!(far > 0.3, "{kind}: {far}");
+        }
+    }
+}

@@ -43,6 +43,24 @@ pub use lie_dynamics::{numeric_rank, AffineCoadjoint, VectorField};
 /// space, the restricted linearization, the energy–Casimir test) and, with the eigenvalues of
 /// the linearization, one verdict (`stability::stability`); the equilibria on a level set of the
 /// Casimirs (`stability::equilibria_on_level`).
+///
+/// On a system declared with [`spec!`]: the intermediate axis of a free rigid body is unstable.
+///
+/// ```
+/// # extern crate lie_mechanics as lie;
+/// lie::spec! {
+///     algebra So3 = so(3) { dual m1, m2, m3; }
+///     system Body on So3 { hamiltonian 1/2*m1^2 + 1/4*m2^2 + 1/6*m3^2; }
+/// }
+/// use lie::stability::{stability, Verdict};
+/// use lie::Rational;
+/// let at = [Rational::ZERO, Rational::ONE, Rational::ZERO];
+/// let casimirs = Body::casimirs(2).unwrap();
+/// let r = stability(&Body::tensor(), &Body::equations(), &casimirs, &at, &[]).unwrap();
+/// assert_eq!(r.verdict, Verdict::Unstable);
+/// // Growth rate √((1/I1 − 1/I2)(1/I2 − 1/I3))·|m| = √(1/12).
+/// assert!((r.eigenvalues[0].0 - (1.0f64 / 12.0).sqrt()).abs() < 1e-12);
+/// ```
 pub mod stability {
     pub use lie_core::stability::*;
     pub use lie_dynamics::equilibria::*;
