@@ -530,3 +530,51 @@ fn kirchhoffs_equations_for_an_ellipsoid() {
         .collect();
     assert_eq!(shown, ["M1*P1 + M2*P2 + M3*P3", "P1^2 + P2^2 + P3^2"]);
 }
+
+/// A magnetic term is accepted exactly when the Schouten bracket [Λ, Λ] of the whole tensor
+/// vanishes: the cocycle check the spec language runs against the explicit Schouten check, over
+/// every two-form with entries in {−1, 0, 1} on three pairs of a 4-dimensional algebra.
+#[test]
+fn the_cocycle_check_agrees_with_the_schouten_bracket() {
+    let alg =
+        "algebra G { basis Omega, Vx, Vy, t; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; [Vx, Vy] = t; }";
+    let pairs = [
+        ("Omega", "t"),
+        ("Vx", "Vy"),
+        ("Vx", "t"),
+        ("Vy", "t"),
+        ("Omega", "Vx"),
+    ];
+    let mut accepted = 0;
+    for code in 0..3i64.pow(pairs.len() as u32) {
+        let mut c = code;
+        let mut lines = String::new();
+        for (a, b) in pairs {
+            let v = c % 3 - 1;
+            c /= 3;
+            if v != 0 {
+                lines.push_str(&format!("magnetic ({a}, {b}) = {v}*k; "));
+            }
+        }
+        let text = format!("{alg} system S on G {{ {lines} hamiltonian kinetic; }}");
+        let ok = lie_spec::load(&text).is_ok();
+        // The explicit check, on the tensor built without the language.
+        let g = load(alg).algebra("G").unwrap().algebra.clone();
+        let mut form = lie::TwoForm::zero(4);
+        let mut c = code;
+        for (a, b) in pairs {
+            let v = c % 3 - 1;
+            c /= 3;
+            form.set(g.index(a).unwrap(), g.index(b).unwrap(), Rational::from(v));
+        }
+        let dual: Vec<String> = ["p", "x", "y", "z"].map(String::from).to_vec();
+        let t = lie::PoissonTensor::lie_poisson(&g, lie::Sign::Minus, dual)
+            .unwrap()
+            .with_magnetic(vec!["k".into()], vec![form], lie::TwoForm::zero(4))
+            .unwrap();
+        assert_eq!(ok, t.check_jacobi().is_empty(), "{text}");
+        accepted += ok as usize;
+    }
+    // Both kinds occur.
+    assert!(accepted > 1 && accepted < 243, "{accepted}");
+}

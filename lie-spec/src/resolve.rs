@@ -1251,21 +1251,51 @@ fn resolve_system(
     if errs.len() > before {
         return None;
     }
-    let fails = tensor.check_jacobi();
-    if !fails.is_empty() {
-        for f in &fails {
-            // The triple is of coordinates; those of g* are indexed as the basis.
-            let at = |x: &String| alg.dual.iter().position(|c| c == x);
-            let triple = (|| Some([at(&f.triple[0])?, at(&f.triple[1])?, at(&f.triple[2])?]))();
-            let span = triple
-                .and_then(|t| origins.of_triple(t))
+    // Poisson by construction: the Lie–Poisson tensor is Poisson because the algebra satisfies
+    // Jacobi (checked when it was built), and the magnetic term B = Σ p_r C_r + C_0 keeps it so
+    // exactly when every C_r and C_0 is a 2-cocycle (B is constant in μ, so [Λ, Λ] = 2 δB). The
+    // failures are grouped by triple, with the residual as a combination of the parameters.
+    let magnetic = tensor.magnetic();
+    let mut residuals: BTreeMap<[usize; 3], Polynomial> = BTreeMap::new();
+    let coords = tensor.coordinates();
+    let forms = magnetic
+        .per_parameter
+        .iter()
+        .enumerate()
+        .map(|(r, f)| (Some(r), f))
+        .chain(std::iter::once((None, &magnetic.constant)));
+    for (r, form) in forms {
+        let Ok(fails) = lie_core::check_cocycle(&alg.algebra, form) else {
+            continue;
+        };
+        for f in fails {
+            if let lie_core::CocycleError::NotCocycle { triple, residual } = f {
+                let idx = |x: &String| alg.algebra.index(x).expect("a basis name");
+                let t = [idx(&triple[0]), idx(&triple[1]), idx(&triple[2])];
+                let term = match r {
+                    Some(r) => Polynomial::var(coords.param(r)).scale(&residual),
+                    None => Polynomial::constant(residual),
+                };
+                let e = residuals.entry(t).or_insert_with(Polynomial::zero);
+                *e = &*e + &term;
+            }
+        }
+    }
+    residuals.retain(|_, p| !p.is_zero());
+    if !residuals.is_empty() {
+        let names = coords.symbols();
+        for (t, res) in &residuals {
+            let span = origins
+                .of_triple(*t)
                 .or_else(|| d.magnetic.first().map(|m| m.span))
                 .unwrap_or_else(|| item.name.span());
+            let [a, b, c] = t.map(|i| basis[i].clone());
             errs.push(SpecError::new(
                 span,
                 format!(
-                    "in `{}`: {f}; the magnetic term must be a 2-cocycle of `{on}`",
-                    item.name
+                    "in `{}`: the magnetic term is not a 2-cocycle of `{on}`: B([{a}, {b}], {c}) + B([{b}, {c}], {a}) + B([{c}, {a}], {b}) = {} (it must be 0), so the bracket fails the Jacobi identity",
+                    item.name,
+                    res.display(&names)
                 ),
             ));
         }

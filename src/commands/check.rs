@@ -56,8 +56,13 @@ pub fn check(model: &Model) -> String {
                 format!("Hamiltonian {}", p.display(&c.symbols()))
             }
         };
+        let why = if s.tensor.magnetic().is_zero() {
+            "Poisson (the Jacobi identity of the algebra)"
+        } else {
+            "Poisson (the Jacobi identity of the algebra, and the magnetic term a 2-cocycle)"
+        };
         out.push_str(&format!(
-            "system {} on {}: {sign} bracket{mag}, Poisson (Schouten bracket [Λ, Λ] = 0), {ham}\n",
+            "system {} on {}: {sign} bracket{mag}, {why}, {ham}\n",
             s.name, s.on
         ));
     }
