@@ -338,7 +338,8 @@ pub fn equilibria(
     let eq = s.equations();
     let found = equilibria_on_level(&s.tensor, &eq, &gens, &lf, Some(&levels), &p, scale)
         .map_err(|e| invalid(e.to_string()))?;
-    let exact = found.iter().all(|f| matches!(f, Found::Exact(..)));
+    // Exact when every equilibrium found was verified exactly (and some was found).
+    let exact = !found.is_empty() && found.iter().all(|f| matches!(f, Found::Exact(..)));
     let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
     let show =
         |c: &lie::Polynomial| lie::render::render_polynomial(c, lie::render::Style::Text, &vars);
@@ -359,7 +360,9 @@ pub fn equilibria(
                 },
                 found.len(),
                 if found.len() == 1 { "um" } else { "a" },
-                if exact {
+                if found.is_empty() {
+                    "the search found none"
+                } else if exact {
                     "each verified exactly"
                 } else {
                     "some only numerically"
