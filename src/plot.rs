@@ -224,6 +224,74 @@ where
 }
 
 /// The coordinates against time, and the relative drift of H and of every Casimir.
+/// The path in space of a body on se(3), `x(t) = ∫ R v dt`.
+fn draw_path3<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    t: &Trajectory,
+    info: &FigureInfo,
+    k: u32,
+) -> Res
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(err)?;
+    let (plot, side) = with_legend(root, 230, k);
+    let poses = t
+        .poses3()
+        .ok_or("the trajectory has no poses in space: the path needs a system on se(3)")?;
+    let pts: Vec<[f64; 3]> = poses.iter().map(|g| g.x).collect();
+    let r: Vec<(f64, f64)> = (0..3).map(|i| range(pts.iter().map(|p| p[i]))).collect();
+    // Equal scales on the three axes.
+    let half = r.iter().map(|(a, b)| (b - a) / 2.0).fold(1e-9, f64::max);
+    let c: Vec<f64> = r.iter().map(|(a, b)| (a + b) / 2.0).collect();
+    let mut chart = ChartBuilder::on(&plot)
+        .caption(
+            format!("The body's path in space — {}", info.title),
+            ("sans-serif", 20 * k),
+        )
+        .margin(12 * k)
+        .build_cartesian_3d(
+            (c[0] - half)..(c[0] + half),
+            (c[2] - half)..(c[2] + half),
+            (c[1] - half)..(c[1] + half),
+        )
+        .map_err(err)?;
+    chart.with_projection(|mut pb| {
+        pb.yaw = 0.6;
+        pb.pitch = 0.35;
+        pb.scale = 0.85;
+        pb.into_matrix()
+    });
+    let span = 2.0 * half;
+    chart
+        .configure_axes()
+        .label_style(("sans-serif", 12 * k))
+        .x_formatter(&|v| tick(*v, span))
+        .y_formatter(&|v| tick(*v, span))
+        .z_formatter(&|v| tick(*v, span))
+        .draw()
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(
+            pts.iter().map(|p| (p[0], p[2], p[1])),
+            COLORS[1].stroke_width(2 * k),
+        ))
+        .map_err(err)?;
+    legend(
+        &side,
+        &[
+            (
+                "x across, y in depth, z up".to_string(),
+                RGBColor(255, 255, 255),
+                Mark::Dot,
+            ),
+            ("x(t) = ∫ R v dt".to_string(), COLORS[1], Mark::Line),
+        ],
+        k,
+    )?;
+    root.present().map_err(err)
+}
+
 fn draw_coordinates<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     t: &Trajectory,
@@ -506,6 +574,9 @@ pub fn write_figures(
         }};
     }
     emit!("coordinates", (1100, 900), draw_coordinates);
+    if t.has_pose3 {
+        emit!("trajectory", (1100, 900), draw_path3);
+    }
     if t.has_pose {
         emit!("trajectory", (1100, 900), draw_trajectory);
         if info.gamma.is_some() && t.coordinates.len() == 3 {

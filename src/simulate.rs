@@ -79,6 +79,27 @@ pub struct Sample {
     /// For systems on se(2) with a circulation term: the momentum in the inertial frame,
     /// `Ad*_{g⁻¹} μ + ψ(g)`, which the motion conserves.
     pub spatial_momentum: Option<[f64; 3]>,
+    /// The body's pose `(R, x)` in space, for systems on se(3).
+    pub pose3: Option<Pose3>,
+}
+
+/// A pose in space: the rotation `R` (body to space) and the position `x` of the body's origin.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose3 {
+    /// The rotation, row by row.
+    pub r: [[f64; 3]; 3],
+    /// The position.
+    pub x: [f64; 3],
+}
+
+impl Pose3 {
+    /// The rotation vector of `R` (axis times angle in [0, π]), by the logarithm of SO(3).
+    pub fn rotation_vector(&self) -> [f64; 3] {
+        use lie_dynamics::groups::LieGroup;
+        let q = lie_dynamics::groups::So3 { r: self.r };
+        let w = q.log();
+        [w[0], w[1], w[2]]
+    }
 }
 
 /// The result of a run: the coordinates' names and one [`Sample`] per kept time.
@@ -88,6 +109,8 @@ pub struct Trajectory {
     pub coordinates: Vec<String>,
     /// True when every sample has a pose (the system is on se(2)).
     pub has_pose: bool,
+    /// True when every sample has a pose in space (the system is on se(3)).
+    pub has_pose3: bool,
     /// How many Casimirs every sample carries (named `C1`, `C2`, …).
     pub casimir_count: usize,
     /// The samples, in time order.
@@ -102,6 +125,9 @@ impl Trajectory {
         if self.has_pose {
             c.extend(["x", "y", "theta"].map(String::from));
         }
+        if self.has_pose3 {
+            c.extend(["x", "y", "z", "rx", "ry", "rz"].map(String::from));
+        }
         c.push("H".into());
         c.extend((1..=self.casimir_count).map(|k| format!("C{k}")));
         c
@@ -113,6 +139,10 @@ impl Trajectory {
         r.extend_from_slice(&s.mu);
         if let Some(g) = s.pose.filter(|_| self.has_pose) {
             r.extend([g.x[0], g.x[1], g.theta]);
+        }
+        if let Some(g) = s.pose3.filter(|_| self.has_pose3) {
+            r.extend(g.x);
+            r.extend(g.rotation_vector());
         }
         r.push(s.energy);
         r.extend_from_slice(&s.casimirs);
@@ -194,6 +224,11 @@ impl Trajectory {
         (k < self.casimir_count).then(|| self.samples.iter().map(|s| s.casimirs[k]).collect())
     }
 
+    /// The poses in space, for a system on se(3).
+    pub fn poses3(&self) -> Option<Vec<Pose3>> {
+        self.samples.iter().map(|s| s.pose3).collect()
+    }
+
     /// The poses, for a system on se(2).
     pub fn poses(&self) -> Option<Vec<Se2Element>> {
         self.samples.iter().map(|s| s.pose).collect()
@@ -206,6 +241,15 @@ pub fn on_se2(s: &SystemModel) -> bool {
         .algebra()
         .renamed(["Omega", "Vx", "Vy"])
         .is_ok_and(|a| a == families::se2())
+}
+
+/// True when the system lives on se(3) in the basis of rotations `e1, e2, e3` and translations
+/// `t1, t2, t3` (up to the names): `[e_i, e_j] = ε_ijk e_k`, `[e_i, t_j] = ε_ijk t_k`.
+pub fn on_se3(s: &SystemModel) -> bool {
+    s.tensor
+        .algebra()
+        .renamed(["e1", "e2", "e3", "t1", "t2", "t3"])
+        .is_ok_and(|a| a == families::se3())
 }
 
 /// The circulation Γ of a system on se(2) whose magnetic term is Γ e_x*∧e_y*, at the given
@@ -268,6 +312,9 @@ pub fn simulate_into(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, 
     let n = o.system.tensor.dim();
     if n == 3 && on_se2(&o.system) {
         return run_se2(o, sink);
+    }
+    if n == 6 && on_se3(&o.system) {
+        return run_se3(o, sink);
     }
     macro_rules! dispatch {
         ($($k:literal),*) => {
@@ -562,6 +609,103 @@ impl lie_dynamics::VectorField<6> for WithPath<'_> {
     }
 }
 
+/// On se(3): the velocity ξ = ∇H(μ) = (ω, v) in the body frame carries the pose, `Ṙ = R ω̂`,
+/// `ẋ = R v`; the state is μ (6), R row by row (9) and x (3), integrated together.
+struct WithPath3<'a> {
+    field: &'a CompiledField<6>,
+}
+
+impl lie_dynamics::VectorField<18> for WithPath3<'_> {
+    fn rhs(&self, y: &[f64; 18]) -> [f64; 18] {
+        let mu: [f64; 6] = std::array::from_fn(|i| y[i]);
+        let f = self.field.rhs(&mu);
+        let xi = self.field.gradient(&mu);
+        let (w, v) = ([xi[0], xi[1], xi[2]], [xi[3], xi[4], xi[5]]);
+        let r = |i: usize, j: usize| y[6 + 3 * i + j];
+        let mut out = [0.0; 18];
+        out[..6].copy_from_slice(&f);
+        // (R ω̂)_ij = Σ_k R_ik ω̂_kj with ω̂ = [[0, −w3, w2], [w3, 0, −w1], [−w2, w1, 0]].
+        let hat = [[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]];
+        for i in 0..3 {
+            for j in 0..3 {
+                out[6 + 3 * i + j] = (0..3).map(|k| r(i, k) * hat[k][j]).sum();
+            }
+            out[15 + i] = (0..3).map(|k| r(i, k) * v[k]).sum();
+        }
+        out
+    }
+
+    fn jacobian(&self, y: &[f64; 18]) -> [[f64; 18]; 18] {
+        // By central differences: Newton's iteration of the midpoint rule needs it only
+        // approximately.
+        let mut j = [[0.0; 18]; 18];
+        for k in 0..18 {
+            let e = 1e-6 * (1.0 + y[k].abs());
+            let (mut a, mut b) = (*y, *y);
+            a[k] += e;
+            b[k] -= e;
+            let (fa, fb) = (self.rhs(&a), self.rhs(&b));
+            for i in 0..18 {
+                j[i][k] = (fa[i] - fb[i]) / (2.0 * e);
+            }
+        }
+        j
+    }
+}
+
+/// A system on se(3): the momentum and the body's pose in space, integrated together.
+fn run_se3(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
+    let p = prepare::<6>(o)?;
+    if o.method == Method::Splitting {
+        return Err("the splitting method applies to a system on se(2) with a diagonal mass matrix and a magnetic term Γ Vx*∧Vy* only; use rk4, dopri or midpoint".into());
+    }
+    let layout = Trajectory {
+        coordinates: o.system.tensor.coordinates().dual.clone(),
+        has_pose: false,
+        has_pose3: true,
+        casimir_count: p.casimirs.len(),
+        samples: Vec::new(),
+    };
+    if sink.start(&layout).is_break() {
+        return Ok(layout);
+    }
+    let aug = WithPath3 { field: &p.field };
+    let step = |y: &[f64; 18], h: f64| -> Result<[f64; 18], String> {
+        match o.method {
+            Method::Rk4 => Ok(rk4_step(&aug, y, h)),
+            _ => midpoint_step(&aug, y, h, 1e-15).map_err(|e| e.to_string()),
+        }
+    };
+    let mut watch: Option<Watch> = None;
+    let mut record = |t: f64, y: &[f64; 18]| -> Result<ControlFlow<()>, String> {
+        let mu: [f64; 6] = std::array::from_fn(|i| y[i]);
+        let pose = Pose3 {
+            r: std::array::from_fn(|i| std::array::from_fn(|j| y[6 + 3 * i + j])),
+            x: [y[15], y[16], y[17]],
+        };
+        let s = Sample {
+            t,
+            mu: mu.to_vec(),
+            pose: None,
+            energy: p.field.energy(&mu),
+            casimirs: casimir_values(&p, &mu),
+            spatial_momentum: None,
+            pose3: Some(pose),
+        };
+        let w = match &mut watch {
+            Some(w) => w,
+            None => watch.insert(Watch::new(&s, p.casimirs.len(), o)?),
+        };
+        w.check(&s, sink)?;
+        Ok(sink.sample(&layout, &s))
+    };
+    let mut y0 = [0.0; 18];
+    y0[..6].copy_from_slice(&p.mu0);
+    (y0[6], y0[10], y0[14]) = (1.0, 1.0, 1.0);
+    drive(o, &aug, y0, p.steps, &step, &mut record)?;
+    Ok(layout)
+}
+
 /// One fixed step `(y, h) ↦ y₁`.
 type Step<'a, const M: usize> = dyn Fn(&[f64; M], f64) -> Result<[f64; M], String> + 'a;
 
@@ -683,6 +827,7 @@ fn run<const N: usize>(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory
     let layout = Trajectory {
         coordinates: o.system.tensor.coordinates().dual.clone(),
         has_pose: false,
+        has_pose3: false,
         casimir_count: p.casimirs.len(),
         samples: Vec::new(),
     };
@@ -704,6 +849,7 @@ fn run<const N: usize>(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory
             energy: p.field.energy(mu),
             casimirs: casimir_values(&p, mu),
             spatial_momentum: None,
+            pose3: None,
         };
         let w = match &mut watch {
             Some(w) => w,
@@ -723,6 +869,7 @@ fn run_se2(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
     let layout = Trajectory {
         coordinates: o.system.tensor.coordinates().dual.clone(),
         has_pose: true,
+        has_pose3: false,
         casimir_count: p.casimirs.len(),
         samples: Vec::new(),
     };
@@ -777,6 +924,7 @@ fn run_se2(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
             energy: p.field.energy(&mu),
             casimirs: casimir_values(&p, &mu),
             spatial_momentum: gamma.map(|gm| spatial_momentum(gm, &g, mu)),
+            pose3: None,
         };
         let w = match &mut watch {
             Some(w) => w,

@@ -634,3 +634,84 @@ fn the_relative_equilibria_of_the_circulation_case() {
         }
     }
 }
+
+fn kirchhoff_run(
+    mu0: [f64; 6],
+    params: [f64; 6],
+    method: lie_cli::simulate::Method,
+) -> lie_cli::simulate::Trajectory {
+    let m = load("examples/specs/kirchhoff.lie");
+    let s = m.system("Ellipsoid").unwrap();
+    let names = ["I1", "I2", "I3", "m1", "m2", "m3"];
+    let opts = lie_cli::simulate::SimOptions {
+        system: s,
+        mu0: mu0.to_vec(),
+        t_end: 5.0,
+        dt: 0.001,
+        method,
+        params: names
+            .iter()
+            .zip(params)
+            .map(|(n, v)| (n.to_string(), v))
+            .collect(),
+        mass: lie_cli::simulate::MassSpec::None,
+        every: 100,
+        tol: (1e-10, 1e-10),
+        progress: None,
+    };
+    lie_cli::simulate::simulate(&opts).unwrap().0
+}
+
+/// On se(3) the body's pose is integrated with its momentum: an isotropic body moves on a straight
+/// line at |P|/m, and for any body the momentum in space, R P and R M + x × R P, is conserved.
+#[test]
+fn kirchhoff_bodies_move_in_space_as_the_conservation_laws_say() {
+    use lie_cli::simulate::Method;
+    let t = kirchhoff_run([0.3, -0.2, 0.5, 1.0, 0.5, -0.25], [2.0; 6], Method::Rk4);
+    assert!(t.has_pose3);
+    for s in &t.samples {
+        let g = s.pose3.unwrap();
+        for i in 0..3 {
+            let want = [1.0, 0.5, -0.25][i] / 2.0 * s.t;
+            assert!((g.x[i] - want).abs() < 1e-10, "t = {}: {:?}", s.t, g.x);
+        }
+    }
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let apply = |r: [[f64; 3]; 3], v: [f64; 3]| -> [f64; 3] {
+        std::array::from_fn(|i| (0..3).map(|k| r[i][k] * v[k]).sum())
+    };
+    for method in [Method::Rk4, Method::Midpoint] {
+        let t = kirchhoff_run(
+            [1.0, 0.5, 0.2, 1.0, 0.3, 2.0],
+            [1.0, 2.0, 3.0, 1.0, 2.0, 3.0],
+            method,
+        );
+        let s0 = &t.samples[0];
+        let p0 = [s0.mu[3], s0.mu[4], s0.mu[5]];
+        let l0 = [s0.mu[0], s0.mu[1], s0.mu[2]];
+        for s in &t.samples {
+            let g = s.pose3.unwrap();
+            let p = apply(g.r, [s.mu[3], s.mu[4], s.mu[5]]);
+            let xp = cross(g.x, p);
+            let l = apply(g.r, [s.mu[0], s.mu[1], s.mu[2]]);
+            for i in 0..3 {
+                assert!(
+                    (p[i] - p0[i]).abs() < 1e-6,
+                    "{method:?} t = {}: R P = {p:?}",
+                    s.t
+                );
+                assert!(
+                    (l[i] + xp[i] - l0[i]).abs() < 1e-6,
+                    "{method:?} t = {}",
+                    s.t
+                );
+            }
+        }
+    }
+}
