@@ -289,7 +289,10 @@ mod numeric {
     use lie_cli::simulate::{Sample, Sink, Trajectory};
     use std::ops::ControlFlow;
 
-    const BASES: [&str; 6] = [
+    const BASES: [&str; 9] = [
+        "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,3,0,0,1 --param I1=1 --param I2=1 --param I3=2 --param m=1 --param g=1 --param l=1 --format json",
+        "equilibria examples/specs/circulation.lie --system Circulation --casimir 1 --param Gamma=0 --mass 1,1,4 --format json",
+        "simulate examples/specs/kirchhoff.lie --system Ellipsoid --param I1=1 --param I2=2 --param I3=3 --param m1=1 --param m2=2 --param m3=3 --mu0 1,0.5,0.2,1,0.3,2 --t-end 2 --dt 0.01 --method midpoint",
         "simulate examples/specs/circulation.lie --system Circulation --param Gamma=1 --body ellipse:1,0.5 --mu0 0.142353,2.356194,0 --t-end 2 --dt 0.01",
         "simulate examples/specs/circulation.lie --system Circulation --param Gamma=1 --mass 1,2,3 --mu0 0.1,1,0 --t-end 2 --dt 0.05 --method midpoint",
         "simulate examples/specs/circulation.lie --system Circulation --param Gamma=1 --mass 1,2,3 --mu0 0.1,1,0 --t-end 5 --dt 0.5 --method dopri",
@@ -424,6 +427,62 @@ mod numeric {
                 }
                 if let Ok((opts, _)) = lie_cli::commands::simulate::sim_options(&run) {
                     let _ = lie_cli::simulate::simulate_into(&opts, &mut Finite(0));
+                }
+            }
+            Some(Command::Stability {
+                file,
+                system,
+                at,
+                params,
+                mass,
+                body,
+                degree,
+                format,
+            }) => {
+                let extras = lie_cli::commands::derive::Extras {
+                    mass,
+                    body,
+                    standalone: false,
+                };
+                if let Ok(out) = lie_cli::commands::stability::stability(
+                    &file, &system, &at, &params, &extras, degree, format,
+                ) {
+                    assert!(
+                        !out.contains("NaN") && !out.contains("inf"),
+                        "a non-finite verdict was accepted: {out}"
+                    );
+                }
+            }
+            Some(Command::Equilibria {
+                file,
+                system,
+                at,
+                casimir,
+                params,
+                mass,
+                body,
+                degree,
+                format,
+            }) => {
+                let extras = lie_cli::commands::derive::Extras {
+                    mass,
+                    body,
+                    standalone: false,
+                };
+                if let Ok(out) = lie_cli::commands::stability::equilibria(
+                    &file,
+                    &system,
+                    at.as_deref(),
+                    casimir.as_deref(),
+                    &params,
+                    &extras,
+                    degree,
+                    format,
+                ) {
+                    assert!(
+                        !out.contains("NaN") && !out.contains("inf"),
+                        "a non-finite equilibrium was accepted: {out}"
+                    );
                 }
             }
             Some(Command::Body {

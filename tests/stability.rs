@@ -715,3 +715,44 @@ fn kirchhoff_bodies_move_in_space_as_the_conservation_laws_say() {
         }
     }
 }
+
+/// Inputs the numeric fuzzer found: a moment of inertia of 10⁻³⁰⁰ made the eigenvalues infinite
+/// (they were printed), and a point at 10¹⁸ kept the Schur form from converging (133 s). Both are
+/// refused now, at once.
+#[test]
+fn stability_beyond_floating_point_is_refused() {
+    let base = [
+        "stability",
+        "examples/specs/heavy_top.lie",
+        "--system",
+        "HeavyTop",
+        "--param",
+        "I1=1",
+        "--param",
+        "I2=1",
+        "--param",
+        "m=1",
+        "--param",
+        "g=1",
+        "--param",
+        "l=1",
+        "--format",
+        "json",
+    ];
+    for (i3, at) in [
+        ("I3=1e-300", "0,0,3,0,0,1"),
+        ("I3=2", "0,0,3,0,0,1000000000000000000"),
+    ] {
+        let mut args = base.to_vec();
+        args.extend(["--param", i3, "--at", at]);
+        let began = std::time::Instant::now();
+        let (code, out, err) = lie(&args);
+        assert!(began.elapsed().as_secs() < 10, "{i3} {at}");
+        if code == 0 {
+            assert!(!out.contains("inf") && !out.contains("NaN"), "{out}");
+        } else {
+            assert_eq!(code, 1, "{err}");
+            assert!(err.contains("cannot be judged in floating point"), "{err}");
+        }
+    }
+}

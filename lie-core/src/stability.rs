@@ -132,6 +132,9 @@ pub enum StabilityError {
     /// The equations do not preserve the leaves of the tensor (they were derived on another
     /// tensor): the linearization leaves the tangent space of the leaf.
     Mismatch,
+    /// The linearization cannot be judged in `f64`, in which its eigenvalues are computed: an
+    /// entry is beyond its range, or the eigenvalues do not converge.
+    BeyondF64,
 }
 
 impl std::fmt::Display for StabilityError {
@@ -149,6 +152,10 @@ impl std::fmt::Display for StabilityError {
             StabilityError::Undefined => write!(
                 f,
                 "the equations are undefined there: a parameter in a denominator is 0"
+            ),
+            StabilityError::BeyondF64 => write!(
+                f,
+                "the linearization there cannot be judged in floating point, in which its eigenvalues are computed: an entry is beyond its range (about 1.8e308) or the eigenvalues do not converge in 10 000 iterations; scale the system"
             ),
             StabilityError::Mismatch => write!(
                 f,

@@ -16,6 +16,10 @@ use crate::stability::{stability, Stability, Verdict, GROWTH_TOLERANCE};
 /// How many starting points the search takes.
 pub const STARTS: usize = 64;
 
+/// The most iterations the SVD, Schur and symmetric eigenvalue decompositions may take (a badly
+/// scaled matrix can keep them from converging; then the point is refused).
+const MAX_ITERATIONS: usize = 10_000;
+
 /// An equilibrium judged in floating point (it has no nearby rational point where the equations
 /// vanish exactly).
 #[derive(Clone, Debug, PartialEq)]
@@ -51,6 +55,9 @@ pub enum EquilibriaError {
     Kinetic,
     /// Values of the wrong number.
     Length,
+    /// An equilibrium found cannot be judged in floating point (values beyond its range, or a
+    /// decomposition that does not converge).
+    BeyondF64,
 }
 
 impl std::fmt::Display for EquilibriaError {
@@ -60,6 +67,10 @@ impl std::fmt::Display for EquilibriaError {
             EquilibriaError::Length => {
                 write!(f, "give one value per Casimir and one per parameter")
             }
+            EquilibriaError::BeyondF64 => write!(
+                f,
+                "an equilibrium found cannot be judged in floating point: a value is beyond its range (about 1.8e308) or a decomposition does not converge; scale the system"
+            ),
         }
     }
 }
@@ -134,7 +145,15 @@ impl Problem<'_> {
             }
             let step = jac.clone().lu().solve(&(-&f)).or_else(|| {
                 // A singular Jacobian: a least-squares step instead.
-                jac.clone().svd(true, true).solve(&(-&f), 1e-12).ok()
+                nalgebra::linalg::SVD::try_new(
+                    jac.clone(),
+                    true,
+                    true,
+                    f64::EPSILON,
+                    MAX_ITERATIONS,
+                )?
+                .solve(&(-&f), 1e-12)
+                .ok()
             })?;
             // Damped: halve the step until the residual decreases.
             let mut t = 1.0;
@@ -294,10 +313,9 @@ pub fn equilibria_on_level(
                 }
             }
         }
-        out.push(Found::Numeric(
-            mu.to_vec(),
-            numeric_stability(tensor, eq, &prob, &x),
-        ));
+        // An equilibrium that cannot be judged in floating point is refused, not printed.
+        let judged = numeric_stability(tensor, eq, &prob, &x).ok_or(EquilibriaError::BeyondF64)?;
+        out.push(Found::Numeric(mu.to_vec(), judged));
     }
     Ok(out)
 }
@@ -307,14 +325,18 @@ fn numeric_stability(
     eq: &Equations,
     prob: &Problem,
     x: &[f64],
-) -> NumericStability {
+) -> Option<NumericStability> {
     let n = prob.n;
     let at = prob.point(&x[..n]);
     let residual = (0..n)
         .map(|i| Problem::ev(&eq.rhs(i), &at).abs())
         .fold(0.0, f64::max);
     let lam = DMatrix::from_fn(n, n, |i, j| Problem::ev(&tensor.entry(i, j), &at));
-    let svd = lam.clone().svd(true, false);
+    let finite = |m: &DMatrix<f64>| m.iter().all(|v| v.is_finite());
+    if !residual.is_finite() || !finite(&lam) || x.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let svd = nalgebra::linalg::SVD::try_new(lam, true, false, f64::EPSILON, MAX_ITERATIONS)?;
     let smax = svd.singular_values.iter().cloned().fold(0.0, f64::max);
     let u = svd.u.expect("computed");
     let cols: Vec<usize> = (0..n)
@@ -326,11 +348,15 @@ fn numeric_stability(
         Problem::ev(&eq.rhs(i).derivative(eq.coordinates().mu(k)), &at)
     });
     let a = t.transpose() * &jac * &t;
-    let mut ev: Vec<(f64, f64)> = a
-        .complex_eigenvalues()
-        .iter()
-        .map(|z| (z.re, z.im))
-        .collect();
+    if !finite(&a) {
+        return None;
+    }
+    let mut ev: Vec<(f64, f64)> =
+        nalgebra::linalg::Schur::try_new(a, f64::EPSILON, MAX_ITERATIONS)?
+            .complex_eigenvalues()
+            .iter()
+            .map(|z| (z.re, z.im))
+            .collect();
     let scale = ev
         .iter()
         .map(|(x, y)| x.hypot(*y))
@@ -354,7 +380,11 @@ fn numeric_stability(
         v
     });
     let q = t.transpose() * hess * &t;
-    let qe = q.symmetric_eigenvalues();
+    if !finite(&q) {
+        return None;
+    }
+    let qe =
+        nalgebra::linalg::SymmetricEigen::try_new(q, f64::EPSILON, MAX_ITERATIONS)?.eigenvalues;
     let qmax = qe.iter().map(|v| v.abs()).fold(0.0, f64::max);
     let tol = 1e-9 * qmax.max(1e-300);
     let second_variation = if qe.iter().any(|v| v.abs() <= tol) {
@@ -378,12 +408,13 @@ fn numeric_stability(
     } else {
         Verdict::SpectrallyStable
     };
-    NumericStability {
-        residual,
-        leaf_dimension: r,
-        eigenvalues: ev,
-        multipliers: lams,
-        second_variation,
-        verdict,
-    }
+    (ev.iter().all(|(a, b)| a.is_finite() && b.is_finite()) && lams.iter().all(|v| v.is_finite()))
+        .then_some(NumericStability {
+            residual,
+            leaf_dimension: r,
+            eigenvalues: ev,
+            multipliers: lams,
+            second_variation,
+            verdict,
+        })
 }

@@ -48,19 +48,26 @@ pub struct Stability {
 }
 
 /// The eigenvalues `(re, im)` of a rational matrix, largest real part first, then largest
-/// imaginary part; parts below 10⁻¹² of the largest modulus are printed as 0.
-pub fn eigenvalues(a: &Matrix) -> Vec<(f64, f64)> {
+/// imaginary part; parts below 10⁻¹² of the largest modulus are printed as 0. `None` when an
+/// entry is beyond the range of `f64` or the real Schur form does not converge in 10 000
+/// iterations.
+pub fn eigenvalues(a: &Matrix) -> Option<Vec<(f64, f64)>> {
     let n = a.nrows();
     if n == 0 {
-        return Vec::new();
+        return Some(Vec::new());
     }
     let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a.get(i, j).to_f64());
-    let ev = m.complex_eigenvalues();
+    if m.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let ev = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 10_000)?.complex_eigenvalues();
     let scale = ev.iter().map(|z| z.norm()).fold(0.0, f64::max).max(1.0);
     let clean = |x: f64| if x.abs() < 1e-12 * scale { 0.0 } else { x };
     let mut v: Vec<(f64, f64)> = ev.iter().map(|z| (clean(z.re), clean(z.im))).collect();
     v.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
-    v
+    v.iter()
+        .all(|(a, b)| a.is_finite() && b.is_finite())
+        .then_some(v)
 }
 
 /// The verdict on `mu` (exact, with exact parameter values) for the equations `eq` of a
@@ -80,7 +87,7 @@ pub fn stability(
             verdict: Verdict::NotAnEquilibrium,
         });
     };
-    let eigenvalues = eigenvalues(restricted);
+    let eigenvalues = eigenvalues(restricted).ok_or(StabilityError::BeyondF64)?;
     let rho = eigenvalues
         .iter()
         .map(|(re, im)| re.hypot(*im))
