@@ -3,7 +3,11 @@
 //!
 //! For each pair `i < j` the three terms are expanded product by product straight from the
 //! non-zero structure constants, into one accumulator indexed by `(k, m)`, so only the triples
-//! that contribute are visited and no candidate `k` is tried in vain. A table whose constants
+//! that contribute are visited and no candidate `k` is tried in vain: the two terms
+//! `[e_i, [e_j, e_k]]` and `[e_j, [e_i, e_k]]` run over the `e_l` found by intersecting two bit
+//! sets (the elements that bracket non-trivially with `e_i`, and those that occur in some
+//! `[e_j, e_k]`) and reach the `k` through the transposed table; the rows of the accumulator are
+//! laid out in the order their `k` is first met, so a pair's work stays in a few cache lines. A table whose constants
 //! are small (after clearing their common denominator, every sum of products provably fits a
 //! machine word) is checked in `i64`; any other table in exact rationals. Very large algebras,
 //! where an `n × n` accumulator would not pay, go through the column-by-column loop instead;
@@ -142,12 +146,21 @@ impl Coef for Polynomial {
 }
 
 /// The table flattened: the bracket `[e_a, e_b]` is `entries[offsets[a n + b]..offsets[a n + b + 1]]`,
-/// and `nbrs[a]` lists, increasing, the `b` with `[e_a, e_b] ≠ 0`.
+/// and `nbrs[a]` lists, increasing, the `b` with `[e_a, e_b] ≠ 0`. For the pair loop, two bit
+/// sets per element (`words` words each): `nb` holds the `b` with `[e_a, e_b] ≠ 0`, `img` the `l`
+/// that occur in some `[e_a, e_k]`; and the transposed table: `[e_a, e_k]` has `e_l` in it for
+/// exactly the `(k, at)` of `transposed[t_offsets[a n + l]..t_offsets[a n + l + 1]]`, `k`
+/// decreasing, the constant at `entries[at]`.
 struct Flat<T> {
     n: usize,
     offsets: Vec<usize>,
     entries: Vec<(u32, T)>,
     nbrs: Vec<Vec<u32>>,
+    words: usize,
+    nb: Vec<u64>,
+    img: Vec<u64>,
+    t_offsets: Vec<usize>,
+    transposed: Vec<(u32, u32)>,
 }
 
 impl<T> Flat<T> {
@@ -159,7 +172,7 @@ impl<T> Flat<T> {
             entries.extend(cell.iter().map(|(k, c)| (*k as u32, value(c))));
             offsets.push(entries.len());
         }
-        let nbrs = (0..n)
+        let nbrs: Vec<Vec<u32>> = (0..n)
             .map(|a| {
                 (0..n)
                     .filter(|b| offsets[a * n + b] != offsets[a * n + b + 1])
@@ -167,11 +180,44 @@ impl<T> Flat<T> {
                     .collect()
             })
             .collect();
+        let words = n.div_ceil(64);
+        let mut nb = vec![0u64; n * words];
+        let mut img = vec![0u64; n * words];
+        let mut count = vec![0usize; n * n + 1];
+        for a in 0..n {
+            for &b in &nbrs[a] {
+                nb[a * words + b as usize / 64] |= 1 << (b % 64);
+            }
+            for (l, _) in &entries[offsets[a * n]..offsets[a * n + n]] {
+                let l = *l as usize;
+                img[a * words + l / 64] |= 1 << (l % 64);
+                count[a * n + l + 1] += 1;
+            }
+        }
+        for at in 1..count.len() {
+            count[at] += count[at - 1];
+        }
+        let t_offsets = count.clone();
+        let mut transposed = vec![(0u32, 0u32); entries.len()];
+        for a in 0..n {
+            for k in (0..n).rev() {
+                for at in offsets[a * n + k]..offsets[a * n + k + 1] {
+                    let slot = &mut count[a * n + entries[at].0 as usize];
+                    transposed[*slot] = (k as u32, at as u32);
+                    *slot += 1;
+                }
+            }
+        }
         Flat {
             n,
             offsets,
             entries,
             nbrs,
+            words,
+            nb,
+            img,
+            t_offsets,
+            transposed,
         }
     }
 
@@ -184,6 +230,25 @@ impl<T> Flat<T> {
     fn above(&self, a: usize, j: usize) -> &[u32] {
         let v = &self.nbrs[a];
         &v[v.partition_point(|&k| k as usize <= j)..]
+    }
+
+    /// The `(k, at)` with `e_l` in `[e_a, e_k]` (the constant at `entries[at]`), `k` decreasing.
+    fn into(&self, a: usize, l: usize) -> &[(u32, u32)] {
+        let at = a * self.n + l;
+        &self.transposed[self.t_offsets[at]..self.t_offsets[at + 1]]
+    }
+
+    /// Calls `f(l)` for every `l` with `[e_a, e_l] ≠ 0` that occurs in some `[e_b, e_k]`.
+    fn meet(&self, a: usize, b: usize, mut f: impl FnMut(usize)) {
+        let w = self.words;
+        let (na, ib) = (&self.nb[a * w..a * w + w], &self.img[b * w..b * w + w]);
+        for (x, (p, q)) in na.iter().zip(ib).enumerate() {
+            let mut bits = p & q;
+            while bits != 0 {
+                f(x * 64 + bits.trailing_zeros() as usize);
+                bits &= bits - 1;
+            }
+        }
     }
 }
 
@@ -198,15 +263,17 @@ impl Flat<i64> {
     /// forms stays below 2⁶³: each accumulated entry is a sum of at most `3 n` products of two
     /// scaled constants, so `3 n B² < 2⁶³` for the largest scaled magnitude `B` suffices.
     fn integers(table: &[SparseVec], n: usize) -> Option<(Flat<i64>, i64)> {
-        let mut d: i128 = 1;
+        let mut d: i64 = 1;
         for (_, c) in table.iter().flatten() {
             let (_, q) = c.small_parts()?;
-            d = lcm(d, q as i128)?;
+            if d % q != 0 {
+                d = lcm(d, q)?;
+            }
         }
         let mut bound: u128 = 0;
         for (_, c) in table.iter().flatten() {
             let (p, q) = c.small_parts()?;
-            let scaled = (p as i128).checked_mul(d / q as i128)?;
+            let scaled = (p as i128) * (d / q) as i128;
             bound = bound.max(scaled.unsigned_abs());
         }
         let worst = bound
@@ -215,42 +282,55 @@ impl Flat<i64> {
         if worst >= i64::MAX as u128 {
             return None;
         }
-        let d = d as i64;
         let flat = Flat::new(table, n, |c| {
             let (p, q) = c.small_parts().expect("checked above");
-            p * (d / q)
+            if q == d {
+                p
+            } else {
+                p * (d / q)
+            }
         });
         Some((flat, d))
     }
 }
 
-/// The least common multiple, when it fits below 2⁶³.
-fn lcm(a: i128, b: i128) -> Option<i128> {
+/// The least common multiple of two positive numbers, when it fits in an `i64`.
+fn lcm(a: i64, b: i64) -> Option<i64> {
     let (mut x, mut y) = (a, b);
     while y != 0 {
         (x, y) = (y, x % y);
     }
-    let l = (a / x).checked_mul(b)?;
-    (l <= i64::MAX as i128).then_some(l)
+    (a / x).checked_mul(b)
 }
 
 /// The pair-by-pair loop: the failing triples with their residuals.
 fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
     let n = t.n;
     let mut work = 0u64;
+    // The rows of the pair's accumulator, in the order their `k` was first met: `acc[r n + m]`
+    // for the `k = rows[r]` with `slot[k] = r`; so the rows in use stay together in the cache.
     let mut acc: Vec<T> = vec![T::default(); n * n];
+    let mut slot: Vec<u32> = vec![u32::MAX; n];
+    let mut rows: Vec<u32> = Vec::new();
     let mut touched: Vec<u32> = Vec::new();
     let mut fails = Vec::new();
     let mut found: Vec<(u32, T)> = Vec::new();
-    // `acc[k n + m] += a b`, remembering the entries that were zero.
+    // `acc[slot(k) n + m] += a b`, remembering the entries that were zero.
     macro_rules! add {
-        ($k:expr, $m:expr, $op:ident, $a:expr, $b:expr) => {{
-            let at = $k * n + $m as usize;
+        ($k:expr, $m:expr, $op:path, $a:expr, $b:expr) => {{
+            let k = $k;
+            let mut r = slot[k];
+            if r == u32::MAX {
+                r = rows.len() as u32;
+                slot[k] = r;
+                rows.push(k as u32);
+            }
+            let at = r as usize * n + $m as usize;
             if acc[at].is_zero() {
                 touched.push(at as u32);
             }
             work = work.saturating_add(T::cost($a, $b));
-            acc[at].$op($a, $b);
+            $op(&mut acc[at], $a, $b);
         }};
     }
     for i in 0..n {
@@ -258,37 +338,37 @@ fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
             if t.nbrs[i].is_empty() && t.nbrs[j].is_empty() {
                 continue;
             }
-            // [e_i, [e_j, e_k]]
-            for &k in t.above(j, j) {
-                let k = k as usize;
-                for (l, a) in t.cell(j, k) {
-                    for (m, b) in t.cell(i, *l as usize) {
-                        add!(k, *m, add_mul, a, b);
+            // [e_i, [e_j, e_k]] and - [e_j, [e_i, e_k]]: through the `e_l` that occur in
+            // `[e_j, e_k]` (in `[e_i, e_k]`) and bracket non-trivially with `e_i` (with `e_j`).
+            macro_rules! through {
+                ($x:expr, $y:expr, $op:path) => {{
+                    let (x, y) = ($x, $y);
+                    t.meet(x, y, |l| {
+                        let xl = t.cell(x, l);
+                        for &(k, at) in t.into(y, l) {
+                            if k as usize <= j {
+                                break;
+                            }
+                            let a = &t.entries[at as usize].1;
+                            for (m, b) in xl {
+                                add!(k as usize, *m, $op, a, b);
+                            }
+                        }
+                    });
+                    if work > limit {
+                        return Err(work);
                     }
-                }
-                if work > limit {
-                    return Err(work);
-                }
+                }};
             }
-            // - [e_j, [e_i, e_k]]
-            for &k in t.above(i, j) {
-                let k = k as usize;
-                for (l, a) in t.cell(i, k) {
-                    for (m, b) in t.cell(j, *l as usize) {
-                        add!(k, *m, sub_mul, a, b);
-                    }
-                }
-                if work > limit {
-                    return Err(work);
-                }
-            }
+            through!(i, j, T::add_mul);
+            through!(j, i, T::sub_mul);
             // - [[e_i, e_j], e_k]
             for (l, a) in t.cell(i, j) {
                 let l = *l as usize;
                 for &k in t.above(l, j) {
                     let k = k as usize;
                     for (m, b) in t.cell(l, k) {
-                        add!(k, *m, sub_mul, a, b);
+                        add!(k, *m, T::sub_mul, a, b);
                     }
                 }
                 if work > limit {
@@ -298,10 +378,14 @@ fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
             for &at in &touched {
                 let v = std::mem::take(&mut acc[at as usize]);
                 if !v.is_zero() {
-                    found.push((at, v));
+                    let (r, m) = (at as usize / n, at as usize % n);
+                    found.push(((rows[r] as usize * n + m) as u32, v));
                 }
             }
             touched.clear();
+            for k in rows.drain(..) {
+                slot[k as usize] = u32::MAX;
+            }
             if found.is_empty() {
                 continue;
             }
