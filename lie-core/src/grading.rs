@@ -25,7 +25,7 @@ use std::collections::BTreeSet;
 
 use num_integer::Integer;
 
-use crate::linalg::{canonicalize, Echelon};
+use crate::linalg::canonicalize;
 use crate::{Algebra, Rational};
 
 /// A grading of an algebra's basis by ℤʳ (see the module documentation).
@@ -128,15 +128,8 @@ pub(crate) fn grading_of_relations(
             rows.insert(r);
         }
     }
-    let mut e = Echelon::new(n);
-    for r in rows {
-        if e.rank() == n {
-            break;
-        }
-        e.insert(r);
-    }
-    let components: Vec<Vec<i64>> = e
-        .kernel()
+    let rows: Vec<_> = rows.into_iter().collect();
+    let components: Vec<Vec<i64>> = crate::linalg::kernel_of_rows(n, &rows)
         .iter()
         .filter_map(|v| integer_vector(&crate::linalg::dense_from_sparse(v, n)))
         .collect();

@@ -306,7 +306,23 @@ impl Echelon {
 pub const RANK_PRIME: u64 = (1 << 61) - 1;
 
 fn mul_mod(a: u64, b: u64) -> u64 {
-    ((u128::from(a) * u128::from(b)) % u128::from(RANK_PRIME)) as u64
+    // 2⁶¹ ≡ 1: fold the high bits of the product onto the low ones (a, b < p, so one fold and one
+    // subtraction reduce it).
+    let x = u128::from(a) * u128::from(b);
+    let r = (x as u64 & RANK_PRIME) + (x >> 61) as u64;
+    if r >= RANK_PRIME {
+        r - RANK_PRIME
+    } else {
+        r
+    }
+}
+
+fn sub_mod(a: u64, b: u64) -> u64 {
+    if a >= b {
+        a - b
+    } else {
+        a + RANK_PRIME - b
+    }
 }
 
 fn pow_mod(mut a: u64, mut e: u64) -> u64 {
@@ -324,6 +340,26 @@ fn pow_mod(mut a: u64, mut e: u64) -> u64 {
 /// A rational modulo [`RANK_PRIME`], or `None` when the prime divides its denominator.
 fn rational_mod_prime(x: &Rational) -> Option<u64> {
     use num_traits::{Signed, ToPrimitive};
+    if let Some((n, d)) = x.small_parts() {
+        let m = |v: i64| {
+            let r = v.unsigned_abs() % RANK_PRIME;
+            if v < 0 && r != 0 {
+                RANK_PRIME - r
+            } else {
+                r
+            }
+        };
+        let d = m(d);
+        if d == 0 {
+            return None;
+        }
+        let n = m(n);
+        return Some(if d == 1 {
+            n
+        } else {
+            mul_mod(n, pow_mod(d, RANK_PRIME - 2))
+        });
+    }
     let r = x.to_big_rational();
     let p = num_bigint::BigInt::from(RANK_PRIME);
     let m = |v: &num_bigint::BigInt| -> u64 {
@@ -364,13 +400,203 @@ pub fn rank_mod_prime(rows: &[Vec<Rational>]) -> Option<usize> {
                 continue;
             }
             for (x, y) in row.iter_mut().zip(&pivot).skip(c) {
-                *x = (*x + RANK_PRIME - mul_mod(f, *y)) % RANK_PRIME;
+                *x = sub_mod(*x, mul_mod(f, *y));
             }
         }
         m[rank] = pivot;
         rank += 1;
     }
     Some(rank)
+}
+
+/// A basis of the kernel `{ x : row · x = 0 for every row }` of sparse rows of length `ncols`:
+/// exactly the basis of [`Echelon::kernel`] (one vector per free column, entry 1 there, 0 at the
+/// other free columns), found modulo [`RANK_PRIME`] and proved over ℚ.
+///
+/// The reduced row-echelon form is computed in machine words modulo p, its kernel basis lifted to
+/// rationals (rational reconstruction), and every lifted vector checked against every row in
+/// exact arithmetic. The check makes the answer exact: the lifted vectors lie in the kernel over ℚ
+/// and are independent, and there are as many as the kernel modulo p has, which is at least the
+/// kernel over ℚ (a rank never grows modulo p); so they span it, and a basis of the kernel with
+/// the entry 1 at each of its free columns and 0 at the others is unique. Where a step fails
+/// (the prime divides a denominator, an entry does not lift, a lifted vector misses a row — the
+/// prime was unlucky — or the form grows past a budget), the kernel is computed exactly instead.
+pub(crate) fn kernel_of_rows(ncols: usize, rows: &[SparseVec]) -> Vec<SparseVec> {
+    if let Some(k) = modular_kernel(ncols, rows) {
+        return k;
+    }
+    let mut e = Echelon::new(ncols);
+    for r in rows {
+        if e.rank() == ncols {
+            break;
+        }
+        e.insert(r.clone());
+    }
+    e.kernel()
+}
+
+/// The most entries the modular row-echelon form may hold before the exact path takes over.
+const MODULAR_ENTRIES: usize = 1 << 24;
+
+fn modular_kernel(ncols: usize, rows: &[SparseVec]) -> Option<Vec<SparseVec>> {
+    // The pivot rows of the reduced form: `pivots[c]` is the row (sorted, leading entry 1 at c,
+    // no entry in another pivot column) whose pivot is column c.
+    let mut pivots: Vec<Option<Vec<(u32, u64)>>> = vec![None; ncols];
+    let mut pivot_cols: Vec<usize> = Vec::new();
+    let mut dense = vec![0u64; ncols];
+    let mut touched: Vec<usize> = Vec::new();
+    let mut stored = 0usize;
+    for row in rows {
+        if pivot_cols.len() == ncols {
+            break;
+        }
+        touched.clear();
+        for (c, x) in row {
+            let v = rational_mod_prime(x)?;
+            if v != 0 {
+                if dense[*c] == 0 {
+                    touched.push(*c);
+                }
+                dense[*c] = (dense[*c] + v) % RANK_PRIME;
+            }
+        }
+        // Clear the pivot columns; a pivot row adds entries only in free columns.
+        let mut at = 0;
+        while at < touched.len() {
+            let c = touched[at];
+            at += 1;
+            let f = dense[c];
+            if f == 0 {
+                continue;
+            }
+            if let Some(p) = &pivots[c] {
+                for &(k, y) in p {
+                    let k = k as usize;
+                    if dense[k] == 0 && k != c {
+                        touched.push(k);
+                    }
+                    dense[k] = sub_mod(dense[k], mul_mod(f, y));
+                }
+            }
+        }
+        touched.sort_unstable();
+        touched.dedup();
+        let mut rem: Vec<(u32, u64)> = Vec::new();
+        for &c in &touched {
+            let v = std::mem::take(&mut dense[c]);
+            if v != 0 {
+                rem.push((c as u32, v));
+            }
+        }
+        let Some(&(lead, lv)) = rem.first() else {
+            continue;
+        };
+        let inv = pow_mod(lv, RANK_PRIME - 2);
+        for e in &mut rem {
+            e.1 = mul_mod(e.1, inv);
+        }
+        // Clear the new pivot column from the rows already there.
+        for &pc in &pivot_cols {
+            let p = pivots[pc].as_mut().expect("a pivot column has its row");
+            let Ok(i) = p.binary_search_by_key(&lead, |e| e.0) else {
+                continue;
+            };
+            let f = p[i].1;
+            let mut merged = Vec::with_capacity(p.len() + rem.len());
+            let (mut a, mut b) = (0, 0);
+            while a < p.len() || b < rem.len() {
+                let take_a = b == rem.len() || (a < p.len() && p[a].0 < rem[b].0);
+                let take_b = a == p.len() || (b < rem.len() && rem[b].0 < p[a].0);
+                if take_a {
+                    merged.push(p[a]);
+                    a += 1;
+                } else if take_b {
+                    merged.push((rem[b].0, sub_mod(0, mul_mod(f, rem[b].1))));
+                    b += 1;
+                } else {
+                    let v = sub_mod(p[a].1, mul_mod(f, rem[b].1));
+                    if v != 0 {
+                        merged.push((p[a].0, v));
+                    }
+                    a += 1;
+                    b += 1;
+                }
+            }
+            stored = stored + merged.len() - p.len();
+            *p = merged;
+        }
+        stored += rem.len();
+        if stored > MODULAR_ENTRIES {
+            return None;
+        }
+        pivots[lead as usize] = Some(rem);
+        pivot_cols.push(lead as usize);
+    }
+    // The kernel: for each free column f, 1 at f and minus its entry in each pivot row.
+    let mut basis: Vec<Option<Vec<(usize, Rational)>>> = (0..ncols)
+        .map(|c| pivots[c].is_none().then(Vec::new))
+        .collect();
+    pivot_cols.sort_unstable();
+    for &pc in &pivot_cols {
+        for &(c, a) in &pivots[pc].as_ref().expect("a pivot row")[1..] {
+            let v = basis[c as usize].as_mut().expect("a free column");
+            v.push((pc, lift(sub_mod(0, a))?));
+        }
+    }
+    let kernel: Vec<SparseVec> = basis
+        .into_iter()
+        .enumerate()
+        .filter_map(|(c, v)| {
+            v.map(|mut v| {
+                v.push((c, Rational::ONE));
+                v
+            })
+        })
+        .collect();
+    // The proof over ℚ: every row times every vector, through the vectors' entries by column.
+    let mut by_col: Vec<Vec<(usize, &Rational)>> = vec![Vec::new(); ncols];
+    for (f, v) in kernel.iter().enumerate() {
+        for (c, a) in v {
+            by_col[*c].push((f, a));
+        }
+    }
+    let mut sums = vec![Rational::ZERO; kernel.len()];
+    let mut hit: Vec<usize> = Vec::new();
+    for row in rows {
+        for (c, a) in row {
+            for (f, x) in &by_col[*c] {
+                if sums[*f].is_zero() {
+                    hit.push(*f);
+                }
+                sums[*f].add_mul(a, x);
+            }
+        }
+        for f in hit.drain(..) {
+            if !std::mem::take(&mut sums[f]).is_zero() {
+                return None;
+            }
+        }
+    }
+    Some(kernel)
+}
+
+/// The rational `a/b` with `|a|, b < 2³⁰` congruent to `x` modulo [`RANK_PRIME`], when there is
+/// one (rational reconstruction: the extended Euclidean algorithm on `(p, x)` stopped at the first
+/// remainder below the bound). Any such fraction is unique, since `2 · 2³⁰ · 2³⁰ < p`.
+fn lift(x: u64) -> Option<Rational> {
+    const BOUND: i128 = 1 << 30;
+    let (mut r0, mut r1) = (i128::from(RANK_PRIME), i128::from(x));
+    let (mut t0, mut t1) = (0i128, 1i128);
+    while r1 >= BOUND {
+        let q = r0 / r1;
+        (r0, r1) = (r1, r0 - q * r1);
+        (t0, t1) = (t1, t0 - q * t1);
+    }
+    if t1 == 0 || t1.abs() >= BOUND {
+        return None;
+    }
+    let (num, den) = if t1 < 0 { (-r1, -t1) } else { (r1, t1) };
+    Rational::new(num as i64, den as i64)
 }
 
 /// A dense matrix over ℚ, stored by rows.
@@ -615,6 +841,73 @@ mod tests {
         let k = e.kernel();
         assert_eq!(k, vec![vec![(0, q(-2)), (1, q(1)), (2, q(1))]]);
         assert!(!e.insert(vec![(0, q(1)), (1, q(2))]));
+    }
+
+    fn exact_kernel(ncols: usize, rows: &[SparseVec]) -> Vec<SparseVec> {
+        let mut e = Echelon::new(ncols);
+        for r in rows {
+            e.insert(r.clone());
+        }
+        e.kernel()
+    }
+
+    /// The modular kernel is the exact one: on random sparse systems of every rank (rows built as
+    /// combinations of a few random rows, so the kernel is large), with fractions, with entries
+    /// that do not lift (2⁴⁰/3 in the kernel) and with a denominator the prime divides (both go
+    /// the exact way), the same basis in the same order.
+    #[test]
+    fn the_modular_kernel_is_the_exact_kernel() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = |below: u64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state % below
+        };
+        for case in 0..200 {
+            let ncols = 1 + next(12) as usize;
+            let base: Vec<SparseVec> = (0..1 + next(6))
+                .map(|_| {
+                    let mut r = Vec::new();
+                    for c in 0..ncols {
+                        if next(3) == 0 {
+                            let x = Rational::new(next(9) as i64 - 4, 1 + next(3) as i64);
+                            r.push((c, x.unwrap()));
+                        }
+                    }
+                    canonicalize(r)
+                })
+                .collect();
+            let rows: Vec<SparseVec> = (0..next(10))
+                .map(|_| {
+                    let mut r = Vec::new();
+                    for b in &base {
+                        let f = Rational::from(next(5) as i64 - 2);
+                        r.extend(b.iter().map(|(c, x)| (*c, x * &f)));
+                    }
+                    canonicalize(r)
+                })
+                .filter(|r| !r.is_empty())
+                .collect();
+            assert_eq!(
+                kernel_of_rows(ncols, &rows),
+                exact_kernel(ncols, &rows),
+                "case {case}"
+            );
+            assert!(modular_kernel(ncols, &rows).is_some(), "case {case}");
+        }
+        // x·2⁴⁰ − 3y = 0: the kernel vector (3/2⁴⁰, 1) does not lift.
+        let big = Rational::from(1i64 << 40);
+        let rows = vec![vec![(0, big), (1, q(-3))]];
+        assert!(modular_kernel(2, &rows).is_none());
+        assert_eq!(kernel_of_rows(2, &rows), exact_kernel(2, &rows));
+        // A denominator the prime divides.
+        let rows = vec![vec![
+            (0, q(1)),
+            (1, Rational::new(1, RANK_PRIME as i64).unwrap()),
+        ]];
+        assert!(modular_kernel(2, &rows).is_none());
+        assert_eq!(kernel_of_rows(2, &rows), exact_kernel(2, &rows));
     }
 
     #[test]

@@ -679,14 +679,12 @@ pub(crate) fn casimir_block(monos: &[&Monomial], lams: &[Vec<Polynomial>]) -> Ve
             }
         }
     }
-    let mut e = crate::linalg::Echelon::new(monos.len());
-    for (_, r) in rows {
-        let r = crate::linalg::canonicalize(r);
-        if !r.is_empty() {
-            e.insert(r);
-        }
-    }
-    e.kernel()
+    let rows: Vec<SparseVec> = rows
+        .into_values()
+        .map(crate::linalg::canonicalize)
+        .filter(|r| !r.is_empty())
+        .collect();
+    crate::linalg::kernel_of_rows(monos.len(), &rows)
 }
 
 /// The polynomials `C` of degree `1..=d` in the variables `0..n` with `Σ_i ∂_i C Λ_ij = 0` for
