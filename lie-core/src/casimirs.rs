@@ -314,13 +314,13 @@ fn graded_casimir_kernel(
                 if !matches!(m.factors(), [(k, 1)] if *k < n) {
                     linear = false;
                 }
-                let mut r: Vec<(usize, Rational)> = m
+                let mut r: Vec<(usize, i64)> = m
                     .factors()
                     .iter()
-                    .map(|(v, e)| (*v, Rational::from(*e)))
+                    .map(|(v, e)| (*v, i64::from(*e)))
                     .collect();
-                r.push((i, Rational::from(-1)));
-                r.push((j, Rational::from(-1)));
+                r.push((i, -1));
+                r.push((j, -1));
                 relations.push(r);
             }
         }

@@ -21,11 +21,9 @@
 //! vanishes. (Without diagonal elements nothing is dropped: the Heisenberg algebra's Casimir `Z`
 //! has weight `w_X + w_Y ≠ 0` in its finest grading.)
 
-use std::collections::BTreeSet;
-
 use num_integer::Integer;
 
-use crate::linalg::canonicalize;
+use crate::linalg::SparseVec;
 use crate::{Algebra, Rational};
 
 /// A grading of an algebra's basis by ℤʳ (see the module documentation).
@@ -104,31 +102,44 @@ pub(crate) fn finest_grading_of(
 ) -> Grading {
     grading_of_relations(
         n,
-        support.into_iter().map(|(i, j, k)| {
-            vec![
-                (k, Rational::ONE),
-                (i, Rational::from(-1)),
-                (j, Rational::from(-1)),
-            ]
-        }),
+        support
+            .into_iter()
+            .map(|(i, j, k)| vec![(k, 1), (i, -1), (j, -1)]),
     )
 }
 
 /// The finest ℤ-grading of `n` variables whose weights satisfy every relation
-/// `Σ_v r_v w_v = 0` given (each a sparse vector of coefficients), components that do not fit in
-/// an `i64` left out.
+/// `Σ_v r_v w_v = 0` given (each a sparse vector of integer coefficients), components that do not
+/// fit in an `i64` left out.
 pub(crate) fn grading_of_relations(
     n: usize,
-    relations: impl IntoIterator<Item = Vec<(usize, Rational)>>,
+    relations: impl IntoIterator<Item = Vec<(usize, i64)>>,
 ) -> Grading {
-    let mut rows: BTreeSet<Vec<(usize, Rational)>> = BTreeSet::new();
-    for r in relations {
-        let r = canonicalize(r);
-        if !r.is_empty() {
-            rows.insert(r);
+    let mut rows: Vec<Vec<(usize, i64)>> = Vec::new();
+    for mut r in relations {
+        r.sort_unstable_by_key(|e| e.0);
+        let mut out: Vec<(usize, i64)> = Vec::with_capacity(r.len());
+        for (v, c) in r {
+            match out.last_mut() {
+                Some((w, d)) if *w == v => *d += c,
+                _ => out.push((v, c)),
+            }
+            if out.last().is_some_and(|e| e.1 == 0) {
+                out.pop();
+            }
+        }
+        if !out.is_empty() {
+            rows.push(out);
         }
     }
-    let rows: Vec<_> = rows.into_iter().collect();
+    // The same relation comes from many brackets (both orders of a pair, every term of a
+    // weight); the kernel does not depend on the order of the rows.
+    rows.sort_unstable();
+    rows.dedup();
+    let rows: Vec<SparseVec> = rows
+        .into_iter()
+        .map(|r| r.into_iter().map(|(v, c)| (v, Rational::from(c))).collect())
+        .collect();
     let components: Vec<Vec<i64>> = crate::linalg::kernel_of_rows(n, &rows)
         .iter()
         .filter_map(|v| integer_vector(&crate::linalg::dense_from_sparse(v, n)))
@@ -271,7 +282,7 @@ mod tests {
         assert!(is_grading(&e8, &g));
         assert_eq!(g.rank(), 8);
         assert!((240..248).all(|k| g.weight(k).iter().all(|x| *x == 0)));
-        let distinct: BTreeSet<&Vec<i64>> = g.weights().iter().collect();
+        let distinct: std::collections::BTreeSet<&Vec<i64>> = g.weights().iter().collect();
         assert_eq!(distinct.len(), 241);
         assert_eq!(e8.diagonal_elements().len(), 8);
         assert!(families::so(4).diagonal_elements().is_empty());

@@ -553,7 +553,12 @@ fn modular_kernel(ncols: usize, rows: &[SparseVec]) -> Option<Vec<SparseVec>> {
             })
         })
         .collect();
-    // The proof over ℚ: every row times every vector, through the vectors' entries by column.
+    // The proof over ℚ: every row times every vector, through the vectors' entries by column;
+    // in integers (each row and each vector times the common denominator of its entries) while
+    // they fit, in rationals otherwise.
+    if let Some(ok) = integer_check(ncols, rows, &kernel) {
+        return ok.then_some(kernel);
+    }
     let mut by_col: Vec<Vec<(usize, &Rational)>> = vec![Vec::new(); ncols];
     for (f, v) in kernel.iter().enumerate() {
         for (c, a) in v {
@@ -578,6 +583,53 @@ fn modular_kernel(ncols: usize, rows: &[SparseVec]) -> Option<Vec<SparseVec>> {
         }
     }
     Some(kernel)
+}
+
+/// A sparse vector times the common denominator of its entries, when everything fits in `i64`.
+fn scaled_to_integers(v: &[(usize, Rational)]) -> Option<Vec<(usize, i64)>> {
+    let mut d: i64 = 1;
+    for (_, x) in v {
+        let (_, q) = x.small_parts()?;
+        if d % q != 0 {
+            d = d.checked_mul(q / num_integer::gcd(d, q))?;
+        }
+    }
+    v.iter()
+        .map(|(c, x)| {
+            let (p, q) = x.small_parts()?;
+            Some((*c, p.checked_mul(d / q)?))
+        })
+        .collect()
+}
+
+/// Whether every row times every kernel vector vanishes, computed in `i128` on the rows and
+/// vectors scaled to integers (a zero product is unchanged by the positive scales); `None` when a
+/// scale or a sum does not fit.
+fn integer_check(ncols: usize, rows: &[SparseVec], kernel: &[SparseVec]) -> Option<bool> {
+    let mut by_col: Vec<Vec<(usize, i64)>> = vec![Vec::new(); ncols];
+    for (f, v) in kernel.iter().enumerate() {
+        for (c, a) in scaled_to_integers(v)? {
+            by_col[c].push((f, a));
+        }
+    }
+    let mut sums = vec![0i128; kernel.len()];
+    let mut hit: Vec<usize> = Vec::new();
+    for row in rows {
+        for (c, a) in scaled_to_integers(row)? {
+            for &(f, x) in &by_col[c] {
+                if sums[f] == 0 {
+                    hit.push(f);
+                }
+                sums[f] = sums[f].checked_add(i128::from(a) * i128::from(x))?;
+            }
+        }
+        for f in hit.drain(..) {
+            if std::mem::take(&mut sums[f]) != 0 {
+                return Some(false);
+            }
+        }
+    }
+    Some(true)
 }
 
 /// The rational `a/b` with `|a|, b < 2³⁰` congruent to `x` modulo [`RANK_PRIME`], when there is

@@ -657,12 +657,14 @@ pub fn monomial_count(n: usize, d: u32) -> Option<u128> {
 /// coefficients of the monomials `monos` (`lams[i][j]` is `Λ_ij`): one vector per free column, in
 /// the columns of `monos`.
 pub(crate) fn casimir_block(monos: &[&Monomial], lams: &[Vec<Polynomial>]) -> Vec<SparseVec> {
-    // Rows keyed by (j, monomial of the product), columns by unknown monomial.
-    let mut rows: std::collections::BTreeMap<(usize, Monomial), Vec<(usize, Rational)>> =
-        std::collections::BTreeMap::new();
+    // Entries keyed by row (j, monomial of the product), with their column (unknown monomial);
+    // the kernel does not depend on the order of the rows, only on their entries.
+    let mut entries: Vec<((usize, Monomial), usize, Rational)> = Vec::new();
     for (col, m) in monos.iter().enumerate() {
         let mp = Polynomial::term(Rational::ONE, (*m).clone());
-        for (i, row) in lams.iter().enumerate() {
+        // Only the variables of the monomial have a non-zero derivative.
+        for &(i, _) in m.factors() {
+            let Some(row) = lams.get(i) else { continue };
             let di = mp.derivative(i);
             if di.is_zero() {
                 continue;
@@ -672,18 +674,27 @@ pub(crate) fn casimir_block(monos: &[&Monomial], lams: &[Vec<Polynomial>]) -> Ve
                     continue;
                 }
                 for (mono, c) in (&di * l).terms() {
-                    rows.entry((j, mono.clone()))
-                        .or_default()
-                        .push((col, c.clone()));
+                    entries.push(((j, mono.clone()), col, c.clone()));
                 }
             }
         }
     }
-    let rows: Vec<SparseVec> = rows
-        .into_values()
-        .map(crate::linalg::canonicalize)
-        .filter(|r| !r.is_empty())
-        .collect();
+    entries.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut rows: Vec<SparseVec> = Vec::new();
+    let mut at = 0;
+    while at < entries.len() {
+        let len = entries[at..].partition_point(|e| e.0 == entries[at].0);
+        let r = crate::linalg::canonicalize(
+            entries[at..at + len]
+                .iter_mut()
+                .map(|e| (e.1, std::mem::take(&mut e.2)))
+                .collect(),
+        );
+        if !r.is_empty() {
+            rows.push(r);
+        }
+        at += len;
+    }
     crate::linalg::kernel_of_rows(monos.len(), &rows)
 }
 
