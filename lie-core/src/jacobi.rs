@@ -13,6 +13,8 @@
 //! where an `n × n` accumulator would not pay, go through the column-by-column loop instead;
 //! the two give the same failures (tested).
 
+use std::sync::atomic::{AtomicU64, Ordering};
+
 use crate::algebra::{format_sparse, JacobiFailure};
 use crate::linalg::SparseVec;
 use crate::{Polynomial, Rational};
@@ -73,7 +75,7 @@ pub(crate) fn polynomial_failures(
 pub(crate) type Raw<T> = ([usize; 3], Vec<(usize, T)>);
 
 /// The arithmetic the pair loop needs of a structure constant.
-trait Coef: Clone + Default {
+trait Coef: Clone + Default + Send + Sync {
     fn is_zero(&self) -> bool;
     /// `self += a b`.
     fn add_mul(&mut self, a: &Self, b: &Self);
@@ -165,42 +167,35 @@ struct Flat<T> {
 
 impl<T> Flat<T> {
     fn new<C>(table: &[Vec<(usize, C)>], n: usize, value: impl Fn(&C) -> T) -> Flat<T> {
-        let mut offsets = Vec::with_capacity(n * n + 1);
-        let mut entries = Vec::new();
-        offsets.push(0);
-        for cell in table {
-            entries.extend(cell.iter().map(|(k, c)| (*k as u32, value(c))));
-            offsets.push(entries.len());
-        }
-        let nbrs: Vec<Vec<u32>> = (0..n)
-            .map(|a| {
-                (0..n)
-                    .filter(|b| offsets[a * n + b] != offsets[a * n + b + 1])
-                    .map(|b| b as u32)
-                    .collect()
-            })
-            .collect();
         let words = n.div_ceil(64);
+        let mut offsets = Vec::with_capacity(n * n + 1);
+        let mut entries = Vec::with_capacity(table.iter().map(Vec::len).sum());
+        let mut nbrs: Vec<Vec<u32>> = vec![Vec::new(); n];
         let mut nb = vec![0u64; n * words];
         let mut img = vec![0u64; n * words];
         let mut count = vec![0usize; n * n + 1];
-        for a in 0..n {
-            for &b in &nbrs[a] {
-                nb[a * words + b as usize / 64] |= 1 << (b % 64);
+        offsets.push(0);
+        for (at, cell) in table.iter().enumerate() {
+            if !cell.is_empty() {
+                let (a, b) = (at / n, at % n);
+                nbrs[a].push(b as u32);
+                nb[a * words + b / 64] |= 1 << (b % 64);
+                for (l, c) in cell {
+                    img[a * words + l / 64] |= 1 << (l % 64);
+                    count[a * n + l + 1] += 1;
+                    entries.push((*l as u32, value(c)));
+                }
             }
-            for (l, _) in &entries[offsets[a * n]..offsets[a * n + n]] {
-                let l = *l as usize;
-                img[a * words + l / 64] |= 1 << (l % 64);
-                count[a * n + l + 1] += 1;
-            }
+            offsets.push(entries.len());
         }
         for at in 1..count.len() {
             count[at] += count[at - 1];
         }
         let t_offsets = count.clone();
         let mut transposed = vec![(0u32, 0u32); entries.len()];
-        for a in 0..n {
-            for k in (0..n).rev() {
+        for (a, ks) in nbrs.iter().enumerate() {
+            for &k in ks.iter().rev() {
+                let k = k as usize;
                 for at in offsets[a * n + k]..offsets[a * n + k + 1] {
                     let slot = &mut count[a * n + entries[at].0 as usize];
                     transposed[*slot] = (k as u32, at as u32);
@@ -303,13 +298,58 @@ fn lcm(a: i64, b: i64) -> Option<i64> {
     (a / x).checked_mul(b)
 }
 
-/// The pair-by-pair loop: the failing triples with their residuals.
+/// The smallest dimension whose check is shared among threads (below it, starting them costs
+/// more than the check).
+const THREADS_FROM: usize = 96;
+
+/// The pair-by-pair loop: the failing triples with their residuals, ordered by `(i, j, k)`.
+/// The pairs are dealt to the available cores by their first index (`i` modulo the number of
+/// threads), each thread with its own accumulator and one shared count of the work.
 fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
+    let threads = if t.n < THREADS_FROM {
+        1
+    } else {
+        std::thread::available_parallelism().map_or(1, |p| p.get().min(8))
+    };
+    let work = AtomicU64::new(0);
+    if threads == 1 {
+        return by_pair_part(t, limit, &work, 0, 1);
+    }
+    let parts: Vec<Result<Vec<Raw<T>>, u64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|first| {
+                let work = &work;
+                s.spawn(move || by_pair_part(t, limit, work, first, threads))
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a Jacobi thread does not panic"))
+            .collect()
+    });
+    let mut fails = Vec::new();
+    for p in parts {
+        fails.extend(p?);
+    }
+    fails.sort_by_key(|(t, _)| *t);
+    Ok(fails)
+}
+
+/// [`by_pair`] on the pairs whose first index is `first` modulo `step`; `work` is the count
+/// shared by every part, and past `limit` each part stops with it.
+fn by_pair_part<T: Coef>(
+    t: &Flat<T>,
+    limit: u64,
+    shared: &AtomicU64,
+    first: usize,
+    step: usize,
+) -> Result<Vec<Raw<T>>, u64> {
     let n = t.n;
-    let mut work = 0u64;
+    let mut work: u64;
     // The rows of the pair's accumulator, in the order their `k` was first met: `acc[r n + m]`
     // for the `k = rows[r]` with `slot[k] = r`; so the rows in use stay together in the cache.
-    let mut acc: Vec<T> = vec![T::default(); n * n];
+    // It grows to the most rows a pair needs.
+    let mut acc: Vec<T> = Vec::new();
     let mut slot: Vec<u32> = vec![u32::MAX; n];
     let mut rows: Vec<u32> = Vec::new();
     let mut touched: Vec<u32> = Vec::new();
@@ -324,6 +364,9 @@ fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
                 r = rows.len() as u32;
                 slot[k] = r;
                 rows.push(k as u32);
+                if acc.len() < rows.len() * n {
+                    acc.resize(rows.len() * n, T::default());
+                }
             }
             let at = r as usize * n + $m as usize;
             if acc[at].is_zero() {
@@ -333,7 +376,11 @@ fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
             $op(&mut acc[at], $a, $b);
         }};
     }
-    for i in 0..n {
+    for i in (first..n).step_by(step) {
+        // The work of every part as of the start of this row of pairs; this row's own work is
+        // added to it at the end of the row.
+        let base = shared.load(Ordering::Relaxed);
+        work = 0;
         for j in i + 1..n {
             if t.nbrs[i].is_empty() && t.nbrs[j].is_empty() {
                 continue;
@@ -355,8 +402,10 @@ fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
                             }
                         }
                     });
-                    if work > limit {
-                        return Err(work);
+                    if base.saturating_add(work) > limit {
+                        return Err(shared
+                            .fetch_add(work, Ordering::Relaxed)
+                            .saturating_add(work));
                     }
                 }};
             }
@@ -371,10 +420,13 @@ fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
                         add!(k, *m, T::sub_mul, a, b);
                     }
                 }
-                if work > limit {
-                    return Err(work);
+                if base.saturating_add(work) > limit {
+                    return Err(shared
+                        .fetch_add(work, Ordering::Relaxed)
+                        .saturating_add(work));
                 }
             }
+
             for &at in &touched {
                 let v = std::mem::take(&mut acc[at as usize]);
                 if !v.is_zero() {
@@ -404,6 +456,7 @@ fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
             }
             found.clear();
         }
+        shared.fetch_add(work, Ordering::Relaxed);
     }
     Ok(fails)
 }
@@ -603,6 +656,26 @@ mod tests {
                     assert_eq!(Flat::integers(&table, n).is_some(), p < 2 || empty);
                 }
             }
+        }
+    }
+
+    /// Above [`THREADS_FROM`] the pairs are shared among threads: the same failures, in the same
+    /// order, as the column loop finds alone.
+    #[test]
+    fn the_threads_find_the_same_failures() {
+        let mut rng = Lcg(11);
+        let n = THREADS_FROM + 8;
+        let small = |r: &mut Lcg| Rational::integer(r.next(5) as i64 - 2);
+        let fractions =
+            |r: &mut Lcg| Rational::new(r.next(7) as i64 - 3, 1 + r.next(4) as i64).unwrap();
+        let picks: [&dyn Fn(&mut Lcg) -> Rational; 2] = [&small, &fractions];
+        for pick in picks {
+            let table = random_table(&mut rng, n, 3, pick);
+            let names = names(n);
+            let column = by_column(&names, &table, u64::MAX).unwrap();
+            assert!(!column.is_empty());
+            assert_eq!(failures(&names, &table, u64::MAX).unwrap(), column);
+            assert!(failures(&names, &table, 10).is_err());
         }
     }
 
