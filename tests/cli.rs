@@ -79,7 +79,7 @@ fn casimir_search_that_is_too_large_is_refused() {
     let (code, _, stderr) = lie(&["casimirs", "examples/specs/so3.lie", "--degree", "1000"]);
     assert_eq!(code, 1);
     assert!(
-        stderr.contains("unknown coefficients; the limit is 20000"),
+        stderr.contains("monomials to sort by weight; the limit is 10000000"),
         "{stderr}"
     );
 }

@@ -204,10 +204,13 @@ fn bad_mass_matrices_and_oversized_searches_are_refused() {
     );
     let t = PoissonTensor::lie_poisson(&families::so3(), Sign::Minus, names(&["a", "b", "c"]))
         .expect("one dual name per basis element");
-    let e = t.casimirs(200).unwrap_err();
-    assert!(e
-        .to_string()
-        .starts_with("degree 200 in 3 variables needs 1373700 unknown coefficients"));
+    // so(3) in this basis is graded by (ℤ/2)²: the limit is one of each of the four blocks.
+    let e = t.casimirs(200).unwrap_err().to_string();
+    assert!(e.starts_with("degree 200 in 3 variables needs 343"), "{e}");
+    assert!(
+        e.contains("unknown coefficients in the largest of its 4 blocks (the monomials of one weight under the grading of the basis, of 1373700 in all); the limit is 20000 per block"),
+        "{e}"
+    );
 }
 
 #[test]

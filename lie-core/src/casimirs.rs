@@ -11,7 +11,7 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
-use crate::grading::{diagonal_weights, grading_of_relations, neutral};
+use crate::grading::{diagonal_weights, gradings_of_relations, neutral};
 use crate::linalg::{canonicalize, Echelon, SparseVec};
 use crate::poisson::{casimir_block, monomial_count, CentralValue, PoissonTensor, Sign};
 use crate::{Monomial, Polynomial, Rational};
@@ -38,12 +38,17 @@ pub enum CasimirError {
         variables: usize,
         /// The monomials of degree 1 to `degree` (`None` when that number overflows).
         unknowns: Option<u128>,
-        /// Of those, the ones of weight 0 under the diagonal elements of the basis, the search's
-        /// unknowns: `None` when there are no diagonal elements (every monomial is an unknown) or
-        /// when there were too many monomials to sort.
+        /// Of those, the unknowns of the largest block the search would solve (the monomials of
+        /// one weight, among those of weight 0 under the diagonal elements of the basis): `None`
+        /// when the basis is not graded (every monomial is an unknown of one system) or when there
+        /// were too many monomials to sort.
         graded: Option<u128>,
-        /// Whether the basis has diagonal elements, which would have cut the unknowns down.
+        /// The number of blocks of the search (1 when the basis is not graded).
+        blocks: usize,
+        /// Whether the basis has diagonal elements, which cut the unknowns down.
         diagonal: bool,
+        /// Whether the basis is graded (or has diagonal elements): the limit is then per block.
+        split: bool,
     },
 }
 
@@ -59,10 +64,17 @@ impl fmt::Display for CasimirError {
                 variables,
                 unknowns,
                 graded,
+                blocks,
                 diagonal,
+                split,
             } => {
                 let u = unknowns.map_or("more than 2^128".to_string(), |u| u.to_string());
-                match (graded, diagonal) {
+                match (graded, split) {
+                    (Some(g), _) if *blocks > 1 || !*diagonal => write!(
+                        f,
+                        "degree {degree} in {variables} variables needs {g} unknown coefficients in the largest of its {blocks} blocks (the monomials of one weight under the grading of the basis{}, of {u} in all); the limit is {MAX_CASIMIR_UNKNOWNS} per block, so ask for a lower degree",
+                        if *diagonal { ", among those of weight 0 under its diagonal elements" } else { "" }
+                    ),
                     (Some(g), _) => write!(
                         f,
                         "degree {degree} in {variables} variables needs {g} unknown coefficients (the monomials of weight 0 under the diagonal elements of the basis, of {u} in all); the limit is {MAX_CASIMIR_UNKNOWNS}, so ask for a lower degree"
@@ -325,7 +337,7 @@ fn graded_casimir_kernel(
             }
         }
     }
-    let grading = grading_of_relations(n, relations);
+    let (grading, parity) = gradings_of_relations(n, relations);
     let diag = if linear {
         diagonal_weights(n, |h| {
             (0..n)
@@ -345,34 +357,45 @@ fn graded_casimir_kernel(
         Vec::new()
     };
     let all = monomial_count(n, d);
-    let too_large = |graded: Option<u128>| CasimirError::TooLarge {
+    // Split by the diagonal elements, the ℤ-grading or the grading modulo 2: the limit on the
+    // unknowns is then one of each block, after sorting at most MAX_CASIMIR_MONOMIALS.
+    let split = !diag.is_empty() || !grading.is_trivial() || parity.iter().any(|m| *m != 0);
+    let too_large = |graded: Option<u128>, blocks: usize| CasimirError::TooLarge {
         degree: d,
         variables: n,
         unknowns: all,
         graded,
+        blocks,
         diagonal: !diag.is_empty(),
+        split,
     };
-    let limit = if diag.is_empty() {
-        MAX_CASIMIR_UNKNOWNS
-    } else {
+    let limit = if split {
         MAX_CASIMIR_MONOMIALS
+    } else {
+        MAX_CASIMIR_UNKNOWNS
     };
     match all {
         Some(u) if u <= limit => {}
-        _ => return Err(too_large(None)),
+        _ => return Err(too_large(None, 1)),
     }
     let monos = neutral_monomials(n, d, &diag);
-    if monos.len() as u128 > MAX_CASIMIR_UNKNOWNS {
-        return Err(too_large(Some(monos.len() as u128)));
-    }
-    // Blocks of columns by weight, each in increasing column order.
-    let mut blocks: std::collections::BTreeMap<Vec<i64>, Vec<usize>> = Default::default();
+    // Blocks of columns by weight (in ℤʳ, and modulo 2), each in increasing column order.
+    let mut blocks: std::collections::BTreeMap<(Vec<i64>, u64), Vec<usize>> = Default::default();
     for (col, m) in monos.iter().enumerate() {
         let w = grading
             .weight_of(m.factors().iter().map(|(v, e)| (*v, i64::from(*e))))
             // A weight beyond i64 cannot be told apart: one block of its own for all of those.
             .unwrap_or_else(|| vec![i64::MIN; grading.rank()]);
-        blocks.entry(w).or_default().push(col);
+        let p = m
+            .factors()
+            .iter()
+            .filter(|(_, e)| e % 2 != 0)
+            .fold(0u64, |p, (v, _)| p ^ parity[*v]);
+        blocks.entry((w, p)).or_default().push(col);
+    }
+    let largest = blocks.values().map(Vec::len).max().unwrap_or(0);
+    if largest as u128 > MAX_CASIMIR_UNKNOWNS {
+        return Err(too_large(Some(largest as u128), blocks.len()));
     }
     let mut kernel: Vec<SparseVec> = Vec::new();
     for cols in blocks.values() {
@@ -718,6 +741,9 @@ mod tests {
             (families::se2(), 4),
             (families::se(3), 2),
             (families::so(4), 2),
+            (families::so(3), 4),
+            (families::so(4), 4),
+            (families::so(5), 2),
             (families::oscillator(), 3),
             (chevalley(SimplyLaced::A(2)).unwrap(), 3),
             (chevalley(SimplyLaced::D(4)).unwrap(), 2),
@@ -756,5 +782,48 @@ mod tests {
         // No cubic invariant: degree 3 (2 604 003 monomials, 20 620 of weight 0 … or fewer)
         // gives the same one.
         assert_eq!(t.casimirs(3).unwrap(), c);
+    }
+
+    /// so(8) in its basis `L_ij` has no ℤ-grading and no diagonal element, but `L_ij` ↦ `e_i + e_j`
+    /// modulo 2 grades it: the 35 959 monomials of degree ≤ 4 fall into blocks of at most 20 000,
+    /// and the search finds the quadratic Casimir, its square, the Pfaffian and the quartic, as in
+    /// the Chevalley basis `d(4)`; each is checked by bracketing it with every coordinate.
+    #[test]
+    fn so8_in_its_own_basis_has_the_pfaffian() {
+        use crate::chevalley::{chevalley, SimplyLaced};
+        let so8 = families::so(8);
+        let dual: Vec<String> = (0..28).map(|i| format!("m{i}")).collect();
+        let t = PoissonTensor::lie_poisson(&so8, Sign::Minus, dual.clone()).unwrap();
+        let c = t.casimirs(4).unwrap();
+        let d4 = chevalley(SimplyLaced::D(4)).unwrap();
+        let t4 = PoissonTensor::lie_poisson(&d4, Sign::Minus, dual).unwrap();
+        assert_eq!(c.len(), t4.casimirs(4).unwrap().len());
+        let degrees: Vec<u32> = c
+            .iter()
+            .map(|p| p.terms().map(|(m, _)| m.degree()).max().unwrap())
+            .collect();
+        assert_eq!(
+            degrees.iter().filter(|d| **d == 4).count(),
+            3,
+            "{degrees:?}"
+        );
+        assert_eq!(
+            degrees.iter().filter(|d| **d == 2).count(),
+            1,
+            "{degrees:?}"
+        );
+        // The Pfaffian: a multilinear quartic, each term a product of four distinct L_ij.
+        assert!(c.iter().any(|p| p
+            .terms()
+            .all(|(m, _)| m.degree() == 4 && m.factors().iter().all(|(_, e)| *e == 1))));
+        for p in &c {
+            for j in 0..28 {
+                let mut b = Polynomial::zero();
+                for i in 0..28 {
+                    b = &b + &(&p.derivative(i) * &t.lie_poisson_entry(i, j));
+                }
+                assert!(b.is_zero(), "{{C, m{j}}} = {b:?}");
+            }
+        }
     }
 }

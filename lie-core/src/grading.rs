@@ -115,6 +115,19 @@ pub(crate) fn grading_of_relations(
     n: usize,
     relations: impl IntoIterator<Item = Vec<(usize, i64)>>,
 ) -> Grading {
+    gradings_of_relations(n, relations).0
+}
+
+/// [`grading_of_relations`], and with it the finest grading by `(ℤ/2)ˢ` the relations allow
+/// (`s ≤ 64`): the weights solved modulo 2, each variable's weight a bit mask (bit `c` its
+/// component `c`). It splits what no ℤ-grading can: so(n) in its basis `L_ij` has no
+/// ℤ-grading, but `L_ij` ↦ `e_i + e_j` modulo 2 grades it by `(ℤ/2)ⁿ⁻¹`. A grading by any
+/// abelian group makes a system of weights block-diagonal, so either grading splits the same
+/// searches.
+pub(crate) fn gradings_of_relations(
+    n: usize,
+    relations: impl IntoIterator<Item = Vec<(usize, i64)>>,
+) -> (Grading, Vec<u64>) {
     let mut rows: Vec<Vec<(usize, i64)>> = Vec::new();
     for mut r in relations {
         r.sort_unstable_by_key(|e| e.0);
@@ -136,6 +149,7 @@ pub(crate) fn grading_of_relations(
     // weight); the kernel does not depend on the order of the rows.
     rows.sort_unstable();
     rows.dedup();
+    let parity = parity_of_rows(n, &rows);
     let rows: Vec<SparseVec> = rows
         .into_iter()
         .map(|r| r.into_iter().map(|(v, c)| (v, Rational::from(c))).collect())
@@ -144,12 +158,78 @@ pub(crate) fn grading_of_relations(
         .iter()
         .filter_map(|v| integer_vector(&crate::linalg::dense_from_sparse(v, n)))
         .collect();
-    Grading {
+    let grading = Grading {
         rank: components.len(),
         weights: (0..n)
             .map(|k| components.iter().map(|c| c[k]).collect())
             .collect(),
+    };
+    (grading, parity)
+}
+
+/// The kernel modulo 2 of integer relations on `n` variables, as one bit mask per variable (bit
+/// `c` is the variable's entry in the `c`-th kernel vector; the first 64 vectors are kept, a
+/// coarser grading and still one). Gaussian elimination over GF(2) on bit rows, kept reduced.
+fn parity_of_rows(n: usize, rows: &[Vec<(usize, i64)>]) -> Vec<u64> {
+    let words = n.div_ceil(64);
+    let mut pivot: Vec<Option<Vec<u64>>> = vec![None; n];
+    let mut pivot_mask = vec![0u64; words];
+    let mut pivots: Vec<usize> = Vec::new();
+    for r in rows {
+        let mut bits = vec![0u64; words];
+        for (v, c) in r {
+            if c % 2 != 0 {
+                bits[v / 64] ^= 1 << (v % 64);
+            }
+        }
+        // A reduced pivot row holds no other pivot column: clear the pivots the row has.
+        for w in 0..words {
+            let mut hits = bits[w] & pivot_mask[w];
+            while hits != 0 {
+                let c = w * 64 + hits.trailing_zeros() as usize;
+                hits &= hits - 1;
+                let p = pivot[c].as_ref().expect("a pivot column has its row");
+                for (x, y) in bits.iter_mut().zip(p) {
+                    *x ^= y;
+                }
+            }
+        }
+        let Some(w) = bits.iter().position(|x| *x != 0) else {
+            continue;
+        };
+        let lead = w * 64 + bits[w].trailing_zeros() as usize;
+        for &pc in &pivots {
+            let p = pivot[pc].as_mut().expect("a pivot row");
+            if p[lead / 64] >> (lead % 64) & 1 == 1 {
+                for (x, y) in p.iter_mut().zip(&bits) {
+                    *x ^= y;
+                }
+            }
+        }
+        pivot_mask[lead / 64] |= 1 << (lead % 64);
+        pivot[lead] = Some(bits);
+        pivots.push(lead);
     }
+    // One kernel vector per free column f: f itself and every pivot whose row holds f.
+    let mut masks = vec![0u64; n];
+    let mut c = 0;
+    for f in 0..n {
+        if pivot[f].is_some() {
+            continue;
+        }
+        if c == 64 {
+            break;
+        }
+        masks[f] |= 1 << c;
+        for &pc in &pivots {
+            let p = pivot[pc].as_ref().expect("a pivot row");
+            if p[f / 64] >> (f % 64) & 1 == 1 {
+                masks[pc] |= 1 << c;
+            }
+        }
+        c += 1;
+    }
+    masks
 }
 
 /// The eigenvalue vectors of the diagonal elements, scaled to integers: `diag[c][k]` is the
