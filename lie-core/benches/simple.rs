@@ -1,6 +1,7 @@
-//! Benchmarks of the graded searches on the simple algebras in their root-vector bases: the
-//! Jacobi check, H² (block by block, the acyclic blocks of the Cartan subalgebra left out), and
-//! the Casimir search (the monomials of weight 0 only), at the sizes of the performance goals.
+//! Benchmarks of the graded searches on the simple algebras in their root-vector bases: the Jacobi
+//! check, H² (block by block, the acyclic blocks of the Cartan subalgebra left out), and the
+//! Casimir search (the monomials of weight 0 only), at the sizes of the performance goals; and the
+//! Casimirs of so(8) in its own basis `L_ij`, which only the grading modulo 2 splits.
 //!
 //! `cargo bench -p lie-core --bench simple`; then a table of median wall times.
 
@@ -58,7 +59,18 @@ fn bench(c: &mut Criterion) {
             |b, t| b.iter(|| black_box(t.casimirs(d).expect("within the limits"))),
         );
     }
+    // so(8) in its own basis L_ij: no diagonal element, graded modulo 2 only.
+    let so8 = so8_tensor();
+    g.bench_function(BenchmarkId::new("casimirs_d4", "so8 L_ij"), |b| {
+        b.iter(|| black_box(so8.casimirs(4).expect("within the limits")))
+    });
     g.finish();
+}
+
+fn so8_tensor() -> PoissonTensor {
+    let g = lie_core::families::so(8);
+    let dual = (0..g.dim()).map(|i| format!("m{i}")).collect();
+    PoissonTensor::lie_poisson(&g, Sign::Minus, dual).expect("one name per element")
 }
 
 fn table() {
@@ -90,6 +102,15 @@ fn table() {
             s * 1e3
         );
     }
+    let t = so8_tensor();
+    let mut found = 0;
+    let s = median_time(|| {
+        found = black_box(t.casimirs(4).expect("within the limits")).len();
+    });
+    println!(
+        "  casimirs so(8) in L_ij degree ≤ 4: {:.3} ms ({found} Casimirs)",
+        s * 1e3
+    );
 }
 
 fn main() {
