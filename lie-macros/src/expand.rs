@@ -32,13 +32,14 @@ pub fn expand_with_crate(input: TokenStream) -> TokenStream {
 pub fn expand(krate: TokenStream, input: TokenStream) -> TokenStream {
     let spec: Spec = match lie_spec::parse_tokens(input) {
         Ok(s) => s,
-        Err(e) => return e.to_compile_error(),
+        Err(e) => return syn::Error::new(e.span.unwrap(), e.message).to_compile_error(),
     };
     match lie_spec::resolve(&spec) {
         Ok(model) => generate(&krate, &spec, &model),
         Err(errs) => with_stubs(
             &spec,
-            errs.into_iter().map(|e| syn::Error::new(e.span, e.message)),
+            errs.into_iter()
+                .map(|e| syn::Error::new(e.span.unwrap(), e.message)),
         ),
     }
 }
@@ -78,7 +79,7 @@ fn with_stubs(spec: &Spec, errs: impl IntoIterator<Item = syn::Error>) -> TokenS
         out.extend(e.to_compile_error());
     }
     for item in &spec.items {
-        let (name, vis) = (&item.name, &item.vis);
+        let (name, vis) = (item.name.to_proc(), &item.vis);
         let text = name.to_string();
         if KEYWORDS.contains(&text.as_str()) || NOT_RAW.contains(&text.as_str()) {
             // No stub can carry this name; the error above says so.
@@ -119,12 +120,12 @@ fn param_span(item: &lie_spec::ast::Item, name: &str) -> proc_macro2::Span {
         for m in &d.magnetic {
             for t in &m.rhs.terms {
                 if let Some(id) = t.name.as_ref().filter(|id| *id == name) {
-                    return id.span();
+                    return id.span().unwrap();
                 }
             }
         }
     }
-    item.name.span()
+    item.name.span().unwrap()
 }
 
 /// What generated code cannot express, as errors at the tokens they are about: coefficients past
@@ -135,7 +136,7 @@ fn numeric_errors(spec: &Spec, model: &Model) -> Vec<syn::Error> {
         let name = item.name.to_string();
         if KEYWORDS.contains(&name.as_str()) || NOT_RAW.contains(&name.as_str()) {
             errs.push(syn::Error::new(
-                item.name.span(),
+                item.name.span().unwrap(),
                 format!("`{name}` is a Rust keyword, and the item becomes a type of that name; rename it"),
             ));
             continue;
@@ -147,7 +148,7 @@ fn numeric_errors(spec: &Spec, model: &Model) -> Vec<syn::Error> {
             });
             if big {
                 errs.push(syn::Error::new(
-                    item.name.span(),
+                    item.name.span().unwrap(),
                     format!("`{name}` has a structure constant beyond the range of f64 (about 1.8e308), which its generated code computes in; scale the basis"),
                 ));
             }
@@ -175,7 +176,7 @@ fn numeric_errors(spec: &Spec, model: &Model) -> Vec<syn::Error> {
                 let size = generated_terms(s);
                 if size > MAX_GENERATED_TERMS {
                     errs.push(syn::Error::new(
-                        item.name.span(),
+                        item.name.span().unwrap(),
                         format!(
                             "the straight-line code of `{name}` (dimension {}) would have {size} terms; the macro generates at most {MAX_GENERATED_TERMS}. For a system this large, compile its equations at run time with `lie::field::CompiledField`",
                             s.tensor.dim()
@@ -185,7 +186,7 @@ fn numeric_errors(spec: &Spec, model: &Model) -> Vec<syn::Error> {
                 }
                 if !s.fits_f64() {
                     errs.push(syn::Error::new(
-                        item.name.span(),
+                        item.name.span().unwrap(),
                         format!("`{name}` has a coefficient beyond the range of f64 (about 1.8e308), which its generated code computes in; scale the system"),
                     ));
                 }
@@ -200,7 +201,7 @@ fn numeric_errors(spec: &Spec, model: &Model) -> Vec<syn::Error> {
                     .any(|(_, _, v)| v.iter().any(|(_, c)| !c.to_f64().is_finite()));
                 if big {
                     errs.push(syn::Error::new(
-                        item.name.span(),
+                        item.name.span().unwrap(),
                         format!("`{name}` has a structure constant beyond the range of f64 (about 1.8e308), which its generated bracket computes in; scale the basis"),
                     ));
                 }
@@ -324,7 +325,7 @@ fn poly_expr(p: &Polynomial, var: &dyn Fn(usize) -> TokenStream) -> TokenStream 
 /// family (the numeric code lives in the systems on it, whose parameters include the family's).
 fn family_item(krate: &TokenStream, item: &lie_spec::ast::Item, f: &FamilyModel) -> TokenStream {
     let vis = &item.vis;
-    let name = &item.name;
+    let name = item.name.to_proc();
     let doc = docs(item);
     let fam = &f.family;
     let n = fam.dim();
@@ -382,7 +383,7 @@ fn family_item(krate: &TokenStream, item: &lie_spec::ast::Item, f: &FamilyModel)
 
 fn algebra_item(krate: &TokenStream, item: &lie_spec::ast::Item, a: &AlgebraModel) -> TokenStream {
     let vis = &item.vis;
-    let name = &item.name;
+    let name = item.name.to_proc();
     let doc = docs(item);
     let alg = &a.algebra;
     let n = alg.dim();
@@ -470,7 +471,7 @@ fn algebra_item(krate: &TokenStream, item: &lie_spec::ast::Item, a: &AlgebraMode
 
 fn system_item(krate: &TokenStream, item: &lie_spec::ast::Item, s: &SystemModel) -> TokenStream {
     let vis = &item.vis;
-    let name = &item.name;
+    let name = item.name.to_proc();
     let doc = docs(item);
     let alg_ident = format_ident!("{}", s.on);
     // The Lie–Poisson tensor of the algebra, or of the family (whose parameters come first).

@@ -1,35 +1,21 @@
-//! The typed syntax tree of the spec language, parsed with `syn` so that every name and number
-//! keeps its span (a line and column in a file, or a place in the user's Rust source).
+//! The typed syntax tree of the spec language and its grammar, read from the tokens of the
+//! crate's lexer (or of a macro's input) so that every name and number keeps its span (a line and
+//! column in a file, or a place in the user's Rust source). Spec text and a macro's input go
+//! through the same grammar.
 
 use lie_core::Rational;
-use proc_macro2::Span;
-use syn::ext::IdentExt;
-use syn::parse::discouraged::Speculative;
-use syn::parse::{Parse, ParseStream};
-use syn::spanned::Spanned;
-use syn::{braced, bracketed, parenthesized, Ident, LitInt, Token};
 
-mod kw {
-    syn::custom_keyword!(algebra);
-    syn::custom_keyword!(system);
-    syn::custom_keyword!(extend);
-    syn::custom_keyword!(basis);
-    syn::custom_keyword!(dual);
-    syn::custom_keyword!(central);
-    syn::custom_keyword!(cocycle);
-    syn::custom_keyword!(bracket);
-    syn::custom_keyword!(magnetic);
-    syn::custom_keyword!(hamiltonian);
-    syn::custom_keyword!(kinetic);
-    syn::custom_keyword!(minus);
-    syn::custom_keyword!(plus);
-    syn::custom_keyword!(on);
-    syn::custom_keyword!(semidirect);
-    syn::custom_keyword!(param);
-    syn::custom_keyword!(matrices);
-    syn::custom_keyword!(standard);
-    syn::custom_keyword!(adjoint);
-    syn::custom_keyword!(coadjoint);
+use crate::token::{Cursor, Delim};
+pub use crate::token::{Ident, Span};
+use crate::SpecError;
+
+type Result<T> = std::result::Result<T, SpecError>;
+
+fn err(span: Span, message: impl Into<String>) -> SpecError {
+    SpecError {
+        span,
+        message: message.into(),
+    }
 }
 
 /// A whole spec: a sequence of items.
@@ -267,39 +253,67 @@ impl Expr {
 
 /// Reads an unsigned integer literal exactly, rejecting suffixes and floats with a message that
 /// says what to write instead.
-fn parse_int(input: ParseStream) -> syn::Result<(Rational, Span)> {
-    // Measured on the raw token first: syn's own reading of an integer literal takes time
-    // quadratic in its length (a second for 100 000 digits).
-    if let Some((lit, _)) = input.cursor().literal() {
-        let text = lit.to_string();
-        let digits = text
-            .trim_start_matches(['0', '_'])
-            .bytes()
-            .filter(u8::is_ascii_digit)
-            .count();
-        if digits > MAX_DIGITS {
-            return Err(syn::Error::new(
-                lit.span(),
-                format!("this number has {digits} digits; numbers may have at most {MAX_DIGITS}"),
-            ));
+fn parse_int(input: &mut Cursor) -> Result<(Rational, Span)> {
+    let expected = "expected a number (an integer like `3` or a fraction like `3/2`)";
+    // `-2` is one negative literal, as syn reads it (the macro's input can hold one, and a sign
+    // written before a number reads the same).
+    let negative: String;
+    let (text, string, span, tokens) = match (input.peek_lit(), input.peek2_lit()) {
+        (Some((text, string, span)), _) => (text, string, span, 1),
+        (None, Some((lit, lspan))) if input.peek_punct('-') => {
+            negative = format!("-{lit}");
+            let minus = input.span();
+            (
+                negative.as_str(),
+                None,
+                minus.join(lspan).unwrap_or(minus),
+                2,
+            )
         }
+        _ => return Err(err(input.span(), expected)),
+    };
+    // Measured on the raw token first: reading a long integer literal through syn takes time
+    // quadratic in its length (a second for 100 000 digits).
+    let digits = text
+        .trim_start_matches(['0', '_'])
+        .bytes()
+        .filter(u8::is_ascii_digit)
+        .count();
+    if digits > MAX_DIGITS {
+        return Err(err(
+            span,
+            format!("this number has {digits} digits; numbers may have at most {MAX_DIGITS}"),
+        ));
     }
-    if input.peek(syn::LitFloat) {
-        let f: syn::LitFloat = input.parse()?;
-        return Err(syn::Error::new(
-            f.span(),
-            format!(
+    // The common case: decimal digits alone.
+    if text.bytes().all(|b| b.is_ascii_digit() || b == b'_') {
+        input.bump();
+        let r: Rational = text
+            .replace('_', "")
+            .parse()
+            .map_err(|e| err(span, format!("{e}")))?;
+        return Ok((r, span));
+    }
+    if string.is_some() {
+        return Err(err(span, expected));
+    }
+    let lit = text
+        .parse::<proc_macro2::Literal>()
+        .map(syn::Lit::new)
+        .map_err(|_| err(span, expected))?;
+    let lit = match lit {
+        syn::Lit::Float(f) => {
+            return Err(err(
+                span,
+                format!(
                 "`{f}` is not an exact number; write an integer like `3` or a fraction like `3/2`",
                 f = f.token()
             ),
-        ));
-    }
-    let lit: LitInt = input.parse().map_err(|e| {
-        syn::Error::new(
-            e.span(),
-            "expected a number (an integer like `3` or a fraction like `3/2`)",
-        )
-    })?;
+            ))
+        }
+        syn::Lit::Int(i) => i,
+        _ => return Err(err(span, expected)),
+    };
     if !lit.suffix().is_empty() {
         let tok = lit.token().to_string();
         let digits = lit.base10_digits();
@@ -308,42 +322,42 @@ fn parse_int(input: ParseStream) -> syn::Result<(Rational, Span)> {
         } else {
             String::new()
         };
-        return Err(syn::Error::new(
-            lit.span(),
-            format!("`{tok}` is not a number{hint}"),
-        ));
+        return Err(err(span, format!("`{tok}` is not a number{hint}")));
     }
     let text = lit.token().to_string();
-    // The tokenizer reads `-2` after an operator (`a + -2*b`) as one negative literal: the sign
-    // is the literal's, as it would be a separate `-`.
+    // A macro's input can hold `-2` as one negative literal (`a + -2*b`): the sign is the
+    // literal's, as it would be a separate `-`.
     let unsigned = text.strip_prefix('-').unwrap_or(&text);
     if unsigned.is_empty() || !unsigned.bytes().all(|b| b.is_ascii_digit() || b == b'_') {
-        return Err(syn::Error::new(
-            lit.span(),
+        return Err(err(
+            span,
             format!("`{text}` is not a decimal integer; write the number in decimal digits"),
         ));
     }
     let r: Rational = lit
         .base10_digits()
         .parse()
-        .map_err(|e| syn::Error::new(lit.span(), format!("{e}")))?;
-    Ok((r, lit.span()))
+        .map_err(|e| err(span, format!("{e}")))?;
+    for _ in 0..tokens {
+        input.bump();
+    }
+    Ok((r, span))
 }
 
 /// Reads `p` or `p/q` (unsigned).
-fn parse_number(input: ParseStream) -> syn::Result<(Rational, Span)> {
+fn parse_number(input: &mut Cursor) -> Result<(Rational, Span)> {
     let (p, span) = parse_int(input)?;
-    if input.peek(Token![/]) {
-        let slash: Token![/] = input.parse()?;
-        if input.is_empty() || input.peek(Token![;]) {
-            return Err(syn::Error::new(
-                slash.span(),
+    if input.peek_punct('/') {
+        let slash = input.punct('/')?;
+        if input.is_empty() || input.peek_punct(';') {
+            return Err(err(
+                slash,
                 format!("`{p}/` has no denominator; write a fraction like `{p}/2`"),
             ));
         }
         let (q, qspan) = parse_int(input)?;
         let v = p.checked_div(&q).ok_or_else(|| {
-            syn::Error::new(
+            err(
                 qspan,
                 format!("`{p}/0` divides by zero; the denominator must be non-zero"),
             )
@@ -354,19 +368,19 @@ fn parse_number(input: ParseStream) -> syn::Result<(Rational, Span)> {
 }
 
 /// A name: any identifier, keywords included; a raw identifier `r#match` is the name `match`.
-fn parse_name(input: ParseStream) -> syn::Result<Ident> {
-    Ident::parse_any(input).map(|id| id.unraw())
+fn parse_name(input: &mut Cursor) -> Result<Ident> {
+    input.name()
 }
 
-impl Parse for LinComb {
-    fn parse(input: ParseStream) -> syn::Result<LinComb> {
+impl LinComb {
+    fn parse(input: &mut Cursor) -> Result<LinComb> {
         let start = input.span();
         let mut terms = Vec::new();
         let mut first = true;
         loop {
-            if input.is_empty() || input.peek(Token![;]) {
+            if input.is_empty() || input.peek_punct(';') {
                 if first {
-                    return Err(syn::Error::new(
+                    return Err(err(
                         input.span(),
                         "expected a right-hand side like `2*e1 - 1/2*e2` or `0`",
                     ));
@@ -375,25 +389,22 @@ impl Parse for LinComb {
             }
             let tstart = input.span();
             let mut sign = Rational::ONE;
-            if input.peek(Token![-]) {
-                input.parse::<Token![-]>()?;
+            if input.peek_punct('-') {
+                input.punct('-')?;
                 sign = -sign;
-            } else if input.peek(Token![+]) {
-                input.parse::<Token![+]>()?;
+            } else if input.peek_punct('+') {
+                input.punct('+')?;
             } else if !first {
-                return Err(syn::Error::new(
-                    input.span(),
-                    "expected `+`, `-` or `;` between terms",
-                ));
+                return Err(err(input.span(), "expected `+`, `-` or `;` between terms"));
             }
             first = false;
-            if input.is_empty() || input.peek(Token![;]) {
-                return Err(syn::Error::new(
+            if input.is_empty() || input.peek_punct(';') {
+                return Err(err(
                     tstart,
                     "a sign with nothing after it; write a term like `2*e1` after `+` or `-`",
                 ));
             }
-            if input.peek(Ident::peek_any) {
+            if input.peek_ident() {
                 let name = parse_name(input)?;
                 terms.push(Term {
                     coef: sign,
@@ -404,11 +415,10 @@ impl Parse for LinComb {
             }
             let (c, cspan) = parse_number(input)?;
             let coef = &sign * &c;
-            if input.peek(Token![*]) {
-                input.parse::<Token![*]>()?;
-                let name = parse_name(input).map_err(|e| {
-                    syn::Error::new(e.span(), "expected a name after `*`, like `2*e1`")
-                })?;
+            if input.peek_punct('*') {
+                input.punct('*')?;
+                let name = parse_name(input)
+                    .map_err(|e| err(e.span, "expected a name after `*`, like `2*e1`"))?;
                 let span = cspan.join(name.span()).unwrap_or(cspan);
                 terms.push(Term {
                     coef,
@@ -427,11 +437,11 @@ impl Parse for LinComb {
     }
 }
 
-fn parse_names(input: ParseStream) -> syn::Result<Vec<Ident>> {
+fn parse_names(input: &mut Cursor) -> Result<Vec<Ident>> {
     let mut names = vec![parse_name(input)?];
-    while input.peek(Token![,]) {
-        input.parse::<Token![,]>()?;
-        if input.peek(Token![;]) {
+    while input.peek_punct(',') {
+        input.punct(',')?;
+        if input.peek_punct(';') {
             break;
         }
         names.push(parse_name(input)?);
@@ -439,24 +449,21 @@ fn parse_names(input: ParseStream) -> syn::Result<Vec<Ident>> {
     Ok(names)
 }
 
-fn end(input: ParseStream) -> syn::Result<()> {
+fn end(input: &mut Cursor) -> Result<()> {
     input
-        .parse::<Token![;]>()
+        .punct(';')
         .map(|_| ())
-        .map_err(|e| syn::Error::new(e.span(), "expected `;` at the end of the statement"))
+        .map_err(|e| err(e.span, "expected `;` at the end of the statement"))
 }
 
 fn name_list(
-    input: ParseStream,
+    input: &mut Cursor,
     span: Span,
     slot: &mut Option<NameList>,
     what: &str,
-) -> syn::Result<()> {
+) -> Result<()> {
     if slot.is_some() {
-        return Err(syn::Error::new(
-            span,
-            format!("`{what}` is given twice; give it once"),
-        ));
+        return Err(err(span, format!("`{what}` is given twice; give it once")));
     }
     let names = parse_names(input)?;
     end(input)?;
@@ -464,24 +471,19 @@ fn name_list(
     Ok(())
 }
 
-fn pair(input: ParseStream, square: bool, general: bool) -> syn::Result<PairDecl> {
-    let content;
-    let span = if square {
-        bracketed!(content in input).span.join()
-    } else {
-        parenthesized!(content in input).span.join()
-    };
-    let a = parse_name(&content)?;
-    content.parse::<Token![,]>()?;
-    let b = parse_name(&content)?;
+fn pair(input: &mut Cursor, square: bool, general: bool) -> Result<PairDecl> {
+    let (mut content, span) = input.group(if square { Delim::Bracket } else { Delim::Paren })?;
+    let a = parse_name(&mut content)?;
+    content.punct(',')?;
+    let b = parse_name(&mut content)?;
     if !content.is_empty() {
         return Err(content.error("expected two names, like `(Vx, Vy)`"));
     }
     input
-        .parse::<Token![=]>()
-        .map_err(|e| syn::Error::new(e.span(), "expected `=` after the pair"))?;
+        .punct('=')
+        .map_err(|e| err(e.span, "expected `=` after the pair"))?;
     if !general {
-        let rhs: LinComb = input.parse()?;
+        let rhs = LinComb::parse(input)?;
         end(input)?;
         return Ok(PairDecl {
             span,
@@ -494,13 +496,11 @@ fn pair(input: ParseStream, square: bool, general: bool) -> syn::Result<PairDecl
     // A bracket or a cocycle value: a plain combination, else an expression with parameters
     // (`h*e2`); when neither reads, the combination's error, which says what a right-hand side
     // looks like.
-    let fork = input.fork();
-    let plain = fork
-        .parse::<LinComb>()
-        .and_then(|rhs| end(&fork).map(|()| rhs));
+    let mut fork = *input;
+    let plain = LinComb::parse(&mut fork).and_then(|rhs| end(&mut fork).map(|()| rhs));
     match plain {
         Ok(rhs) => {
-            input.advance_to(&fork);
+            *input = fork;
             Ok(PairDecl {
                 span,
                 a,
@@ -511,8 +511,9 @@ fn pair(input: ParseStream, square: bool, general: bool) -> syn::Result<PairDecl
         }
         Err(plain_error) => {
             let start = input.span();
-            let general = input.fork();
-            let Ok(e) = parse_expr(&general, 0).and_then(|e| end(&general).map(|()| e)) else {
+            let mut general = *input;
+            let Ok(e) = parse_expr(&mut general, 0).and_then(|e| end(&mut general).map(|()| e))
+            else {
                 return Err(plain_error);
             };
             // Only a product of names (or a power or quotient of one) needs the expression; any
@@ -520,7 +521,7 @@ fn pair(input: ParseStream, square: bool, general: bool) -> syn::Result<PairDecl
             if !has_product_of_names(&e) {
                 return Err(plain_error);
             }
-            input.advance_to(&general);
+            *input = general;
             Ok(PairDecl {
                 span,
                 a,
@@ -568,15 +569,15 @@ fn has_product_of_names(e: &Expr) -> bool {
     }
 }
 
-fn parse_expr(input: ParseStream, depth: usize) -> syn::Result<Expr> {
+fn parse_expr(input: &mut Cursor, depth: usize) -> Result<Expr> {
     let first = parse_product(input, depth)?;
     let mut rest = Vec::new();
     loop {
-        let minus = if input.peek(Token![+]) {
-            input.parse::<Token![+]>()?;
+        let minus = if input.peek_punct('+') {
+            input.punct('+')?;
             false
-        } else if input.peek(Token![-]) {
-            input.parse::<Token![-]>()?;
+        } else if input.peek_punct('-') {
+            input.punct('-')?;
             true
         } else {
             break;
@@ -590,16 +591,15 @@ fn parse_expr(input: ParseStream, depth: usize) -> syn::Result<Expr> {
     })
 }
 
-fn parse_product(input: ParseStream, depth: usize) -> syn::Result<Expr> {
+fn parse_product(input: &mut Cursor, depth: usize) -> Result<Expr> {
     let first = parse_unary(input, depth)?;
     let mut rest = Vec::new();
     loop {
-        let op = if input.peek(Token![*]) {
-            input.parse::<Token![*]>()?;
+        let op = if input.peek_punct('*') {
+            input.punct('*')?;
             MulOp::Mul
-        } else if input.peek(Token![/]) {
-            let s: Token![/] = input.parse()?;
-            MulOp::Div(s.span())
+        } else if input.peek_punct('/') {
+            MulOp::Div(input.punct('/')?)
         } else {
             break;
         };
@@ -612,56 +612,54 @@ fn parse_product(input: ParseStream, depth: usize) -> syn::Result<Expr> {
     })
 }
 
-fn parse_unary(input: ParseStream, depth: usize) -> syn::Result<Expr> {
+fn parse_unary(input: &mut Cursor, depth: usize) -> Result<Expr> {
     // A run of signs is read in a loop: `- - - x` is one negation or none, never a deep tree.
     let mut negative = false;
     loop {
-        if input.peek(Token![-]) {
-            input.parse::<Token![-]>()?;
+        if input.peek_punct('-') {
+            input.punct('-')?;
             negative = !negative;
-        } else if input.peek(Token![+]) {
-            input.parse::<Token![+]>()?;
+        } else if input.peek_punct('+') {
+            input.punct('+')?;
         } else {
             break;
         }
     }
     let base = parse_atom(input, depth)?;
-    let e = if input.peek(Token![^]) {
-        let caret: Token![^] = input.parse()?;
+    let e = if input.peek_punct('^') {
+        let caret = input.punct('^')?;
         let (e, espan) = parse_int(input)?;
         let exp = e
             .numer_string()
             .parse::<u32>()
             .ok()
             .filter(|x| *x <= 64)
-            .ok_or_else(|| syn::Error::new(espan, "exponents must be integers from 0 to 64"))?;
-        Expr::Pow(Box::new(base), exp, caret.span())
+            .ok_or_else(|| err(espan, "exponents must be integers from 0 to 64"))?;
+        Expr::Pow(Box::new(base), exp, caret)
     } else {
         base
     };
     Ok(if negative { Expr::Neg(Box::new(e)) } else { e })
 }
-
-fn parse_atom(input: ParseStream, depth: usize) -> syn::Result<Expr> {
-    if input.peek(syn::token::Paren) {
+fn parse_atom(input: &mut Cursor, depth: usize) -> Result<Expr> {
+    if input.peek_group(Delim::Paren) {
         if depth >= MAX_NESTING {
             return Err(input.error(format!(
                 "parentheses nest more than {MAX_NESTING} deep here; expand the expression"
             )));
         }
-        let content;
-        parenthesized!(content in input);
-        let e = parse_expr(&content, depth + 1)?;
+        let (mut content, _) = input.group(Delim::Paren)?;
+        let e = parse_expr(&mut content, depth + 1)?;
         if !content.is_empty() {
             return Err(content.error("expected `)`"));
         }
         return Ok(e);
     }
-    if input.peek(Ident::peek_any) {
+    if input.peek_ident() {
         return Ok(Expr::Var(parse_name(input)?));
     }
-    if input.is_empty() || input.peek(Token![;]) {
-        return Err(syn::Error::new(
+    if input.is_empty() || input.peek_punct(';') {
+        return Err(err(
             input.span(),
             "expected a term (a number, a coordinate or `(`…`)`)",
         ));
@@ -670,10 +668,10 @@ fn parse_atom(input: ParseStream, depth: usize) -> syn::Result<Expr> {
     Ok(Expr::Num(n, s))
 }
 
-fn parse_alg_sum(input: ParseStream, depth: usize) -> syn::Result<AlgExpr> {
+fn parse_alg_sum(input: &mut Cursor, depth: usize) -> Result<AlgExpr> {
     let mut terms = vec![parse_alg_term(input, depth)?];
-    while input.peek(Token![+]) {
-        input.parse::<Token![+]>()?;
+    while input.peek_punct('+') {
+        input.punct('+')?;
         terms.push(parse_alg_term(input, depth)?);
     }
     Ok(if terms.len() == 1 {
@@ -683,41 +681,37 @@ fn parse_alg_sum(input: ParseStream, depth: usize) -> syn::Result<AlgExpr> {
     })
 }
 
-fn parse_alg_term(input: ParseStream, depth: usize) -> syn::Result<AlgExpr> {
+fn parse_alg_term(input: &mut Cursor, depth: usize) -> Result<AlgExpr> {
     if depth >= MAX_NESTING {
         return Err(input.error(format!(
             "building blocks nest more than {MAX_NESTING} deep here; name the inner algebras"
         )));
     }
-    if input.peek(syn::token::Paren) {
-        let content;
-        parenthesized!(content in input);
-        let e = parse_alg_sum(&content, depth + 1)?;
+    if input.peek_group(Delim::Paren) {
+        let (mut content, _) = input.group(Delim::Paren)?;
+        let e = parse_alg_sum(&mut content, depth + 1)?;
         if !content.is_empty() {
             return Err(content.error("expected `)`"));
         }
         return Ok(e);
     }
-    if input.peek(kw::semidirect) && input.peek2(syn::token::Paren) {
-        let k: kw::semidirect = input.parse()?;
-        let content;
-        parenthesized!(content in input);
-        let base = parse_alg_sum(&content, depth + 1)?;
+    if input.peek_keyword("semidirect") && input.peek2_group(Delim::Paren) {
+        let k = input.keyword("semidirect")?;
+        let (mut content, _) = input.group(Delim::Paren)?;
+        let base = parse_alg_sum(&mut content, depth + 1)?;
         let expected = "expected `semidirect(G, REP)` with REP one of `standard`, `adjoint`, `coadjoint`, `matrices`";
-        content
-            .parse::<Token![,]>()
-            .map_err(|e| syn::Error::new(e.span(), expected))?;
-        let rep = if content.peek(kw::standard) {
-            content.parse::<kw::standard>()?;
+        content.punct(',').map_err(|e| err(e.span, expected))?;
+        let rep = if content.peek_keyword("standard") {
+            content.keyword("standard")?;
             Rep::Standard
-        } else if content.peek(kw::adjoint) {
-            content.parse::<kw::adjoint>()?;
+        } else if content.peek_keyword("adjoint") {
+            content.keyword("adjoint")?;
             Rep::Adjoint
-        } else if content.peek(kw::coadjoint) {
-            content.parse::<kw::coadjoint>()?;
+        } else if content.peek_keyword("coadjoint") {
+            content.keyword("coadjoint")?;
             Rep::Coadjoint
-        } else if content.peek(kw::matrices) {
-            content.parse::<kw::matrices>()?;
+        } else if content.peek_keyword("matrices") {
+            content.keyword("matrices")?;
             Rep::Matrices
         } else {
             return Err(content.error(expected));
@@ -725,25 +719,24 @@ fn parse_alg_term(input: ParseStream, depth: usize) -> syn::Result<AlgExpr> {
         if !content.is_empty() {
             return Err(content.error(expected));
         }
-        return Ok(AlgExpr::Semidirect(Box::new(base), rep, k.span));
+        return Ok(AlgExpr::Semidirect(Box::new(base), rep, k));
     }
-    if input.peek(kw::matrices) && !input.peek2(syn::token::Paren) {
-        let k: kw::matrices = input.parse()?;
-        return Ok(AlgExpr::Matrices(k.span));
+    if input.peek_keyword("matrices") && !input.peek2_group(Delim::Paren) {
+        let k = input.keyword("matrices")?;
+        return Ok(AlgExpr::Matrices(k));
     }
-    if input.peek(Ident::peek_any) {
+    if input.peek_ident() {
         let name = parse_name(input)?;
-        if input.peek(syn::token::Paren) {
-            let content;
-            parenthesized!(content in input);
-            let (n, span) = parse_int(&content)?;
+        if input.peek_group(Delim::Paren) {
+            let (mut content, _) = input.group(Delim::Paren)?;
+            let (n, span) = parse_int(&mut content)?;
             let arg = n
                 .numer_string()
                 .parse::<usize>()
                 .ok()
                 .filter(|_| n.is_integer() && !n.is_negative())
                 .ok_or_else(|| {
-                    syn::Error::new(
+                    err(
                         span,
                         format!("`{name}` takes a whole number, like `{name}(3)`"),
                     )
@@ -762,37 +755,35 @@ fn parse_alg_term(input: ParseStream, depth: usize) -> syn::Result<AlgExpr> {
     ))
 }
 
-fn parse_entry(input: ParseStream) -> syn::Result<(Rational, Span)> {
+fn parse_entry(input: &mut Cursor) -> Result<(Rational, Span)> {
     let mut negative = false;
-    while input.peek(Token![-]) {
-        input.parse::<Token![-]>()?;
+    while input.peek_punct('-') {
+        input.punct('-')?;
         negative = !negative;
     }
     let (r, span) = parse_number(input)?;
     Ok((if negative { -r } else { r }, span))
 }
 
-fn parse_matrix(input: ParseStream, name: Ident) -> syn::Result<MatrixDecl> {
+fn parse_matrix(input: &mut Cursor, name: Ident) -> Result<MatrixDecl> {
     let span = input.span();
-    let outer;
-    bracketed!(outer in input);
+    let (mut outer, _) = input.group(Delim::Bracket)?;
     let mut rows = Vec::new();
     while !outer.is_empty() {
-        let inner;
-        bracketed!(inner in outer);
+        let (mut inner, _) = outer.group(Delim::Bracket)?;
         let mut row = Vec::new();
         while !inner.is_empty() {
-            row.push(parse_entry(&inner)?);
+            row.push(parse_entry(&mut inner)?);
             if inner.is_empty() {
                 break;
             }
-            inner.parse::<Token![,]>()?;
+            inner.punct(',')?;
         }
         rows.push(row);
         if outer.is_empty() {
             break;
         }
-        outer.parse::<Token![,]>()?;
+        outer.punct(',')?;
     }
     end(input)?;
     Ok(MatrixDecl { name, rows, span })
@@ -802,8 +793,9 @@ fn parse_matrix(input: ParseStream, name: Ident) -> syn::Result<MatrixDecl> {
 #[derive(Clone, Debug)]
 pub struct PolyExpr(pub Expr);
 
-impl Parse for PolyExpr {
-    fn parse(input: ParseStream) -> syn::Result<PolyExpr> {
+impl PolyExpr {
+    /// Reads the whole of `input` as one expression.
+    pub(crate) fn parse(input: &mut Cursor) -> Result<PolyExpr> {
         let e = parse_expr(input, 0)?;
         if !input.is_empty() {
             return Err(input.error("expected the end of the expression"));
@@ -812,36 +804,78 @@ impl Parse for PolyExpr {
     }
 }
 
-impl Parse for Item {
-    fn parse(input: ParseStream) -> syn::Result<Item> {
-        let attrs = syn::Attribute::parse_outer(input)?;
-        let mut docs = Vec::new();
-        for a in attrs {
-            match &a.meta {
-                syn::Meta::NameValue(nv) if nv.path.is_ident("doc") => {
-                    if let syn::Expr::Lit(syn::ExprLit {
-                        lit: syn::Lit::Str(s),
-                        ..
-                    }) = &nv.value
-                    {
-                        docs.push(s.value());
-                    }
-                }
-                _ => {
-                    return Err(syn::Error::new(
-                        a.span(),
-                        "only doc comments (`/// …`) may stand before an item",
-                    ))
+/// The outer attributes before an item: the text of each doc comment (`#[doc = "…"]`), or the
+/// error at any other attribute.
+fn parse_docs(input: &mut Cursor) -> Result<Vec<String>> {
+    let mut docs = Vec::new();
+    while input.peek_punct('#') && !input.peek2_punct('!') {
+        let pound = input.span();
+        input.punct('#')?;
+        let (mut content, whole) = input.group(Delim::Bracket)?;
+        let span = pound.join(whole).unwrap_or(pound);
+        let doc = content.peek_keyword("doc") && content.peek2_punct('=');
+        if doc {
+            content.bump();
+            content.bump();
+            if let Some((_, Some(value), _)) = content.peek_lit() {
+                content.bump();
+                if content.is_empty() {
+                    docs.push(value.to_string());
+                    continue;
                 }
             }
         }
-        let vis: syn::Visibility = input.parse()?;
-        if input.peek(kw::algebra) {
-            input.parse::<kw::algebra>()?;
+        return Err(err(
+            span,
+            "only doc comments (`/// …`) may stand before an item",
+        ));
+    }
+    Ok(docs)
+}
+
+/// `pub`, `pub(crate)`, `pub(self)`, `pub(super)`, `pub(in path)` or nothing.
+fn parse_vis(input: &mut Cursor) -> Result<syn::Visibility> {
+    if !input.peek_keyword("pub") {
+        return Ok(syn::Visibility::Inherited);
+    }
+    let span = input.keyword("pub")?.unwrap();
+    let restricted = input.peek_group(Delim::Paren) && {
+        let mut ahead = *input;
+        let (inner, _) = ahead.group(Delim::Paren)?;
+        ["crate", "self", "super", "in"]
+            .iter()
+            .any(|k| inner.peek_keyword(k))
+    };
+    if !restricted {
+        return Ok(syn::Visibility::Public(syn::token::Pub(span)));
+    }
+    let (mut inner, _) = input.group(Delim::Paren)?;
+    let mut text = String::from("pub(");
+    while !inner.is_empty() {
+        if inner.peek_ident() {
+            text.push_str(inner.name()?.as_str());
+            text.push(' ');
+        } else if inner.peek_punct(':') {
+            inner.punct(':')?;
+            text.push(':');
+        } else {
+            return Err(inner.error("expected a path, as in `pub(crate)` or `pub(in crate::a)`"));
+        }
+    }
+    text.push(')');
+    syn::parse_str::<syn::Visibility>(&text).map_err(|e| err(Span::call_site(), e.to_string()))
+}
+
+impl Item {
+    fn parse(input: &mut Cursor) -> Result<Item> {
+        let docs = parse_docs(input)?;
+        let vis = parse_vis(input)?;
+        if input.peek_keyword("algebra") {
+            input.keyword("algebra")?;
             let name = parse_name(input)?;
-            if input.peek(Token![=]) {
-                input.parse::<Token![=]>()?;
-                if !input.peek(kw::extend) {
+            if input.peek_punct('=') {
+                input.punct('=')?;
+                if !input.peek_keyword("extend") {
                     let expr = parse_alg_sum(input, 0)?;
                     let mut d = ComposeDecl {
                         expr,
@@ -849,23 +883,22 @@ impl Parse for Item {
                         dual: None,
                         matrices: Vec::new(),
                     };
-                    if input.peek(Token![;]) {
-                        input.parse::<Token![;]>()?;
-                    } else if input.peek(syn::token::Brace) {
-                        let content;
-                        braced!(content in input);
+                    if input.peek_punct(';') {
+                        input.punct(';')?;
+                    } else if input.peek_group(Delim::Brace) {
+                        let (mut content, _) = input.group(Delim::Brace)?;
                         while !content.is_empty() {
                             let span = content.span();
-                            if content.peek(kw::basis) && !content.peek2(Token![=]) {
-                                content.parse::<kw::basis>()?;
-                                name_list(&content, span, &mut d.basis, "basis")?;
-                            } else if content.peek(kw::dual) && !content.peek2(Token![=]) {
-                                content.parse::<kw::dual>()?;
-                                name_list(&content, span, &mut d.dual, "dual")?;
-                            } else if content.peek(Ident::peek_any) && content.peek2(Token![=]) {
-                                let name = parse_name(&content)?;
-                                content.parse::<Token![=]>()?;
-                                d.matrices.push(parse_matrix(&content, name)?);
+                            if content.peek_keyword("basis") && !content.peek2_punct('=') {
+                                content.keyword("basis")?;
+                                name_list(&mut content, span, &mut d.basis, "basis")?;
+                            } else if content.peek_keyword("dual") && !content.peek2_punct('=') {
+                                content.keyword("dual")?;
+                                name_list(&mut content, span, &mut d.dual, "dual")?;
+                            } else if content.peek_ident() && content.peek2_punct('=') {
+                                let name = parse_name(&mut content)?;
+                                content.punct('=')?;
+                                d.matrices.push(parse_matrix(&mut content, name)?);
                             } else {
                                 return Err(content.error(
                                     "expected `basis …;`, `dual …;` or a matrix `X = [[…], …];`",
@@ -884,10 +917,9 @@ impl Parse for Item {
                         kind: ItemKind::Compose(d),
                     });
                 }
-                input.parse::<kw::extend>()?;
+                input.keyword("extend")?;
                 let base = parse_name(input)?;
-                let content;
-                braced!(content in input);
+                let (mut content, _) = input.group(Delim::Brace)?;
                 let mut d = ExtendDecl {
                     base,
                     central: None,
@@ -897,18 +929,18 @@ impl Parse for Item {
                 };
                 while !content.is_empty() {
                     let span = content.span();
-                    if content.peek(kw::param) {
-                        content.parse::<kw::param>()?;
-                        name_list(&content, span, &mut d.params, "param")?;
-                    } else if content.peek(kw::central) {
-                        content.parse::<kw::central>()?;
-                        name_list(&content, span, &mut d.central, "central")?;
-                    } else if content.peek(kw::dual) {
-                        content.parse::<kw::dual>()?;
-                        name_list(&content, span, &mut d.dual, "dual")?;
-                    } else if content.peek(kw::cocycle) {
-                        content.parse::<kw::cocycle>()?;
-                        d.cocycles.push(pair(&content, false, true)?);
+                    if content.peek_keyword("param") {
+                        content.keyword("param")?;
+                        name_list(&mut content, span, &mut d.params, "param")?;
+                    } else if content.peek_keyword("central") {
+                        content.keyword("central")?;
+                        name_list(&mut content, span, &mut d.central, "central")?;
+                    } else if content.peek_keyword("dual") {
+                        content.keyword("dual")?;
+                        name_list(&mut content, span, &mut d.dual, "dual")?;
+                    } else if content.peek_keyword("cocycle") {
+                        content.keyword("cocycle")?;
+                        d.cocycles.push(pair(&mut content, false, true)?);
                     } else {
                         return Err(content.error(
                             "expected `central`, `dual`, `param` or `cocycle (a, b) = …;` in an extension",
@@ -922,8 +954,7 @@ impl Parse for Item {
                     kind: ItemKind::Extend(d),
                 });
             }
-            let content;
-            braced!(content in input);
+            let (mut content, _) = input.group(Delim::Brace)?;
             let mut d = AlgebraDecl {
                 basis: None,
                 dual: None,
@@ -932,17 +963,17 @@ impl Parse for Item {
             };
             while !content.is_empty() {
                 let span = content.span();
-                if content.peek(kw::basis) {
-                    content.parse::<kw::basis>()?;
-                    name_list(&content, span, &mut d.basis, "basis")?;
-                } else if content.peek(kw::dual) {
-                    content.parse::<kw::dual>()?;
-                    name_list(&content, span, &mut d.dual, "dual")?;
-                } else if content.peek(kw::param) {
-                    content.parse::<kw::param>()?;
-                    name_list(&content, span, &mut d.params, "param")?;
-                } else if content.peek(syn::token::Bracket) {
-                    d.brackets.push(pair(&content, true, true)?);
+                if content.peek_keyword("basis") {
+                    content.keyword("basis")?;
+                    name_list(&mut content, span, &mut d.basis, "basis")?;
+                } else if content.peek_keyword("dual") {
+                    content.keyword("dual")?;
+                    name_list(&mut content, span, &mut d.dual, "dual")?;
+                } else if content.peek_keyword("param") {
+                    content.keyword("param")?;
+                    name_list(&mut content, span, &mut d.params, "param")?;
+                } else if content.peek_group(Delim::Bracket) {
+                    d.brackets.push(pair(&mut content, true, true)?);
                 } else {
                     return Err(content.error(
                         "expected `basis`, `dual`, `param` or a bracket `[a, b] = …;` in an algebra",
@@ -956,18 +987,17 @@ impl Parse for Item {
                 kind: ItemKind::Algebra(d),
             });
         }
-        if input.peek(kw::system) {
-            input.parse::<kw::system>()?;
+        if input.peek_keyword("system") {
+            input.keyword("system")?;
             let name = parse_name(input)?;
-            input.parse::<kw::on>().map_err(|e| {
-                syn::Error::new(
-                    e.span(),
+            input.keyword("on").map_err(|e| {
+                err(
+                    e.span,
                     "expected `on`, as in `system Circulation on Se2 { … }`",
                 )
             })?;
             let on = parse_name(input)?;
-            let content;
-            braced!(content in input);
+            let (mut content, _) = input.group(Delim::Brace)?;
             let mut d = SystemDecl {
                 on,
                 bracket: None,
@@ -977,46 +1007,40 @@ impl Parse for Item {
             };
             while !content.is_empty() {
                 let span = content.span();
-                if content.peek(kw::bracket) {
-                    content.parse::<kw::bracket>()?;
+                if content.peek_keyword("bracket") {
+                    content.keyword("bracket")?;
                     if d.bracket.is_some() {
-                        return Err(syn::Error::new(
-                            span,
-                            "`bracket` is given twice; give it once",
-                        ));
+                        return Err(err(span, "`bracket` is given twice; give it once"));
                     }
-                    let sign = if content.peek(kw::minus) {
-                        content.parse::<kw::minus>()?;
+                    let sign = if content.peek_keyword("minus") {
+                        content.keyword("minus")?;
                         lie_core::Sign::Minus
-                    } else if content.peek(kw::plus) {
-                        content.parse::<kw::plus>()?;
+                    } else if content.peek_keyword("plus") {
+                        content.keyword("plus")?;
                         lie_core::Sign::Plus
                     } else {
                         return Err(content.error("expected `minus` or `plus` after `bracket`"));
                     };
-                    end(&content)?;
+                    end(&mut content)?;
                     d.bracket = Some((sign, span));
-                } else if content.peek(kw::magnetic) {
-                    content.parse::<kw::magnetic>()?;
-                    d.magnetic.push(pair(&content, false, true)?);
-                } else if content.peek(kw::param) && !content.peek2(Token![=]) {
-                    content.parse::<kw::param>()?;
-                    name_list(&content, span, &mut d.params, "param")?;
-                } else if content.peek(kw::hamiltonian) {
-                    content.parse::<kw::hamiltonian>()?;
+                } else if content.peek_keyword("magnetic") {
+                    content.keyword("magnetic")?;
+                    d.magnetic.push(pair(&mut content, false, true)?);
+                } else if content.peek_keyword("param") && !content.peek2_punct('=') {
+                    content.keyword("param")?;
+                    name_list(&mut content, span, &mut d.params, "param")?;
+                } else if content.peek_keyword("hamiltonian") {
+                    content.keyword("hamiltonian")?;
                     if d.hamiltonian.is_some() {
-                        return Err(syn::Error::new(
-                            span,
-                            "`hamiltonian` is given twice; give it once",
-                        ));
+                        return Err(err(span, "`hamiltonian` is given twice; give it once"));
                     }
-                    let h = if content.peek(kw::kinetic) && content.peek2(Token![;]) {
-                        let k: kw::kinetic = content.parse()?;
-                        HamiltonianDecl::Kinetic(k.span)
+                    let h = if content.peek_keyword("kinetic") && content.peek2_punct(';') {
+                        let k = content.keyword("kinetic")?;
+                        HamiltonianDecl::Kinetic(k)
                     } else {
-                        HamiltonianDecl::Polynomial(parse_expr(&content, 0)?)
+                        HamiltonianDecl::Polynomial(parse_expr(&mut content, 0)?)
                     };
-                    end(&content)?;
+                    end(&mut content)?;
                     d.hamiltonian = Some(h);
                 } else {
                     return Err(content.error(
@@ -1035,11 +1059,12 @@ impl Parse for Item {
     }
 }
 
-impl Parse for Spec {
-    fn parse(input: ParseStream) -> syn::Result<Spec> {
+impl Spec {
+    /// Reads every item of `input`.
+    pub(crate) fn parse(input: &mut Cursor) -> Result<Spec> {
         let mut items = Vec::new();
         while !input.is_empty() {
-            items.push(input.parse()?);
+            items.push(Item::parse(input)?);
         }
         Ok(Spec { items })
     }

@@ -22,7 +22,8 @@ pub struct Location {
 }
 
 impl Location {
-    /// The place of a span of the text most recently parsed on this thread.
+    /// The place of a `proc_macro2` span (of the text most recently tokenised by `proc_macro2`
+    /// on this thread, outside a macro).
     pub fn of(span: Span) -> Location {
         let (start, end) = (span.start(), span.end());
         Location {
@@ -51,10 +52,10 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
-    /// Resolves the place of a spec error (of the text most recently parsed on this thread).
+    /// Resolves the place of a spec error.
     pub fn of(e: &SpecError) -> Diagnostic {
         Diagnostic {
-            location: Location::of(e.span),
+            location: e.span.location(),
             message: e.message.clone(),
         }
     }
@@ -86,16 +87,8 @@ impl LoadError {
         }
     }
 
-    pub(crate) fn parse(errors: syn::Error) -> LoadError {
-        LoadError::Parse(
-            errors
-                .into_iter()
-                .map(|e| Diagnostic {
-                    location: Location::of(e.span()),
-                    message: e.to_string(),
-                })
-                .collect(),
-        )
+    pub(crate) fn parse(error: SpecError) -> LoadError {
+        LoadError::Parse(vec![Diagnostic::of(&error)])
     }
 
     pub(crate) fn invalid(errors: &[SpecError]) -> LoadError {

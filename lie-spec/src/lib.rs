@@ -19,10 +19,12 @@
 //! }
 //! ```
 //!
-//! The text is tokenised as Rust (so `//` comments and `///` doc comments work) and parsed with
-//! `syn`, which keeps a span on every token: a line and column when the text comes from a file,
-//! the user's source location inside a macro. [`parse`] gives the syntax tree ([`ast`]),
-//! [`resolve()`] checks it with lie-core and builds the [`Model`].
+//! The text is tokenised as Rust tokenises it (so `//` comments and `///` doc comments work), by a
+//! lexer of its own for the common text and by `proc_macro2`'s tokenizer for the rest, and read by
+//! one grammar that the macro's input goes through too. Every token keeps its [`Span`]: a line and
+//! column when the text comes from a file, the user's source location inside a macro. [`parse`]
+//! gives the syntax tree ([`ast`]), [`resolve()`] checks it with lie-core and builds the
+//! [`Model`].
 #![warn(missing_docs)]
 
 pub mod ast;
@@ -30,6 +32,7 @@ pub mod diag;
 mod error;
 mod print;
 mod resolve;
+mod token;
 
 pub use ast::{MAX_DIGITS, MAX_NESTING};
 pub use error::{Diagnostic, LoadError, Location};
@@ -39,54 +42,56 @@ pub use resolve::{
     ExtensionModel, FamilyModel, Model, SpecError, SystemModel, MAX_DEGREE, MAX_EXPANSION_WORK,
     MAX_TERMS,
 };
+pub use token::{Ident, Span};
 
 /// The largest spec text accepted, in bytes.
 pub const MAX_SPEC_BYTES: usize = 1 << 20;
 
 /// Parses spec text into its syntax tree.
 ///
-/// Outside a procedural macro, spans carry line and column through a per-thread source map that
-/// would otherwise keep every text ever parsed (and overflow its 32-bit positions after about
-/// 4 GiB). Each call therefore clears it first: spans from an earlier call on the same thread are
-/// no longer valid, so render an error's diagnostic before parsing the next text.
-pub fn parse(text: &str) -> syn::Result<ast::Spec> {
-    proc_macro2::extra::invalidate_current_thread_spans();
+/// The text is tokenised with a line and column on every token and read by the one grammar of
+/// [`ast`], which the macro's input goes through too.
+pub fn parse(text: &str) -> Result<ast::Spec, SpecError> {
     if text.len() > MAX_SPEC_BYTES {
-        return Err(syn::Error::new(
-            proc_macro2::Span::call_site(),
-            format!(
+        return Err(SpecError {
+            span: Span::text_start(),
+            message: format!(
                 "the spec is {} bytes long; the limit is {MAX_SPEC_BYTES} bytes",
                 text.len()
             ),
-        ));
+        });
     }
     check_nesting(text)?;
     if text.trim().is_empty() {
-        return Err(empty());
+        return Err(empty(Span::text_start()));
     }
-    not_empty(syn::parse_str(text)?)
+    let tokens = token::lex(text)?;
+    let spec = ast::Spec::parse(&mut token::Cursor::new(&tokens, Span::text_start()))?;
+    not_empty(spec, Span::text_start())
 }
 
 /// Parses a token stream (the input of the `spec!` macro) into its syntax tree, with exactly the
 /// checks of [`parse`] that apply to tokens (the text limits apply to text before tokenising).
-pub fn parse_tokens(tokens: proc_macro2::TokenStream) -> syn::Result<ast::Spec> {
+pub fn parse_tokens(tokens: proc_macro2::TokenStream) -> Result<ast::Spec, SpecError> {
     if tokens.is_empty() {
-        return Err(empty());
+        return Err(empty(Span::call_site()));
     }
-    not_empty(syn::parse2(tokens)?)
+    let tokens = token::from_tokens(tokens);
+    let spec = ast::Spec::parse(&mut token::Cursor::new(&tokens, Span::call_site()))?;
+    not_empty(spec, Span::call_site())
 }
 
-fn empty() -> syn::Error {
-    syn::Error::new(
-        proc_macro2::Span::call_site(),
-        "the spec is empty; declare an item like `algebra Se2 { basis Omega, Vx, Vy; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }`",
-    )
+fn empty(span: Span) -> SpecError {
+    SpecError {
+        span,
+        message: "the spec is empty; declare an item like `algebra Se2 { basis Omega, Vx, Vy; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }`".into(),
+    }
 }
 
 /// A spec of comments alone is as empty as an empty text.
-fn not_empty(spec: ast::Spec) -> syn::Result<ast::Spec> {
+fn not_empty(spec: ast::Spec, span: Span) -> Result<ast::Spec, SpecError> {
     if spec.items.is_empty() {
-        Err(empty())
+        Err(empty(span))
     } else {
         Ok(spec)
     }
@@ -98,7 +103,7 @@ pub const MAX_TEXT_NESTING: usize = 2 * ast::MAX_NESTING;
 
 /// Refuses a text whose brackets nest deeper than [`MAX_TEXT_NESTING`], before it is tokenised.
 /// Comments and string literals are skipped, as the tokenizer skips them.
-pub(crate) fn check_nesting(text: &str) -> syn::Result<()> {
+pub(crate) fn check_nesting(text: &str) -> Result<(), SpecError> {
     let b = text.as_bytes();
     let (mut i, mut depth) = (0, 0usize);
     while i < b.len() {
@@ -133,13 +138,13 @@ pub(crate) fn check_nesting(text: &str) -> syn::Result<()> {
             b'(' | b'[' | b'{' => {
                 depth += 1;
                 if depth > MAX_TEXT_NESTING {
-                    return Err(syn::Error::new(
-                        span_at(text, i),
-                        format!(
+                    return Err(SpecError {
+                        span: span_at(text, i),
+                        message: format!(
                             "brackets nest more than {MAX_TEXT_NESTING} deep here; \
                              a spec needs only a few levels"
                         ),
-                    ));
+                    });
                 }
             }
             b')' | b']' | b'}' => depth = depth.saturating_sub(1),
@@ -150,20 +155,17 @@ pub(crate) fn check_nesting(text: &str) -> syn::Result<()> {
     Ok(())
 }
 
-/// A span at byte `at` of `text`, for an error found before tokenising: the same line and column
-/// as the tokenizer would give, taken from a text of the same layout with one token at `at`.
-fn span_at(text: &str, at: usize) -> proc_macro2::Span {
-    let layout: String = text[..at]
-        .chars()
-        .map(|c| if c == '\n' { '\n' } else { ' ' })
-        .chain("x".chars())
-        .collect();
-    proc_macro2::extra::invalidate_current_thread_spans();
-    layout
-        .parse::<proc_macro2::TokenStream>()
-        .ok()
-        .and_then(|t| t.into_iter().next())
-        .map_or_else(proc_macro2::Span::call_site, |t| t.span())
+/// The span of the character at byte `at` of `text`: its line (from 1) and column (in characters).
+fn span_at(text: &str, at: usize) -> Span {
+    let before = &text[..at];
+    let line = 1 + before.matches('\n').count();
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count());
+    Span::Text(Location {
+        line,
+        column,
+        end_line: line,
+        end_column: column + 1,
+    })
 }
 
 /// Parses and resolves spec text.

@@ -4,12 +4,11 @@
 
 use std::collections::BTreeMap;
 
+use crate::token::{Ident, Span};
 use lie_core::{
     Algebra, AlgebraError, Cocycle, Equations, Hamiltonian, Monomial, ParametricAlgebra,
     ParametricVec, PoissonTensor, Polynomial, Rational, Sign, SparseVec, TwoForm,
 };
-use proc_macro2::Span;
-use syn::Ident;
 
 use crate::ast::{
     AlgExpr, AlgebraDecl, ComposeDecl, Expr, ExtendDecl, HamiltonianDecl, Item, ItemKind, MulOp,
@@ -2009,9 +2008,13 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
 /// the expressions the SymPy and JSON renderers print.
 /// Like [`crate::parse`], it clears the thread's span source map first.
 pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, crate::LoadError> {
-    proc_macro2::extra::invalidate_current_thread_spans();
     let text = text.replace("**", "^");
-    let parsed = crate::check_nesting(&text).and_then(|()| syn::parse_str(&text));
+    let parsed = crate::check_nesting(&text)
+        .and_then(|()| crate::token::lex(&text))
+        .and_then(|tokens| {
+            let mut c = crate::token::Cursor::new(&tokens, Span::text_start());
+            crate::ast::PolyExpr::parse(&mut c)
+        });
     let e: crate::ast::PolyExpr = parsed.map_err(crate::LoadError::parse)?;
     let vars: BTreeMap<String, usize> = names
         .iter()

@@ -1,0 +1,670 @@
+//! The tokens the grammar reads, from spec text or from a macro's token stream.
+//!
+//! Spec text is tokenised as Rust tokenises it (so `//` comments and `///` doc comments work): a
+//! lexer of its own reads the text specs are made of (ASCII names, decimal integers, punctuation,
+//! comments and doc comments, in one pass with line and column); any other text (string or
+//! character literals, raw names, numbers with suffixes or points, non-ASCII names, carriage
+//! returns, mismatched brackets) goes through `proc_macro2`'s tokenizer, the one a macro's input
+//! comes from, so both read every text the same way. A macro's input keeps the spans of the
+//! user's source.
+
+use proc_macro2::{Delimiter, TokenStream, TokenTree};
+
+use crate::{Location, SpecError};
+
+/// A place in spec text or in a macro's input.
+#[derive(Clone, Copy, Debug)]
+pub enum Span {
+    /// A line and column range of spec text.
+    Text(Location),
+    /// A token of a procedural macro's input (or of text read by `proc_macro2`).
+    Tokens(proc_macro2::Span),
+}
+
+impl Span {
+    /// The place of the whole input (the start of a text).
+    pub fn call_site() -> Span {
+        Span::Tokens(proc_macro2::Span::call_site())
+    }
+
+    /// The place of the start of a text: line 1, column 0.
+    pub(crate) fn text_start() -> Span {
+        Span::Text(Location {
+            line: 1,
+            column: 0,
+            end_line: 1,
+            end_column: 0,
+        })
+    }
+
+    /// From the start of `self` to the end of `other`, when both are places of one source.
+    pub fn join(self, other: Span) -> Option<Span> {
+        match (self, other) {
+            (Span::Text(a), Span::Text(b)) => Some(Span::Text(Location {
+                line: a.line,
+                column: a.column,
+                end_line: b.end_line,
+                end_column: b.end_column,
+            })),
+            (Span::Tokens(a), Span::Tokens(b)) => a.join(b).map(Span::Tokens),
+            _ => None,
+        }
+    }
+
+    /// The line and column of the place (of a macro's token: as `proc_macro2` reports it).
+    pub fn location(self) -> Location {
+        match self {
+            Span::Text(l) => l,
+            Span::Tokens(s) => Location::of(s),
+        }
+    }
+
+    /// The span to give the compiler for an error at this place (the call site for text).
+    pub fn unwrap(self) -> proc_macro2::Span {
+        match self {
+            Span::Tokens(s) => s,
+            Span::Text(_) => proc_macro2::Span::call_site(),
+        }
+    }
+}
+
+/// A name in a spec (a raw identifier `r#match` is the name `match`), with its place.
+#[derive(Clone, Debug)]
+pub struct Ident {
+    name: String,
+    span: Span,
+}
+
+impl Ident {
+    /// A name at a place.
+    pub fn new(name: impl Into<String>, span: Span) -> Ident {
+        Ident {
+            name: name.into(),
+            span,
+        }
+    }
+
+    /// Where the name stands.
+    pub fn span(&self) -> Span {
+        self.span
+    }
+
+    /// The name.
+    pub fn as_str(&self) -> &str {
+        &self.name
+    }
+
+    /// The name as a Rust identifier at its place in the macro's input.
+    pub fn to_proc(&self) -> proc_macro2::Ident {
+        proc_macro2::Ident::new(&self.name, self.span.unwrap())
+    }
+}
+
+impl std::fmt::Display for Ident {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.name)
+    }
+}
+
+impl PartialEq for Ident {
+    fn eq(&self, other: &Ident) -> bool {
+        self.name == other.name
+    }
+}
+
+impl Eq for Ident {}
+
+impl<T: AsRef<str> + ?Sized> PartialEq<T> for Ident {
+    fn eq(&self, other: &T) -> bool {
+        self.name == other.as_ref()
+    }
+}
+
+/// The kinds of bracket.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Delim {
+    /// `( … )`
+    Paren,
+    /// `[ … ]`
+    Bracket,
+    /// `{ … }`
+    Brace,
+}
+
+/// One token. A bracketed group is its opening token, its contents and its closing token; the
+/// opening one knows where the group ends.
+#[derive(Clone, Debug)]
+pub(crate) enum Tok {
+    /// A name, `raw` for `r#name`.
+    Ident { name: String, raw: bool },
+    /// One punctuation character.
+    Punct(char),
+    /// A literal as written, with its value when it is a string.
+    Lit {
+        text: String,
+        string: Option<String>,
+    },
+    /// An opening bracket: the index of its closing token and the span of the bracket itself.
+    Open(Delim, usize, Span),
+    /// A closing bracket.
+    Close,
+}
+
+/// A token and its place (for an opening bracket, the whole group; for a closing one, itself).
+#[derive(Clone, Debug)]
+pub(crate) struct Token {
+    pub(crate) tok: Tok,
+    pub(crate) span: Span,
+}
+
+/// The tokens of spec text.
+pub(crate) fn lex(text: &str) -> Result<Vec<Token>, SpecError> {
+    if let Some(t) = fast(text) {
+        return Ok(t);
+    }
+    proc_macro2::extra::invalidate_current_thread_spans();
+    let ts: TokenStream = text.parse().map_err(|e: proc_macro2::LexError| SpecError {
+        span: Span::Text(Location::of(e.span())),
+        message: e.to_string(),
+    })?;
+    let mut out = Vec::new();
+    convert(ts, true, &mut out);
+    Ok(out)
+}
+
+/// The tokens of a macro's input.
+pub(crate) fn from_tokens(ts: TokenStream) -> Vec<Token> {
+    let mut out = Vec::new();
+    convert(ts, false, &mut out);
+    out
+}
+
+fn convert(ts: TokenStream, text: bool, out: &mut Vec<Token>) {
+    let span = |s: proc_macro2::Span| {
+        if text {
+            Span::Text(Location::of(s))
+        } else {
+            Span::Tokens(s)
+        }
+    };
+    for tt in ts {
+        match tt {
+            TokenTree::Group(g) => {
+                let delim = match g.delimiter() {
+                    Delimiter::Parenthesis => Delim::Paren,
+                    Delimiter::Bracket => Delim::Bracket,
+                    Delimiter::Brace => Delim::Brace,
+                    Delimiter::None => {
+                        convert(g.stream(), text, out);
+                        continue;
+                    }
+                };
+                let at = out.len();
+                out.push(Token {
+                    tok: Tok::Open(delim, 0, span(g.span_open())),
+                    span: span(g.span()),
+                });
+                convert(g.stream(), text, out);
+                let close = out.len();
+                out.push(Token {
+                    tok: Tok::Close,
+                    span: span(g.span_close()),
+                });
+                out[at].tok = Tok::Open(delim, close, span(g.span_open()));
+            }
+            TokenTree::Ident(i) => {
+                let s = i.to_string();
+                let tok = match s.strip_prefix("r#") {
+                    Some(name) => Tok::Ident {
+                        name: name.to_string(),
+                        raw: true,
+                    },
+                    None => Tok::Ident {
+                        name: s,
+                        raw: false,
+                    },
+                };
+                out.push(Token {
+                    tok,
+                    span: span(i.span()),
+                });
+            }
+            TokenTree::Punct(p) => out.push(Token {
+                tok: Tok::Punct(p.as_char()),
+                span: span(p.span()),
+            }),
+            TokenTree::Literal(l) => {
+                let s = span(l.span());
+                let text = l.to_string();
+                let string = match syn::Lit::new(l) {
+                    syn::Lit::Str(v) => Some(v.value()),
+                    _ => None,
+                };
+                out.push(Token {
+                    tok: Tok::Lit { text, string },
+                    span: s,
+                });
+            }
+        }
+    }
+}
+
+/// The lexer of the common text, or `None` where the text needs the full tokenizer.
+fn fast(text: &str) -> Option<Vec<Token>> {
+    let b = text.as_bytes();
+    let mut out: Vec<Token> = Vec::with_capacity(text.len() / 3);
+    let mut open: Vec<usize> = Vec::new();
+    let (mut i, mut line, mut col) = (0usize, 1usize, 0usize);
+    let loc = |line: usize, c0: usize, c1: usize| {
+        Span::Text(Location {
+            line,
+            column: c0,
+            end_line: line,
+            end_column: c1,
+        })
+    };
+    while i < b.len() {
+        let c = b[i];
+        match c {
+            b'\n' => {
+                i += 1;
+                line += 1;
+                col = 0;
+            }
+            b' ' | b'\t' | 0x0b | 0x0c => {
+                i += 1;
+                col += 1;
+            }
+            b'/' if b.get(i + 1) == Some(&b'/') => {
+                let end = b[i..]
+                    .iter()
+                    .position(|&x| x == b'\n')
+                    .map_or(b.len(), |p| i + p);
+                let body = &text[i..end];
+                if body.contains('\r') || body.starts_with("//!") {
+                    return None;
+                }
+                if body.starts_with("///") && !body.starts_with("////") {
+                    // `/// x` is `#[doc = " x"]`, every token at the comment.
+                    let s = loc(line, col, col + body.chars().count());
+                    let at = out.len();
+                    out.push(Token {
+                        tok: Tok::Punct('#'),
+                        span: s,
+                    });
+                    out.push(Token {
+                        tok: Tok::Open(Delim::Bracket, at + 5, s),
+                        span: s,
+                    });
+                    out.push(Token {
+                        tok: Tok::Ident {
+                            name: "doc".into(),
+                            raw: false,
+                        },
+                        span: s,
+                    });
+                    out.push(Token {
+                        tok: Tok::Punct('='),
+                        span: s,
+                    });
+                    let value = body[3..].to_string();
+                    out.push(Token {
+                        tok: Tok::Lit {
+                            text: format!("{value:?}"),
+                            string: Some(value),
+                        },
+                        span: s,
+                    });
+                    out.push(Token {
+                        tok: Tok::Close,
+                        span: s,
+                    });
+                }
+                col += body.chars().count();
+                i = end;
+            }
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                let rest = &text[i..];
+                if rest.starts_with("/**/") {
+                    i += 4;
+                    col += 4;
+                    continue;
+                }
+                if (rest.starts_with("/**") && !rest.starts_with("/***")) || rest.starts_with("/*!")
+                {
+                    return None;
+                }
+                let mut depth = 0usize;
+                loop {
+                    if i >= b.len() {
+                        return None;
+                    }
+                    if b[i..].starts_with(b"/*") {
+                        depth += 1;
+                        i += 2;
+                        col += 2;
+                    } else if b[i..].starts_with(b"*/") {
+                        depth -= 1;
+                        i += 2;
+                        col += 2;
+                        if depth == 0 {
+                            break;
+                        }
+                    } else {
+                        match b[i] {
+                            b'\n' => {
+                                line += 1;
+                                col = 0;
+                            }
+                            b'\r' => return None,
+                            x if x & 0xc0 != 0x80 => col += 1,
+                            _ => {}
+                        }
+                        i += 1;
+                    }
+                }
+            }
+            b'a'..=b'z' | b'A'..=b'Z' | b'_' => {
+                let start = i;
+                while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {
+                    i += 1;
+                }
+                // Non-ASCII name characters, raw names and prefixed literals: the full tokenizer.
+                if matches!(b.get(i), Some(&x) if x >= 0x80 || x == b'#' || x == b'"' || x == b'\'')
+                {
+                    return None;
+                }
+                let name = &text[start..i];
+                out.push(Token {
+                    tok: Tok::Ident {
+                        name: name.to_string(),
+                        raw: false,
+                    },
+                    span: loc(line, col, col + name.len()),
+                });
+                col += name.len();
+            }
+            b'0'..=b'9' => {
+                let start = i;
+                while i < b.len() && (b[i].is_ascii_digit() || b[i] == b'_') {
+                    i += 1;
+                }
+                // Suffixes, points, exponents, other bases: the full tokenizer.
+                if matches!(b.get(i), Some(&x) if x >= 0x80 || x == b'.' || x.is_ascii_alphabetic())
+                {
+                    return None;
+                }
+                let lit = &text[start..i];
+                out.push(Token {
+                    tok: Tok::Lit {
+                        text: lit.to_string(),
+                        string: None,
+                    },
+                    span: loc(line, col, col + lit.len()),
+                });
+                col += lit.len();
+            }
+            b'(' | b'[' | b'{' => {
+                let d = match c {
+                    b'(' => Delim::Paren,
+                    b'[' => Delim::Bracket,
+                    _ => Delim::Brace,
+                };
+                open.push(out.len());
+                let s = loc(line, col, col + 1);
+                out.push(Token {
+                    tok: Tok::Open(d, 0, s),
+                    span: s,
+                });
+                i += 1;
+                col += 1;
+            }
+            b')' | b']' | b'}' => {
+                let d = match c {
+                    b')' => Delim::Paren,
+                    b']' => Delim::Bracket,
+                    _ => Delim::Brace,
+                };
+                let at = open.pop()?;
+                let Tok::Open(od, _, os) = out[at].tok else {
+                    return None;
+                };
+                if od != d {
+                    return None;
+                }
+                let close = out.len();
+                let s = loc(line, col, col + 1);
+                let Span::Text(o) = os else { return None };
+                out[at] = Token {
+                    tok: Tok::Open(d, close, os),
+                    span: Span::Text(Location {
+                        line: o.line,
+                        column: o.column,
+                        end_line: line,
+                        end_column: col + 1,
+                    }),
+                };
+                out.push(Token {
+                    tok: Tok::Close,
+                    span: s,
+                });
+                i += 1;
+                col += 1;
+            }
+            b'~' | b'!' | b'@' | b'#' | b'$' | b'%' | b'^' | b'&' | b'*' | b'-' | b'=' | b'+'
+            | b'|' | b';' | b':' | b',' | b'<' | b'.' | b'>' | b'/' | b'?' => {
+                out.push(Token {
+                    tok: Tok::Punct(c as char),
+                    span: loc(line, col, col + 1),
+                });
+                i += 1;
+                col += 1;
+            }
+            _ => return None,
+        }
+    }
+    open.is_empty().then_some(out)
+}
+
+/// A position in a token list: the tokens `pos..end` of one group (or of the whole input), and
+/// the span errors at its end point to (the group's closing bracket, or the input's start).
+#[derive(Clone, Copy)]
+pub(crate) struct Cursor<'a> {
+    toks: &'a [Token],
+    pos: usize,
+    end: usize,
+    scope: Span,
+}
+
+impl<'a> Cursor<'a> {
+    /// All of `toks`, with `scope` for errors at the end.
+    pub(crate) fn new(toks: &'a [Token], scope: Span) -> Cursor<'a> {
+        Cursor {
+            toks,
+            pos: 0,
+            end: toks.len(),
+            scope,
+        }
+    }
+
+    pub(crate) fn is_empty(&self) -> bool {
+        self.pos >= self.end
+    }
+
+    fn get(&self, at: usize) -> Option<&'a Token> {
+        (at < self.end).then(|| &self.toks[at])
+    }
+
+    /// The index after the token tree at `at`.
+    fn after(&self, at: usize) -> usize {
+        match self.toks[at].tok {
+            Tok::Open(_, close, _) => close + 1,
+            _ => at + 1,
+        }
+    }
+
+    /// The token tree after the next one.
+    fn second(&self) -> Option<&'a Token> {
+        if self.is_empty() {
+            return None;
+        }
+        self.get(self.after(self.pos))
+    }
+
+    /// The place of the next token (of a group: its opening bracket), or of the end.
+    pub(crate) fn span(&self) -> Span {
+        match self.get(self.pos) {
+            None => self.scope,
+            Some(Token {
+                tok: Tok::Open(_, _, open),
+                ..
+            }) => *open,
+            Some(t) => t.span,
+        }
+    }
+
+    /// An error at the next token; at the end, at the end, saying so.
+    pub(crate) fn error(&self, message: impl std::fmt::Display) -> SpecError {
+        if self.is_empty() {
+            SpecError {
+                span: self.scope,
+                message: format!("unexpected end of input, {message}"),
+            }
+        } else {
+            SpecError {
+                span: self.span(),
+                message: message.to_string(),
+            }
+        }
+    }
+
+    pub(crate) fn peek_punct(&self, c: char) -> bool {
+        matches!(self.get(self.pos), Some(Token { tok: Tok::Punct(p), .. }) if *p == c)
+    }
+
+    pub(crate) fn peek2_punct(&self, c: char) -> bool {
+        matches!(self.second(), Some(Token { tok: Tok::Punct(p), .. }) if *p == c)
+    }
+
+    /// Reads the punctuation `c`, or says it was expected.
+    pub(crate) fn punct(&mut self, c: char) -> Result<Span, SpecError> {
+        if self.peek_punct(c) {
+            let s = self.toks[self.pos].span;
+            self.pos += 1;
+            Ok(s)
+        } else {
+            Err(SpecError {
+                span: self.span(),
+                message: format!("expected `{c}`"),
+            })
+        }
+    }
+
+    fn is_keyword(t: Option<&Token>, kw: &str) -> bool {
+        matches!(t, Some(Token { tok: Tok::Ident { name, raw: false }, .. }) if name == kw)
+    }
+
+    /// Whether the next token is the keyword `kw` (a raw name is not a keyword).
+    pub(crate) fn peek_keyword(&self, kw: &str) -> bool {
+        Cursor::is_keyword(self.get(self.pos), kw)
+    }
+
+    /// Reads the keyword `kw`, or says it was expected.
+    pub(crate) fn keyword(&mut self, kw: &str) -> Result<Span, SpecError> {
+        if self.peek_keyword(kw) {
+            let s = self.toks[self.pos].span;
+            self.pos += 1;
+            Ok(s)
+        } else {
+            Err(self.error(format!("expected `{kw}`")))
+        }
+    }
+
+    /// Whether the next token is a name (keywords included).
+    pub(crate) fn peek_ident(&self) -> bool {
+        matches!(
+            self.get(self.pos),
+            Some(Token {
+                tok: Tok::Ident { .. },
+                ..
+            })
+        )
+    }
+
+    /// Reads a name (any identifier, keywords included; `r#match` is `match`).
+    pub(crate) fn name(&mut self) -> Result<Ident, SpecError> {
+        match self.get(self.pos) {
+            Some(Token {
+                tok: Tok::Ident { name, .. },
+                span,
+            }) => {
+                self.pos += 1;
+                Ok(Ident::new(name.clone(), *span))
+            }
+            _ => Err(self.error("expected identifier")),
+        }
+    }
+
+    pub(crate) fn peek_group(&self, d: Delim) -> bool {
+        matches!(self.get(self.pos), Some(Token { tok: Tok::Open(x, _, _), .. }) if *x == d)
+    }
+
+    pub(crate) fn peek2_group(&self, d: Delim) -> bool {
+        matches!(self.second(), Some(Token { tok: Tok::Open(x, _, _), .. }) if *x == d)
+    }
+
+    /// Reads a group in brackets `d`: its contents and the span of the whole group.
+    pub(crate) fn group(&mut self, d: Delim) -> Result<(Cursor<'a>, Span), SpecError> {
+        if let Some(Token {
+            tok: Tok::Open(x, close, _),
+            span,
+        }) = self.get(self.pos)
+        {
+            if *x == d {
+                let inner = Cursor {
+                    toks: self.toks,
+                    pos: self.pos + 1,
+                    end: *close,
+                    scope: self.toks[*close].span,
+                };
+                self.pos = close + 1;
+                return Ok((inner, *span));
+            }
+        }
+        Err(self.error(match d {
+            Delim::Paren => "expected parentheses",
+            Delim::Brace => "expected curly braces",
+            Delim::Bracket => "expected square brackets",
+        }))
+    }
+
+    /// The next token when it is a literal: its text, its value when a string, its span.
+    pub(crate) fn peek_lit(&self) -> Option<(&'a str, Option<&'a str>, Span)> {
+        match self.get(self.pos) {
+            Some(Token {
+                tok: Tok::Lit { text, string },
+                span,
+            }) => Some((text, string.as_deref(), *span)),
+            _ => None,
+        }
+    }
+
+    /// After a `-`, the literal that follows it: its text and span (`-2` reads as one negative
+    /// literal, as syn reads it).
+    pub(crate) fn peek2_lit(&self) -> Option<(&'a str, Span)> {
+        match self.second() {
+            Some(Token {
+                tok: Tok::Lit { text, string: None },
+                span,
+            }) => Some((text, *span)),
+            _ => None,
+        }
+    }
+
+    /// Skips the next token tree.
+    pub(crate) fn bump(&mut self) {
+        if !self.is_empty() {
+            self.pos = self.after(self.pos);
+        }
+    }
+}
