@@ -286,14 +286,20 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                 }
                 if body.starts_with("///") && !body.starts_with("////") {
                     // `/// x` is `#[doc = " x"]`, every token at the comment.
-                    let s = loc(line, col, col + body.chars().count());
+                    let width = body.chars().count();
+                    let s = loc(line, col, col + width);
+                    // A group's brackets are the first and the last character of its span.
+                    let (first, last) = (
+                        loc(line, col, col + 1),
+                        loc(line, col + width - 1, col + width),
+                    );
                     let at = out.len();
                     out.push(Token {
                         tok: Tok::Punct('#'),
                         span: s,
                     });
                     out.push(Token {
-                        tok: Tok::Open(Delim::Bracket, at + 5, s),
+                        tok: Tok::Open(Delim::Bracket, at + 5, first),
                         span: s,
                     });
                     out.push(Token {
@@ -317,7 +323,7 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                     });
                     out.push(Token {
                         tok: Tok::Close,
-                        span: s,
+                        span: last,
                     });
                 }
                 col += body.chars().count();
@@ -665,6 +671,125 @@ impl<'a> Cursor<'a> {
     pub(crate) fn bump(&mut self) {
         if !self.is_empty() {
             self.pos = self.after(self.pos);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tokens of `text` through `proc_macro2`'s tokenizer, as the fallback reads them.
+    fn slow(text: &str) -> Vec<Token> {
+        proc_macro2::extra::invalidate_current_thread_spans();
+        let ts: TokenStream = text.parse().expect("the text tokenises");
+        let mut out = Vec::new();
+        convert(ts, true, &mut out);
+        out
+    }
+
+    fn shape(t: &[Token]) -> Vec<String> {
+        t.iter()
+            .map(|t| {
+                let kind = match &t.tok {
+                    Tok::Open(d, close, open) => {
+                        format!("open {d:?} to {close} at {:?}", open.location())
+                    }
+                    other => format!("{other:?}"),
+                };
+                format!("{kind} @ {:?}", t.span.location())
+            })
+            .collect()
+    }
+
+    /// The lexer of the common text gives exactly the tokens and places of the full tokenizer.
+    #[test]
+    fn the_fast_lexer_reads_as_the_tokenizer_does() {
+        let texts = [
+            "algebra Se2 {\n    basis Omega, Vx, Vy;\n    [Omega, Vx] = Vy;\n    [Omega, Vy] = -Vx;\n}\n",
+            "/// The oscillator.\n/// Second line\nalgebra Osc = extend Se2 { central A; cocycle (Vx, Vy) = 1; }",
+            "// a comment with Γ and ω\nsystem S on G { magnetic (a, b) = 3/2*Gamma; hamiltonian 1/2*x^2 - y*z; }",
+            "algebra /* a /* nested */ comment with Γ */ X { basis a_1, _b, c9; [a_1, _b] = 10_000*c9; }",
+            "algebra M = semidirect(so(3), standard) { basis a, b, c, x, y, z; }\nalgebra N = matrices { X = [[1, 0], [0, -1]]; }",
+            "pub(crate) algebra P { param h; basis e1, e2; [e1, e2] = (1 + h)*e2 / 2; }",
+            "~!@#$%^&*-=+|;:,<.>/? ( [ { } ] ) //// four slashes\n/**/ x",
+            "\tx\u{b}y\u{c}z\n\n  w",
+        ];
+        for text in texts {
+            let fast = fast(text).expect("common text");
+            assert_eq!(shape(&fast), shape(&slow(text)), "{text}");
+        }
+        // Random texts of the pieces specs are made of: wherever the fast lexer takes the text
+        // (its brackets balance), the same tokens at the same places.
+        let pieces = [
+            "algebra",
+            "x",
+            "_y",
+            "e12",
+            "[]",
+            "{}",
+            "()",
+            ",",
+            ";",
+            "=",
+            "-",
+            "+",
+            "*",
+            "/",
+            "^",
+            "1",
+            "23",
+            "4_5",
+            "//c Γ\n",
+            "/* c /* d */ Γ */",
+            "/// d ω\n",
+            " ",
+            "\n",
+            "\t",
+            "#",
+            "!",
+            "////\n",
+            "/**/",
+        ];
+        let mut state = 0x853c_49e6_748f_ea9bu64;
+        let mut taken = 0;
+        for _ in 0..3000 {
+            let mut part = || {
+                let mut t = String::new();
+                for _ in 0..8 {
+                    state = state
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    t.push_str(pieces[(state >> 33) as usize % pieces.len()]);
+                    if state >> 62 != 0 {
+                        t.push(' ');
+                    }
+                }
+                t
+            };
+            let text = format!("{}[{}({})]{{{}}}", part(), part(), part(), part());
+            if let Some(fast) = fast(&text) {
+                taken += 1;
+                assert_eq!(shape(&fast), shape(&slow(&text)), "{text:?}");
+            }
+        }
+        assert!(taken > 1000, "{taken}");
+        // Text the fast lexer leaves to the tokenizer.
+        for text in [
+            "x = 1.5;",
+            "x = 2u8;",
+            "x = r#match;",
+            "\"string\"",
+            "'c'",
+            "x\r\ny",
+            "//! inner",
+            "/** block doc */ x",
+            "é",
+            "(]",
+            "(",
+            "0x10",
+        ] {
+            assert!(fast(text).is_none(), "{text}");
         }
     }
 }
