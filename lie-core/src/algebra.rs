@@ -28,8 +28,9 @@ use crate::Rational;
 #[derive(Clone, PartialEq, Eq)]
 pub struct Algebra {
     names: Vec<String>,
-    /// `table[i * n + j]` is `[e_i, e_j]` as a sparse vector (antisymmetric, empty on the diagonal).
-    table: Vec<SparseVec>,
+    /// `table[i * n + j]` is `[e_i, e_j]` as a sparse vector (antisymmetric, empty on the diagonal);
+    /// shared by the clones (a tensor holds its algebra, a model both), as it never changes.
+    table: std::sync::Arc<[SparseVec]>,
 }
 
 /// One way in which a declared algebra is wrong.
@@ -500,7 +501,11 @@ impl Algebra {
         if !errs.is_empty() {
             return Err(AlgebraErrors(errs));
         }
-        Algebra { names, table }.validated()
+        Algebra {
+            names,
+            table: table.into(),
+        }
+        .validated()
     }
 
     /// The algebra spanned by the given square matrices under the commutator `[X, Y] = XY - YX`.
@@ -610,7 +615,10 @@ impl Algebra {
                 table[i * n + j] = v;
             }
         }
-        Algebra { names, table }
+        Algebra {
+            names,
+            table: table.into(),
+        }
     }
 
     fn validated(self) -> Result<Algebra, AlgebraErrors> {
