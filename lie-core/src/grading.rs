@@ -115,7 +115,7 @@ pub(crate) fn grading_of_relations(
     n: usize,
     relations: impl IntoIterator<Item = Vec<(usize, i64)>>,
 ) -> Grading {
-    gradings_of_relations(n, relations).0
+    graded(n, relations, false).0
 }
 
 /// [`grading_of_relations`], and with it the finest grading by `(ℤ/2)ˢ` the relations allow
@@ -127,6 +127,16 @@ pub(crate) fn grading_of_relations(
 pub(crate) fn gradings_of_relations(
     n: usize,
     relations: impl IntoIterator<Item = Vec<(usize, i64)>>,
+) -> (Grading, Vec<u64>) {
+    graded(n, relations, true)
+}
+
+/// The ℤ-grading of the relations and, when `parity` is asked for, the grading modulo 2 (else
+/// every mask 0).
+fn graded(
+    n: usize,
+    relations: impl IntoIterator<Item = Vec<(usize, i64)>>,
+    parity: bool,
 ) -> (Grading, Vec<u64>) {
     let mut rows: Vec<Vec<(usize, i64)>> = Vec::new();
     for mut r in relations {
@@ -149,7 +159,11 @@ pub(crate) fn gradings_of_relations(
     // weight); the kernel does not depend on the order of the rows.
     rows.sort_unstable();
     rows.dedup();
-    let parity = parity_of_rows(n, &rows);
+    let parity = if parity {
+        parity_of_rows(n, &rows)
+    } else {
+        vec![0; n]
+    };
     let rows: Vec<SparseVec> = rows
         .into_iter()
         .map(|r| r.into_iter().map(|(v, c)| (v, Rational::from(c))).collect())
