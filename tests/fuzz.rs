@@ -283,7 +283,12 @@ fn the_crash_corpus_stays_fixed() {
         let p = e.unwrap().path();
         if p.extension().is_some_and(|x| x == "lie") {
             let text = std::fs::read_to_string(&p).unwrap();
+            let began = Instant::now();
             exercise(&text);
+            let took = began.elapsed();
+            // A saved slow input stays fast: `slow-2-93762.lie` (a 63 000-digit number in a name
+            // list) took 23 s when every literal was read through syn.
+            assert!(took < SLOW, "{} took {took:?}", p.display());
         }
     }
 }

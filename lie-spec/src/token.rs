@@ -236,9 +236,15 @@ fn convert(ts: TokenStream, text: bool, out: &mut Vec<Token>) {
             TokenTree::Literal(l) => {
                 let s = span(l.span());
                 let text = l.to_string();
-                let string = match syn::Lit::new(l) {
-                    syn::Lit::Str(v) => Some(v.value()),
-                    _ => None,
+                // Only a string (`"…"`, `r"…"`, `r#"…"#`) has a value to read; syn reads long
+                // numbers in time quadratic in their length, so nothing else goes to it here.
+                let string = if text.starts_with('"') || text.starts_with('r') {
+                    match syn::Lit::new(l) {
+                        syn::Lit::Str(v) => Some(v.value()),
+                        _ => None,
+                    }
+                } else {
+                    None
                 };
                 out.push(Token {
                     tok: Tok::Lit { text, string },
