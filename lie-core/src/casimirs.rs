@@ -11,6 +11,8 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
+use std::collections::BTreeMap;
+
 use crate::grading::{diagonal_weights, gradings_of_relations, neutral};
 use crate::linalg::{canonicalize, Echelon, SparseVec};
 use crate::poisson::{casimir_block, monomial_count, CentralValue, PoissonTensor, Sign};
@@ -378,6 +380,15 @@ fn graded_casimir_kernel(
         Some(u) if u <= limit => {}
         _ => return Err(too_large(None, 1)),
     }
+    // Graded modulo 2 alone: the blocks' sizes are counted before any monomial is made, so a
+    // search too large for its largest block is refused at once.
+    if diag.is_empty() && grading.is_trivial() {
+        let counts = parity_counts(n, d, &parity);
+        let largest = counts.values().copied().max().unwrap_or(0);
+        if largest > MAX_CASIMIR_UNKNOWNS {
+            return Err(too_large(Some(largest), counts.len()));
+        }
+    }
     let monos = neutral_monomials(n, d, &diag);
     // Blocks of columns by weight (in ℤʳ, and modulo 2), each in increasing column order.
     let mut blocks: std::collections::BTreeMap<(Vec<i64>, u64), Vec<usize>> = Default::default();
@@ -410,6 +421,36 @@ fn graded_casimir_kernel(
         .into_iter()
         .map(|v| Polynomial::from_terms(v.into_iter().map(|(c, x)| (monos[c].clone(), x))))
         .collect())
+}
+
+/// The number of monomials of degree `1..=d` in `n` variables in each class modulo 2 (the
+/// exclusive or of `parity[v]` over the variables of odd exponent), by dynamic programming over
+/// the variables: `count[k][c]`, the products of the first variables of degree `k` in class `c`.
+fn parity_counts(n: usize, d: u32, parity: &[u64]) -> BTreeMap<u64, u128> {
+    let d = d as usize;
+    let mut count: Vec<BTreeMap<u64, u128>> = vec![BTreeMap::new(); d + 1];
+    count[0].insert(0, 1);
+    for &mask in parity.iter().take(n) {
+        let mut next: Vec<BTreeMap<u64, u128>> = vec![BTreeMap::new(); d + 1];
+        for (k, classes) in count.iter().enumerate() {
+            for (&c, &m) in classes {
+                for e in 0..=d - k {
+                    let class = if e % 2 == 1 { c ^ mask } else { c };
+                    let slot = next[k + e].entry(class).or_insert(0);
+                    *slot = slot.saturating_add(m);
+                }
+            }
+        }
+        count = next;
+    }
+    let mut total: BTreeMap<u64, u128> = BTreeMap::new();
+    for classes in &count[1..] {
+        for (&c, &m) in classes {
+            let slot = total.entry(c).or_insert(0);
+            *slot = slot.saturating_add(m);
+        }
+    }
+    total
 }
 
 /// The monomials of degree `1..=d` in `n` variables whose total eigenvalue vanishes for every
@@ -782,6 +823,38 @@ mod tests {
         // No cubic invariant: degree 3 (2 604 003 monomials, 20 620 of weight 0 … or fewer)
         // gives the same one.
         assert_eq!(t.casimirs(3).unwrap(), c);
+    }
+
+    /// The block sizes counted by parity are those of the monomials made one by one.
+    #[test]
+    fn parity_counts_are_the_blocks_of_the_monomials() {
+        for (alg, d) in [
+            (families::so(3), 7),
+            (families::so(4), 3),
+            (families::se2(), 4),
+        ] {
+            let n = alg.dim();
+            let mut relations = Vec::new();
+            for i in 0..n {
+                for j in 0..n {
+                    for (k, _) in alg.bracket_basis(i, j) {
+                        relations.push(vec![(*k, 1), (i, -1), (j, -1)]);
+                    }
+                }
+            }
+            let (_, parity) = crate::grading::gradings_of_relations(n, relations);
+            let mut by_hand: BTreeMap<u64, u128> = BTreeMap::new();
+            for m in neutral_monomials(n, d, &[]) {
+                let p = m
+                    .factors()
+                    .iter()
+                    .filter(|(_, e)| e % 2 != 0)
+                    .fold(0u64, |p, (v, _)| p ^ parity[*v]);
+                *by_hand.entry(p).or_insert(0) += 1;
+            }
+            assert!(by_hand.len() > 1, "{:?}", alg.names());
+            assert_eq!(parity_counts(n, d, &parity), by_hand, "{:?}", alg.names());
+        }
     }
 
     /// so(8) in its basis `L_ij` has no ℤ-grading and no diagonal element, but `L_ij` ↦ `e_i + e_j`
