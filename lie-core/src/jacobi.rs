@@ -228,7 +228,7 @@ impl<T> Flat<T> {
     }
 
     /// The `(k, at)` with `e_l` in `[e_a, e_k]` (the constant at `entries[at]`), `k` decreasing.
-    fn into(&self, a: usize, l: usize) -> &[(u32, u32)] {
+    fn containing(&self, a: usize, l: usize) -> &[(u32, u32)] {
         let at = a * self.n + l;
         &self.transposed[self.t_offsets[at]..self.t_offsets[at + 1]]
     }
@@ -392,7 +392,7 @@ fn by_pair_part<T: Coef>(
                     let (x, y) = ($x, $y);
                     t.meet(x, y, |l| {
                         let xl = t.cell(x, l);
-                        for &(k, at) in t.into(y, l) {
+                        for &(k, at) in t.containing(y, l) {
                             if k as usize <= j {
                                 break;
                             }
