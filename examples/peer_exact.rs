@@ -1,6 +1,6 @@
 //! One algebra of the exact peer comparison (`benches/peers/exact_peers.py`): this toolkit's
 //! answers and best wall times (of three runs, after loading) for the Jacobi check, H², the
-//! degree-2 Casimir search and, with `--derive`, the equations of a generic quadratic
+//! degree-2 Casimir search, the Killing form and, with `--derive`, the equations of a generic quadratic
 //! Hamiltonian, as one JSON document. Polynomials are term lists `[coefficient, [[variable,
 //! exponent], …]]` with variables numbered from 0, so the peers compare them exactly.
 //!
@@ -71,6 +71,13 @@ fn main() {
     let (t_jacobi, fails) = best_of(runs, || alg.check_jacobi());
     let (t_h2, h2) = best_of(runs, || alg.second_cohomology());
     let (t_cas, cas) = best_of(runs, || t.casimirs(2).expect("within the limits"));
+    let (t_killing, killing) = best_of(runs, || alg.killing_form());
+    let killing: Vec<String> = (0..n)
+        .map(|i| {
+            let row: Vec<String> = killing.row(i).iter().map(|c| format!("\"{c}\"")).collect();
+            format!("[{}]", row.join(", "))
+        })
+        .collect();
     let consts: Vec<String> = alg
         .nonzero_brackets()
         .flat_map(|(i, j, v)| {
@@ -81,7 +88,7 @@ fn main() {
         .collect();
     let casimirs: Vec<String> = cas.iter().map(terms).collect();
     let mut out = format!(
-        "{{\"algebra\": \"{name}\", \"dim\": {n}, \"structure_constants\": [{}], \"jacobi_ok\": {}, \"semisimple\": {}, \"h2\": {}, \"cocycles\": {}, \"coboundaries\": {}, \"casimirs\": [{}], \"seconds\": {{\"jacobi\": {t_jacobi:e}, \"h2\": {t_h2:e}, \"casimirs\": {t_cas:e}",
+        "{{\"algebra\": \"{name}\", \"dim\": {n}, \"structure_constants\": [{}], \"jacobi_ok\": {}, \"semisimple\": {}, \"h2\": {}, \"cocycles\": {}, \"coboundaries\": {}, \"casimirs\": [{}], \"killing\": [{}], \"seconds\": {{\"jacobi\": {t_jacobi:e}, \"h2\": {t_h2:e}, \"casimirs\": {t_cas:e}, \"killing\": {t_killing:e}",
         consts.join(", "),
         fails.is_empty(),
         alg.is_semisimple(),
@@ -89,6 +96,7 @@ fn main() {
         h2.dim_cocycles,
         h2.dim_coboundaries,
         casimirs.join(", "),
+        killing.join(", "),
     );
     if derive {
         let h = Hamiltonian::Polynomial(generic_quadratic(n));

@@ -355,6 +355,62 @@ fn families_have_the_expected_structure() {
     assert_eq!(dims, [6, 3, 1, 0]);
 }
 
+/// `tr(ad_i ad_j)` from the dense adjoint matrices: the definition, computed without the
+/// sparse index of `killing_form`.
+fn killing_by_traces(g: &Algebra) -> Matrix {
+    let n = g.dim();
+    let ads: Vec<Matrix> = (0..n).map(|i| g.ad_basis(i)).collect();
+    let rows = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| ads[i].mul(&ads[j]).unwrap().trace())
+                .collect()
+        })
+        .collect();
+    Matrix::from_rows(rows).unwrap()
+}
+
+#[test]
+fn the_killing_form_is_the_trace_of_the_adjoint_products() {
+    use lie::chevalley::{simple, CartanType};
+    let mut algebras = vec![
+        families::so(5),
+        families::gl(3),
+        families::se(3),
+        families::upper_triangular(3),
+        families::sp(2),
+        simple(CartanType::G(2)).unwrap(),
+        simple(CartanType::B(3)).unwrap(),
+    ];
+    // Rational constants (denominators 2, 3, 5) and, scaled by 2^40, constants whose sums leave
+    // the machine integers: both of the form's paths.
+    let n: i64 = 1 << 40;
+    for f in [Rational::new(3, 10).unwrap(), Rational::from(n)] {
+        let g = families::so(4);
+        let brackets = g.nonzero_brackets().map(|(i, j, v)| {
+            let mut w = f.clone();
+            w *= &Rational::from(1 + (i + 2 * j) as i64 % 3);
+            let v = v
+                .iter()
+                .map(|(k, x)| {
+                    let mut y = x.clone();
+                    y *= &w;
+                    (*k, y)
+                })
+                .collect();
+            (i, j, v)
+        });
+        // Not a Lie algebra (the scaling breaks Jacobi): the form is a trace formula all the same.
+        algebras.push(Algebra::from_brackets_unchecked(
+            g.names().to_vec(),
+            brackets.collect::<Vec<_>>(),
+        ));
+    }
+    for g in &algebras {
+        assert_eq!(g.killing_form(), killing_by_traces(g), "{g}");
+    }
+}
+
 #[test]
 fn sp_basis_preserves_the_symplectic_form() {
     // The family is built from matrices; the algebra it gives must be sp: check dim and that the

@@ -4,7 +4,8 @@ the exceptional algebras G2 … E8 (their structure constants computed by GAP's 
 this script, so every program works on the same basis):
 
 - the Jacobi check: GAP's TestJacobi on the structure-constants table;
-- H²(g): SymPy, the ranks of the coboundary maps δ₁ and δ₂ as sparse DomainMatrix over QQ
+- the Killing form: GAP's KillingMatrix, compared entry by entry;
+- H²(g): GAP's Cocycles and Coboundaries of the trivial module; SymPy, the ranks of the coboundary maps δ₁ and δ₂ as sparse DomainMatrix over QQ
   (python-flint as SymPy's ground types where pip has it);
 - the degree-2 Casimirs: SymPy, the nullspace of the linear system on the coefficients as a sparse
   DomainMatrix over QQ, the system built in its sparse polynomial ring QQ[μ]; GAP, KillingMatrix
@@ -21,11 +22,13 @@ It installs SymPy and python-flint with pip and GAP with apt-get when they are m
 """
 import json
 import os
+import queue
 import shutil
 import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from fractions import Fraction
 
@@ -93,6 +96,35 @@ def gap_run(code):
         os.unlink(path)
 
 
+def gap_timed(code, limit):
+    """Runs GAP on `code`, which prints "go" just before the timed operation and one line after
+    it; returns that line, "timeout" when it has not come `limit` seconds after "go" (so the
+    operation took longer than `limit`), or None when GAP failed before."""
+    with tempfile.NamedTemporaryFile("w", suffix=".g", delete=False) as f:
+        f.write("SizeScreen([4096, 100]);;\n" + code + "\nQUIT;\n")
+        path = f.name
+    proc = subprocess.Popen(["gap", "-q", "-o", "8g", path], stdout=subprocess.PIPE, text=True)
+    lines = queue.Queue()
+
+    def read():
+        for line in proc.stdout:
+            lines.put(line)
+        lines.put(None)
+
+    threading.Thread(target=read, daemon=True).start()
+    try:
+        first = lines.get(timeout=4 * LIMIT)
+        if first is None or first.strip() != "go":
+            return None
+        return lines.get(timeout=limit)
+    except queue.Empty:
+        return "timeout"
+    finally:
+        proc.kill()
+        proc.wait()
+        os.unlink(path)
+
+
 def gap_simple(kind, rank):
     """GAP's Chevalley basis of a simple algebra, as spec text."""
     out = gap_run(
@@ -139,14 +171,37 @@ def structure(p):
     return c
 
 
-def gap_peer(p):
-    """TestJacobi and KillingMatrix on the same table, one run each, wall times in GAP."""
-    n = p["dim"]
-    lines = [f"T := EmptySCTable({n}, 0, \"antisymmetric\");;"]
+def gap_table(p):
+    """GAP code that sets T to the algebra's structure-constants table."""
+    lines = [f"T := EmptySCTable({p['dim']}, 0, \"antisymmetric\");;"]
     for (i, j), v in sorted(structure(p).items()):
         if i < j:
             entry = ", ".join(f"{Fraction(str(c))}, {k + 1}" for k, c in sorted(v.items()))
             lines.append(f"SetEntrySCTable(T, {i + 1}, {j + 1}, [{entry}]);;")
+    return lines
+
+
+def gap_h2(p):
+    """dim H² from GAP's Cocycles and Coboundaries of the trivial one-dimensional module (its own
+    Lie algebra cohomology), one run, wall time in GAP, as (status, seconds, dim H²)."""
+    lines = gap_table(p)
+    lines.append(
+        """L := LieAlgebraByStructureConstants(Rationals, T);;
+V := LeftAlgebraModule(L, function(x, v) return 0 * v; end, FullRowSpace(Rationals, 1));;
+Print("go\\n");
+t := NanosecondsSinceEpoch();; zz := Cocycles(V, 2);; bb := Coboundaries(V, 2);;
+t := NanosecondsSinceEpoch() - t;; Print("h2 ", Dimension(zz) - Dimension(bb), " ", t, "\\n");"""
+    )
+    out = gap_timed("\n".join(lines), LIMIT)
+    if out is None or out == "timeout":
+        return out or "failed", None, None
+    _, h2, t = out.split()
+    return "done", int(t) / 1e9, int(h2)
+
+
+def gap_peer(p):
+    """TestJacobi and KillingMatrix on the same table, one run each, wall times in GAP."""
+    lines = gap_table(p)
     lines.append(
         """t := NanosecondsSinceEpoch();; ok := TestJacobi(T);; tj := NanosecondsSinceEpoch() - t;;
 Print("jacobi ", ok = true, " ", tj, "\\n");
@@ -345,8 +400,15 @@ def main():
             if g is not None:
                 ok, tj = g["jacobi"]
                 row("jacobi", name, dim, s["jacobi"], tj, ok == p["jacobi_ok"], "GAP TestJacobi")
+                same = [[Fraction(x) for x in r] for r in p["killing"]] == g["K"]
+                row("killing", name, dim, s["killing"], g["killing"], same, "GAP KillingMatrix")
                 if p["semisimple"]:
                     row("casimir2", name, dim, s["casimirs"], g["killing"], killing_agrees(p, g["K"]), "GAP KillingMatrix")
+            status, t, h2 = gap_h2(p)
+            if status == "failed":
+                print(f"h2 GAP: GAP failed before the computation on {name}")
+            else:
+                row("h2", name, dim, s["h2"], t, h2 == p["h2"], "GAP Cocycles")
         t, h2 = timed(lambda: sympy_h2(p))
         row("h2", name, dim, s["h2"], t, h2 == p["h2"], "SymPy DomainMatrix")
         t, k = timed(lambda: sympy_casimirs(p))

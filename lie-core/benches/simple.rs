@@ -50,6 +50,9 @@ fn bench(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("h2", name), &alg, |b, a| {
             b.iter(|| black_box(a.second_cohomology()))
         });
+        g.bench_with_input(BenchmarkId::new("killing", name), &alg, |b, a| {
+            b.iter(|| black_box(a.killing_form()))
+        });
     }
     for (name, kind, d) in CASIMIRS {
         let t = tensor(kind);
@@ -75,7 +78,10 @@ fn so8_tensor() -> PoissonTensor {
 
 fn table() {
     println!("\nmedian wall time (ms):");
-    println!("  {:<4} {:>5} {:>10} {:>10}", "type", "dim", "jacobi", "h2");
+    println!(
+        "  {:<4} {:>5} {:>10} {:>10} {:>10}",
+        "type", "dim", "jacobi", "h2", "killing"
+    );
     for (name, kind) in TYPES {
         let alg = simple(kind).expect("an existing type");
         let j = median_time(|| {
@@ -84,11 +90,15 @@ fn table() {
         let h = median_time(|| {
             black_box(alg.second_cohomology());
         });
+        let k = median_time(|| {
+            black_box(alg.killing_form());
+        });
         println!(
-            "  {name:<4} {:>5} {:>10.3} {:>10.3}",
+            "  {name:<4} {:>5} {:>10.3} {:>10.3} {:>10.3}",
             alg.dim(),
             j * 1e3,
-            h * 1e3
+            h * 1e3,
+            k * 1e3
         );
     }
     for (name, kind, d) in CASIMIRS {

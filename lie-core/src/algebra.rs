@@ -652,6 +652,11 @@ impl Algebra {
         &self.table[i * self.dim() + j]
     }
 
+    /// The table: `[e_i, e_j]` at `i * dim + j`.
+    pub(crate) fn table(&self) -> &[SparseVec] {
+        &self.table
+    }
+
     /// The structure constant `c_ij^k`.
     pub fn structure_constant(&self, i: usize, j: usize, k: usize) -> Rational {
         self.bracket_basis(i, j)

@@ -669,6 +669,12 @@ impl Matrix {
         }
     }
 
+    /// A matrix from its entries by rows (`data.len() == rows * cols`).
+    pub(crate) fn from_data(rows: usize, cols: usize, data: Vec<Rational>) -> Matrix {
+        debug_assert_eq!(data.len(), rows * cols);
+        Matrix { rows, cols, data }
+    }
+
     /// The identity matrix.
     pub fn identity(n: usize) -> Matrix {
         let mut m = Matrix::zeros(n, n);

@@ -71,12 +71,34 @@ fn fits(v: i128) -> bool {
 }
 
 fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    if (a | b) >> 64 == 0 {
+        return gcd_u64(a as u64, b as u64) as u128;
+    }
     while b != 0 {
         let t = a % b;
         a = b;
         b = t;
     }
     a
+}
+
+/// Stein's binary gcd (no division); `gcd(0, b) = b`.
+fn gcd_u64(a: u64, b: u64) -> u64 {
+    if a == 0 || b == 0 {
+        return a | b;
+    }
+    let shift = (a | b).trailing_zeros();
+    let (mut a, mut b) = (a >> a.trailing_zeros(), b);
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
 }
 
 impl Rational {
@@ -95,12 +117,26 @@ impl Rational {
 
     /// The integer `n`.
     pub fn integer(n: i64) -> Rational {
-        Self::from_i128(n as i128, 1)
+        if n == i64::MIN {
+            Self::from_i128(n as i128, 1)
+        } else {
+            Rational(Repr::Small(n, 1))
+        }
     }
 
     /// Builds from an `i128` fraction with non-zero denominator.
     fn from_i128(n: i128, d: i128) -> Rational {
         debug_assert!(d != 0);
+        let (na, da) = (n.unsigned_abs(), d.unsigned_abs());
+        if (na | da) >> 63 == 0 {
+            // Both magnitudes below 2⁶³: reduced in u64, and the result is small.
+            let g = gcd_u64(na as u64, da as u64);
+            if na == 0 {
+                return Rational::ZERO;
+            }
+            let (nu, du) = ((na as u64 / g) as i64, (da as u64 / g) as i64);
+            return Rational(Repr::Small(if (n < 0) != (d < 0) { -nu } else { nu }, du));
+        }
         // Both fit in i128; reduce with unsigned magnitudes to avoid overflow at i128::MIN.
         let g = gcd_u128(n.unsigned_abs(), d.unsigned_abs());
         let (nu, du) = (n.unsigned_abs() / g, d.unsigned_abs() / g);
@@ -538,6 +574,46 @@ mod tests {
 
     fn q(n: i64, d: i64) -> Rational {
         Rational::new(n, d).unwrap()
+    }
+
+    #[test]
+    fn the_binary_gcd_is_euclids() {
+        let euclid = |mut a: u128, mut b: u128| {
+            while b != 0 {
+                (a, b) = (b, a % b);
+            }
+            a
+        };
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        for round in 0..20_000u64 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            // Small, shared-factor, power-of-two and full-width operands.
+            let (a, b) = match round % 4 {
+                0 => (x % 1000, (x >> 20) % 1000),
+                1 => ((x % 5000) * 360, ((x >> 32) % 5000) * 840),
+                2 => (1 << (x % 64), (x >> 8) << (x % 7)),
+                _ => (x, x.rotate_left(29) | 1),
+            };
+            assert_eq!(
+                gcd_u64(a, b) as u128,
+                euclid(a as u128, b as u128),
+                "{a} {b}"
+            );
+            assert_eq!(gcd_u128(a as u128, b as u128), euclid(a as u128, b as u128));
+        }
+        assert_eq!(gcd_u64(0, 0), 0);
+        assert_eq!(gcd_u64(0, 12), 12);
+        assert_eq!(
+            q(i64::MAX, i64::MAX - 1).to_string(),
+            format!("{}/{}", i64::MAX, i64::MAX - 1)
+        );
+        assert_eq!(q(-(1 << 62), 1 << 61), Rational::integer(-2));
+        assert_eq!(
+            Rational::new(-7, i64::MIN).unwrap().to_string(),
+            "7/9223372036854775808"
+        );
     }
 
     #[test]

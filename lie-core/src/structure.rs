@@ -9,27 +9,38 @@ use crate::linalg::{Echelon, Matrix, SparseVec};
 use crate::{Algebra, Rational};
 
 impl Algebra {
-    /// The Killing form `K(e_i, e_j) = tr(ad_{e_i} ad_{e_j})`.
+    /// The Killing form `K(e_i, e_j) = tr(ad_{e_i} ad_{e_j}) = Σ_{k,l} c_ik^l c_jl^k`.
+    ///
+    /// Computed from the non-zero structure constants alone: each `c_ik^l` meets the `c_jl^k`
+    /// through an index of the table by (second element, result), so the work is the number of
+    /// non-zero products, not `dim⁴`. Constants with a common denominator `d` whose scaled
+    /// magnitudes keep every sum below 2⁶³ are summed as machine integers (exactly: the bound is
+    /// checked first), others as rationals.
     pub fn killing_form(&self) -> Matrix {
         let n = self.dim();
-        let mut k = Matrix::zeros(n, n);
-        for i in 0..n {
-            for j in i..n {
-                let mut s = Rational::ZERO;
-                // tr(ad_i ad_j) = Σ_k Σ_l c_il^k c_jk^l
-                for kk in 0..n {
-                    for (l, a) in self.bracket_basis(j, kk) {
-                        let b = self.structure_constant(i, *l, kk);
-                        if !b.is_zero() {
-                            s.add_mul(a, &b);
-                        }
-                    }
-                }
-                k.set(i, j, s.clone());
-                k.set(j, i, s);
-            }
+        let table = self.table();
+        let (offsets, integers) = integer_cells(table);
+        if let Some((d, entries)) = integers.or_else(|| scaled_cells(table)) {
+            let sums = killing_sums(n, &offsets, &entries, 0i64, |s, a, b| *s += a * b);
+            let data = if d == 1 {
+                sums.into_iter().map(Rational::integer).collect()
+            } else {
+                let d2 = d * d;
+                sums.into_iter()
+                    .map(|s| Rational::new(s, d2).expect("a non-zero denominator"))
+                    .collect()
+            };
+            return Matrix::from_data(n, n, data);
         }
-        k
+        let entries: Vec<(u32, Rational)> = table
+            .iter()
+            .flatten()
+            .map(|(k, c)| (*k as u32, c.clone()))
+            .collect();
+        let sums = killing_sums(n, &offsets, &entries, Rational::ZERO, |s, a, b| {
+            s.add_mul(a, b)
+        });
+        Matrix::from_data(n, n, sums)
     }
 
     /// The centre `{ x : [x, y] = 0 for all y }`, as a basis in reduced echelon form.
@@ -284,4 +295,123 @@ impl Algebra {
         }
         Algebra::from_brackets(names, brackets)
     }
+}
+
+/// The cells' offsets into the flattened table and, when every constant is an integer of
+/// magnitude `B` with `n² B² < 2⁶³` (see [`scaled_cells`]), its entries as `(1, entries)`.
+#[allow(clippy::type_complexity)]
+fn integer_cells(table: &[SparseVec]) -> (Vec<u32>, Option<(i64, Vec<(u32, i64)>)>) {
+    let mut offsets = Vec::with_capacity(table.len() + 1);
+    offsets.push(0u32);
+    let mut entries = Vec::with_capacity(table.iter().map(Vec::len).sum());
+    let mut integral = true;
+    let mut bound: u64 = 0;
+    let mut total = 0u32;
+    for cell in table {
+        if integral {
+            for (k, c) in cell {
+                match c.small_parts() {
+                    Some((p, 1)) => {
+                        bound = bound.max(p.unsigned_abs());
+                        entries.push((*k as u32, p));
+                    }
+                    _ => integral = false,
+                }
+            }
+        }
+        total += cell.len() as u32;
+        offsets.push(total);
+    }
+    let fits = (bound as u128)
+        .checked_mul(bound as u128)
+        .and_then(|b| b.checked_mul(table.len().max(1) as u128))
+        .is_some_and(|w| w < i64::MAX as u128);
+    (offsets, (integral && fits).then_some((1, entries)))
+}
+
+/// The constants scaled by their common denominator `d`, as `(d, entries)` in the flattened
+/// table's order, when every Killing-form sum stays in an `i64`: an entry sums at most `n²`
+/// products of two scaled constants, so `n² B² < 2⁶³` for the largest scaled magnitude `B`, and
+/// `d² < 2⁶³`, suffice.
+fn scaled_cells(table: &[SparseVec]) -> Option<(i64, Vec<(u32, i64)>)> {
+    let mut d: i64 = 1;
+    for (_, v) in table.iter().flatten() {
+        let (_, q) = v.small_parts()?;
+        if d % q != 0 {
+            d = (d / gcd(d, q)).checked_mul(q)?;
+        }
+    }
+    d.checked_mul(d)?;
+    let mut bound: u128 = 0;
+    let mut entries = Vec::new();
+    for (k, v) in table.iter().flatten() {
+        let (p, q) = v.small_parts().expect("checked above");
+        let s = if q == d { p } else { p.checked_mul(d / q)? };
+        bound = bound.max(s.unsigned_abs() as u128);
+        entries.push((*k as u32, s));
+    }
+    let worst = bound
+        .checked_mul(bound)?
+        .checked_mul(table.len().max(1) as u128)?;
+    (worst < i64::MAX as u128).then_some((d, entries))
+}
+
+fn gcd(mut a: i64, mut b: i64) -> i64 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+/// `K_ij = Σ_k Σ_{l ∈ [e_i, e_k]} c_ik^l c_jl^k` for `j ≥ i`, mirrored, from the cells
+/// `entries[offsets[i n + k]..offsets[i n + k + 1]]` (the `(l, c_ik^l)`): the `(j, c_jl^k)` are
+/// found by an index of the cells by `(l, k)`, laid out in increasing `j`.
+fn killing_sums<T: Clone>(
+    n: usize,
+    offsets: &[u32],
+    entries: &[(u32, T)],
+    zero: T,
+    add_mul: impl Fn(&mut T, &T, &T),
+) -> Vec<T> {
+    let cell = |at: usize| &entries[offsets[at] as usize..offsets[at + 1] as usize];
+    let mut start = vec![0u32; n * n + 1];
+    for at in 0..n * n {
+        let l = at % n;
+        for (k, _) in cell(at) {
+            start[l * n + *k as usize + 1] += 1;
+        }
+    }
+    for at in 1..start.len() {
+        start[at] += start[at - 1];
+    }
+    let mut fill = start.clone();
+    let mut index: Vec<(u32, T)> = vec![(0, zero.clone()); entries.len()];
+    for at in 0..n * n {
+        let (j, l) = (at / n, at % n);
+        for (k, c) in cell(at) {
+            let slot = &mut fill[l * n + *k as usize];
+            index[*slot as usize] = (j as u32, c.clone());
+            *slot += 1;
+        }
+    }
+    let mut acc = vec![zero; n * n];
+    for i in 0..n {
+        let row = &mut acc[i * n..i * n + n];
+        for k in 0..n {
+            for (l, a) in cell(i * n + k) {
+                let at = *l as usize * n + k;
+                let js = &index[start[at] as usize..start[at + 1] as usize];
+                let from = js.partition_point(|(j, _)| (*j as usize) < i);
+                for (j, b) in &js[from..] {
+                    add_mul(&mut row[*j as usize], a, b);
+                }
+            }
+        }
+    }
+    for i in 0..n {
+        for j in 0..i {
+            acc[i * n + j] = acc[j * n + i].clone();
+        }
+    }
+    acc
 }
