@@ -150,20 +150,24 @@ impl Coef for Polynomial {
 /// The table flattened: the bracket `[e_a, e_b]` is `entries[offsets[a n + b]..offsets[a n + b + 1]]`,
 /// and `nbrs[a]` lists, increasing, the `b` with `[e_a, e_b] ≠ 0`. For the pair loop, two bit
 /// sets per element (`words` words each): `nb` holds the `b` with `[e_a, e_b] ≠ 0`, `img` the `l`
-/// that occur in some `[e_a, e_k]`; and the transposed table: `[e_a, e_k]` has `e_l` in it for
+/// that occur in some `[e_a, e_k]` with `k > a` (the pair loop only looks above its pair); and the transposed table: `[e_a, e_k]` has `e_l` in it for
 /// exactly the `(k, at)` of `transposed[t_offsets[a n + l]..t_offsets[a n + l + 1]]`, `k`
 /// decreasing, the constant at `entries[at]`.
 struct Flat<T> {
     n: usize,
-    offsets: Vec<usize>,
+    offsets: Vec<u32>,
     entries: Vec<(u32, T)>,
     nbrs: Vec<Vec<u32>>,
     words: usize,
     nb: Vec<u64>,
     img: Vec<u64>,
-    t_offsets: Vec<usize>,
+    t_offsets: Vec<u32>,
     transposed: Vec<(u32, u32)>,
 }
+
+/// The flat table indexes its constants in 32 bits: 2³² constants would take over 64 GiB as an
+/// [`crate::Algebra`]'s table before any check starts.
+const TOO_MANY: &str = "fewer than 2³² non-zero structure constants";
 
 impl<T> Flat<T> {
     fn new<C>(table: &[Vec<(usize, C)>], n: usize, value: impl Fn(&C) -> T) -> Flat<T> {
@@ -173,7 +177,7 @@ impl<T> Flat<T> {
         let mut nbrs: Vec<Vec<u32>> = vec![Vec::new(); n];
         let mut nb = vec![0u64; n * words];
         let mut img = vec![0u64; n * words];
-        let mut count = vec![0usize; n * n + 1];
+        let mut count = vec![0u32; n * n + 1];
         offsets.push(0);
         for (at, cell) in table.iter().enumerate() {
             if !cell.is_empty() {
@@ -181,12 +185,14 @@ impl<T> Flat<T> {
                 nbrs[a].push(b as u32);
                 nb[a * words + b / 64] |= 1 << (b % 64);
                 for (l, c) in cell {
-                    img[a * words + l / 64] |= 1 << (l % 64);
+                    if b > a {
+                        img[a * words + l / 64] |= 1 << (l % 64);
+                    }
                     count[a * n + l + 1] += 1;
                     entries.push((*l as u32, value(c)));
                 }
             }
-            offsets.push(entries.len());
+            offsets.push(u32::try_from(entries.len()).expect(TOO_MANY));
         }
         for at in 1..count.len() {
             count[at] += count[at - 1];
@@ -196,9 +202,9 @@ impl<T> Flat<T> {
         for (a, ks) in nbrs.iter().enumerate() {
             for &k in ks.iter().rev() {
                 let k = k as usize;
-                for at in offsets[a * n + k]..offsets[a * n + k + 1] {
+                for at in offsets[a * n + k] as usize..offsets[a * n + k + 1] as usize {
                     let slot = &mut count[a * n + entries[at].0 as usize];
-                    transposed[*slot] = (k as u32, at as u32);
+                    transposed[*slot as usize] = (k as u32, at as u32);
                     *slot += 1;
                 }
             }
@@ -218,7 +224,7 @@ impl<T> Flat<T> {
 
     fn cell(&self, a: usize, b: usize) -> &[(u32, T)] {
         let at = a * self.n + b;
-        &self.entries[self.offsets[at]..self.offsets[at + 1]]
+        &self.entries[self.offsets[at] as usize..self.offsets[at + 1] as usize]
     }
 
     /// The neighbours `k > j` of `a`.
@@ -230,10 +236,10 @@ impl<T> Flat<T> {
     /// The `(k, at)` with `e_l` in `[e_a, e_k]` (the constant at `entries[at]`), `k` decreasing.
     fn containing(&self, a: usize, l: usize) -> &[(u32, u32)] {
         let at = a * self.n + l;
-        &self.transposed[self.t_offsets[at]..self.t_offsets[at + 1]]
+        &self.transposed[self.t_offsets[at] as usize..self.t_offsets[at + 1] as usize]
     }
 
-    /// Calls `f(l)` for every `l` with `[e_a, e_l] ≠ 0` that occurs in some `[e_b, e_k]`.
+    /// Calls `f(l)` for every `l` with `[e_a, e_l] ≠ 0` that occurs in some `[e_b, e_k]`, `k > b`.
     fn meet(&self, a: usize, b: usize, mut f: impl FnMut(usize)) {
         let w = self.words;
         let (na, ib) = (&self.nb[a * w..a * w + w], &self.img[b * w..b * w + w]);
@@ -355,7 +361,7 @@ fn by_pair_part<T: Coef>(
     let mut touched: Vec<u32> = Vec::new();
     let mut fails = Vec::new();
     let mut found: Vec<(u32, T)> = Vec::new();
-    // `acc[slot(k) n + m] += a b`, remembering the entries that were zero.
+    // `acc[slot(k) n + m] += a b`, remembering where.
     macro_rules! add {
         ($k:expr, $m:expr, $op:path, $a:expr, $b:expr) => {{
             let k = $k;
@@ -369,9 +375,9 @@ fn by_pair_part<T: Coef>(
                 }
             }
             let at = r as usize * n + $m as usize;
-            if acc[at].is_zero() {
-                touched.push(at as u32);
-            }
+            // Every entry written is remembered (taking it below leaves a zero, so a repeat
+            // is skipped): no test on the accumulator before the product.
+            touched.push(at as u32);
             work = work.saturating_add(T::cost($a, $b));
             $op(&mut acc[at], $a, $b);
         }};
@@ -386,13 +392,18 @@ fn by_pair_part<T: Coef>(
                 continue;
             }
             // [e_i, [e_j, e_k]] and - [e_j, [e_i, e_k]]: through the `e_l` that occur in
-            // `[e_j, e_k]` (in `[e_i, e_k]`) and bracket non-trivially with `e_i` (with `e_j`).
+            // `[e_j, e_k]` (in `[e_i, e_k]`), k > j > i, and bracket non-trivially with `e_i` (with `e_j`).
             macro_rules! through {
                 ($x:expr, $y:expr, $op:path) => {{
                     let (x, y) = ($x, $y);
                     t.meet(x, y, |l| {
+                        let ks = t.containing(y, l);
+                        // Decreasing `k`: nothing above `j` unless the first is.
+                        if ks.first().is_none_or(|&(k, _)| k as usize <= j) {
+                            return;
+                        }
                         let xl = t.cell(x, l);
-                        for &(k, at) in t.containing(y, l) {
+                        for &(k, at) in ks {
                             if k as usize <= j {
                                 break;
                             }
