@@ -61,7 +61,6 @@ pub fn parse(text: &str) -> Result<ast::Spec, SpecError> {
             ),
         });
     }
-    check_nesting(text)?;
     if text.trim().is_empty() {
         return Err(empty(Span::text_start()));
     }
@@ -101,7 +100,8 @@ fn not_empty(spec: ast::Spec, span: Span) -> Result<ast::Spec, SpecError> {
 /// so without a limit a text of a million `(` would overflow the stack instead of being refused.
 pub const MAX_TEXT_NESTING: usize = 2 * ast::MAX_NESTING;
 
-/// Refuses a text whose brackets nest deeper than [`MAX_TEXT_NESTING`], before it is tokenised.
+/// Refuses a text whose brackets nest deeper than [`MAX_TEXT_NESTING`], before the tokenizer
+/// reads it (the lexer of the common text counts its own depth and leaves deeper text to it).
 /// Comments and string literals are skipped, as the tokenizer skips them.
 pub(crate) fn check_nesting(text: &str) -> Result<(), SpecError> {
     let b = text.as_bytes();

@@ -2009,12 +2009,10 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
 /// Like [`crate::parse`], it clears the thread's span source map first.
 pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, crate::LoadError> {
     let text = text.replace("**", "^");
-    let parsed = crate::check_nesting(&text)
-        .and_then(|()| crate::token::lex(&text))
-        .and_then(|tokens| {
-            let mut c = crate::token::Cursor::new(&tokens, Span::text_start());
-            crate::ast::PolyExpr::parse(&mut c)
-        });
+    let parsed = crate::token::lex(&text).and_then(|tokens| {
+        let mut c = crate::token::Cursor::new(&tokens, Span::text_start());
+        crate::ast::PolyExpr::parse(&mut c)
+    });
     let e: crate::ast::PolyExpr = parsed.map_err(crate::LoadError::parse)?;
     let vars: BTreeMap<String, usize> = names
         .iter()

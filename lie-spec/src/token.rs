@@ -8,6 +8,10 @@
 //! comes from, so both read every text the same way. A macro's input keeps the spans of the
 //! user's source.
 
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+use std::sync::Arc;
+
 use proc_macro2::{Delimiter, TokenStream, TokenTree};
 
 use crate::{Location, SpecError};
@@ -71,7 +75,7 @@ impl Span {
 /// A name in a spec (a raw identifier `r#match` is the name `match`), with its place.
 #[derive(Clone, Debug)]
 pub struct Ident {
-    name: String,
+    name: Arc<str>,
     span: Span,
 }
 
@@ -79,7 +83,15 @@ impl Ident {
     /// A name at a place.
     pub fn new(name: impl Into<String>, span: Span) -> Ident {
         Ident {
-            name: name.into(),
+            name: name.into().into(),
+            span,
+        }
+    }
+
+    /// A name shared with the token it was read from.
+    fn shared(name: &Arc<str>, span: Span) -> Ident {
+        Ident {
+            name: Arc::clone(name),
             span,
         }
     }
@@ -116,7 +128,7 @@ impl Eq for Ident {}
 
 impl<T: AsRef<str> + ?Sized> PartialEq<T> for Ident {
     fn eq(&self, other: &T) -> bool {
-        self.name == other.as_ref()
+        *self.name == *other.as_ref()
     }
 }
 
@@ -135,17 +147,17 @@ pub(crate) enum Delim {
 /// opening one knows where the group ends.
 #[derive(Clone, Debug)]
 pub(crate) enum Tok {
-    /// A name, `raw` for `r#name`.
-    Ident { name: String, raw: bool },
+    /// A name, `raw` for `r#name` (one shared string for every occurrence of a name in a text).
+    Ident { name: Arc<str>, raw: bool },
     /// One punctuation character.
     Punct(char),
     /// A literal as written, with its value when it is a string.
     Lit {
-        text: String,
-        string: Option<String>,
+        text: Arc<str>,
+        string: Option<Box<str>>,
     },
     /// An opening bracket: the index of its closing token and the span of the bracket itself.
-    Open(Delim, usize, Span),
+    Open(Delim, u32, Place),
     /// A closing bracket.
     Close,
 }
@@ -154,14 +166,82 @@ pub(crate) enum Tok {
 #[derive(Clone, Debug)]
 pub(crate) struct Token {
     pub(crate) tok: Tok,
-    pub(crate) span: Span,
+    pub(crate) span: Place,
 }
 
-/// The tokens of spec text.
+/// A [`Span`] as a token keeps it: the lines and columns of text in 32 bits each (a spec text
+/// is at most [`crate::MAX_SPEC_BYTES`] long), so a token takes 64 bytes, not 96.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Place {
+    /// Line, column, end line, end column.
+    Text([u32; 4]),
+    /// A token of a macro's input.
+    Tokens(proc_macro2::Span),
+}
+
+impl Place {
+    pub(crate) fn get(self) -> Span {
+        match self {
+            Place::Text([line, column, end_line, end_column]) => Span::Text(Location {
+                line: line as usize,
+                column: column as usize,
+                end_line: end_line as usize,
+                end_column: end_column as usize,
+            }),
+            Place::Tokens(s) => Span::Tokens(s),
+        }
+    }
+}
+
+impl From<Span> for Place {
+    fn from(s: Span) -> Place {
+        let n = |x: usize| u32::try_from(x).unwrap_or(u32::MAX);
+        match s {
+            Span::Text(l) => Place::Text([n(l.line), n(l.column), n(l.end_line), n(l.end_column)]),
+            Span::Tokens(s) => Place::Tokens(s),
+        }
+    }
+}
+
+/// FNV-1a, for the interner: a spec's names and numbers are short, and hashing them is most of
+/// what interning costs.
+#[derive(Default)]
+struct Fnv(u64);
+
+impl Hasher for Fnv {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        let mut h = if self.0 == 0 {
+            0xcbf2_9ce4_8422_2325
+        } else {
+            self.0
+        };
+        for b in bytes {
+            h = (h ^ *b as u64).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        self.0 = h;
+    }
+}
+
+/// One shared string per distinct name or literal of a text.
+#[derive(Default)]
+struct Interner<'t>(HashMap<&'t str, Arc<str>, BuildHasherDefault<Fnv>>);
+
+impl<'t> Interner<'t> {
+    fn get(&mut self, s: &'t str) -> Arc<str> {
+        Arc::clone(self.0.entry(s).or_insert_with(|| Arc::from(s)))
+    }
+}
+
+/// The tokens of spec text; a text whose brackets nest deeper than
+/// [`crate::MAX_TEXT_NESTING`] is refused before the recursive tokenizer reads it.
 pub(crate) fn lex(text: &str) -> Result<Vec<Token>, SpecError> {
     if let Some(t) = fast(text) {
         return Ok(t);
     }
+    crate::check_nesting(text)?;
     proc_macro2::extra::invalidate_current_thread_spans();
     let ts: TokenStream = text.parse().map_err(|e: proc_macro2::LexError| SpecError {
         span: Span::Text(Location::of(e.span())),
@@ -182,9 +262,9 @@ pub(crate) fn from_tokens(ts: TokenStream) -> Vec<Token> {
 fn convert(ts: TokenStream, text: bool, out: &mut Vec<Token>) {
     let span = |s: proc_macro2::Span| {
         if text {
-            Span::Text(Location::of(s))
+            Place::from(Span::Text(Location::of(s)))
         } else {
-            Span::Tokens(s)
+            Place::Tokens(s)
         }
     };
     for tt in ts {
@@ -210,17 +290,17 @@ fn convert(ts: TokenStream, text: bool, out: &mut Vec<Token>) {
                     tok: Tok::Close,
                     span: span(g.span_close()),
                 });
-                out[at].tok = Tok::Open(delim, close, span(g.span_open()));
+                out[at].tok = Tok::Open(delim, index(close), span(g.span_open()));
             }
             TokenTree::Ident(i) => {
                 let s = i.to_string();
                 let tok = match s.strip_prefix("r#") {
                     Some(name) => Tok::Ident {
-                        name: name.to_string(),
+                        name: name.into(),
                         raw: true,
                     },
                     None => Tok::Ident {
-                        name: s,
+                        name: s.into(),
                         raw: false,
                     },
                 };
@@ -240,14 +320,17 @@ fn convert(ts: TokenStream, text: bool, out: &mut Vec<Token>) {
                 // numbers in time quadratic in their length, so nothing else goes to it here.
                 let string = if text.starts_with('"') || text.starts_with('r') {
                     match syn::Lit::new(l) {
-                        syn::Lit::Str(v) => Some(v.value()),
+                        syn::Lit::Str(v) => Some(v.value().into_boxed_str()),
                         _ => None,
                     }
                 } else {
                     None
                 };
                 out.push(Token {
-                    tok: Tok::Lit { text, string },
+                    tok: Tok::Lit {
+                        text: text.into(),
+                        string,
+                    },
                     span: s,
                 });
             }
@@ -255,19 +338,26 @@ fn convert(ts: TokenStream, text: bool, out: &mut Vec<Token>) {
     }
 }
 
+/// A token's index, as an opening bracket keeps it (a text of at most a mebibyte, or a macro's
+/// input, has fewer than 2³² tokens).
+fn index(at: usize) -> u32 {
+    u32::try_from(at).expect("fewer than 2³² tokens")
+}
+
 /// The lexer of the common text, or `None` where the text needs the full tokenizer.
 fn fast(text: &str) -> Option<Vec<Token>> {
     let b = text.as_bytes();
     let mut out: Vec<Token> = Vec::with_capacity(text.len() / 3);
     let mut open: Vec<usize> = Vec::new();
+    let mut names = Interner::default();
     let (mut i, mut line, mut col) = (0usize, 1usize, 0usize);
     let loc = |line: usize, c0: usize, c1: usize| {
-        Span::Text(Location {
+        Place::from(Span::Text(Location {
             line,
             column: c0,
             end_line: line,
             end_column: c1,
-        })
+        }))
     };
     while i < b.len() {
         let c = b[i];
@@ -305,12 +395,12 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                         span: s,
                     });
                     out.push(Token {
-                        tok: Tok::Open(Delim::Bracket, at + 5, first),
+                        tok: Tok::Open(Delim::Bracket, index(at + 5), first),
                         span: s,
                     });
                     out.push(Token {
                         tok: Tok::Ident {
-                            name: "doc".into(),
+                            name: names.get("doc"),
                             raw: false,
                         },
                         span: s,
@@ -322,8 +412,8 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                     let value = body[3..].to_string();
                     out.push(Token {
                         tok: Tok::Lit {
-                            text: format!("{value:?}"),
-                            string: Some(value),
+                            text: format!("{value:?}").into(),
+                            string: Some(value.into_boxed_str()),
                         },
                         span: s,
                     });
@@ -389,7 +479,7 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                 let name = &text[start..i];
                 out.push(Token {
                     tok: Tok::Ident {
-                        name: name.to_string(),
+                        name: names.get(name),
                         raw: false,
                     },
                     span: loc(line, col, col + name.len()),
@@ -409,7 +499,7 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                 let lit = &text[start..i];
                 out.push(Token {
                     tok: Tok::Lit {
-                        text: lit.to_string(),
+                        text: names.get(lit),
                         string: None,
                     },
                     span: loc(line, col, col + lit.len()),
@@ -422,6 +512,10 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                     b'[' => Delim::Bracket,
                     _ => Delim::Brace,
                 };
+                if open.len() == crate::MAX_TEXT_NESTING {
+                    // Too deep: the tokenizer's path says so, at its place.
+                    return None;
+                }
                 open.push(out.len());
                 let s = loc(line, col, col + 1);
                 out.push(Token {
@@ -446,15 +540,15 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                 }
                 let close = out.len();
                 let s = loc(line, col, col + 1);
-                let Span::Text(o) = os else { return None };
+                let Place::Text([ol, oc, _, _]) = os else {
+                    return None;
+                };
+                let Place::Text([_, _, el, ec]) = loc(line, col, col + 1) else {
+                    return None;
+                };
                 out[at] = Token {
-                    tok: Tok::Open(d, close, os),
-                    span: Span::Text(Location {
-                        line: o.line,
-                        column: o.column,
-                        end_line: line,
-                        end_column: col + 1,
-                    }),
+                    tok: Tok::Open(d, index(close), os),
+                    span: Place::Text([ol, oc, el, ec]),
                 };
                 out.push(Token {
                     tok: Tok::Close,
@@ -510,7 +604,7 @@ impl<'a> Cursor<'a> {
     /// The index after the token tree at `at`.
     fn after(&self, at: usize) -> usize {
         match self.toks[at].tok {
-            Tok::Open(_, close, _) => close + 1,
+            Tok::Open(_, close, _) => close as usize + 1,
             _ => at + 1,
         }
     }
@@ -530,8 +624,8 @@ impl<'a> Cursor<'a> {
             Some(Token {
                 tok: Tok::Open(_, _, open),
                 ..
-            }) => *open,
-            Some(t) => t.span,
+            }) => open.get(),
+            Some(t) => t.span.get(),
         }
     }
 
@@ -561,7 +655,7 @@ impl<'a> Cursor<'a> {
     /// Reads the punctuation `c`, or says it was expected.
     pub(crate) fn punct(&mut self, c: char) -> Result<Span, SpecError> {
         if self.peek_punct(c) {
-            let s = self.toks[self.pos].span;
+            let s = self.toks[self.pos].span.get();
             self.pos += 1;
             Ok(s)
         } else {
@@ -573,7 +667,7 @@ impl<'a> Cursor<'a> {
     }
 
     fn is_keyword(t: Option<&Token>, kw: &str) -> bool {
-        matches!(t, Some(Token { tok: Tok::Ident { name, raw: false }, .. }) if name == kw)
+        matches!(t, Some(Token { tok: Tok::Ident { name, raw: false }, .. }) if **name == *kw)
     }
 
     /// Whether the next token is the keyword `kw` (a raw name is not a keyword).
@@ -584,7 +678,7 @@ impl<'a> Cursor<'a> {
     /// Reads the keyword `kw`, or says it was expected.
     pub(crate) fn keyword(&mut self, kw: &str) -> Result<Span, SpecError> {
         if self.peek_keyword(kw) {
-            let s = self.toks[self.pos].span;
+            let s = self.toks[self.pos].span.get();
             self.pos += 1;
             Ok(s)
         } else {
@@ -611,7 +705,7 @@ impl<'a> Cursor<'a> {
                 span,
             }) => {
                 self.pos += 1;
-                Ok(Ident::new(name.clone(), *span))
+                Ok(Ident::shared(name, span.get()))
             }
             _ => Err(self.error("expected identifier")),
         }
@@ -636,11 +730,11 @@ impl<'a> Cursor<'a> {
                 let inner = Cursor {
                     toks: self.toks,
                     pos: self.pos + 1,
-                    end: *close,
-                    scope: self.toks[*close].span,
+                    end: *close as usize,
+                    scope: self.toks[*close as usize].span.get(),
                 };
-                self.pos = close + 1;
-                return Ok((inner, *span));
+                self.pos = *close as usize + 1;
+                return Ok((inner, span.get()));
             }
         }
         Err(self.error(match d {
@@ -656,7 +750,7 @@ impl<'a> Cursor<'a> {
             Some(Token {
                 tok: Tok::Lit { text, string },
                 span,
-            }) => Some((text, string.as_deref(), *span)),
+            }) => Some((text, string.as_deref(), span.get())),
             _ => None,
         }
     }
@@ -668,7 +762,7 @@ impl<'a> Cursor<'a> {
             Some(Token {
                 tok: Tok::Lit { text, string: None },
                 span,
-            }) => Some((text, *span)),
+            }) => Some((text, span.get())),
             _ => None,
         }
     }
@@ -699,11 +793,11 @@ mod tests {
             .map(|t| {
                 let kind = match &t.tok {
                     Tok::Open(d, close, open) => {
-                        format!("open {d:?} to {close} at {:?}", open.location())
+                        format!("open {d:?} to {close} at {:?}", open.get().location())
                     }
                     other => format!("{other:?}"),
                 };
-                format!("{kind} @ {:?}", t.span.location())
+                format!("{kind} @ {:?}", t.span.get().location())
             })
             .collect()
     }
