@@ -170,7 +170,7 @@ struct Flat<T> {
 const TOO_MANY: &str = "fewer than 2³² non-zero structure constants";
 
 impl<T> Flat<T> {
-    fn new<C>(table: &[Vec<(usize, C)>], n: usize, value: impl Fn(&C) -> T) -> Flat<T> {
+    fn new<C>(table: &[Vec<(usize, C)>], n: usize, mut value: impl FnMut(&C) -> T) -> Flat<T> {
         let words = n.div_ceil(64);
         let mut offsets = Vec::with_capacity(n * n + 1);
         let mut entries = Vec::with_capacity(table.iter().map(Vec::len).sum());
@@ -239,10 +239,26 @@ impl<T> Flat<T> {
         &self.transposed[self.t_offsets[at] as usize..self.t_offsets[at + 1] as usize]
     }
 
-    /// Calls `f(l)` for every `l` with `[e_a, e_l] ≠ 0` that occurs in some `[e_b, e_k]`, `k > b`.
-    fn meet(&self, a: usize, b: usize, mut f: impl FnMut(usize)) {
+    /// The `l` that occur in some `[e_b, e_k]` with `k > b`, as a bit set.
+    fn img(&self, b: usize) -> &[u64] {
+        &self.img[b * self.words..(b + 1) * self.words]
+    }
+
+    /// Calls `f(l)` for every `l` in the bit set `bits`.
+    fn meet_all(&self, bits: &[u64], mut f: impl FnMut(usize)) {
+        for (x, p) in bits.iter().enumerate() {
+            let mut b = *p;
+            while b != 0 {
+                f(x * 64 + b.trailing_zeros() as usize);
+                b &= b - 1;
+            }
+        }
+    }
+
+    /// Calls `f(l)` for every `l` with `[e_a, e_l] ≠ 0` in the bit set `ib`.
+    fn meet(&self, a: usize, ib: &[u64], mut f: impl FnMut(usize)) {
         let w = self.words;
-        let (na, ib) = (&self.nb[a * w..a * w + w], &self.img[b * w..b * w + w]);
+        let na = &self.nb[a * w..a * w + w];
         for (x, (p, q)) in na.iter().zip(ib).enumerate() {
             let mut bits = p & q;
             while bits != 0 {
@@ -264,6 +280,27 @@ impl Flat<i64> {
     /// forms stays below 2⁶³: each accumulated entry is a sum of at most `3 n` products of two
     /// scaled constants, so `3 n B² < 2⁶³` for the largest scaled magnitude `B` suffices.
     fn integers(table: &[SparseVec], n: usize) -> Option<(Flat<i64>, i64)> {
+        let fits = |bound: u128| {
+            bound
+                .checked_mul(bound)
+                .and_then(|b| b.checked_mul(3 * n.max(1) as u128))
+                .is_some_and(|w| w < i64::MAX as u128)
+        };
+        // Integer constants, the common case: one pass over the table.
+        let (mut integral, mut bound) = (true, 0u64);
+        let flat = Flat::new(table, n, |c| match c.small_parts() {
+            Some((p, 1)) => {
+                bound = bound.max(p.unsigned_abs());
+                p
+            }
+            _ => {
+                integral = false;
+                0
+            }
+        });
+        if integral {
+            return fits(bound as u128).then_some((flat, 1));
+        }
         let mut d: i64 = 1;
         for (_, c) in table.iter().flatten() {
             let (_, q) = c.small_parts()?;
@@ -277,10 +314,7 @@ impl Flat<i64> {
             let scaled = (p as i128) * (d / q) as i128;
             bound = bound.max(scaled.unsigned_abs());
         }
-        let worst = bound
-            .checked_mul(bound)?
-            .checked_mul(3 * n.max(1) as u128)?;
-        if worst >= i64::MAX as u128 {
+        if !fits(bound) {
             return None;
         }
         let flat = Flat::new(table, n, |c| {
@@ -361,6 +395,8 @@ fn by_pair_part<T: Coef>(
     let mut touched: Vec<u32> = Vec::new();
     let mut fails = Vec::new();
     let mut found: Vec<(u32, T)> = Vec::new();
+    let mut live: Vec<u64> = Vec::new();
+    let mut by_max: Vec<(u32, u32)> = Vec::new();
     // `acc[slot(k) n + m] += a b`, remembering where.
     macro_rules! add {
         ($k:expr, $m:expr, $op:path, $a:expr, $b:expr) => {{
@@ -387,16 +423,38 @@ fn by_pair_part<T: Coef>(
         // added to it at the end of the row.
         let base = shared.load(Ordering::Relaxed);
         work = 0;
+        // The `l` occurring in some `[e_i, e_k]` with `k > j`, as `j` grows: `img(i)` less the
+        // first `below` of `by_max[i]`.
+        live.clear();
+        live.extend_from_slice(t.img(i));
+        // The `(k, l)` with `k` the largest index such that `e_l` occurs in `[e_i, e_k]`, for
+        // the `l` of `img(i)`, by increasing `k`.
+        by_max.clear();
+        t.meet_all(t.img(i), |l| {
+            let (k, _) = t.containing(i, l)[0];
+            by_max.push((k, l as u32));
+        });
+        by_max.sort_unstable();
+        let mut below = 0;
         for j in i + 1..n {
             if t.nbrs[i].is_empty() && t.nbrs[j].is_empty() {
                 continue;
             }
+            // The `l` of `[e_i, e_k]` for some `k > j`.
+            while let Some(&(k, l)) = by_max.get(below) {
+                if k as usize > j {
+                    break;
+                }
+                live[l as usize / 64] &= !(1 << (l % 64));
+                below += 1;
+            }
             // [e_i, [e_j, e_k]] and - [e_j, [e_i, e_k]]: through the `e_l` that occur in
-            // `[e_j, e_k]` (in `[e_i, e_k]`), k > j > i, and bracket non-trivially with `e_i` (with `e_j`).
+            // `[e_j, e_k]` (in `[e_i, e_k]`) for some k > j, and bracket non-trivially with `e_i`
+            // (with `e_j`).
             macro_rules! through {
-                ($x:expr, $y:expr, $op:path) => {{
+                ($x:expr, $y:expr, $bits:expr, $op:path) => {{
                     let (x, y) = ($x, $y);
-                    t.meet(x, y, |l| {
+                    t.meet(x, $bits, |l| {
                         let ks = t.containing(y, l);
                         // Decreasing `k`: nothing above `j` unless the first is.
                         if ks.first().is_none_or(|&(k, _)| k as usize <= j) {
@@ -420,8 +478,8 @@ fn by_pair_part<T: Coef>(
                     }
                 }};
             }
-            through!(i, j, T::add_mul);
-            through!(j, i, T::sub_mul);
+            through!(i, j, t.img(j), T::add_mul);
+            through!(j, i, &live, T::sub_mul);
             // - [[e_i, e_j], e_k]
             for (l, a) in t.cell(i, j) {
                 let l = *l as usize;
