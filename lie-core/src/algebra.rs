@@ -30,7 +30,7 @@ pub struct Algebra {
     names: Vec<String>,
     /// `table[i * n + j]` is `[e_i, e_j]` as a sparse vector (antisymmetric, empty on the diagonal);
     /// shared by the clones (a tensor holds its algebra, a model both), as it never changes.
-    table: std::sync::Arc<[SparseVec]>,
+    table: std::sync::Arc<Vec<SparseVec>>,
 }
 
 /// One way in which a declared algebra is wrong.
@@ -388,7 +388,8 @@ impl Algebra {
                 origin: None,
             })
             .collect();
-        let mut table: Vec<Option<SparseVec>> = vec![None; n * n];
+        let mut table: Vec<SparseVec> = vec![Vec::new(); n * n];
+        let mut declared = vec![false; n * n];
         let mut origins = PairOrigins::new();
         for (i, j, v, origin) in brackets {
             let mut fail = |error| {
@@ -421,20 +422,22 @@ impl Algebra {
                 continue;
             }
             let neg: SparseVec = v.iter().map(|(k, c)| (*k, -c)).collect();
-            match &table[i * n + j] {
-                Some(old) if *old != v => fail(AlgebraError::ConflictingBracket {
+            let old = &table[i * n + j];
+            if declared[i * n + j] && *old != v {
+                fail(AlgebraError::ConflictingBracket {
                     a: names[i].clone(),
                     b: names[j].clone(),
                     first: format_sparse(old, &names),
                     second: format_sparse(&v, &names),
-                }),
-                _ => {
-                    if !v.is_empty() {
-                        origins.insert(i, j, origin.clone());
-                    }
-                    table[i * n + j] = Some(v);
-                    table[j * n + i] = Some(neg);
+                });
+            } else {
+                if !v.is_empty() {
+                    origins.insert(i, j, origin.clone());
                 }
+                table[i * n + j] = v;
+                table[j * n + i] = neg;
+                declared[i * n + j] = true;
+                declared[j * n + i] = true;
             }
         }
         if !errs.is_empty() {
@@ -442,7 +445,7 @@ impl Algebra {
         }
         let alg = Algebra {
             names,
-            table: table.into_iter().map(Option::unwrap_or_default).collect(),
+            table: std::sync::Arc::new(table),
         };
         let fails = alg.check_jacobi_within(limit).map_err(|_| {
             vec![Located {
@@ -503,7 +506,7 @@ impl Algebra {
         }
         Algebra {
             names,
-            table: table.into(),
+            table: std::sync::Arc::new(table),
         }
         .validated()
     }
@@ -617,7 +620,7 @@ impl Algebra {
         }
         Algebra {
             names,
-            table: table.into(),
+            table: std::sync::Arc::new(table),
         }
     }
 

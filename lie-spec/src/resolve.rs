@@ -251,8 +251,8 @@ fn resolve_pairs_to_vectors(
     let mut out = Vec::new();
     let base = errs.len();
     // Hashed indices (the first of repeated names, as a scan would find): E8 has 7 757 brackets.
-    fn index_of(names: &[String]) -> std::collections::HashMap<&str, usize> {
-        let mut m = std::collections::HashMap::new();
+    fn index_of(names: &[String]) -> crate::token::NameMap<'_, usize> {
+        let mut m = crate::token::NameMap::default();
         for (i, n) in names.iter().enumerate() {
             m.entry(n.as_str()).or_insert(i);
         }
@@ -262,8 +262,8 @@ fn resolve_pairs_to_vectors(
     for (k, d) in decls.iter().enumerate() {
         let mut ok = true;
         let mut idx = |id: &Ident| {
-            let s = id.to_string();
-            let i = basis_index.get(s.as_str()).copied();
+            let s = id.as_str();
+            let i = basis_index.get(s).copied();
             if i.is_none() {
                 ok = false;
                 errs.push(SpecError::new(
@@ -281,8 +281,8 @@ fn resolve_pairs_to_vectors(
         for t in &d.rhs.terms {
             match &t.name {
                 Some(n) => {
-                    let s = n.to_string();
-                    match rhs_index.get(s.as_str()).copied() {
+                    let s = n.as_str();
+                    match rhs_index.get(s).copied() {
                         Some(p) => terms.push((p, t.coef.clone())),
                         None => {
                             ok = false;

@@ -203,10 +203,10 @@ impl From<Span> for Place {
     }
 }
 
-/// FNV-1a, for the interner: a spec's names and numbers are short, and hashing them is most of
-/// what interning costs.
+/// FNV-1a, for the interner and the name indices: a spec's names and numbers are short, and
+/// hashing them is most of what a lookup costs.
 #[derive(Default)]
-struct Fnv(u64);
+pub(crate) struct Fnv(u64);
 
 impl Hasher for Fnv {
     fn finish(&self) -> u64 {
@@ -225,9 +225,12 @@ impl Hasher for Fnv {
     }
 }
 
+/// A map keyed by names, hashed by [`Fnv`].
+pub(crate) type NameMap<'t, V> = HashMap<&'t str, V, BuildHasherDefault<Fnv>>;
+
 /// One shared string per distinct name or literal of a text.
 #[derive(Default)]
-struct Interner<'t>(HashMap<&'t str, Arc<str>, BuildHasherDefault<Fnv>>);
+struct Interner<'t>(NameMap<'t, Arc<str>>);
 
 impl<'t> Interner<'t> {
     fn get(&mut self, s: &'t str) -> Arc<str> {
