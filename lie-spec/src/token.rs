@@ -147,17 +147,15 @@ pub(crate) enum Delim {
 /// opening one knows where the group ends.
 #[derive(Clone, Debug)]
 pub(crate) enum Tok {
-    /// A name, `raw` for `r#name` (one shared string for every occurrence of a name in a text).
-    Ident { name: Arc<str>, raw: bool },
+    /// A name (its index in [`Lexed::names`]), `raw` for `r#name`.
+    Ident { name: u32, raw: bool },
     /// One punctuation character.
     Punct(char),
-    /// A literal as written, with its value when it is a string.
-    Lit {
-        text: Arc<str>,
-        string: Option<Box<str>>,
-    },
-    /// An opening bracket: the index of its closing token and the span of the bracket itself.
-    Open(Delim, u32, Place),
+    /// A literal (its index in [`Lexed::lits`]).
+    Lit(u32),
+    /// An opening bracket: the index of its closing token and that of the bracket's own place in
+    /// [`Lexed::opens`].
+    Open(Delim, u32, u32),
     /// A closing bracket.
     Close,
 }
@@ -169,8 +167,38 @@ pub(crate) struct Token {
     pub(crate) span: Place,
 }
 
+/// The tokens of a text or of a macro's input, with what they name: 32 bytes a token (a large
+/// spec has a hundred thousand), the strings apart, each distinct name or number once.
+#[derive(Debug, Default)]
+pub(crate) struct Lexed {
+    pub(crate) toks: Vec<Token>,
+    /// The names, shared with the syntax tree's [`Ident`]s.
+    names: Vec<Arc<str>>,
+    /// Each literal as written, with its value when it is a string.
+    lits: Vec<(Box<str>, Option<Box<str>>)>,
+    /// The places of the opening brackets themselves.
+    opens: Vec<Place>,
+}
+
+impl Lexed {
+    fn name(&mut self, name: impl Into<Arc<str>>) -> u32 {
+        self.names.push(name.into());
+        index(self.names.len() - 1)
+    }
+
+    fn lit(&mut self, text: impl Into<Box<str>>, string: Option<Box<str>>) -> u32 {
+        self.lits.push((text.into(), string));
+        index(self.lits.len() - 1)
+    }
+
+    fn open(&mut self, place: Place) -> u32 {
+        self.opens.push(place);
+        index(self.opens.len() - 1)
+    }
+}
+
 /// A [`Span`] as a token keeps it: the lines and columns of text in 32 bits each (a spec text
-/// is at most [`crate::MAX_SPEC_BYTES`] long), so a token takes 64 bytes, not 96.
+/// is at most [`crate::MAX_SPEC_BYTES`] long).
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Place {
     /// Line, column, end line, end column.
@@ -228,19 +256,26 @@ impl Hasher for Fnv {
 /// A map keyed by names, hashed by [`Fnv`].
 pub(crate) type NameMap<'t, V> = HashMap<&'t str, V, BuildHasherDefault<Fnv>>;
 
-/// One shared string per distinct name or literal of a text.
+/// The index of each distinct name and number of a text in its [`Lexed`] tables.
 #[derive(Default)]
-struct Interner<'t>(NameMap<'t, Arc<str>>);
+struct Interner<'t> {
+    names: NameMap<'t, u32>,
+    numbers: NameMap<'t, u32>,
+}
 
 impl<'t> Interner<'t> {
-    fn get(&mut self, s: &'t str) -> Arc<str> {
-        Arc::clone(self.0.entry(s).or_insert_with(|| Arc::from(s)))
+    fn name(&mut self, lx: &mut Lexed, s: &'t str) -> u32 {
+        *self.names.entry(s).or_insert_with(|| lx.name(s))
+    }
+
+    fn number(&mut self, lx: &mut Lexed, s: &'t str) -> u32 {
+        *self.numbers.entry(s).or_insert_with(|| lx.lit(s, None))
     }
 }
 
 /// The tokens of spec text; a text whose brackets nest deeper than
 /// [`crate::MAX_TEXT_NESTING`] is refused before the recursive tokenizer reads it.
-pub(crate) fn lex(text: &str) -> Result<Vec<Token>, SpecError> {
+pub(crate) fn lex(text: &str) -> Result<Lexed, SpecError> {
     if let Some(t) = fast(text) {
         return Ok(t);
     }
@@ -250,19 +285,19 @@ pub(crate) fn lex(text: &str) -> Result<Vec<Token>, SpecError> {
         span: Span::Text(Location::of(e.span())),
         message: e.to_string(),
     })?;
-    let mut out = Vec::new();
+    let mut out = Lexed::default();
     convert(ts, true, &mut out);
     Ok(out)
 }
 
 /// The tokens of a macro's input.
-pub(crate) fn from_tokens(ts: TokenStream) -> Vec<Token> {
-    let mut out = Vec::new();
+pub(crate) fn from_tokens(ts: TokenStream) -> Lexed {
+    let mut out = Lexed::default();
     convert(ts, false, &mut out);
     out
 }
 
-fn convert(ts: TokenStream, text: bool, out: &mut Vec<Token>) {
+fn convert(ts: TokenStream, text: bool, out: &mut Lexed) {
     let span = |s: proc_macro2::Span| {
         if text {
             Place::from(Span::Text(Location::of(s)))
@@ -282,37 +317,38 @@ fn convert(ts: TokenStream, text: bool, out: &mut Vec<Token>) {
                         continue;
                     }
                 };
-                let at = out.len();
-                out.push(Token {
-                    tok: Tok::Open(delim, 0, span(g.span_open())),
+                let at = out.toks.len();
+                let open = out.open(span(g.span_open()));
+                out.toks.push(Token {
+                    tok: Tok::Open(delim, 0, open),
                     span: span(g.span()),
                 });
                 convert(g.stream(), text, out);
-                let close = out.len();
-                out.push(Token {
+                let close = out.toks.len();
+                out.toks.push(Token {
                     tok: Tok::Close,
                     span: span(g.span_close()),
                 });
-                out[at].tok = Tok::Open(delim, index(close), span(g.span_open()));
+                out.toks[at].tok = Tok::Open(delim, index(close), open);
             }
             TokenTree::Ident(i) => {
                 let s = i.to_string();
                 let tok = match s.strip_prefix("r#") {
                     Some(name) => Tok::Ident {
-                        name: name.into(),
+                        name: out.name(name),
                         raw: true,
                     },
                     None => Tok::Ident {
-                        name: s.into(),
+                        name: out.name(s),
                         raw: false,
                     },
                 };
-                out.push(Token {
+                out.toks.push(Token {
                     tok,
                     span: span(i.span()),
                 });
             }
-            TokenTree::Punct(p) => out.push(Token {
+            TokenTree::Punct(p) => out.toks.push(Token {
                 tok: Tok::Punct(p.as_char()),
                 span: span(p.span()),
             }),
@@ -329,11 +365,9 @@ fn convert(ts: TokenStream, text: bool, out: &mut Vec<Token>) {
                 } else {
                     None
                 };
-                out.push(Token {
-                    tok: Tok::Lit {
-                        text: text.into(),
-                        string,
-                    },
+                let lit = out.lit(text, string);
+                out.toks.push(Token {
+                    tok: Tok::Lit(lit),
                     span: s,
                 });
             }
@@ -348,9 +382,12 @@ fn index(at: usize) -> u32 {
 }
 
 /// The lexer of the common text, or `None` where the text needs the full tokenizer.
-fn fast(text: &str) -> Option<Vec<Token>> {
+fn fast(text: &str) -> Option<Lexed> {
     let b = text.as_bytes();
-    let mut out: Vec<Token> = Vec::with_capacity(text.len() / 3);
+    let mut lx = Lexed {
+        toks: Vec::with_capacity(text.len() / 3),
+        ..Lexed::default()
+    };
     let mut open: Vec<usize> = Vec::new();
     let mut names = Interner::default();
     let (mut i, mut line, mut col) = (0usize, 1usize, 0usize);
@@ -392,7 +429,12 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                         loc(line, col, col + 1),
                         loc(line, col + width - 1, col + width),
                     );
-                    let at = out.len();
+                    let at = lx.toks.len();
+                    let first = lx.open(first);
+                    let doc = names.name(&mut lx, "doc");
+                    let value = body[3..].to_string();
+                    let lit = lx.lit(format!("{value:?}"), Some(value.into_boxed_str()));
+                    let out = &mut lx.toks;
                     out.push(Token {
                         tok: Tok::Punct('#'),
                         span: s,
@@ -403,7 +445,7 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                     });
                     out.push(Token {
                         tok: Tok::Ident {
-                            name: names.get("doc"),
+                            name: doc,
                             raw: false,
                         },
                         span: s,
@@ -412,12 +454,8 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                         tok: Tok::Punct('='),
                         span: s,
                     });
-                    let value = body[3..].to_string();
                     out.push(Token {
-                        tok: Tok::Lit {
-                            text: format!("{value:?}").into(),
-                            string: Some(value.into_boxed_str()),
-                        },
+                        tok: Tok::Lit(lit),
                         span: s,
                     });
                     out.push(Token {
@@ -480,9 +518,10 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                     return None;
                 }
                 let name = &text[start..i];
-                out.push(Token {
+                let id = names.name(&mut lx, name);
+                lx.toks.push(Token {
                     tok: Tok::Ident {
-                        name: names.get(name),
+                        name: id,
                         raw: false,
                     },
                     span: loc(line, col, col + name.len()),
@@ -500,11 +539,9 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                     return None;
                 }
                 let lit = &text[start..i];
-                out.push(Token {
-                    tok: Tok::Lit {
-                        text: names.get(lit),
-                        string: None,
-                    },
+                let id = names.number(&mut lx, lit);
+                lx.toks.push(Token {
+                    tok: Tok::Lit(id),
                     span: loc(line, col, col + lit.len()),
                 });
                 col += lit.len();
@@ -519,10 +556,11 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                     // Too deep: the tokenizer's path says so, at its place.
                     return None;
                 }
-                open.push(out.len());
+                open.push(lx.toks.len());
                 let s = loc(line, col, col + 1);
-                out.push(Token {
-                    tok: Tok::Open(d, 0, s),
+                let own = lx.open(s);
+                lx.toks.push(Token {
+                    tok: Tok::Open(d, 0, own),
                     span: s,
                 });
                 i += 1;
@@ -535,25 +573,25 @@ fn fast(text: &str) -> Option<Vec<Token>> {
                     _ => Delim::Brace,
                 };
                 let at = open.pop()?;
-                let Tok::Open(od, _, os) = out[at].tok else {
+                let Tok::Open(od, _, own) = lx.toks[at].tok else {
                     return None;
                 };
                 if od != d {
                     return None;
                 }
-                let close = out.len();
+                let close = lx.toks.len();
                 let s = loc(line, col, col + 1);
-                let Place::Text([ol, oc, _, _]) = os else {
+                let Place::Text([ol, oc, _, _]) = lx.opens[own as usize] else {
                     return None;
                 };
                 let Place::Text([_, _, el, ec]) = loc(line, col, col + 1) else {
                     return None;
                 };
-                out[at] = Token {
-                    tok: Tok::Open(d, index(close), os),
+                lx.toks[at] = Token {
+                    tok: Tok::Open(d, index(close), own),
                     span: Place::Text([ol, oc, el, ec]),
                 };
-                out.push(Token {
+                lx.toks.push(Token {
                     tok: Tok::Close,
                     span: s,
                 });
@@ -562,7 +600,7 @@ fn fast(text: &str) -> Option<Vec<Token>> {
             }
             b'~' | b'!' | b'@' | b'#' | b'$' | b'%' | b'^' | b'&' | b'*' | b'-' | b'=' | b'+'
             | b'|' | b';' | b':' | b',' | b'<' | b'.' | b'>' | b'/' | b'?' => {
-                out.push(Token {
+                lx.toks.push(Token {
                     tok: Tok::Punct(c as char),
                     span: loc(line, col, col + 1),
                 });
@@ -572,13 +610,14 @@ fn fast(text: &str) -> Option<Vec<Token>> {
             _ => return None,
         }
     }
-    open.is_empty().then_some(out)
+    open.is_empty().then_some(lx)
 }
 
 /// A position in a token list: the tokens `pos..end` of one group (or of the whole input), and
 /// the span errors at its end point to (the group's closing bracket, or the input's start).
 #[derive(Clone, Copy)]
 pub(crate) struct Cursor<'a> {
+    lx: &'a Lexed,
     toks: &'a [Token],
     pos: usize,
     end: usize,
@@ -586,12 +625,13 @@ pub(crate) struct Cursor<'a> {
 }
 
 impl<'a> Cursor<'a> {
-    /// All of `toks`, with `scope` for errors at the end.
-    pub(crate) fn new(toks: &'a [Token], scope: Span) -> Cursor<'a> {
+    /// All of `lx`'s tokens, with `scope` for errors at the end.
+    pub(crate) fn new(lx: &'a Lexed, scope: Span) -> Cursor<'a> {
         Cursor {
-            toks,
+            lx,
+            toks: &lx.toks,
             pos: 0,
-            end: toks.len(),
+            end: lx.toks.len(),
             scope,
         }
     }
@@ -627,7 +667,7 @@ impl<'a> Cursor<'a> {
             Some(Token {
                 tok: Tok::Open(_, _, open),
                 ..
-            }) => open.get(),
+            }) => self.lx.opens[*open as usize].get(),
             Some(t) => t.span.get(),
         }
     }
@@ -669,13 +709,10 @@ impl<'a> Cursor<'a> {
         }
     }
 
-    fn is_keyword(t: Option<&Token>, kw: &str) -> bool {
-        matches!(t, Some(Token { tok: Tok::Ident { name, raw: false }, .. }) if **name == *kw)
-    }
-
     /// Whether the next token is the keyword `kw` (a raw name is not a keyword).
     pub(crate) fn peek_keyword(&self, kw: &str) -> bool {
-        Cursor::is_keyword(self.get(self.pos), kw)
+        matches!(self.get(self.pos), Some(Token { tok: Tok::Ident { name, raw: false }, .. })
+            if *self.lx.names[*name as usize] == *kw)
     }
 
     /// Reads the keyword `kw`, or says it was expected.
@@ -708,7 +745,7 @@ impl<'a> Cursor<'a> {
                 span,
             }) => {
                 self.pos += 1;
-                Ok(Ident::shared(name, span.get()))
+                Ok(Ident::shared(&self.lx.names[*name as usize], span.get()))
             }
             _ => Err(self.error("expected identifier")),
         }
@@ -731,6 +768,7 @@ impl<'a> Cursor<'a> {
         {
             if *x == d {
                 let inner = Cursor {
+                    lx: self.lx,
                     toks: self.toks,
                     pos: self.pos + 1,
                     end: *close as usize,
@@ -751,9 +789,12 @@ impl<'a> Cursor<'a> {
     pub(crate) fn peek_lit(&self) -> Option<(&'a str, Option<&'a str>, Span)> {
         match self.get(self.pos) {
             Some(Token {
-                tok: Tok::Lit { text, string },
+                tok: Tok::Lit(lit),
                 span,
-            }) => Some((text, string.as_deref(), span.get())),
+            }) => {
+                let (text, string) = &self.lx.lits[*lit as usize];
+                Some((text, string.as_deref(), span.get()))
+            }
             _ => None,
         }
     }
@@ -763,9 +804,12 @@ impl<'a> Cursor<'a> {
     pub(crate) fn peek2_lit(&self) -> Option<(&'a str, Span)> {
         match self.second() {
             Some(Token {
-                tok: Tok::Lit { text, string: None },
+                tok: Tok::Lit(lit),
                 span,
-            }) => Some((text, span.get())),
+            }) => match &self.lx.lits[*lit as usize] {
+                (text, None) => Some((text, span.get())),
+                _ => None,
+            },
             _ => None,
         }
     }
@@ -783,26 +827,41 @@ mod tests {
     use super::*;
 
     /// The tokens of `text` through `proc_macro2`'s tokenizer, as the fallback reads them.
-    fn slow(text: &str) -> Vec<Token> {
+    fn slow(text: &str) -> Lexed {
         proc_macro2::extra::invalidate_current_thread_spans();
         let ts: TokenStream = text.parse().expect("the text tokenises");
-        let mut out = Vec::new();
+        let mut out = Lexed::default();
         convert(ts, true, &mut out);
         out
     }
 
-    fn shape(t: &[Token]) -> Vec<String> {
-        t.iter()
+    fn shape(lx: &Lexed) -> Vec<String> {
+        lx.toks
+            .iter()
             .map(|t| {
                 let kind = match &t.tok {
                     Tok::Open(d, close, open) => {
-                        format!("open {d:?} to {close} at {:?}", open.get().location())
+                        let at = lx.opens[*open as usize].get().location();
+                        format!("open {d:?} to {close} at {at:?}")
                     }
+                    Tok::Ident { name, raw } => {
+                        format!("ident {:?} raw {raw}", lx.names[*name as usize])
+                    }
+                    Tok::Lit(lit) => format!("literal {:?}", lx.lits[*lit as usize]),
                     other => format!("{other:?}"),
                 };
                 format!("{kind} @ {:?}", t.span.get().location())
             })
             .collect()
+    }
+
+    #[test]
+    fn a_token_takes_32_bytes() {
+        assert!(
+            std::mem::size_of::<Token>() <= 32,
+            "{}",
+            std::mem::size_of::<Token>()
+        );
     }
 
     /// The lexer of the common text gives exactly the tokens and places of the full tokenizer.
