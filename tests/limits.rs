@@ -91,7 +91,7 @@ fn the_place_of_a_nesting_error_is_its_line_and_column() {
     let start = e.errors()[0].location;
     assert_eq!(start.line, 4);
     // `é` is one character: the column counts characters, as the tokenizer's do.
-    assert_eq!(start.column, 8 + lie_spec::MAX_TEXT_NESTING);
+    assert_eq!(start.column as usize, 8 + lie_spec::MAX_TEXT_NESTING);
 }
 
 #[test]

@@ -10,16 +10,16 @@ pub fn render(file: &str, source: &str, d: &Diagnostic) -> String {
 
 /// Renders a message at a place of `source`.
 pub fn render_at(file: &str, source: &str, at: Location, message: &str) -> String {
-    let line = at.line.max(1);
+    let line = at.line.max(1) as usize;
     let text = source.lines().nth(line - 1).unwrap_or("");
     let width = if at.end_line == at.line && at.end_column > at.column {
-        at.end_column - at.column
+        (at.end_column - at.column) as usize
     } else {
         1
     };
     let num = line.to_string();
     let pad = " ".repeat(num.len());
-    let (shown, column, width) = window(text, at.column, width);
+    let (shown, column, width) = window(text, at.column as usize, width);
     let lead: String = shown
         .chars()
         .take(column)
@@ -27,7 +27,7 @@ pub fn render_at(file: &str, source: &str, at: Location, message: &str) -> Strin
         .collect();
     format!(
         "error: {message}\n{pad}--> {file}:{line}:{col}\n{pad} |\n{num} | {shown}\n{pad} | {lead}{carets}\n",
-        col = at.column + 1,
+        col = at.column as usize + 1,
         carets = "^".repeat(width)
     )
 }

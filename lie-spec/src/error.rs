@@ -8,17 +8,19 @@ use proc_macro2::Span;
 use crate::SpecError;
 
 /// A place in spec text: the line (from 1) and column (in characters, from 0) where the offending
-/// token starts and ends, as the tokenizer counts them.
+/// token starts and ends, as the tokenizer counts them. In 32 bits each (a spec text is at most
+/// [`crate::MAX_SPEC_BYTES`] long; a macro input's place past 2³² saturates), so that a syntax
+/// tree of a large spec, a place on every name, stays small.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Location {
     /// The line of the first character, from 1.
-    pub line: usize,
+    pub line: u32,
     /// The column of the first character, in characters from 0.
-    pub column: usize,
+    pub column: u32,
     /// The line of the end.
-    pub end_line: usize,
+    pub end_line: u32,
     /// The column just past the last character.
-    pub end_column: usize,
+    pub end_column: u32,
 }
 
 impl Location {
@@ -27,12 +29,27 @@ impl Location {
     pub fn of(span: Span) -> Location {
         let (start, end) = (span.start(), span.end());
         Location {
-            line: start.line.max(1),
-            column: start.column,
-            end_line: end.line.max(1),
-            end_column: end.column,
+            line: narrow(start.line.max(1)),
+            column: narrow(start.column),
+            end_line: narrow(end.line.max(1)),
+            end_column: narrow(end.column),
         }
     }
+
+    /// The place of the characters `column..end_column` of one line.
+    pub(crate) fn on_line(line: usize, column: usize, end_column: usize) -> Location {
+        Location {
+            line: narrow(line),
+            column: narrow(column),
+            end_line: narrow(line),
+            end_column: narrow(end_column),
+        }
+    }
+}
+
+/// A line or column in 32 bits, saturating.
+fn narrow(x: usize) -> u32 {
+    u32::try_from(x).unwrap_or(u32::MAX)
 }
 
 impl fmt::Display for Location {

@@ -160,12 +160,7 @@ fn span_at(text: &str, at: usize) -> Span {
     let before = &text[..at];
     let line = 1 + before.matches('\n').count();
     let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count());
-    Span::Text(Location {
-        line,
-        column,
-        end_line: line,
-        end_column: column + 1,
-    })
+    Span::Text(Location::on_line(line, column, column + 1))
 }
 
 /// Parses and resolves spec text.

@@ -197,8 +197,7 @@ impl Lexed {
     }
 }
 
-/// A [`Span`] as a token keeps it: the lines and columns of text in 32 bits each (a spec text
-/// is at most [`crate::MAX_SPEC_BYTES`] long).
+/// A [`Span`] as a token keeps it, its line and column as one array.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Place {
     /// Line, column, end line, end column.
@@ -211,10 +210,10 @@ impl Place {
     pub(crate) fn get(self) -> Span {
         match self {
             Place::Text([line, column, end_line, end_column]) => Span::Text(Location {
-                line: line as usize,
-                column: column as usize,
-                end_line: end_line as usize,
-                end_column: end_column as usize,
+                line,
+                column,
+                end_line,
+                end_column,
             }),
             Place::Tokens(s) => Span::Tokens(s),
         }
@@ -223,9 +222,8 @@ impl Place {
 
 impl From<Span> for Place {
     fn from(s: Span) -> Place {
-        let n = |x: usize| u32::try_from(x).unwrap_or(u32::MAX);
         match s {
-            Span::Text(l) => Place::Text([n(l.line), n(l.column), n(l.end_line), n(l.end_column)]),
+            Span::Text(l) => Place::Text([l.line, l.column, l.end_line, l.end_column]),
             Span::Tokens(s) => Place::Tokens(s),
         }
     }
@@ -392,12 +390,7 @@ fn fast(text: &str) -> Option<Lexed> {
     let mut names = Interner::default();
     let (mut i, mut line, mut col) = (0usize, 1usize, 0usize);
     let loc = |line: usize, c0: usize, c1: usize| {
-        Place::from(Span::Text(Location {
-            line,
-            column: c0,
-            end_line: line,
-            end_column: c1,
-        }))
+        Place::from(Span::Text(Location::on_line(line, c0, c1)))
     };
     while i < b.len() {
         let c = b[i];
