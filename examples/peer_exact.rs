@@ -1,6 +1,7 @@
 //! One algebra of the exact peer comparison (`benches/peers/exact_peers.py`): this toolkit's
-//! answers and best wall times (of three runs, after loading) for the Jacobi check, H², the
-//! degree-2 Casimir search, the Killing form and, with `--derive`, the equations of a generic quadratic
+//! answers and best wall times (of at least three runs after loading, and as many as fit in a
+//! second) for the Jacobi check, H², the degree-2 Casimir search, the Killing form and, with
+//! `--derive`, the equations of a generic quadratic
 //! Hamiltonian, as one JSON document. Polynomials are term lists `[coefficient, [[variable,
 //! exponent], …]]` with variables numbered from 0, so the peers compare them exactly.
 //!
@@ -23,13 +24,21 @@ fn generic_quadratic(n: usize) -> Polynomial {
     }))
 }
 
+/// The best wall time of `f` over at least `runs` runs and as many more as fit in a second in
+/// all (the peers' rule: `benches/peers/exact_peers.py` repeats theirs while they total under a
+/// second), and its value.
 fn best_of<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
     let mut best = f64::INFINITY;
+    let mut total = 0.0;
     let mut out = None;
-    for _ in 0..runs {
+    let mut done = 0;
+    while done < runs || total < 1.0 {
         let t = Instant::now();
         let v = f();
-        best = best.min(t.elapsed().as_secs_f64());
+        let d = t.elapsed().as_secs_f64();
+        best = best.min(d);
+        total += d;
+        done += 1;
         out = Some(v);
     }
     (best, out.expect("ran at least once"))

@@ -15,7 +15,9 @@ this script, so every program works on the same basis):
 Every answer is compared before a ratio is printed: the same Jacobi verdict, the same dim H², a
 Casimir space of the same dimension whose every element this script brackets to zero with every
 coordinate (and, for GAP, proportional to the inverse Killing form), the same equations term by term.
-A peer computation past the time limit is reported as a lower bound.
+A peer computation past the time limit is reported as a lower bound. Every side repeats a
+computation while its runs total under a second and keeps the best (this toolkit at least three
+runs, the peers at least one), so a microsecond computation is not timed cold on one side only.
 
 Run from the repository root:  python3 benches/peers/exact_peers.py [--quick]
 It installs SymPy and python-flint with pip and GAP with apt-get when they are missing.
@@ -69,16 +71,25 @@ def _alarm(_signum, _frame):
 signal.signal(signal.SIGALRM, _alarm)
 
 
+REPEAT = 1.0  # seconds: every side repeats a computation while its runs total less
+
+
 def timed(f):
-    signal.alarm(LIMIT)
-    t = time.perf_counter()
-    try:
-        v = f()
-        return time.perf_counter() - t, v
-    except Timeout:
-        return None, None
-    finally:
-        signal.alarm(0)
+    """The best wall time of the runs of `f` that fit in REPEAT seconds (at least one), and its
+    value; (None, None) when a run passes the time limit."""
+    best, total, v = None, 0.0, None
+    while best is None or total < REPEAT:
+        signal.alarm(LIMIT)
+        t = time.perf_counter()
+        try:
+            v = f()
+        except Timeout:
+            return None, None
+        finally:
+            signal.alarm(0)
+        d = time.perf_counter() - t
+        best, total = d if best is None else min(best, d), total + d
+    return best, v
 
 
 def gap_run(code):
@@ -200,13 +211,21 @@ t := NanosecondsSinceEpoch() - t;; Print("h2 ", Dimension(zz) - Dimension(bb), "
 
 
 def gap_peer(p):
-    """TestJacobi and KillingMatrix on the same table, one run each, wall times in GAP."""
+    """TestJacobi and KillingMatrix on the same table, wall times in GAP: the best of the runs
+    that fit in a second (at least one; KillingMatrix on a fresh algebra each run, as GAP keeps
+    it as an attribute)."""
     lines = gap_table(p)
     lines.append(
-        """t := NanosecondsSinceEpoch();; ok := TestJacobi(T);; tj := NanosecondsSinceEpoch() - t;;
+        """tj := -1;; total := 0;;
+repeat t := NanosecondsSinceEpoch();; ok := TestJacobi(T);; d := NanosecondsSinceEpoch() - t;;
+  if tj < 0 or d < tj then tj := d;; fi;; total := total + d;;
+until total >= 10^9;;
 Print("jacobi ", ok = true, " ", tj, "\\n");
-L := LieAlgebraByStructureConstants(Rationals, T);;
-t := NanosecondsSinceEpoch();; K := KillingMatrix(Basis(L));; tk := NanosecondsSinceEpoch() - t;;
+tk := -1;; total := 0;;
+repeat L := LieAlgebraByStructureConstants(Rationals, T);;
+  t := NanosecondsSinceEpoch();; K := KillingMatrix(Basis(L));; d := NanosecondsSinceEpoch() - t;;
+  if tk < 0 or d < tk then tk := d;; fi;; total := total + d;;
+until total >= 10^9;;
 Print("killing ", tk, "\\n");
 for i in [1..Length(K)] do Print("K"); for x in K[i] do Print(" ", x); od; Print("\\n"); od;"""
     )

@@ -363,7 +363,7 @@ fn gcd(mut a: i64, mut b: i64) -> i64 {
     a
 }
 
-/// `K_ij = Σ_k Σ_{l ∈ [e_i, e_k]} c_ik^l c_jl^k` for `j ≥ i`, mirrored, from the cells
+/// `K_ij = Σ_k Σ_{l ∈ [e_i, e_k]} c_ik^l c_jl^k` from the cells
 /// `entries[offsets[i n + k]..offsets[i n + k + 1]]` (the `(l, c_ik^l)`): the `(j, c_jl^k)` are
 /// found by an index of the cells by `(l, k)`, laid out in increasing `j`.
 fn killing_sums<T: Clone>(
@@ -394,23 +394,18 @@ fn killing_sums<T: Clone>(
             *slot += 1;
         }
     }
+    // Every j, though the form is symmetric: the lists are short (in a root basis, one `j` or
+    // the Cartan elements), and skipping to `j ≥ i` by a search cost more than the products.
     let mut acc = vec![zero; n * n];
     for i in 0..n {
         let row = &mut acc[i * n..i * n + n];
         for k in 0..n {
             for (l, a) in cell(i * n + k) {
                 let at = *l as usize * n + k;
-                let js = &index[start[at] as usize..start[at + 1] as usize];
-                let from = js.partition_point(|(j, _)| (*j as usize) < i);
-                for (j, b) in &js[from..] {
+                for (j, b) in &index[start[at] as usize..start[at + 1] as usize] {
                     add_mul(&mut row[*j as usize], a, b);
                 }
             }
-        }
-    }
-    for i in 0..n {
-        for j in 0..i {
-            acc[i * n + j] = acc[j * n + i].clone();
         }
     }
     acc
