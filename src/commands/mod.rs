@@ -15,12 +15,20 @@ use crate::error::CliError;
 use crate::input::load;
 
 /// Runs a command line: its output on success, or the error whose variant gives the exit code.
+/// It runs as the `lie` process does, once before exiting: `check` leaves its model unfreed.
 pub fn run(cli: Cli) -> Result<String, CliError> {
     let Some(command) = cli.command else {
         return main_job::main_job();
     };
     match command {
-        Command::Check { file } => Ok(check::check(&load(&file)?)),
+        Command::Check { file } => {
+            let model = load(&file)?;
+            let out = check::check(&model);
+            // The process ends with this command: its model is left to the system, not freed
+            // piece by piece (a large spec holds tens of thousands of allocations).
+            std::mem::forget(model);
+            Ok(out)
+        }
         Command::Derive {
             file,
             system,
