@@ -168,7 +168,8 @@ pub(crate) struct Token {
 }
 
 /// The tokens of a text or of a macro's input, with what they name: 32 bytes a token (a large
-/// spec has a hundred thousand), the strings apart, each distinct name or number once.
+/// spec has a hundred thousand), the strings apart (the lexer of the common text keeps each
+/// distinct name and number once).
 #[derive(Debug, Default)]
 pub(crate) struct Lexed {
     pub(crate) toks: Vec<Token>,
