@@ -150,8 +150,8 @@ impl Coef for Polynomial {
 /// The table flattened: the bracket `[e_a, e_b]` is `entries[offsets[a n + b]..offsets[a n + b + 1]]`,
 /// and `nbrs[a]` lists, increasing, the `b` with `[e_a, e_b] ≠ 0`. For the pair loop, two bit
 /// sets per element (`words` words each): `nb` holds the `b` with `[e_a, e_b] ≠ 0`, `img` the `l`
-/// that occur in some `[e_a, e_k]` with `k > a` (the pair loop only looks above its pair); and the transposed table: `[e_a, e_k]` has `e_l` in it for
-/// exactly the `(k, at)` of `transposed[t_offsets[a n + l]..t_offsets[a n + l + 1]]`, `k`
+/// that occur in some `[e_a, e_k]` with `k > a` (the pair loop only looks above its pair); and
+/// the transposed table: `[e_a, e_k]` has `e_l` in it for exactly the `(k, at)` of `transposed[t_offsets[a n + l]..t_offsets[a n + l + 1]]`, `k`
 /// decreasing, the constant at `entries[at]`.
 struct Flat<T> {
     n: usize,
@@ -244,28 +244,11 @@ impl<T> Flat<T> {
         &self.img[b * self.words..(b + 1) * self.words]
     }
 
-    /// Calls `f(l)` for every `l` in the bit set `bits`.
-    fn meet_all(&self, bits: &[u64], mut f: impl FnMut(usize)) {
-        for (x, p) in bits.iter().enumerate() {
-            let mut b = *p;
-            while b != 0 {
-                f(x * 64 + b.trailing_zeros() as usize);
-                b &= b - 1;
-            }
-        }
-    }
-
     /// Calls `f(l)` for every `l` with `[e_a, e_l] ≠ 0` in the bit set `ib`.
-    fn meet(&self, a: usize, ib: &[u64], mut f: impl FnMut(usize)) {
+    fn meet(&self, a: usize, ib: &[u64], f: impl FnMut(usize)) {
         let w = self.words;
         let na = &self.nb[a * w..a * w + w];
-        for (x, (p, q)) in na.iter().zip(ib).enumerate() {
-            let mut bits = p & q;
-            while bits != 0 {
-                f(x * 64 + bits.trailing_zeros() as usize);
-                bits &= bits - 1;
-            }
-        }
+        for_each_bit(na.iter().zip(ib).map(|(p, q)| p & q), f);
     }
 }
 
@@ -301,13 +284,7 @@ impl Flat<i64> {
         if integral {
             return fits(bound as u128).then_some((flat, 1));
         }
-        let mut d: i64 = 1;
-        for (_, c) in table.iter().flatten() {
-            let (_, q) = c.small_parts()?;
-            if d % q != 0 {
-                d = lcm(d, q)?;
-            }
-        }
+        let d = crate::rational::common_denominator(table.iter().flatten().map(|(_, c)| c))?;
         let mut bound: u128 = 0;
         for (_, c) in table.iter().flatten() {
             let (p, q) = c.small_parts()?;
@@ -329,13 +306,14 @@ impl Flat<i64> {
     }
 }
 
-/// The least common multiple of two positive numbers, when it fits in an `i64`.
-fn lcm(a: i64, b: i64) -> Option<i64> {
-    let (mut x, mut y) = (a, b);
-    while y != 0 {
-        (x, y) = (y, x % y);
+/// Calls `f(l)` for every bit `l` set in the words.
+fn for_each_bit(words: impl IntoIterator<Item = u64>, mut f: impl FnMut(usize)) {
+    for (x, mut bits) in words.into_iter().enumerate() {
+        while bits != 0 {
+            f(x * 64 + bits.trailing_zeros() as usize);
+            bits &= bits - 1;
+        }
     }
-    (a / x).checked_mul(b)
 }
 
 /// The smallest dimension whose check is shared among threads (below it, starting them costs
@@ -430,7 +408,7 @@ fn by_pair_part<T: Coef>(
         // The `(k, l)` with `k` the largest index such that `e_l` occurs in `[e_i, e_k]`, for
         // the `l` of `img(i)`, by increasing `k`.
         by_max.clear();
-        t.meet_all(t.img(i), |l| {
+        for_each_bit(t.img(i).iter().copied(), |l| {
             let (k, _) = t.containing(i, l)[0];
             by_max.push((k, l as u32));
         });

@@ -587,13 +587,7 @@ fn modular_kernel(ncols: usize, rows: &[SparseVec]) -> Option<Vec<SparseVec>> {
 
 /// A sparse vector times the common denominator of its entries, when everything fits in `i64`.
 fn scaled_to_integers(v: &[(usize, Rational)]) -> Option<Vec<(usize, i64)>> {
-    let mut d: i64 = 1;
-    for (_, x) in v {
-        let (_, q) = x.small_parts()?;
-        if d % q != 0 {
-            d = d.checked_mul(q / num_integer::gcd(d, q))?;
-        }
-    }
+    let d = crate::rational::common_denominator(v.iter().map(|(_, x)| x))?;
     v.iter()
         .map(|(c, x)| {
             let (p, q) = x.small_parts()?;

@@ -101,6 +101,21 @@ fn gcd_u64(a: u64, b: u64) -> u64 {
     }
 }
 
+/// The least common multiple of the values' denominators, when every value is held in machine
+/// words and the multiple fits in an `i64`.
+pub(crate) fn common_denominator<'a>(
+    values: impl IntoIterator<Item = &'a Rational>,
+) -> Option<i64> {
+    let mut d: i64 = 1;
+    for x in values {
+        let (_, q) = x.small_parts()?;
+        if d % q != 0 {
+            d = d.checked_mul(q / gcd_u64(d as u64, q as u64) as i64)?;
+        }
+    }
+    Some(d)
+}
+
 impl Rational {
     /// Zero.
     pub const ZERO: Rational = Rational(Repr::Small(0, 1));

@@ -306,7 +306,7 @@ fn integer_cells(table: &[SparseVec]) -> (Vec<u32>, Option<(i64, Vec<(u32, i64)>
     let mut entries = Vec::with_capacity(table.iter().map(Vec::len).sum());
     let mut integral = true;
     let mut bound: u64 = 0;
-    let mut total = 0u32;
+    let mut total = 0usize;
     for cell in table {
         if integral {
             for (k, c) in cell {
@@ -319,8 +319,8 @@ fn integer_cells(table: &[SparseVec]) -> (Vec<u32>, Option<(i64, Vec<(u32, i64)>
                 }
             }
         }
-        total += cell.len() as u32;
-        offsets.push(total);
+        total += cell.len();
+        offsets.push(u32::try_from(total).expect("fewer than 2³² non-zero structure constants"));
     }
     let fits = (bound as u128)
         .checked_mul(bound as u128)
@@ -334,13 +334,7 @@ fn integer_cells(table: &[SparseVec]) -> (Vec<u32>, Option<(i64, Vec<(u32, i64)>
 /// products of two scaled constants, so `n² B² < 2⁶³` for the largest scaled magnitude `B`, and
 /// `d² < 2⁶³`, suffice.
 fn scaled_cells(table: &[SparseVec]) -> Option<(i64, Vec<(u32, i64)>)> {
-    let mut d: i64 = 1;
-    for (_, v) in table.iter().flatten() {
-        let (_, q) = v.small_parts()?;
-        if d % q != 0 {
-            d = (d / gcd(d, q)).checked_mul(q)?;
-        }
-    }
+    let d = crate::rational::common_denominator(table.iter().flatten().map(|(_, c)| c))?;
     d.checked_mul(d)?;
     let mut bound: u128 = 0;
     let mut entries = Vec::new();
@@ -354,13 +348,6 @@ fn scaled_cells(table: &[SparseVec]) -> Option<(i64, Vec<(u32, i64)>)> {
         .checked_mul(bound)?
         .checked_mul(table.len().max(1) as u128)?;
     (worst < i64::MAX as u128).then_some((d, entries))
-}
-
-fn gcd(mut a: i64, mut b: i64) -> i64 {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
 }
 
 /// `K_ij = Σ_k Σ_{l ∈ [e_i, e_k]} c_ik^l c_jl^k` from the cells

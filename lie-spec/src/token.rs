@@ -164,7 +164,7 @@ pub(crate) enum Tok {
 #[derive(Clone, Debug)]
 pub(crate) struct Token {
     pub(crate) tok: Tok,
-    pub(crate) span: Place,
+    pub(crate) span: Span,
 }
 
 /// The tokens of a text or of a macro's input, with what they name: 32 bytes a token (a large
@@ -178,7 +178,7 @@ pub(crate) struct Lexed {
     /// Each literal as written, with its value when it is a string.
     lits: Vec<(Box<str>, Option<Box<str>>)>,
     /// The places of the opening brackets themselves.
-    opens: Vec<Place>,
+    opens: Vec<Span>,
 }
 
 impl Lexed {
@@ -192,41 +192,9 @@ impl Lexed {
         index(self.lits.len() - 1)
     }
 
-    fn open(&mut self, place: Place) -> u32 {
+    fn open(&mut self, place: Span) -> u32 {
         self.opens.push(place);
         index(self.opens.len() - 1)
-    }
-}
-
-/// A [`Span`] as a token keeps it, its line and column as one array.
-#[derive(Clone, Copy, Debug)]
-pub(crate) enum Place {
-    /// Line, column, end line, end column.
-    Text([u32; 4]),
-    /// A token of a macro's input.
-    Tokens(proc_macro2::Span),
-}
-
-impl Place {
-    pub(crate) fn get(self) -> Span {
-        match self {
-            Place::Text([line, column, end_line, end_column]) => Span::Text(Location {
-                line,
-                column,
-                end_line,
-                end_column,
-            }),
-            Place::Tokens(s) => Span::Tokens(s),
-        }
-    }
-}
-
-impl From<Span> for Place {
-    fn from(s: Span) -> Place {
-        match s {
-            Span::Text(l) => Place::Text([l.line, l.column, l.end_line, l.end_column]),
-            Span::Tokens(s) => Place::Tokens(s),
-        }
     }
 }
 
@@ -299,9 +267,9 @@ pub(crate) fn from_tokens(ts: TokenStream) -> Lexed {
 fn convert(ts: TokenStream, text: bool, out: &mut Lexed) {
     let span = |s: proc_macro2::Span| {
         if text {
-            Place::from(Span::Text(Location::of(s)))
+            Span::Text(Location::of(s))
         } else {
-            Place::Tokens(s)
+            Span::Tokens(s)
         }
     };
     for tt in ts {
@@ -390,9 +358,7 @@ fn fast(text: &str) -> Option<Lexed> {
     let mut open: Vec<usize> = Vec::new();
     let mut names = Interner::default();
     let (mut i, mut line, mut col) = (0usize, 1usize, 0usize);
-    let loc = |line: usize, c0: usize, c1: usize| {
-        Place::from(Span::Text(Location::on_line(line, c0, c1)))
-    };
+    let loc = |line: usize, c0: usize, c1: usize| Span::Text(Location::on_line(line, c0, c1));
     while i < b.len() {
         let c = b[i];
         match c {
@@ -575,15 +541,16 @@ fn fast(text: &str) -> Option<Lexed> {
                 }
                 let close = lx.toks.len();
                 let s = loc(line, col, col + 1);
-                let Place::Text([ol, oc, _, _]) = lx.opens[own as usize] else {
-                    return None;
-                };
-                let Place::Text([_, _, el, ec]) = loc(line, col, col + 1) else {
+                let (Span::Text(o), Span::Text(c)) = (lx.opens[own as usize], s) else {
                     return None;
                 };
                 lx.toks[at] = Token {
                     tok: Tok::Open(d, index(close), own),
-                    span: Place::Text([ol, oc, el, ec]),
+                    span: Span::Text(Location {
+                        end_line: c.end_line,
+                        end_column: c.end_column,
+                        ..o
+                    }),
                 };
                 lx.toks.push(Token {
                     tok: Tok::Close,
@@ -661,8 +628,8 @@ impl<'a> Cursor<'a> {
             Some(Token {
                 tok: Tok::Open(_, _, open),
                 ..
-            }) => self.lx.opens[*open as usize].get(),
-            Some(t) => t.span.get(),
+            }) => self.lx.opens[*open as usize],
+            Some(t) => t.span,
         }
     }
 
@@ -692,7 +659,7 @@ impl<'a> Cursor<'a> {
     /// Reads the punctuation `c`, or says it was expected.
     pub(crate) fn punct(&mut self, c: char) -> Result<Span, SpecError> {
         if self.peek_punct(c) {
-            let s = self.toks[self.pos].span.get();
+            let s = self.toks[self.pos].span;
             self.pos += 1;
             Ok(s)
         } else {
@@ -712,7 +679,7 @@ impl<'a> Cursor<'a> {
     /// Reads the keyword `kw`, or says it was expected.
     pub(crate) fn keyword(&mut self, kw: &str) -> Result<Span, SpecError> {
         if self.peek_keyword(kw) {
-            let s = self.toks[self.pos].span.get();
+            let s = self.toks[self.pos].span;
             self.pos += 1;
             Ok(s)
         } else {
@@ -739,7 +706,7 @@ impl<'a> Cursor<'a> {
                 span,
             }) => {
                 self.pos += 1;
-                Ok(Ident::shared(&self.lx.names[*name as usize], span.get()))
+                Ok(Ident::shared(&self.lx.names[*name as usize], *span))
             }
             _ => Err(self.error("expected identifier")),
         }
@@ -766,10 +733,10 @@ impl<'a> Cursor<'a> {
                     toks: self.toks,
                     pos: self.pos + 1,
                     end: *close as usize,
-                    scope: self.toks[*close as usize].span.get(),
+                    scope: self.toks[*close as usize].span,
                 };
                 self.pos = *close as usize + 1;
-                return Ok((inner, span.get()));
+                return Ok((inner, *span));
             }
         }
         Err(self.error(match d {
@@ -787,7 +754,7 @@ impl<'a> Cursor<'a> {
                 span,
             }) => {
                 let (text, string) = &self.lx.lits[*lit as usize];
-                Some((text, string.as_deref(), span.get()))
+                Some((text, string.as_deref(), *span))
             }
             _ => None,
         }
@@ -801,7 +768,7 @@ impl<'a> Cursor<'a> {
                 tok: Tok::Lit(lit),
                 span,
             }) => match &self.lx.lits[*lit as usize] {
-                (text, None) => Some((text, span.get())),
+                (text, None) => Some((text, *span)),
                 _ => None,
             },
             _ => None,
@@ -835,7 +802,7 @@ mod tests {
             .map(|t| {
                 let kind = match &t.tok {
                     Tok::Open(d, close, open) => {
-                        let at = lx.opens[*open as usize].get().location();
+                        let at = lx.opens[*open as usize].location();
                         format!("open {d:?} to {close} at {at:?}")
                     }
                     Tok::Ident { name, raw } => {
@@ -844,7 +811,7 @@ mod tests {
                     Tok::Lit(lit) => format!("literal {:?}", lx.lits[*lit as usize]),
                     other => format!("{other:?}"),
                 };
-                format!("{kind} @ {:?}", t.span.get().location())
+                format!("{kind} @ {:?}", t.span.location())
             })
             .collect()
     }
