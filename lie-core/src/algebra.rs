@@ -8,6 +8,7 @@ use std::fmt;
 
 use crate::linalg::{axpy, canonicalize, sparse_from_dense, Echelon, Matrix, SparseVec};
 use crate::origin::{indices_of, Located, PairOrigins};
+use crate::table::{Table, Upper};
 use crate::Rational;
 
 /// A finite-dimensional Lie algebra over ℝ with rational structure constants
@@ -28,9 +29,9 @@ use crate::Rational;
 #[derive(Clone, PartialEq, Eq)]
 pub struct Algebra {
     names: Vec<String>,
-    /// `table[i * n + j]` is `[e_i, e_j]` as a sparse vector (antisymmetric, empty on the diagonal);
-    /// shared by the clones (a tensor holds its algebra, a model both), as it never changes.
-    table: std::sync::Arc<Vec<SparseVec>>,
+    /// `[e_i, e_j]` for every ordered pair, in one array; shared by the clones (a tensor holds its
+    /// algebra, a model both), as it never changes.
+    table: std::sync::Arc<Table>,
 }
 
 /// One way in which a declared algebra is wrong.
@@ -388,8 +389,7 @@ impl Algebra {
                 origin: None,
             })
             .collect();
-        let mut table: Vec<SparseVec> = vec![Vec::new(); n * n];
-        let mut declared = vec![false; n * n];
+        let mut upper = Upper::new(n);
         let mut origins = PairOrigins::new();
         for (i, j, v, origin) in brackets {
             let mut fail = |error| {
@@ -421,23 +421,35 @@ impl Algebra {
                 }
                 continue;
             }
-            let neg: SparseVec = v.iter().map(|(k, c)| (*k, -c)).collect();
-            let old = &table[i * n + j];
-            if declared[i * n + j] && *old != v {
-                fail(AlgebraError::ConflictingBracket {
-                    a: names[i].clone(),
-                    b: names[j].clone(),
-                    first: format_sparse(old, &names),
-                    second: format_sparse(&v, &names),
-                });
+            // The pair is kept as `i < j`: `[e_j, e_i] = -v`.
+            let (lo, hi, v) = if i < j {
+                (i, j, v)
             } else {
-                if !v.is_empty() {
-                    origins.insert(i, j, origin.clone());
+                (j, i, v.into_iter().map(|(k, c)| (k, -c)).collect())
+            };
+            match upper.get(lo, hi) {
+                Some(old) if *old != v => {
+                    let sign = |w: &SparseVec| -> SparseVec {
+                        if i < j {
+                            w.clone()
+                        } else {
+                            w.iter().map(|(k, c)| (*k, -c)).collect()
+                        }
+                    };
+                    fail(AlgebraError::ConflictingBracket {
+                        a: names[i].clone(),
+                        b: names[j].clone(),
+                        first: format_sparse(&sign(old), &names),
+                        second: format_sparse(&sign(&v), &names),
+                    });
                 }
-                table[i * n + j] = v;
-                table[j * n + i] = neg;
-                declared[i * n + j] = true;
-                declared[j * n + i] = true;
+                Some(_) => {}
+                None => {
+                    if !v.is_empty() {
+                        origins.insert(i, j, origin.clone());
+                    }
+                    upper.set(lo, hi, v);
+                }
             }
         }
         if !errs.is_empty() {
@@ -445,7 +457,7 @@ impl Algebra {
         }
         let alg = Algebra {
             names,
-            table: std::sync::Arc::new(table),
+            table: std::sync::Arc::new(upper.into_table()),
         };
         let fails = alg.check_jacobi_within(limit).map_err(|_| {
             vec![Located {
@@ -483,21 +495,19 @@ impl Algebra {
             });
             return Err(AlgebraErrors(errs));
         }
-        let mut table = vec![Vec::new(); n * n];
-        for i in 0..n {
-            for j in 0..n {
-                table[i * n + j] = sparse_from_dense(&c[i][j]);
-            }
-        }
+        let mut upper = Upper::new(n);
         for i in 0..n {
             for j in i..n {
-                let s = axpy(&table[i * n + j], &Rational::ONE, &table[j * n + i]);
+                let v = sparse_from_dense(&c[i][j]);
+                let s = axpy(&v, &Rational::ONE, &sparse_from_dense(&c[j][i]));
                 if !s.is_empty() {
                     errs.push(AlgebraError::NotAntisymmetric {
                         a: names[i].clone(),
                         b: names[j].clone(),
                         residual: format_sparse(&s, &names),
                     });
+                } else if i < j && !v.is_empty() {
+                    upper.set(i, j, v);
                 }
             }
         }
@@ -506,7 +516,7 @@ impl Algebra {
         }
         Algebra {
             names,
-            table: std::sync::Arc::new(table),
+            table: std::sync::Arc::new(upper.into_table()),
         }
         .validated()
     }
@@ -609,18 +619,15 @@ impl Algebra {
         names: Vec<String>,
         brackets: impl IntoIterator<Item = (usize, usize, SparseVec)>,
     ) -> Algebra {
-        let n = names.len();
-        let mut table = vec![Vec::new(); n * n];
+        let mut upper = Upper::new(names.len());
         for (i, j, v) in brackets {
             if i < j {
-                let v = canonicalize(v);
-                table[j * n + i] = v.iter().map(|(k, c)| (*k, -c)).collect();
-                table[i * n + j] = v;
+                upper.set(i, j, canonicalize(v));
             }
         }
         Algebra {
             names,
-            table: std::sync::Arc::new(table),
+            table: std::sync::Arc::new(upper.into_table()),
         }
     }
 
@@ -652,11 +659,11 @@ impl Algebra {
 
     /// `[e_i, e_j]` as a sparse vector. Panics when an index is out of range.
     pub fn bracket_basis(&self, i: usize, j: usize) -> &[(usize, Rational)] {
-        &self.table[i * self.dim() + j]
+        self.table.cell(i, j)
     }
 
-    /// The table: `[e_i, e_j]` at `i * dim + j`.
-    pub(crate) fn table(&self) -> &[SparseVec] {
+    /// The table: `[e_i, e_j]` for every ordered pair.
+    pub(crate) fn table(&self) -> &Table {
         &self.table
     }
 

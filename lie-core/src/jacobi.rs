@@ -13,10 +13,12 @@
 //! where an `n × n` accumulator would not pay, go through the column-by-column loop instead;
 //! the two give the same failures (tested).
 
+use std::borrow::Cow;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use crate::algebra::{format_sparse, JacobiFailure};
 use crate::linalg::SparseVec;
+use crate::table::{Table, TOO_MANY};
 use crate::{Polynomial, Rational};
 
 /// The largest dimension checked pair by pair (the accumulator has `n²` entries).
@@ -27,7 +29,7 @@ const PAIR_LIMIT: usize = 2048;
 /// the words its factors take, 1 for machine-word constants); past it, the work spent.
 pub(crate) fn failures(
     names: &[String],
-    table: &[SparseVec],
+    table: &Table,
     limit: u64,
 ) -> Result<Vec<JacobiFailure>, u64> {
     let n = names.len();
@@ -39,7 +41,7 @@ pub(crate) fn failures(
             .map(|(t, res)| failure(names, t, &res))
             .collect()
     };
-    if let Some((flat, d)) = Flat::integers(table, n) {
+    if let Some((flat, d)) = Flat::integers(table) {
         // The table was scaled by d, the defect (quadratic) by d².
         let unscale = Rational::new(1, d).expect("d > 0");
         let unscale = &unscale * &unscale;
@@ -56,7 +58,7 @@ pub(crate) fn failures(
                 .collect(),
         ));
     }
-    Ok(report(by_pair(&Flat::rationals(table, n), limit)?))
+    Ok(report(by_pair(&Flat::rationals(table), limit)?))
 }
 
 /// The triples `i < j < k` on which the identity fails, each with its residual
@@ -68,7 +70,10 @@ pub(crate) fn polynomial_failures(
     table: &[Vec<(usize, Polynomial)>],
     limit: u64,
 ) -> Result<Vec<Raw<Polynomial>>, u64> {
-    by_pair(&Flat::new(table, n, Clone::clone), limit)
+    by_pair(
+        &Flat::new(n, table.iter().map(Vec::as_slice), None, Clone::clone),
+        limit,
+    )
 }
 
 /// A failing triple and its residual.
@@ -147,15 +152,16 @@ impl Coef for Polynomial {
     }
 }
 
-/// The table flattened: the bracket `[e_a, e_b]` is `entries[offsets[a n + b]..offsets[a n + b + 1]]`,
+/// The table flattened (its offsets those of the [`Table`] where it is one): the bracket
+/// `[e_a, e_b]` is `entries[offsets[a n + b]..offsets[a n + b + 1]]`,
 /// and `nbrs[a]` lists, increasing, the `b` with `[e_a, e_b] ≠ 0`. For the pair loop, two bit
 /// sets per element (`words` words each): `nb` holds the `b` with `[e_a, e_b] ≠ 0`, `img` the `l`
 /// that occur in some `[e_a, e_k]` with `k > a` (the pair loop only looks above its pair); and
 /// the transposed table: `[e_a, e_k]` has `e_l` in it for exactly the `(k, at)` of `transposed[t_offsets[a n + l]..t_offsets[a n + l + 1]]`, `k`
 /// decreasing, the constant at `entries[at]`.
-struct Flat<T> {
+struct Flat<'a, T> {
     n: usize,
-    offsets: Vec<u32>,
+    offsets: Cow<'a, [u32]>,
     entries: Vec<(u32, T)>,
     nbrs: Vec<Vec<u32>>,
     words: usize,
@@ -165,21 +171,28 @@ struct Flat<T> {
     transposed: Vec<(u32, u32)>,
 }
 
-/// The flat table indexes its constants in 32 bits: 2³² constants would take over 64 GiB as an
-/// [`crate::Algebra`]'s table before any check starts.
-const TOO_MANY: &str = "fewer than 2³² non-zero structure constants";
-
-impl<T> Flat<T> {
-    fn new<C>(table: &[Vec<(usize, C)>], n: usize, mut value: impl FnMut(&C) -> T) -> Flat<T> {
+impl<'a, T> Flat<'a, T> {
+    /// The `n²` cells in the order of `a n + b`, with their offsets where the table has them.
+    fn new<'c, C: 'c>(
+        n: usize,
+        cells: impl Iterator<Item = &'c [(usize, C)]>,
+        offsets: Option<&'a [u32]>,
+        mut value: impl FnMut(&C) -> T,
+    ) -> Flat<'a, T> {
         let words = n.div_ceil(64);
-        let mut offsets = Vec::with_capacity(n * n + 1);
-        let mut entries = Vec::with_capacity(table.iter().map(Vec::len).sum());
+        let mut own = Vec::new();
+        if offsets.is_none() {
+            own.reserve(n * n + 1);
+            own.push(0);
+        }
+        let mut entries = Vec::with_capacity(offsets.map_or(0, |o| o[n * n] as usize));
         let mut nbrs: Vec<Vec<u32>> = vec![Vec::new(); n];
         let mut nb = vec![0u64; n * words];
         let mut img = vec![0u64; n * words];
-        let mut count = vec![0u32; n * n + 1];
-        offsets.push(0);
-        for (at, cell) in table.iter().enumerate() {
+        // First the count of each `(a, l)`, then the end of its run in `transposed`, then,
+        // filled downwards, its start.
+        let mut t_offsets = vec![0u32; n * n + 1];
+        for (at, cell) in cells.enumerate() {
             if !cell.is_empty() {
                 let (a, b) = (at / n, at % n);
                 nbrs[a].push(b as u32);
@@ -188,24 +201,27 @@ impl<T> Flat<T> {
                     if b > a {
                         img[a * words + l / 64] |= 1 << (l % 64);
                     }
-                    count[a * n + l + 1] += 1;
+                    t_offsets[a * n + l] += 1;
                     entries.push((*l as u32, value(c)));
                 }
             }
-            offsets.push(u32::try_from(entries.len()).expect(TOO_MANY));
+            if offsets.is_none() {
+                own.push(u32::try_from(entries.len()).expect(TOO_MANY));
+            }
         }
-        for at in 1..count.len() {
-            count[at] += count[at - 1];
+        let offsets = offsets.map_or(Cow::Owned(own), Cow::Borrowed);
+        for at in 1..t_offsets.len() {
+            t_offsets[at] += t_offsets[at - 1];
         }
-        let t_offsets = count.clone();
+        // Filled downwards with `k` increasing: each run ends up with `k` decreasing.
         let mut transposed = vec![(0u32, 0u32); entries.len()];
         for (a, ks) in nbrs.iter().enumerate() {
-            for &k in ks.iter().rev() {
+            for &k in ks {
                 let k = k as usize;
                 for at in offsets[a * n + k] as usize..offsets[a * n + k + 1] as usize {
-                    let slot = &mut count[a * n + entries[at].0 as usize];
+                    let slot = &mut t_offsets[a * n + entries[at].0 as usize];
+                    *slot -= 1;
                     transposed[*slot as usize] = (k as u32, at as u32);
-                    *slot += 1;
                 }
             }
         }
@@ -252,17 +268,23 @@ impl<T> Flat<T> {
     }
 }
 
-impl Flat<Rational> {
-    fn rationals(table: &[SparseVec], n: usize) -> Flat<Rational> {
-        Flat::new(table, n, Clone::clone)
+impl<'a> Flat<'a, Rational> {
+    fn rationals(table: &'a Table) -> Flat<'a, Rational> {
+        Flat::new(
+            table.dim(),
+            table.cells(),
+            Some(table.offsets()),
+            Clone::clone,
+        )
     }
 }
 
-impl Flat<i64> {
+impl<'a> Flat<'a, i64> {
     /// The table times the common denominator `d` of its constants, when every sum the check
     /// forms stays below 2⁶³: each accumulated entry is a sum of at most `3 n` products of two
     /// scaled constants, so `3 n B² < 2⁶³` for the largest scaled magnitude `B` suffices.
-    fn integers(table: &[SparseVec], n: usize) -> Option<(Flat<i64>, i64)> {
+    fn integers(table: &'a Table) -> Option<(Flat<'a, i64>, i64)> {
+        let n = table.dim();
         let fits = |bound: u128| {
             bound
                 .checked_mul(bound)
@@ -271,22 +293,24 @@ impl Flat<i64> {
         };
         // Integer constants, the common case: one pass over the table.
         let (mut integral, mut bound) = (true, 0u64);
-        let flat = Flat::new(table, n, |c| match c.small_parts() {
-            Some((p, 1)) => {
-                bound = bound.max(p.unsigned_abs());
-                p
-            }
-            _ => {
-                integral = false;
-                0
+        let flat = Flat::new(n, table.cells(), Some(table.offsets()), |c| {
+            match c.small_parts() {
+                Some((p, 1)) => {
+                    bound = bound.max(p.unsigned_abs());
+                    p
+                }
+                _ => {
+                    integral = false;
+                    0
+                }
             }
         });
         if integral {
             return fits(bound as u128).then_some((flat, 1));
         }
-        let d = crate::rational::common_denominator(table.iter().flatten().map(|(_, c)| c))?;
+        let d = crate::rational::common_denominator(table.entries().iter().map(|(_, c)| c))?;
         let mut bound: u128 = 0;
-        for (_, c) in table.iter().flatten() {
+        for (_, c) in table.entries() {
             let (p, q) = c.small_parts()?;
             let scaled = (p as i128) * (d / q) as i128;
             bound = bound.max(scaled.unsigned_abs());
@@ -294,7 +318,7 @@ impl Flat<i64> {
         if !fits(bound) {
             return None;
         }
-        let flat = Flat::new(table, n, |c| {
+        let flat = Flat::new(n, table.cells(), Some(table.offsets()), |c| {
             let (p, q) = c.small_parts().expect("checked above");
             if q == d {
                 p
@@ -323,7 +347,7 @@ const THREADS_FROM: usize = 96;
 /// The pair-by-pair loop: the failing triples with their residuals, ordered by `(i, j, k)`.
 /// The pairs are dealt to the available cores by their first index (`i` modulo the number of
 /// threads), each thread with its own accumulator and one shared count of the work.
-fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
+fn by_pair<T: Coef>(t: &Flat<'_, T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
     let threads = if t.n < THREADS_FROM {
         1
     } else {
@@ -356,7 +380,7 @@ fn by_pair<T: Coef>(t: &Flat<T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
 /// [`by_pair`] on the pairs whose first index is `first` modulo `step`; `work` is the count
 /// shared by every part, and past `limit` each part stops with it.
 fn by_pair_part<T: Coef>(
-    t: &Flat<T>,
+    t: &Flat<'_, T>,
     limit: u64,
     shared: &AtomicU64,
     first: usize,
@@ -520,9 +544,9 @@ type Entry = (u32, Rational);
 
 /// The column-by-column loop: for each pair, the candidates `k > j` (neighbours of `i`, of `j`
 /// and of the support of `[e_i, e_j]`) one at a time, with an accumulator of `n` entries.
-fn by_column(names: &[String], table: &[SparseVec], limit: u64) -> Result<Vec<JacobiFailure>, u64> {
+fn by_column(names: &[String], table: &Table, limit: u64) -> Result<Vec<JacobiFailure>, u64> {
     let n = names.len();
-    let t = Flat::rationals(table, n);
+    let t = Flat::rationals(table);
     let mut work = 0u64;
     let mut fails = Vec::new();
     let mut pair_fails: Vec<(usize, JacobiFailure)> = Vec::new();
@@ -605,6 +629,7 @@ fn by_column(names: &[String], table: &[SparseVec], limit: u64) -> Result<Vec<Ja
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::table::Upper;
 
     /// A deterministic stream of small numbers.
     struct Lcg(u64);
@@ -624,8 +649,8 @@ mod tests {
         n: usize,
         fill: u64,
         pick: &dyn Fn(&mut Lcg) -> Rational,
-    ) -> Vec<SparseVec> {
-        let mut table = vec![Vec::new(); n * n];
+    ) -> Table {
+        let mut table = Upper::new(n);
         for i in 0..n {
             for j in i + 1..n {
                 if rng.next(100) >= fill {
@@ -640,15 +665,14 @@ mod tests {
                         }
                     }
                 }
-                table[j * n + i] = v.iter().map(|(k, c)| (*k, -c)).collect();
-                table[i * n + j] = v;
+                table.set(i, j, v);
             }
         }
-        table
+        table.into_table()
     }
 
-    fn rational_raw(table: &[SparseVec], n: usize) -> Vec<Raw<Rational>> {
-        by_pair(&Flat::rationals(table, n), u64::MAX).unwrap()
+    fn rational_raw(table: &Table) -> Vec<Raw<Rational>> {
+        by_pair(&Flat::rationals(table), u64::MAX).unwrap()
     }
 
     fn names(n: usize) -> Vec<String> {
@@ -673,16 +697,15 @@ mod tests {
                     let column = by_column(&names, &table, u64::MAX).unwrap();
                     let pair = failures(&names, &table, u64::MAX).unwrap();
                     assert_eq!(pair, column, "constants {p}, n = {n}, fill {fill}");
-                    let rational: Vec<JacobiFailure> =
-                        by_pair(&Flat::rationals(&table, n), u64::MAX)
-                            .unwrap()
-                            .into_iter()
-                            .map(|(t, res)| failure(&names, t, &res))
-                            .collect();
+                    let rational: Vec<JacobiFailure> = by_pair(&Flat::rationals(&table), u64::MAX)
+                        .unwrap()
+                        .into_iter()
+                        .map(|(t, res)| failure(&names, t, &res))
+                        .collect();
                     assert_eq!(rational, column, "constants {p}, n = {n}, fill {fill}");
                     // As constant polynomials: the same triples and residuals.
                     let poly_table: Vec<Vec<(usize, Polynomial)>> = table
-                        .iter()
+                        .cells()
                         .map(|c| {
                             c.iter()
                                 .map(|(k, x)| (*k, Polynomial::constant(x.clone())))
@@ -691,7 +714,7 @@ mod tests {
                         .collect();
                     let poly = polynomial_failures(n, &poly_table, u64::MAX).unwrap();
                     assert_eq!(poly.len(), column.len());
-                    for ((t, res), f) in poly.iter().zip(&rational_raw(&table, n)) {
+                    for ((t, res), f) in poly.iter().zip(&rational_raw(&table)) {
                         assert_eq!(t, &f.0);
                         let consts: Vec<(usize, Rational)> = res
                             .iter()
@@ -699,8 +722,8 @@ mod tests {
                             .collect();
                         assert_eq!(consts, f.1);
                     }
-                    let empty = table.iter().all(Vec::is_empty);
-                    assert_eq!(Flat::integers(&table, n).is_some(), p < 2 || empty);
+                    let empty = table.entries().is_empty();
+                    assert_eq!(Flat::integers(&table).is_some(), p < 2 || empty);
                 }
             }
         }
@@ -729,18 +752,11 @@ mod tests {
     #[test]
     fn a_known_failure_is_found_with_its_residual() {
         // [a, b] = c, [b, c] = a, [a, c] = a: [[a,b],c] + [[b,c],a] + [[c,a],b] = 0 + 0 - c.
-        let n = 3;
-        let mut table = vec![Vec::new(); n * n];
-        let mut set = |i: usize, j: usize, v: SparseVec| {
-            table[j * n + i] = v
-                .iter()
-                .map(|(k, c): &(usize, Rational)| (*k, -c))
-                .collect();
-            table[i * n + j] = v;
-        };
-        set(0, 1, vec![(2, Rational::ONE)]);
-        set(1, 2, vec![(0, Rational::ONE)]);
-        set(0, 2, vec![(0, Rational::ONE)]);
+        let mut table = Upper::new(3);
+        table.set(0, 1, vec![(2, Rational::ONE)]);
+        table.set(1, 2, vec![(0, Rational::ONE)]);
+        table.set(0, 2, vec![(0, Rational::ONE)]);
+        let table = table.into_table();
         let f = failures(&names(3), &table, u64::MAX).unwrap();
         assert_eq!(f.len(), 1);
         assert_eq!(f[0].triple, ["e0", "e1", "e2"].map(String::from));

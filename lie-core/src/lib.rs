@@ -39,6 +39,7 @@ mod rational;
 pub mod render;
 pub mod stability;
 mod structure;
+mod table;
 
 pub use algebra::{
     is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,

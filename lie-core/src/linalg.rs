@@ -64,6 +64,10 @@ pub fn dense_from_sparse(v: &[(usize, Rational)], n: usize) -> Vec<Rational> {
 
 /// Sums duplicate indices of an unsorted list of entries and drops zeros.
 pub fn canonicalize(mut v: Vec<(usize, Rational)>) -> SparseVec {
+    // Already canonical, as most given vectors are: kept as it is.
+    if v.windows(2).all(|w| w[0].0 < w[1].0) && v.iter().all(|e| !e.1.is_zero()) {
+        return v;
+    }
     v.sort_by_key(|e| e.0);
     let mut out: SparseVec = Vec::with_capacity(v.len());
     for (i, x) in v {

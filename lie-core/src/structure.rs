@@ -6,6 +6,7 @@
 
 use crate::algebra::{check_names, AlgebraError, AlgebraErrors};
 use crate::linalg::{Echelon, Matrix, SparseVec};
+use crate::table::Table;
 use crate::{Algebra, Rational};
 
 impl Algebra {
@@ -19,9 +20,9 @@ impl Algebra {
     pub fn killing_form(&self) -> Matrix {
         let n = self.dim();
         let table = self.table();
-        let (offsets, integers) = integer_cells(table);
-        if let Some((d, entries)) = integers.or_else(|| scaled_cells(table)) {
-            let sums = killing_sums(n, &offsets, &entries, 0i64, |s, a, b| *s += a * b);
+        let offsets = table.offsets();
+        if let Some((d, entries)) = integer_cells(table).or_else(|| scaled_cells(table)) {
+            let sums = killing_sums(n, offsets, &entries, 0i64, |s, a, b| *s += a * b);
             let data = if d == 1 {
                 sums.into_iter().map(Rational::integer).collect()
             } else {
@@ -33,11 +34,11 @@ impl Algebra {
             return Matrix::from_data(n, n, data);
         }
         let entries: Vec<(u32, Rational)> = table
+            .entries()
             .iter()
-            .flatten()
             .map(|(k, c)| (*k as u32, c.clone()))
             .collect();
-        let sums = killing_sums(n, &offsets, &entries, Rational::ZERO, |s, a, b| {
+        let sums = killing_sums(n, offsets, &entries, Rational::ZERO, |s, a, b| {
             s.add_mul(a, b)
         });
         Matrix::from_data(n, n, sums)
@@ -297,56 +298,45 @@ impl Algebra {
     }
 }
 
-/// The cells' offsets into the flattened table and, when every constant is an integer of
-/// magnitude `B` with `n² B² < 2⁶³` (see [`scaled_cells`]), its entries as `(1, entries)`.
-#[allow(clippy::type_complexity)]
-fn integer_cells(table: &[SparseVec]) -> (Vec<u32>, Option<(i64, Vec<(u32, i64)>)>) {
-    let mut offsets = Vec::with_capacity(table.len() + 1);
-    offsets.push(0u32);
-    let mut entries = Vec::with_capacity(table.iter().map(Vec::len).sum());
-    let mut integral = true;
+/// When every constant is an integer of magnitude `B` with `n² B² < 2⁶³` (see
+/// [`scaled_cells`]), the table's entries as `(1, entries)`.
+fn integer_cells(table: &Table) -> Option<(i64, Vec<(u32, i64)>)> {
+    let mut entries = Vec::with_capacity(table.entries().len());
     let mut bound: u64 = 0;
-    let mut total = 0usize;
-    for cell in table {
-        if integral {
-            for (k, c) in cell {
-                match c.small_parts() {
-                    Some((p, 1)) => {
-                        bound = bound.max(p.unsigned_abs());
-                        entries.push((*k as u32, p));
-                    }
-                    _ => integral = false,
-                }
-            }
-        }
-        total += cell.len();
-        offsets.push(u32::try_from(total).expect("fewer than 2³² non-zero structure constants"));
+    for (k, c) in table.entries() {
+        let (p, 1) = c.small_parts()? else {
+            return None;
+        };
+        bound = bound.max(p.unsigned_abs());
+        entries.push((*k as u32, p));
     }
+    let n = table.dim();
     let fits = (bound as u128)
         .checked_mul(bound as u128)
-        .and_then(|b| b.checked_mul(table.len().max(1) as u128))
+        .and_then(|b| b.checked_mul((n * n).max(1) as u128))
         .is_some_and(|w| w < i64::MAX as u128);
-    (offsets, (integral && fits).then_some((1, entries)))
+    fits.then_some((1, entries))
 }
 
 /// The constants scaled by their common denominator `d`, as `(d, entries)` in the flattened
 /// table's order, when every Killing-form sum stays in an `i64`: an entry sums at most `n²`
 /// products of two scaled constants, so `n² B² < 2⁶³` for the largest scaled magnitude `B`, and
 /// `d² < 2⁶³`, suffice.
-fn scaled_cells(table: &[SparseVec]) -> Option<(i64, Vec<(u32, i64)>)> {
-    let d = crate::rational::common_denominator(table.iter().flatten().map(|(_, c)| c))?;
+fn scaled_cells(table: &Table) -> Option<(i64, Vec<(u32, i64)>)> {
+    let d = crate::rational::common_denominator(table.entries().iter().map(|(_, c)| c))?;
     d.checked_mul(d)?;
     let mut bound: u128 = 0;
     let mut entries = Vec::new();
-    for (k, v) in table.iter().flatten() {
+    for (k, v) in table.entries() {
         let (p, q) = v.small_parts().expect("checked above");
         let s = if q == d { p } else { p.checked_mul(d / q)? };
         bound = bound.max(s.unsigned_abs() as u128);
         entries.push((*k as u32, s));
     }
+    let n = table.dim();
     let worst = bound
         .checked_mul(bound)?
-        .checked_mul(table.len().max(1) as u128)?;
+        .checked_mul((n * n).max(1) as u128)?;
     (worst < i64::MAX as u128).then_some((d, entries))
 }
 

@@ -375,7 +375,8 @@ fn parse_name(input: &mut Cursor) -> Result<Ident> {
 impl LinComb {
     fn parse(input: &mut Cursor) -> Result<LinComb> {
         let start = input.span();
-        let mut terms = Vec::new();
+        // Most right-hand sides are one term: room for one, not the four a first push makes.
+        let mut terms = Vec::with_capacity(1);
         let mut first = true;
         loop {
             if input.is_empty() || input.peek_punct(';') {

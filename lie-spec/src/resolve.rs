@@ -277,7 +277,7 @@ fn resolve_pairs_to_vectors(
             i
         };
         let (i, j) = (idx(&d.a), idx(&d.b));
-        let mut terms = Vec::new();
+        let mut terms = Vec::with_capacity(d.rhs.terms.len());
         for t in &d.rhs.terms {
             match &t.name {
                 Some(n) => {
