@@ -9,7 +9,11 @@
 //! `[e_j, e_k]`) and reach the `k` through the transposed table; the rows of the accumulator are
 //! laid out in the order their `k` is first met, so a pair's work stays in a few cache lines. A table whose constants
 //! are small (after clearing their common denominator, every sum of products provably fits a
-//! machine word) is checked in `i64`; any other table in exact rationals. Very large algebras,
+//! machine word) is checked in `i64` (its constants kept in 32 bits); any other table in exact
+//! rationals. In the integer check, the triples holding an element that acts diagonally on the
+//! basis (a Cartan element of a root basis, a central element) are checked as that element's
+//! `ad` being a derivation, one condition per structure constant, and left out of the pair loop
+//! (see [`diagonal`]). Very large algebras,
 //! where an `n × n` accumulator would not pay, go through the column-by-column loop instead;
 //! the two give the same failures (tested).
 
@@ -79,67 +83,72 @@ pub(crate) fn polynomial_failures(
 /// A failing triple and its residual.
 pub(crate) type Raw<T> = ([usize; 3], Vec<(usize, T)>);
 
-/// The arithmetic the pair loop needs of a structure constant.
-trait Coef: Clone + Default + Send + Sync {
-    fn is_zero(&self) -> bool;
-    /// `self += a b`.
-    fn add_mul(&mut self, a: &Self, b: &Self);
-    /// `self -= a b`.
-    fn sub_mul(&mut self, a: &Self, b: &Self);
+/// The arithmetic the pair loop needs of a structure constant, and of the sums it forms.
+trait Coef: Clone + Send + Sync {
+    /// A sum of products.
+    type Sum: Clone + Default + Send + Sync;
+    fn is_zero(sum: &Self::Sum) -> bool;
+    /// `sum += a b`.
+    fn add_mul(sum: &mut Self::Sum, a: &Self, b: &Self);
+    /// `sum -= a b`.
+    fn sub_mul(sum: &mut Self::Sum, a: &Self, b: &Self);
     /// The budget's price of the product `a b`.
     fn cost(a: &Self, b: &Self) -> u64;
-    /// `-self`.
-    fn negated(&self) -> Self;
+    /// `-sum`.
+    fn negated(sum: &Self::Sum) -> Self::Sum;
 }
 
-impl Coef for i64 {
-    fn is_zero(&self) -> bool {
-        *self == 0
+/// Integer constants are kept in 32 bits and summed in 64: `Flat::integers` admits a table only
+/// when every sum is bounded by `3 n B²` < 2⁶³, so `B` < 2³¹.
+impl Coef for i32 {
+    type Sum = i64;
+    fn is_zero(sum: &i64) -> bool {
+        *sum == 0
     }
-    // No overflow: `Flat::integers` admits a table only when every accumulated sum is bounded
-    // by `3 n B²` < 2⁶³.
-    fn add_mul(&mut self, a: &i64, b: &i64) {
-        *self += a * b;
+    fn add_mul(sum: &mut i64, a: &i32, b: &i32) {
+        *sum += i64::from(*a) * i64::from(*b);
     }
-    fn sub_mul(&mut self, a: &i64, b: &i64) {
-        *self -= a * b;
+    fn sub_mul(sum: &mut i64, a: &i32, b: &i32) {
+        *sum -= i64::from(*a) * i64::from(*b);
     }
-    fn cost(_: &i64, _: &i64) -> u64 {
+    fn cost(_: &i32, _: &i32) -> u64 {
         1
     }
-    fn negated(&self) -> i64 {
-        -self
+    fn negated(sum: &i64) -> i64 {
+        -sum
     }
 }
 
 impl Coef for Rational {
-    fn is_zero(&self) -> bool {
-        Rational::is_zero(self)
+    type Sum = Rational;
+    fn is_zero(sum: &Rational) -> bool {
+        Rational::is_zero(sum)
     }
-    fn add_mul(&mut self, a: &Rational, b: &Rational) {
-        Rational::add_mul(self, a, b);
+    fn add_mul(sum: &mut Rational, a: &Rational, b: &Rational) {
+        Rational::add_mul(sum, a, b);
     }
-    fn sub_mul(&mut self, a: &Rational, b: &Rational) {
-        Rational::add_mul(self, &-a, b);
+    fn sub_mul(sum: &mut Rational, a: &Rational, b: &Rational) {
+        Rational::add_mul(sum, &-a, b);
     }
     fn cost(a: &Rational, b: &Rational) -> u64 {
         let w = 1 + a.words() + b.words();
         w * w
     }
-    fn negated(&self) -> Rational {
-        -self
+    fn negated(sum: &Rational) -> Rational {
+        -sum
     }
 }
 
 impl Coef for Polynomial {
-    fn is_zero(&self) -> bool {
-        Polynomial::is_zero(self)
+    type Sum = Polynomial;
+    fn is_zero(sum: &Polynomial) -> bool {
+        Polynomial::is_zero(sum)
     }
-    fn add_mul(&mut self, a: &Polynomial, b: &Polynomial) {
-        self.add_product(a, b);
+    fn add_mul(sum: &mut Polynomial, a: &Polynomial, b: &Polynomial) {
+        sum.add_product(a, b);
     }
-    fn sub_mul(&mut self, a: &Polynomial, b: &Polynomial) {
-        self.add_product(&-a, b);
+    fn sub_mul(sum: &mut Polynomial, a: &Polynomial, b: &Polynomial) {
+        sum.add_product(&-a, b);
     }
     // One product of terms per pair of terms, each priced as a product of rationals.
     fn cost(a: &Polynomial, b: &Polynomial) -> u64 {
@@ -147,8 +156,8 @@ impl Coef for Polynomial {
         let w = 1 + words(a) + words(b);
         (a.len() * b.len()) as u64 * w * w
     }
-    fn negated(&self) -> Polynomial {
-        -self
+    fn negated(sum: &Polynomial) -> Polynomial {
+        -sum
     }
 }
 
@@ -157,8 +166,11 @@ impl Coef for Polynomial {
 /// and `nbrs[a]` lists, increasing, the `b` with `[e_a, e_b] ≠ 0`. For the pair loop, two bit
 /// sets per element (`words` words each): `nb` holds the `b` with `[e_a, e_b] ≠ 0`, `img` the `l`
 /// that occur in some `[e_a, e_k]` with `k > a` (the pair loop only looks above its pair); and
-/// the transposed table: `[e_a, e_k]` has `e_l` in it for exactly the `(k, at)` of `transposed[t_offsets[a n + l]..t_offsets[a n + l + 1]]`, `k`
-/// decreasing, the constant at `entries[at]`.
+/// the transposed table: `[e_a, e_k]` has `e_l` in it for exactly the `(k, c_ak^l)` of
+/// `transposed[t_offsets[a n + l]..t_offsets[a n + l + 1]]`, `k` decreasing (the constants are
+/// kept beside their `k`, so that the loop reads one place, not two). `skip` marks the elements
+/// whose triples the pair loop leaves out, checked another way (see [`diagonal`]): `nbrs`,
+/// `img` and the transposed table hold no marked `k`.
 struct Flat<'a, T> {
     n: usize,
     offsets: Cow<'a, [u32]>,
@@ -167,17 +179,30 @@ struct Flat<'a, T> {
     words: usize,
     nb: Vec<u64>,
     img: Vec<u64>,
+    skip: Vec<bool>,
     t_offsets: Vec<u32>,
-    transposed: Vec<(u32, u32)>,
+    transposed: Vec<(u32, T)>,
 }
 
-impl<'a, T> Flat<'a, T> {
+impl<'a, T: Clone> Flat<'a, T> {
     /// The `n²` cells in the order of `a n + b`, with their offsets where the table has them.
     fn new<'c, C: 'c>(
         n: usize,
         cells: impl Iterator<Item = &'c [(usize, C)]>,
         offsets: Option<&'a [u32]>,
+        value: impl FnMut(&C) -> T,
+    ) -> Flat<'a, T> {
+        Flat::build(n, cells, offsets, value, |_| None)
+    }
+
+    /// [`Flat::new`], with `skip` choosing from the flattened constants the elements whose
+    /// triples the pair loop leaves out (their triples checked otherwise).
+    fn build<'c, C: 'c>(
+        n: usize,
+        cells: impl Iterator<Item = &'c [(usize, C)]>,
+        offsets: Option<&'a [u32]>,
         mut value: impl FnMut(&C) -> T,
+        skip: impl FnOnce(&Flat<'a, T>) -> Option<Vec<bool>>,
     ) -> Flat<'a, T> {
         let words = n.div_ceil(64);
         let mut own = Vec::new();
@@ -186,56 +211,73 @@ impl<'a, T> Flat<'a, T> {
             own.push(0);
         }
         let mut entries = Vec::with_capacity(offsets.map_or(0, |o| o[n * n] as usize));
-        let mut nbrs: Vec<Vec<u32>> = vec![Vec::new(); n];
         let mut nb = vec![0u64; n * words];
-        let mut img = vec![0u64; n * words];
-        // First the count of each `(a, l)`, then the end of its run in `transposed`, then,
-        // filled downwards, its start.
-        let mut t_offsets = vec![0u32; n * n + 1];
         for (at, cell) in cells.enumerate() {
             if !cell.is_empty() {
                 let (a, b) = (at / n, at % n);
-                nbrs[a].push(b as u32);
                 nb[a * words + b / 64] |= 1 << (b % 64);
-                for (l, c) in cell {
-                    if b > a {
-                        img[a * words + l / 64] |= 1 << (l % 64);
-                    }
-                    t_offsets[a * n + l] += 1;
-                    entries.push((*l as u32, value(c)));
-                }
+                entries.extend(cell.iter().map(|(l, c)| (*l as u32, value(c))));
             }
             if offsets.is_none() {
                 own.push(u32::try_from(entries.len()).expect(TOO_MANY));
             }
         }
-        let offsets = offsets.map_or(Cow::Owned(own), Cow::Borrowed);
+        let mut t = Flat {
+            n,
+            offsets: offsets.map_or(Cow::Owned(own), Cow::Borrowed),
+            entries,
+            nbrs: vec![Vec::new(); n],
+            words,
+            nb,
+            img: vec![0u64; n * words],
+            skip: Vec::new(),
+            t_offsets: Vec::new(),
+            transposed: Vec::new(),
+        };
+        t.skip = skip(&t).unwrap_or_else(|| vec![false; n]);
+        // The index of the third elements `k` of the triples the loop visits: first the count
+        // of each `(a, l)`, then the end of its run in `transposed`, then, filled downwards,
+        // its start.
+        let mut t_offsets = vec![0u32; n * n + 1];
+        let (mut nbrs, mut img) = (vec![Vec::new(); n], vec![0u64; n * words]);
+        for a in 0..n {
+            let row = &t.nb[a * words..a * words + words];
+            for_each_bit(row.iter().copied(), |b| {
+                if t.skip[b] {
+                    return;
+                }
+                nbrs[a].push(b as u32);
+                for (l, _) in t.cell(a, b) {
+                    let l = *l as usize;
+                    if b > a {
+                        img[a * words + l / 64] |= 1 << (l % 64);
+                    }
+                    t_offsets[a * n + l] += 1;
+                }
+            });
+        }
+        (t.nbrs, t.img) = (nbrs, img);
         for at in 1..t_offsets.len() {
             t_offsets[at] += t_offsets[at - 1];
         }
         // Filled downwards with `k` increasing: each run ends up with `k` decreasing.
-        let mut transposed = vec![(0u32, 0u32); entries.len()];
-        for (a, ks) in nbrs.iter().enumerate() {
+        let mut transposed = vec![(0u32, 0u32); t_offsets[n * n] as usize];
+        for (a, ks) in t.nbrs.iter().enumerate() {
             for &k in ks {
                 let k = k as usize;
-                for at in offsets[a * n + k] as usize..offsets[a * n + k + 1] as usize {
-                    let slot = &mut t_offsets[a * n + entries[at].0 as usize];
+                for at in t.offsets[a * n + k] as usize..t.offsets[a * n + k + 1] as usize {
+                    let slot = &mut t_offsets[a * n + t.entries[at].0 as usize];
                     *slot -= 1;
                     transposed[*slot as usize] = (k as u32, at as u32);
                 }
             }
         }
-        Flat {
-            n,
-            offsets,
-            entries,
-            nbrs,
-            words,
-            nb,
-            img,
-            t_offsets,
-            transposed,
-        }
+        t.transposed = transposed
+            .into_iter()
+            .map(|(k, at)| (k, t.entries[at as usize].1.clone()))
+            .collect();
+        t.t_offsets = t_offsets;
+        t
     }
 
     fn cell(&self, a: usize, b: usize) -> &[(u32, T)] {
@@ -249,8 +291,8 @@ impl<'a, T> Flat<'a, T> {
         &v[v.partition_point(|&k| k as usize <= j)..]
     }
 
-    /// The `(k, at)` with `e_l` in `[e_a, e_k]` (the constant at `entries[at]`), `k` decreasing.
-    fn containing(&self, a: usize, l: usize) -> &[(u32, u32)] {
+    /// The `(k, c_ak^l)` with `e_l` in `[e_a, e_k]`, `k` decreasing.
+    fn containing(&self, a: usize, l: usize) -> &[(u32, T)] {
         let at = a * self.n + l;
         &self.transposed[self.t_offsets[at] as usize..self.t_offsets[at + 1] as usize]
     }
@@ -279,11 +321,11 @@ impl<'a> Flat<'a, Rational> {
     }
 }
 
-impl<'a> Flat<'a, i64> {
+impl<'a> Flat<'a, i32> {
     /// The table times the common denominator `d` of its constants, when every sum the check
     /// forms stays below 2⁶³: each accumulated entry is a sum of at most `3 n` products of two
     /// scaled constants, so `3 n B² < 2⁶³` for the largest scaled magnitude `B` suffices.
-    fn integers(table: &'a Table) -> Option<(Flat<'a, i64>, i64)> {
+    fn integers(table: &'a Table) -> Option<(Flat<'a, i32>, i64)> {
         let n = table.dim();
         let fits = |bound: u128| {
             bound
@@ -293,18 +335,25 @@ impl<'a> Flat<'a, i64> {
         };
         // Integer constants, the common case: one pass over the table.
         let (mut integral, mut bound) = (true, 0u64);
-        let flat = Flat::new(n, table.cells(), Some(table.offsets()), |c| {
-            match c.small_parts() {
+        let flat = Flat::build(
+            n,
+            table.cells(),
+            Some(table.offsets()),
+            |c| match c
+                .small_parts()
+                .and_then(|(p, q)| Some((i32::try_from(p).ok()?, q)))
+            {
                 Some((p, 1)) => {
-                    bound = bound.max(p.unsigned_abs());
+                    bound = bound.max(u64::from(p.unsigned_abs()));
                     p
                 }
                 _ => {
                     integral = false;
                     0
                 }
-            }
-        });
+            },
+            diagonal,
+        );
         if integral {
             return fits(bound as u128).then_some((flat, 1));
         }
@@ -318,16 +367,79 @@ impl<'a> Flat<'a, i64> {
         if !fits(bound) {
             return None;
         }
-        let flat = Flat::new(n, table.cells(), Some(table.offsets()), |c| {
-            let (p, q) = c.small_parts().expect("checked above");
-            if q == d {
-                p
-            } else {
-                p * (d / q)
-            }
-        });
+        let flat = Flat::build(
+            n,
+            table.cells(),
+            Some(table.offsets()),
+            |c| {
+                let (p, q) = c.small_parts().expect("checked above");
+                // Below 2³¹: `3 n B²` < 2⁶³ bounds `B` so.
+                i32::try_from(p * (d / q)).expect("checked above")
+            },
+            diagonal,
+        );
         Some((flat, d))
     }
+}
+
+/// The most `(constant, element)` checks [`diagonal`] makes; past them, no element is left out.
+const DIAGONAL_WORK: usize = 1 << 26;
+
+/// The elements `h` whose `ad` is diagonal in the basis (`[e_h, e_k] = λ_k e_k` for every `k`:
+/// the Cartan elements of a root basis, central elements), when `ad_h` is a derivation for each
+/// of them: `λ_m = λ_a + λ_b` for every `e_m` in every `[e_a, e_b]`. The residual of the Jacobi
+/// identity on `(h, a, b)` is `Σ_m (λ_m - λ_a - λ_b) c_ab^m e_m`, so these conditions are the
+/// identity on every triple holding `h`, and the pair loop need not expand those triples.
+/// `None` when there is no such element, or when a condition fails: the loop then visits every
+/// triple and reports the failures as it reports any other.
+fn diagonal(t: &Flat<'_, i32>) -> Option<Vec<bool>> {
+    let (n, w) = (t.n, t.words);
+    let hs: Vec<usize> = (0..n)
+        .filter(|&h| {
+            let mut diagonal = true;
+            for_each_bit(t.nb[h * w..h * w + w].iter().copied(), |k| {
+                let c = t.cell(h, k);
+                diagonal &= c.len() == 1 && c[0].0 as usize == k;
+            });
+            diagonal
+        })
+        .collect();
+    let d = hs.len();
+    if d == 0 || d.saturating_mul(t.entries.len()) > DIAGONAL_WORK {
+        return None;
+    }
+    // `lambda[k d + q]`: the eigenvalue of `ad_{h_q}` on `e_k`.
+    let mut lambda = vec![0i64; n * d];
+    for (q, &h) in hs.iter().enumerate() {
+        for_each_bit(t.nb[h * w..h * w + w].iter().copied(), |k| {
+            lambda[k * d + q] = i64::from(t.cell(h, k)[0].1);
+        });
+    }
+    let mut holds = true;
+    for a in 0..n {
+        let la = &lambda[a * d..a * d + d];
+        for_each_bit(t.nb[a * w..a * w + w].iter().copied(), |b| {
+            if b <= a || !holds {
+                return;
+            }
+            let lb = &lambda[b * d..b * d + d];
+            for (m, _) in t.cell(a, b) {
+                let lm = &lambda[*m as usize * d..*m as usize * d + d];
+                holds &= lm
+                    .iter()
+                    .zip(la.iter().zip(lb))
+                    .all(|(m, (a, b))| *m == a + b);
+            }
+        });
+        if !holds {
+            return None;
+        }
+    }
+    let mut skip = vec![false; n];
+    for h in hs {
+        skip[h] = true;
+    }
+    Some(skip)
 }
 
 /// Calls `f(l)` for every bit `l` set in the words.
@@ -347,7 +459,7 @@ const THREADS_FROM: usize = 96;
 /// The pair-by-pair loop: the failing triples with their residuals, ordered by `(i, j, k)`.
 /// The pairs are dealt to the available cores by their first index (`i` modulo the number of
 /// threads), each thread with its own accumulator and one shared count of the work.
-fn by_pair<T: Coef>(t: &Flat<'_, T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
+fn by_pair<T: Coef>(t: &Flat<'_, T>, limit: u64) -> Result<Vec<Raw<T::Sum>>, u64> {
     let threads = if t.n < THREADS_FROM {
         1
     } else {
@@ -357,7 +469,7 @@ fn by_pair<T: Coef>(t: &Flat<'_, T>, limit: u64) -> Result<Vec<Raw<T>>, u64> {
     if threads == 1 {
         return by_pair_part(t, limit, &work, 0, 1);
     }
-    let parts: Vec<Result<Vec<Raw<T>>, u64>> = std::thread::scope(|s| {
+    let parts: Vec<Result<Vec<Raw<T::Sum>>, u64>> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..threads)
             .map(|first| {
                 let work = &work;
@@ -385,18 +497,18 @@ fn by_pair_part<T: Coef>(
     shared: &AtomicU64,
     first: usize,
     step: usize,
-) -> Result<Vec<Raw<T>>, u64> {
+) -> Result<Vec<Raw<T::Sum>>, u64> {
     let n = t.n;
     let mut work: u64;
     // The rows of the pair's accumulator, in the order their `k` was first met: `acc[r n + m]`
     // for the `k = rows[r]` with `slot[k] = r`; so the rows in use stay together in the cache.
     // It grows to the most rows a pair needs.
-    let mut acc: Vec<T> = Vec::new();
+    let mut acc: Vec<T::Sum> = Vec::new();
     let mut slot: Vec<u32> = vec![u32::MAX; n];
     let mut rows: Vec<u32> = Vec::new();
     let mut touched: Vec<u32> = Vec::new();
     let mut fails = Vec::new();
-    let mut found: Vec<(u32, T)> = Vec::new();
+    let mut found: Vec<(u32, T::Sum)> = Vec::new();
     let mut live: Vec<u64> = Vec::new();
     let mut by_max: Vec<(u32, u32)> = Vec::new();
     // `acc[slot(k) n + m] += a b`, remembering where.
@@ -409,7 +521,7 @@ fn by_pair_part<T: Coef>(
                 slot[k] = r;
                 rows.push(k as u32);
                 if acc.len() < rows.len() * n {
-                    acc.resize(rows.len() * n, T::default());
+                    acc.resize(rows.len() * n, T::Sum::default());
                 }
             }
             let at = r as usize * n + $m as usize;
@@ -421,6 +533,9 @@ fn by_pair_part<T: Coef>(
         }};
     }
     for i in (first..n).step_by(step) {
+        if t.skip[i] {
+            continue;
+        }
         // The work of every part as of the start of this row of pairs; this row's own work is
         // added to it at the end of the row.
         let base = shared.load(Ordering::Relaxed);
@@ -439,7 +554,7 @@ fn by_pair_part<T: Coef>(
         by_max.sort_unstable();
         let mut below = 0;
         for j in i + 1..n {
-            if t.nbrs[i].is_empty() && t.nbrs[j].is_empty() {
+            if t.skip[j] || t.nbrs[i].is_empty() && t.nbrs[j].is_empty() {
                 continue;
             }
             // The `l` of `[e_i, e_k]` for some `k > j`.
@@ -463,13 +578,12 @@ fn by_pair_part<T: Coef>(
                             return;
                         }
                         let xl = t.cell(x, l);
-                        for &(k, at) in ks {
-                            if k as usize <= j {
+                        for (k, a) in ks {
+                            if *k as usize <= j {
                                 break;
                             }
-                            let a = &t.entries[at as usize].1;
                             for (m, b) in xl {
-                                add!(k as usize, *m, $op, a, b);
+                                add!(*k as usize, *m, $op, a, b);
                             }
                         }
                     });
@@ -500,7 +614,7 @@ fn by_pair_part<T: Coef>(
 
             for &at in &touched {
                 let v = std::mem::take(&mut acc[at as usize]);
-                if !v.is_zero() {
+                if !T::is_zero(&v) {
                     let (r, m) = (at as usize / n, at as usize % n);
                     found.push(((rows[r] as usize * n + m) as u32, v));
                 }
@@ -520,7 +634,7 @@ fn by_pair_part<T: Coef>(
                 // [[a,b],c] + [[b,c],a] + [[c,a],b] = -(the homomorphism defect).
                 let res = rest[..len]
                     .iter()
-                    .map(|(at, v)| (*at as usize % n, v.negated()))
+                    .map(|(at, v)| (*at as usize % n, T::negated(v)))
                     .collect();
                 fails.push(([i, j, k], res));
                 rest = &rest[len..];
@@ -727,6 +841,97 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// A graded table: `d` elements acting diagonally (`[h_q, x] = w_q(x) x`) at random places,
+    /// the others of random weights in ℤ^d, and each `[x, y]` a random combination of the
+    /// elements of weight `w(x) + w(y)` (the diagonal ones have weight 0); with `break_grading`,
+    /// one bracket off its weight.
+    fn graded_table(rng: &mut Lcg, n: usize, d: usize, break_grading: bool) -> Table {
+        let mut order: Vec<usize> = (0..n).collect();
+        for x in (1..n).rev() {
+            order.swap(x, rng.next(x as u64 + 1) as usize);
+        }
+        let (hs, xs) = order.split_at(d);
+        let mut weight = vec![vec![0i64; d]; n];
+        for &x in xs {
+            for w in weight[x].iter_mut() {
+                *w = rng.next(3) as i64 - 1;
+            }
+        }
+        let mut table = Upper::new(n);
+        let set = |a: usize, b: usize, v: SparseVec, table: &mut Upper| {
+            if a < b {
+                table.set(a, b, v);
+            } else {
+                table.set(b, a, v.into_iter().map(|(k, c)| (k, -c)).collect());
+            }
+        };
+        for (q, &h) in hs.iter().enumerate() {
+            for &x in xs {
+                if weight[x][q] != 0 {
+                    set(h, x, vec![(x, Rational::integer(weight[x][q]))], &mut table);
+                }
+            }
+        }
+        let mut broken = !break_grading;
+        for (p, &x) in xs.iter().enumerate() {
+            for &y in &xs[p + 1..] {
+                let sum: Vec<i64> = (0..d).map(|q| weight[x][q] + weight[y][q]).collect();
+                let mut v: SparseVec = Vec::new();
+                for (z, wz) in weight.iter().enumerate() {
+                    if *wz == sum && rng.next(2) == 0 {
+                        v.push((z, Rational::integer(rng.next(5) as i64 - 2)));
+                    }
+                }
+                if !broken && weight[xs[0]] != sum {
+                    v.push((xs[0], Rational::ONE));
+                    broken = true;
+                }
+                let v = crate::linalg::canonicalize(v);
+                set(x, y, v, &mut table);
+            }
+        }
+        table.into_table()
+    }
+
+    /// Triples holding an element that acts diagonally are checked as its `ad` being a
+    /// derivation, and left out of the pair loop: the same failures as the column loop finds by
+    /// expanding every triple; with the grading broken, no element is left out.
+    #[test]
+    fn diagonal_elements_are_checked_as_derivations() {
+        let mut rng = Lcg(5);
+        let mut used = 0;
+        for (n, d) in [(4, 1), (6, 2), (9, 2), (12, 3), (THREADS_FROM + 4, 4)] {
+            for break_grading in [false, true] {
+                let table = graded_table(&mut rng, n, d, break_grading);
+                let flat = Flat::integers(&table).expect("small integers").0;
+                let skipped = flat.skip.iter().filter(|s| **s).count();
+                if break_grading {
+                    assert_eq!(
+                        skipped, 0,
+                        "n = {n}: a failed derivation leaves no element out"
+                    );
+                } else {
+                    assert!(
+                        skipped >= d,
+                        "n = {n}: the {d} diagonal elements are left out"
+                    );
+                    used += 1;
+                }
+                let names = names(n);
+                let column = by_column(&names, &table, u64::MAX).unwrap();
+                assert_eq!(
+                    failures(&names, &table, u64::MAX).unwrap(),
+                    column,
+                    "n = {n}"
+                );
+                if n > 4 {
+                    assert!(!column.is_empty(), "n = {n}: random brackets fail Jacobi");
+                }
+            }
+        }
+        assert_eq!(used, 5);
     }
 
     /// Above [`THREADS_FROM`] the pairs are shared among threads: the same failures, in the same
