@@ -390,7 +390,9 @@ impl Algebra {
             })
             .collect();
         let mut upper = Upper::new(n);
-        let mut origins = PairOrigins::new();
+        // The origin of each pair's first non-zero declaration, in the order given; indexed
+        // only when a Jacobi failure needs locating.
+        let mut firsts: Vec<(usize, usize, O)> = Vec::new();
         for (i, j, v, origin) in brackets {
             let mut fail = |error| {
                 errs.push(Located {
@@ -446,7 +448,7 @@ impl Algebra {
                 Some(_) => {}
                 None => {
                     if !v.is_empty() {
-                        origins.insert(i, j, origin.clone());
+                        firsts.push((i, j, origin.clone()));
                     }
                     upper.set(lo, hi, v);
                 }
@@ -467,6 +469,10 @@ impl Algebra {
         })?;
         if fails.is_empty() {
             return Ok(alg);
+        }
+        let mut origins = PairOrigins::new();
+        for (i, j, origin) in firsts {
+            origins.insert(i, j, origin);
         }
         Err(fails
             .into_iter()
