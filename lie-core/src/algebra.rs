@@ -389,7 +389,8 @@ impl Algebra {
                 origin: None,
             })
             .collect();
-        let mut upper = Upper::new(n);
+        let brackets = brackets.into_iter();
+        let mut upper = Upper::new(n, brackets.size_hint().0);
         // The origin of each pair's first non-zero declaration, in the order given; indexed
         // only when a Jacobi failure needs locating.
         let mut firsts: Vec<(usize, usize, O)> = Vec::new();
@@ -501,7 +502,7 @@ impl Algebra {
             });
             return Err(AlgebraErrors(errs));
         }
-        let mut upper = Upper::new(n);
+        let mut upper = Upper::new(n, 0);
         for i in 0..n {
             for j in i..n {
                 let v = sparse_from_dense(&c[i][j]);
@@ -625,7 +626,7 @@ impl Algebra {
         names: Vec<String>,
         brackets: impl IntoIterator<Item = (usize, usize, SparseVec)>,
     ) -> Algebra {
-        let mut upper = Upper::new(names.len());
+        let mut upper = Upper::new(names.len(), 0);
         for (i, j, v) in brackets {
             if i < j {
                 upper.set(i, j, canonicalize(v));

@@ -764,7 +764,7 @@ mod tests {
         fill: u64,
         pick: &dyn Fn(&mut Lcg) -> Rational,
     ) -> Table {
-        let mut table = Upper::new(n);
+        let mut table = Upper::new(n, 0);
         for i in 0..n {
             for j in i + 1..n {
                 if rng.next(100) >= fill {
@@ -859,7 +859,7 @@ mod tests {
                 *w = rng.next(3) as i64 - 1;
             }
         }
-        let mut table = Upper::new(n);
+        let mut table = Upper::new(n, 0);
         let set = |a: usize, b: usize, v: SparseVec, table: &mut Upper| {
             if a < b {
                 table.set(a, b, v);
@@ -957,7 +957,7 @@ mod tests {
     #[test]
     fn a_known_failure_is_found_with_its_residual() {
         // [a, b] = c, [b, c] = a, [a, c] = a: [[a,b],c] + [[b,c],a] + [[c,a],b] = 0 + 0 - c.
-        let mut table = Upper::new(3);
+        let mut table = Upper::new(3, 0);
         table.set(0, 1, vec![(2, Rational::ONE)]);
         table.set(1, 2, vec![(0, Rational::ONE)]);
         table.set(0, 2, vec![(0, Rational::ONE)]);

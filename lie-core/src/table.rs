@@ -62,12 +62,12 @@ pub(crate) struct Upper {
 }
 
 impl Upper {
-    /// No pair given yet.
-    pub(crate) fn new(n: usize) -> Upper {
+    /// No pair given yet; room for `pairs` of them.
+    pub(crate) fn new(n: usize, pairs: usize) -> Upper {
         Upper {
             n,
             slot: vec![0; n * n],
-            cells: Vec::new(),
+            cells: Vec::with_capacity(pairs.min(n * n / 2)),
         }
     }
 

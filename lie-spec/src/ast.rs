@@ -171,8 +171,8 @@ pub struct PairDecl {
     pub rhs: LinComb,
     /// A right-hand side that is not a plain combination with number coefficients (a bracket's
     /// `h*e2`, `(1 + h)*e3 - e1/I`; a magnetic value's `rho*Gamma`, `Gamma/m`): the expression.
-    /// `rhs` is then empty.
-    pub expr: Option<Expr>,
+    /// `rhs` is then empty. Boxed: most declarations have none.
+    pub expr: Option<Box<Expr>>,
 }
 
 /// A sum of terms `[sign] [coefficient *] name` or `[sign] coefficient`.
@@ -531,7 +531,7 @@ fn pair(input: &mut Cursor, square: bool, general: bool) -> Result<PairDecl> {
                     span: start,
                     terms: Vec::new(),
                 },
-                expr: Some(e),
+                expr: Some(Box::new(e)),
             })
         }
     }

@@ -193,8 +193,10 @@ fn names_of(v: &[Ident]) -> Vec<String> {
 }
 
 fn check_unique(ids: &[&Ident], what: &str, errs: &mut Vec<SpecError>) {
-    for (k, id) in ids.iter().enumerate() {
-        if ids[..k].contains(id) {
+    let mut seen = crate::token::NameMap::default();
+    seen.reserve(ids.len());
+    for id in ids {
+        if seen.insert(id.as_str(), ()).is_some() {
             errs.push(SpecError::new(
                 id.span(),
                 format!("`{id}` is used twice as a {what} name; names must be distinct"),
@@ -248,7 +250,7 @@ fn resolve_pairs_to_vectors(
     errs: &mut Vec<SpecError>,
     tags: &mut Vec<usize>,
 ) -> Vec<ResolvedPair> {
-    let mut out = Vec::new();
+    let mut out = Vec::with_capacity(decls.len());
     let base = errs.len();
     // Hashed indices (the first of repeated names, as a scan would find): E8 has 7 757 brackets.
     fn index_of(names: &[String]) -> crate::token::NameMap<'_, usize> {
