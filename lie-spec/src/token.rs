@@ -153,23 +153,24 @@ pub(crate) enum Tok {
     Punct(char),
     /// A literal (its index in [`Lexed::lits`]).
     Lit(u32),
-    /// An opening bracket: the index of its closing token and that of the bracket's own place in
-    /// [`Lexed::opens`].
-    Open(Delim, u32, u32),
+    /// An opening bracket: the index of its closing token.
+    Open(Delim, u32),
     /// A closing bracket.
     Close,
 }
 
-/// A token and its place (for an opening bracket, the whole group; for a closing one, itself).
+/// A token and, in text the lexer of the common text read, the line and column it starts at
+/// (its end follows from what it is: see [`Lexed::span`]).
 #[derive(Clone, Debug)]
 pub(crate) struct Token {
     pub(crate) tok: Tok,
-    pub(crate) span: Span,
+    line: u32,
+    column: u32,
 }
 
-/// The tokens of a text or of a macro's input, with what they name: 32 bytes a token (a large
+/// The tokens of a text or of a macro's input, with what they name: 16 bytes a token (a large
 /// spec has a hundred thousand), the strings apart (the lexer of the common text keeps each
-/// distinct name and number once).
+/// distinct name and number once) and the places computed when asked for.
 #[derive(Debug, Default)]
 pub(crate) struct Lexed {
     pub(crate) toks: Vec<Token>,
@@ -177,11 +178,80 @@ pub(crate) struct Lexed {
     names: Vec<Arc<str>>,
     /// Each literal as written, with its value when it is a string.
     lits: Vec<(Box<str>, Option<Box<str>>)>,
-    /// The places of the opening brackets themselves.
-    opens: Vec<Span>,
+    /// The tokens wider than what they read, by increasing index, with their width: those a doc
+    /// comment stands for, each at the whole comment.
+    wide: Vec<(u32, u32)>,
+    /// For tokens the full tokenizer read (or a macro's), each token's place (of an opening
+    /// bracket, its whole group) and its own (of an opening bracket, the bracket); empty when
+    /// the lexer of the common text read them.
+    full: Vec<(Span, Span)>,
 }
 
 impl Lexed {
+    /// The place of token `at`; of an opening bracket, its whole group, to the closing one.
+    pub(crate) fn span(&self, at: usize) -> Span {
+        if let Some((s, _)) = self.full.get(at) {
+            return *s;
+        }
+        let t = &self.toks[at];
+        let (end_line, end_column) = match t.tok {
+            Tok::Open(_, close) => {
+                let c = &self.toks[close as usize];
+                (c.line, c.column.saturating_add(1))
+            }
+            _ => (t.line, t.column.saturating_add(self.width(at))),
+        };
+        Span::Text(Location {
+            line: t.line,
+            column: t.column,
+            end_line,
+            end_column,
+        })
+    }
+
+    /// The place of token `at` itself; of an opening bracket, the bracket alone.
+    fn own(&self, at: usize) -> Span {
+        if let Some((_, o)) = self.full.get(at) {
+            return *o;
+        }
+        let t = &self.toks[at];
+        match t.tok {
+            Tok::Open(..) => Span::Text(Location {
+                line: t.line,
+                column: t.column,
+                end_line: t.line,
+                end_column: t.column.saturating_add(1),
+            }),
+            _ => self.span(at),
+        }
+    }
+
+    /// The width in characters of a token the lexer of the common text read (its names and
+    /// numbers are ASCII).
+    fn width(&self, at: usize) -> u32 {
+        if !self.wide.is_empty() {
+            if let Ok(k) = self.wide.binary_search_by_key(&index(at), |w| w.0) {
+                return self.wide[k].1;
+            }
+        }
+        let len = match self.toks[at].tok {
+            Tok::Ident { name, .. } => self.names[name as usize].len(),
+            Tok::Lit(lit) => self.lits[lit as usize].0.len(),
+            _ => 1,
+        };
+        u32::try_from(len).unwrap_or(u32::MAX)
+    }
+
+    /// Appends a token of the full tokenizer with its place and its own.
+    fn push_full(&mut self, tok: Tok, span: Span, own: Span) {
+        self.toks.push(Token {
+            tok,
+            line: 0,
+            column: 0,
+        });
+        self.full.push((span, own));
+    }
+
     fn name(&mut self, name: impl Into<Arc<str>>) -> u32 {
         self.names.push(name.into());
         index(self.names.len() - 1)
@@ -190,11 +260,6 @@ impl Lexed {
     fn lit(&mut self, text: impl Into<Box<str>>, string: Option<Box<str>>) -> u32 {
         self.lits.push((text.into(), string));
         index(self.lits.len() - 1)
-    }
-
-    fn open(&mut self, place: Span) -> u32 {
-        self.opens.push(place);
-        index(self.opens.len() - 1)
     }
 }
 
@@ -285,18 +350,12 @@ fn convert(ts: TokenStream, text: bool, out: &mut Lexed) {
                     }
                 };
                 let at = out.toks.len();
-                let open = out.open(span(g.span_open()));
-                out.toks.push(Token {
-                    tok: Tok::Open(delim, 0, open),
-                    span: span(g.span()),
-                });
+                out.push_full(Tok::Open(delim, 0), span(g.span()), span(g.span_open()));
                 convert(g.stream(), text, out);
                 let close = out.toks.len();
-                out.toks.push(Token {
-                    tok: Tok::Close,
-                    span: span(g.span_close()),
-                });
-                out.toks[at].tok = Tok::Open(delim, index(close), open);
+                let s = span(g.span_close());
+                out.push_full(Tok::Close, s, s);
+                out.toks[at].tok = Tok::Open(delim, index(close));
             }
             TokenTree::Ident(i) => {
                 let s = i.to_string();
@@ -310,15 +369,13 @@ fn convert(ts: TokenStream, text: bool, out: &mut Lexed) {
                         raw: false,
                     },
                 };
-                out.toks.push(Token {
-                    tok,
-                    span: span(i.span()),
-                });
+                let s = span(i.span());
+                out.push_full(tok, s, s);
             }
-            TokenTree::Punct(p) => out.toks.push(Token {
-                tok: Tok::Punct(p.as_char()),
-                span: span(p.span()),
-            }),
+            TokenTree::Punct(p) => {
+                let s = span(p.span());
+                out.push_full(Tok::Punct(p.as_char()), s, s);
+            }
             TokenTree::Literal(l) => {
                 let s = span(l.span());
                 let text = l.to_string();
@@ -333,10 +390,7 @@ fn convert(ts: TokenStream, text: bool, out: &mut Lexed) {
                     None
                 };
                 let lit = out.lit(text, string);
-                out.toks.push(Token {
-                    tok: Tok::Lit(lit),
-                    span: s,
-                });
+                out.push_full(Tok::Lit(lit), s, s);
             }
         }
     }
@@ -358,7 +412,12 @@ fn fast(text: &str) -> Option<Lexed> {
     let mut open: Vec<usize> = Vec::new();
     let mut names = Interner::default();
     let (mut i, mut line, mut col) = (0usize, 1usize, 0usize);
-    let loc = |line: usize, c0: usize, c1: usize| Span::Text(Location::on_line(line, c0, c1));
+    let narrow = |x: usize| u32::try_from(x).unwrap_or(u32::MAX);
+    let at = |tok: Tok, line: usize, col: usize| Token {
+        tok,
+        line: narrow(line),
+        column: narrow(col),
+    };
     while i < b.len() {
         let c = b[i];
         match c {
@@ -381,47 +440,25 @@ fn fast(text: &str) -> Option<Lexed> {
                     return None;
                 }
                 if body.starts_with("///") && !body.starts_with("////") {
-                    // `/// x` is `#[doc = " x"]`, every token at the comment.
+                    // `/// x` is `#[doc = " x"]`, every token at the comment; a group's brackets
+                    // are the first and the last character of its span.
                     let width = body.chars().count();
-                    let s = loc(line, col, col + width);
-                    // A group's brackets are the first and the last character of its span.
-                    let (first, last) = (
-                        loc(line, col, col + 1),
-                        loc(line, col + width - 1, col + width),
-                    );
-                    let at = lx.toks.len();
-                    let first = lx.open(first);
+                    let first = lx.toks.len();
                     let doc = names.name(&mut lx, "doc");
                     let value = body[3..].to_string();
                     let lit = lx.lit(format!("{value:?}"), Some(value.into_boxed_str()));
-                    let out = &mut lx.toks;
-                    out.push(Token {
-                        tok: Tok::Punct('#'),
-                        span: s,
-                    });
-                    out.push(Token {
-                        tok: Tok::Open(Delim::Bracket, index(at + 5), first),
-                        span: s,
-                    });
-                    out.push(Token {
-                        tok: Tok::Ident {
-                            name: doc,
-                            raw: false,
-                        },
-                        span: s,
-                    });
-                    out.push(Token {
-                        tok: Tok::Punct('='),
-                        span: s,
-                    });
-                    out.push(Token {
-                        tok: Tok::Lit(lit),
-                        span: s,
-                    });
-                    out.push(Token {
-                        tok: Tok::Close,
-                        span: last,
-                    });
+                    let doc = Tok::Ident {
+                        name: doc,
+                        raw: false,
+                    };
+                    let open = Tok::Open(Delim::Bracket, index(first + 5));
+                    for tok in [Tok::Punct('#'), open, doc, Tok::Punct('='), Tok::Lit(lit)] {
+                        lx.toks.push(at(tok, line, col));
+                    }
+                    lx.toks.push(at(Tok::Close, line, col + width - 1));
+                    for k in [0, 2, 3, 4] {
+                        lx.wide.push((index(first + k), narrow(width)));
+                    }
                 }
                 col += body.chars().count();
                 i = end;
@@ -479,13 +516,11 @@ fn fast(text: &str) -> Option<Lexed> {
                 }
                 let name = &text[start..i];
                 let id = names.name(&mut lx, name);
-                lx.toks.push(Token {
-                    tok: Tok::Ident {
-                        name: id,
-                        raw: false,
-                    },
-                    span: loc(line, col, col + name.len()),
-                });
+                let tok = Tok::Ident {
+                    name: id,
+                    raw: false,
+                };
+                lx.toks.push(at(tok, line, col));
                 col += name.len();
             }
             b'0'..=b'9' => {
@@ -500,10 +535,7 @@ fn fast(text: &str) -> Option<Lexed> {
                 }
                 let lit = &text[start..i];
                 let id = names.number(&mut lx, lit);
-                lx.toks.push(Token {
-                    tok: Tok::Lit(id),
-                    span: loc(line, col, col + lit.len()),
-                });
+                lx.toks.push(at(Tok::Lit(id), line, col));
                 col += lit.len();
             }
             b'(' | b'[' | b'{' => {
@@ -517,12 +549,7 @@ fn fast(text: &str) -> Option<Lexed> {
                     return None;
                 }
                 open.push(lx.toks.len());
-                let s = loc(line, col, col + 1);
-                let own = lx.open(s);
-                lx.toks.push(Token {
-                    tok: Tok::Open(d, 0, own),
-                    span: s,
-                });
+                lx.toks.push(at(Tok::Open(d, 0), line, col));
                 i += 1;
                 col += 1;
             }
@@ -532,39 +559,21 @@ fn fast(text: &str) -> Option<Lexed> {
                     b']' => Delim::Bracket,
                     _ => Delim::Brace,
                 };
-                let at = open.pop()?;
-                let Tok::Open(od, _, own) = lx.toks[at].tok else {
+                let from = open.pop()?;
+                let Tok::Open(od, _) = lx.toks[from].tok else {
                     return None;
                 };
                 if od != d {
                     return None;
                 }
-                let close = lx.toks.len();
-                let s = loc(line, col, col + 1);
-                let (Span::Text(o), Span::Text(c)) = (lx.opens[own as usize], s) else {
-                    return None;
-                };
-                lx.toks[at] = Token {
-                    tok: Tok::Open(d, index(close), own),
-                    span: Span::Text(Location {
-                        end_line: c.end_line,
-                        end_column: c.end_column,
-                        ..o
-                    }),
-                };
-                lx.toks.push(Token {
-                    tok: Tok::Close,
-                    span: s,
-                });
+                lx.toks[from].tok = Tok::Open(d, index(lx.toks.len()));
+                lx.toks.push(at(Tok::Close, line, col));
                 i += 1;
                 col += 1;
             }
             b'~' | b'!' | b'@' | b'#' | b'$' | b'%' | b'^' | b'&' | b'*' | b'-' | b'=' | b'+'
             | b'|' | b';' | b':' | b',' | b'<' | b'.' | b'>' | b'/' | b'?' => {
-                lx.toks.push(Token {
-                    tok: Tok::Punct(c as char),
-                    span: loc(line, col, col + 1),
-                });
+                lx.toks.push(at(Tok::Punct(c as char), line, col));
                 i += 1;
                 col += 1;
             }
@@ -608,7 +617,7 @@ impl<'a> Cursor<'a> {
     /// The index after the token tree at `at`.
     fn after(&self, at: usize) -> usize {
         match self.toks[at].tok {
-            Tok::Open(_, close, _) => close as usize + 1,
+            Tok::Open(_, close) => close as usize + 1,
             _ => at + 1,
         }
     }
@@ -623,13 +632,10 @@ impl<'a> Cursor<'a> {
 
     /// The place of the next token (of a group: its opening bracket), or of the end.
     pub(crate) fn span(&self) -> Span {
-        match self.get(self.pos) {
-            None => self.scope,
-            Some(Token {
-                tok: Tok::Open(_, _, open),
-                ..
-            }) => self.lx.opens[*open as usize],
-            Some(t) => t.span,
+        if self.is_empty() {
+            self.scope
+        } else {
+            self.lx.own(self.pos)
         }
     }
 
@@ -659,7 +665,7 @@ impl<'a> Cursor<'a> {
     /// Reads the punctuation `c`, or says it was expected.
     pub(crate) fn punct(&mut self, c: char) -> Result<Span, SpecError> {
         if self.peek_punct(c) {
-            let s = self.toks[self.pos].span;
+            let s = self.lx.span(self.pos);
             self.pos += 1;
             Ok(s)
         } else {
@@ -679,7 +685,7 @@ impl<'a> Cursor<'a> {
     /// Reads the keyword `kw`, or says it was expected.
     pub(crate) fn keyword(&mut self, kw: &str) -> Result<Span, SpecError> {
         if self.peek_keyword(kw) {
-            let s = self.toks[self.pos].span;
+            let s = self.lx.span(self.pos);
             self.pos += 1;
             Ok(s)
         } else {
@@ -703,40 +709,42 @@ impl<'a> Cursor<'a> {
         match self.get(self.pos) {
             Some(Token {
                 tok: Tok::Ident { name, .. },
-                span,
+                ..
             }) => {
+                let span = self.lx.span(self.pos);
                 self.pos += 1;
-                Ok(Ident::shared(&self.lx.names[*name as usize], *span))
+                Ok(Ident::shared(&self.lx.names[*name as usize], span))
             }
             _ => Err(self.error("expected identifier")),
         }
     }
 
     pub(crate) fn peek_group(&self, d: Delim) -> bool {
-        matches!(self.get(self.pos), Some(Token { tok: Tok::Open(x, _, _), .. }) if *x == d)
+        matches!(self.get(self.pos), Some(Token { tok: Tok::Open(x, _), .. }) if *x == d)
     }
 
     pub(crate) fn peek2_group(&self, d: Delim) -> bool {
-        matches!(self.second(), Some(Token { tok: Tok::Open(x, _, _), .. }) if *x == d)
+        matches!(self.second(), Some(Token { tok: Tok::Open(x, _), .. }) if *x == d)
     }
 
     /// Reads a group in brackets `d`: its contents and the span of the whole group.
     pub(crate) fn group(&mut self, d: Delim) -> Result<(Cursor<'a>, Span), SpecError> {
         if let Some(Token {
-            tok: Tok::Open(x, close, _),
-            span,
+            tok: Tok::Open(x, close),
+            ..
         }) = self.get(self.pos)
         {
             if *x == d {
+                let span = self.lx.span(self.pos);
                 let inner = Cursor {
                     lx: self.lx,
                     toks: self.toks,
                     pos: self.pos + 1,
                     end: *close as usize,
-                    scope: self.toks[*close as usize].span,
+                    scope: self.lx.span(*close as usize),
                 };
                 self.pos = *close as usize + 1;
-                return Ok((inner, *span));
+                return Ok((inner, span));
             }
         }
         Err(self.error(match d {
@@ -750,11 +758,10 @@ impl<'a> Cursor<'a> {
     pub(crate) fn peek_lit(&self) -> Option<(&'a str, Option<&'a str>, Span)> {
         match self.get(self.pos) {
             Some(Token {
-                tok: Tok::Lit(lit),
-                span,
+                tok: Tok::Lit(lit), ..
             }) => {
                 let (text, string) = &self.lx.lits[*lit as usize];
-                Some((text, string.as_deref(), *span))
+                Some((text, string.as_deref(), self.lx.span(self.pos)))
             }
             _ => None,
         }
@@ -763,12 +770,15 @@ impl<'a> Cursor<'a> {
     /// After a `-`, the literal that follows it: its text and span (`-2` reads as one negative
     /// literal, as syn reads it).
     pub(crate) fn peek2_lit(&self) -> Option<(&'a str, Span)> {
-        match self.second() {
+        if self.is_empty() {
+            return None;
+        }
+        let at = self.after(self.pos);
+        match self.get(at) {
             Some(Token {
-                tok: Tok::Lit(lit),
-                span,
+                tok: Tok::Lit(lit), ..
             }) => match &self.lx.lits[*lit as usize] {
-                (text, None) => Some((text, *span)),
+                (text, None) => Some((text, self.lx.span(at))),
                 _ => None,
             },
             _ => None,
@@ -799,11 +809,12 @@ mod tests {
     fn shape(lx: &Lexed) -> Vec<String> {
         lx.toks
             .iter()
-            .map(|t| {
+            .enumerate()
+            .map(|(at, t)| {
                 let kind = match &t.tok {
-                    Tok::Open(d, close, open) => {
-                        let at = lx.opens[*open as usize].location();
-                        format!("open {d:?} to {close} at {at:?}")
+                    Tok::Open(d, close) => {
+                        let own = lx.own(at).location();
+                        format!("open {d:?} to {close} at {own:?}")
                     }
                     Tok::Ident { name, raw } => {
                         format!("ident {:?} raw {raw}", lx.names[*name as usize])
@@ -811,15 +822,15 @@ mod tests {
                     Tok::Lit(lit) => format!("literal {:?}", lx.lits[*lit as usize]),
                     other => format!("{other:?}"),
                 };
-                format!("{kind} @ {:?}", t.span.location())
+                format!("{kind} @ {:?}", lx.span(at).location())
             })
             .collect()
     }
 
     #[test]
-    fn a_token_takes_32_bytes() {
+    fn a_token_takes_16_bytes() {
         assert!(
-            std::mem::size_of::<Token>() <= 32,
+            std::mem::size_of::<Token>() <= 16,
             "{}",
             std::mem::size_of::<Token>()
         );
