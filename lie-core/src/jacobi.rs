@@ -84,7 +84,7 @@ pub(crate) fn polynomial_failures(
 pub(crate) type Raw<T> = ([usize; 3], Vec<(usize, T)>);
 
 /// The arithmetic the pair loop needs of a structure constant, and of the sums it forms.
-trait Coef: Clone + Send + Sync {
+trait Coef: Clone + Default + Send + Sync {
     /// A sum of products.
     type Sum: Clone + Default + Send + Sync;
     fn is_zero(sum: &Self::Sum) -> bool;
@@ -184,7 +184,7 @@ struct Flat<'a, T> {
     transposed: Vec<(u32, T)>,
 }
 
-impl<'a, T: Clone> Flat<'a, T> {
+impl<'a, T: Clone + Default> Flat<'a, T> {
     /// The `n²` cells in the order of `a n + b`, with their offsets where the table has them.
     fn new<'c, C: 'c>(
         n: usize,
@@ -261,21 +261,18 @@ impl<'a, T: Clone> Flat<'a, T> {
             t_offsets[at] += t_offsets[at - 1];
         }
         // Filled downwards with `k` increasing: each run ends up with `k` decreasing.
-        let mut transposed = vec![(0u32, 0u32); t_offsets[n * n] as usize];
+        let mut transposed = vec![(0u32, T::default()); t_offsets[n * n] as usize];
         for (a, ks) in t.nbrs.iter().enumerate() {
             for &k in ks {
                 let k = k as usize;
-                for at in t.offsets[a * n + k] as usize..t.offsets[a * n + k + 1] as usize {
-                    let slot = &mut t_offsets[a * n + t.entries[at].0 as usize];
+                for (l, c) in t.cell(a, k) {
+                    let slot = &mut t_offsets[a * n + *l as usize];
                     *slot -= 1;
-                    transposed[*slot as usize] = (k as u32, at as u32);
+                    transposed[*slot as usize] = (k as u32, c.clone());
                 }
             }
         }
-        t.transposed = transposed
-            .into_iter()
-            .map(|(k, at)| (k, t.entries[at as usize].1.clone()))
-            .collect();
+        t.transposed = transposed;
         t.t_offsets = t_offsets;
         t
     }

@@ -53,12 +53,13 @@ impl Table {
 }
 
 /// The brackets of the pairs `i < j` as they are declared, one place per pair: a dense index
-/// of the pairs (zero until a pair is given, so untouched pages of it cost nothing) beside the
-/// list of the values given.
+/// of the pairs beside the list of the values given. The index is the table's offsets to be:
+/// the place of pair `at` in the list, plus one, is kept at `at + 1` (zero until the pair is
+/// given, so untouched pages of it cost nothing), where the table later counts its entries.
 pub(crate) struct Upper {
     n: usize,
     slot: Vec<u32>,
-    cells: Vec<(usize, usize, SparseVec)>,
+    cells: Vec<(u32, u32, SparseVec)>,
 }
 
 impl Upper {
@@ -66,14 +67,14 @@ impl Upper {
     pub(crate) fn new(n: usize, pairs: usize) -> Upper {
         Upper {
             n,
-            slot: vec![0; n * n],
+            slot: vec![0; n * n + 1],
             cells: Vec::with_capacity(pairs.min(n * n / 2)),
         }
     }
 
     /// The value given for `[e_i, e_j]`, `i < j`.
     pub(crate) fn get(&self, i: usize, j: usize) -> Option<&SparseVec> {
-        match self.slot[i * self.n + j] {
+        match self.slot[i * self.n + j + 1] {
             0 => None,
             s => Some(&self.cells[s as usize - 1].2),
         }
@@ -83,10 +84,11 @@ impl Upper {
     /// for the pair is replaced.
     pub(crate) fn set(&mut self, i: usize, j: usize, v: SparseVec) {
         debug_assert!(i < j && j < self.n);
-        let at = i * self.n + j;
+        let at = i * self.n + j + 1;
         match self.slot[at] {
             0 => {
-                self.cells.push((i, j, v));
+                // Indices below n < 2³² (the n² slots exist).
+                self.cells.push((i as u32, j as u32, v));
                 self.slot[at] = u32::try_from(self.cells.len()).expect(TOO_MANY);
             }
             s => self.cells[s as usize - 1].2 = v,
@@ -96,10 +98,11 @@ impl Upper {
     /// The table: each value at its pair and, negated, at the transposed pair.
     pub(crate) fn into_table(self) -> Table {
         let n = self.n;
-        drop(self.slot);
-        let mut offsets = vec![0u32; n * n + 1];
+        // Every slot in use is overwritten by its pair's count: the rest are zero.
+        let mut offsets = self.slot;
         let mut total: u32 = 0;
         for (i, j, v) in &self.cells {
+            let (i, j) = (*i as usize, *j as usize);
             let len = u32::try_from(v.len()).expect(TOO_MANY);
             offsets[i * n + j + 1] = len;
             offsets[j * n + i + 1] = len;
@@ -113,6 +116,7 @@ impl Upper {
         }
         let mut entries = vec![(0, Rational::ZERO); total as usize];
         for (i, j, v) in self.cells {
+            let (i, j) = (i as usize, j as usize);
             let lower = offsets[j * n + i] as usize;
             for (x, (k, c)) in v.iter().enumerate() {
                 entries[lower + x] = (*k, -c);

@@ -242,15 +242,17 @@ fn dual_names(
 /// A resolved pair declaration: the two indices, the right-hand side, and the declaration's index.
 type ResolvedPair = (usize, usize, SparseVec, usize);
 
-fn resolve_pairs_to_vectors(
-    decls: &[PairDecl],
-    basis: &[String],
-    rhs_names: &[String],
-    rhs_what: &str,
-    errs: &mut Vec<SpecError>,
-    tags: &mut Vec<usize>,
-) -> Vec<ResolvedPair> {
-    let mut out = Vec::with_capacity(decls.len());
+/// The declared brackets as vectors, one by one as they are read (a large algebra's are not
+/// held twice): each declaration with its names resolved, or its errors pushed to `errs`, with
+/// `tags` given the index of the declaration each error is about.
+fn resolve_pairs_to_vectors<'a>(
+    decls: &'a [PairDecl],
+    basis: &'a [String],
+    rhs_names: &'a [String],
+    rhs_what: &'a str,
+    errs: &'a mut Vec<SpecError>,
+    tags: &'a mut Vec<usize>,
+) -> impl Iterator<Item = ResolvedPair> + 'a {
     let base = errs.len();
     // Hashed indices (the first of repeated names, as a scan would find): E8 has 7 757 brackets.
     fn index_of(names: &[String]) -> crate::token::NameMap<'_, usize> {
@@ -261,7 +263,7 @@ fn resolve_pairs_to_vectors(
         m
     }
     let (basis_index, rhs_index) = (index_of(basis), index_of(rhs_names));
-    for (k, d) in decls.iter().enumerate() {
+    decls.iter().enumerate().filter_map(move |(k, d)| {
         let mut ok = true;
         let mut idx = |id: &Ident| {
             let s = id.as_str();
@@ -312,12 +314,12 @@ fn resolve_pairs_to_vectors(
                 }
             }
         }
-        if let (Some(i), Some(j), true) = (i, j, ok) {
-            out.push((i, j, lie_core::linalg::canonicalize(terms), k));
-        }
         tags.resize(errs.len() - base, k);
-    }
-    out
+        match (i, j, ok) {
+            (Some(i), Some(j), true) => Some((i, j, lie_core::linalg::canonicalize(terms), k)),
+            _ => None,
+        }
+    })
 }
 
 /// The basis and dual names of an algebra declared bracket by bracket, each list checked for
@@ -366,7 +368,7 @@ fn resolve_algebra(
     }
     let first = errs.len();
     let mut tags = Vec::new();
-    let vecs = resolve_pairs_to_vectors(
+    let brackets = resolve_pairs_to_vectors(
         &d.brackets,
         &basis,
         &basis,
@@ -374,16 +376,15 @@ fn resolve_algebra(
         errs,
         &mut tags,
     );
+    // Self brackets, contradicting repeats and the Jacobi identity are lie-core's checks; each
+    // error comes back with the index of the declaration it is about.
+    let result =
+        Algebra::from_brackets_at_within(basis.clone(), brackets, lie_core::MAX_EXACT_WORK);
     // With names already refused (reported here with their spans), lie-core's errors about the
     // basis as a whole would repeat them: only those at a declaration are added.
     let names_failed = errs.len() > before;
     // The errors at declarations, by declaration, so that they come in the order of the text.
     let mut at_decl: Vec<(usize, SpecError)> = tags.into_iter().zip(errs.drain(first..)).collect();
-    // Self brackets, contradicting repeats and the Jacobi identity are lie-core's checks; each
-    // error comes back with the index of the declaration it is about.
-    let brackets = vecs.into_iter();
-    let result =
-        Algebra::from_brackets_at_within(basis.clone(), brackets, lie_core::MAX_EXACT_WORK);
     let model = match result {
         Ok(_) if names_failed => None,
         Ok(algebra) => Some(AlgebraModel {
