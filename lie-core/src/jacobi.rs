@@ -6,8 +6,11 @@
 //! that contribute are visited and no candidate `k` is tried in vain: the two terms
 //! `[e_i, [e_j, e_k]]` and `[e_j, [e_i, e_k]]` run over the `e_l` found by intersecting two bit
 //! sets (the elements that bracket non-trivially with `e_i`, and those that occur in some
-//! `[e_j, e_k]`) and reach the `k` through the transposed table; the rows of the accumulator are
-//! laid out in the order their `k` is first met, so a pair's work stays in a few cache lines. A table whose constants
+//! `[e_j, e_k]`) and reach the `k` through the transposed table. The accumulator holds, for each
+//! `k`, the first `m` its products reach and their sum, in two arrays of `n` entries that stay
+//! in the cache; in a graded basis the three terms of a triple land on one `m` (the element of
+//! the weight `w_i + w_j + w_k`), and the products at another `m` are set aside and summed when
+//! the pair is done. A table whose constants
 //! are small (after clearing their common denominator, every sum of products provably fits a
 //! machine word) is checked in `i64` (its constants kept in 32 bits); any other table in exact
 //! rationals. In the integer check, the triples holding an element that acts diagonally on the
@@ -96,6 +99,8 @@ trait Coef: Clone + Default + Send + Sync {
     fn cost(a: &Self, b: &Self) -> u64;
     /// `-sum`.
     fn negated(sum: &Self::Sum) -> Self::Sum;
+    /// `sum += x`.
+    fn add(sum: &mut Self::Sum, x: Self::Sum);
 }
 
 /// Integer constants are kept in 32 bits and summed in 64: `Flat::integers` admits a table only
@@ -117,6 +122,9 @@ impl Coef for i32 {
     fn negated(sum: &i64) -> i64 {
         -sum
     }
+    fn add(sum: &mut i64, x: i64) {
+        *sum += x;
+    }
 }
 
 impl Coef for Rational {
@@ -136,6 +144,9 @@ impl Coef for Rational {
     }
     fn negated(sum: &Rational) -> Rational {
         -sum
+    }
+    fn add(sum: &mut Rational, x: Rational) {
+        *sum += &x;
     }
 }
 
@@ -158,6 +169,9 @@ impl Coef for Polynomial {
     }
     fn negated(sum: &Polynomial) -> Polynomial {
         -sum
+    }
+    fn add(sum: &mut Polynomial, x: Polynomial) {
+        *sum = &*sum + &x;
     }
 }
 
@@ -497,36 +511,34 @@ fn by_pair_part<T: Coef>(
 ) -> Result<Vec<Raw<T::Sum>>, u64> {
     let n = t.n;
     let mut work: u64;
-    // The rows of the pair's accumulator, in the order their `k` was first met: `acc[r n + m]`
-    // for the `k = rows[r]` with `slot[k] = r`; so the rows in use stay together in the cache.
-    // It grows to the most rows a pair needs.
-    let mut acc: Vec<T::Sum> = Vec::new();
-    let mut slot: Vec<u32> = vec![u32::MAX; n];
-    let mut rows: Vec<u32> = Vec::new();
-    let mut touched: Vec<u32> = Vec::new();
+    // The pair's accumulator: for each `k`, the first `m` its products reach (`u32::MAX`
+    // while none has) and their sum; products at any other `m` of that `k` (in a root basis,
+    // only those landing on Cartan elements) go to `spill`, summed once the pair is done.
+    let mut first_m: Vec<u32> = vec![u32::MAX; n];
+    let mut first_v: Vec<T::Sum> = vec![T::Sum::default(); n];
+    let mut ks: Vec<u32> = Vec::new();
+    let mut spill: Vec<(u32, T::Sum)> = Vec::new();
     let mut fails = Vec::new();
     let mut found: Vec<(u32, T::Sum)> = Vec::new();
     let mut live: Vec<u64> = Vec::new();
     let mut by_max: Vec<(u32, u32)> = Vec::new();
-    // `acc[slot(k) n + m] += a b`, remembering where.
+    // The entry `(k, m)` of the pair's defect `+= a b` (with `$op`).
     macro_rules! add {
         ($k:expr, $m:expr, $op:path, $a:expr, $b:expr) => {{
-            let k = $k;
-            let mut r = slot[k];
-            if r == u32::MAX {
-                r = rows.len() as u32;
-                slot[k] = r;
-                rows.push(k as u32);
-                if acc.len() < rows.len() * n {
-                    acc.resize(rows.len() * n, T::Sum::default());
-                }
-            }
-            let at = r as usize * n + $m as usize;
-            // Every entry written is remembered (taking it below leaves a zero, so a repeat
-            // is skipped): no test on the accumulator before the product.
-            touched.push(at as u32);
+            let (k, m) = ($k, *$m);
+            let fm = first_m[k];
             work = work.saturating_add(T::cost($a, $b));
-            $op(&mut acc[at], $a, $b);
+            if fm == m {
+                $op(&mut first_v[k], $a, $b);
+            } else if fm == u32::MAX {
+                first_m[k] = m;
+                ks.push(k as u32);
+                $op(&mut first_v[k], $a, $b);
+            } else {
+                let mut p = T::Sum::default();
+                $op(&mut p, $a, $b);
+                spill.push(((k * n + m as usize) as u32, p));
+            }
         }};
     }
     for i in (first..n).step_by(step) {
@@ -580,7 +592,7 @@ fn by_pair_part<T: Coef>(
                                 break;
                             }
                             for (m, b) in xl {
-                                add!(*k as usize, *m, $op, a, b);
+                                add!(*k as usize, m, $op, a, b);
                             }
                         }
                     });
@@ -599,7 +611,7 @@ fn by_pair_part<T: Coef>(
                 for &k in t.above(l, j) {
                     let k = k as usize;
                     for (m, b) in t.cell(l, k) {
-                        add!(k, *m, T::sub_mul, a, b);
+                        add!(k, m, T::sub_mul, a, b);
                     }
                 }
                 if base.saturating_add(work) > limit {
@@ -609,16 +621,31 @@ fn by_pair_part<T: Coef>(
                 }
             }
 
-            for &at in &touched {
-                let v = std::mem::take(&mut acc[at as usize]);
+            for k in ks.drain(..) {
+                let k = k as usize;
+                let v = std::mem::take(&mut first_v[k]);
                 if !T::is_zero(&v) {
-                    let (r, m) = (at as usize / n, at as usize % n);
-                    found.push(((rows[r] as usize * n + m) as u32, v));
+                    found.push(((k * n + first_m[k] as usize) as u32, v));
                 }
+                first_m[k] = u32::MAX;
             }
-            touched.clear();
-            for k in rows.drain(..) {
-                slot[k as usize] = u32::MAX;
+            if !spill.is_empty() {
+                // No key here is a first `(k, m)`: the sums of equal keys are the entries.
+                spill.sort_unstable_by_key(|e| e.0);
+                let mut x = 0;
+                while x < spill.len() {
+                    let key = spill[x].0;
+                    let mut sum = std::mem::take(&mut spill[x].1);
+                    x += 1;
+                    while x < spill.len() && spill[x].0 == key {
+                        T::add(&mut sum, std::mem::take(&mut spill[x].1));
+                        x += 1;
+                    }
+                    if !T::is_zero(&sum) {
+                        found.push((key, sum));
+                    }
+                }
+                spill.clear();
             }
             if found.is_empty() {
                 continue;
