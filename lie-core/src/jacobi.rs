@@ -21,7 +21,7 @@
 //! the two give the same failures (tested).
 
 use std::borrow::Cow;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 
 use crate::algebra::{format_sparse, JacobiFailure};
 use crate::linalg::SparseVec;
@@ -468,8 +468,9 @@ fn for_each_bit(words: impl IntoIterator<Item = u64>, mut f: impl FnMut(usize)) 
 const THREADS_FROM: usize = 96;
 
 /// The pair-by-pair loop: the failing triples with their residuals, ordered by `(i, j, k)`.
-/// The pairs are dealt to the available cores by their first index (`i` modulo the number of
-/// threads), each thread with its own accumulator and one shared count of the work.
+/// The pairs are dealt to the available cores by their first index, each thread taking the next
+/// `i` not taken when it is done with one (the rows of pairs shrink as `i` grows), each with its
+/// own accumulator and one shared count of the work.
 fn by_pair<T: Coef>(t: &Flat<'_, T>, limit: u64) -> Result<Vec<Raw<T::Sum>>, u64> {
     let threads = if t.n < THREADS_FROM {
         1
@@ -477,15 +478,13 @@ fn by_pair<T: Coef>(t: &Flat<'_, T>, limit: u64) -> Result<Vec<Raw<T::Sum>>, u64
         std::thread::available_parallelism().map_or(1, |p| p.get().min(8))
     };
     let work = AtomicU64::new(0);
+    let next = AtomicUsize::new(0);
     if threads == 1 {
-        return by_pair_part(t, limit, &work, 0, 1);
+        return by_pair_part(t, limit, &work, &next);
     }
     let parts: Vec<Result<Vec<Raw<T::Sum>>, u64>> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..threads)
-            .map(|first| {
-                let work = &work;
-                s.spawn(move || by_pair_part(t, limit, work, first, threads))
-            })
+            .map(|_| s.spawn(|| by_pair_part(t, limit, &work, &next)))
             .collect();
         handles
             .into_iter()
@@ -500,14 +499,14 @@ fn by_pair<T: Coef>(t: &Flat<'_, T>, limit: u64) -> Result<Vec<Raw<T::Sum>>, u64
     Ok(fails)
 }
 
-/// [`by_pair`] on the pairs whose first index is `first` modulo `step`; `work` is the count
-/// shared by every part, and past `limit` each part stops with it.
+/// [`by_pair`] on the pairs whose first index it takes from `next`, until none is left;
+/// `shared` is the count of the work shared by every part, and past `limit` each part stops
+/// with it.
 fn by_pair_part<T: Coef>(
     t: &Flat<'_, T>,
     limit: u64,
     shared: &AtomicU64,
-    first: usize,
-    step: usize,
+    next: &AtomicUsize,
 ) -> Result<Vec<Raw<T::Sum>>, u64> {
     let n = t.n;
     let mut work: u64;
@@ -541,7 +540,11 @@ fn by_pair_part<T: Coef>(
             }
         }};
     }
-    for i in (first..n).step_by(step) {
+    loop {
+        let i = next.fetch_add(1, Ordering::Relaxed);
+        if i >= n {
+            break;
+        }
         if t.skip[i] {
             continue;
         }
