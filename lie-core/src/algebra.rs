@@ -6,7 +6,7 @@
 
 use std::fmt;
 
-use crate::linalg::{axpy, canonicalize, sparse_from_dense, Echelon, Matrix, SparseVec};
+use crate::linalg::{axpy, canonicalize, scale, sparse_from_dense, Echelon, Matrix, SparseVec};
 use crate::origin::{indices_of, Located, PairOrigins};
 use crate::table::{Table, Upper};
 use crate::Rational;
@@ -424,28 +424,17 @@ impl Algebra {
                 }
                 continue;
             }
-            // The pair is kept as `i < j`: `[e_j, e_i] = -v`.
-            let (lo, hi, v) = if i < j {
-                (i, j, v)
-            } else {
-                (j, i, v.into_iter().map(|(k, c)| (k, -c)).collect())
-            };
+            // The pair is kept as `i < j`: `[e_j, e_i] = -v`; `as_given` turns it back.
+            let minus = |w: &[(usize, Rational)]| scale(w, &-Rational::ONE);
+            let (lo, hi, v) = if i < j { (i, j, v) } else { (j, i, minus(&v)) };
+            let as_given = |w: &SparseVec| if i < j { w.clone() } else { minus(w) };
             match upper.get(lo, hi) {
-                Some(old) if *old != v => {
-                    let sign = |w: &SparseVec| -> SparseVec {
-                        if i < j {
-                            w.clone()
-                        } else {
-                            w.iter().map(|(k, c)| (*k, -c)).collect()
-                        }
-                    };
-                    fail(AlgebraError::ConflictingBracket {
-                        a: names[i].clone(),
-                        b: names[j].clone(),
-                        first: format_sparse(&sign(old), &names),
-                        second: format_sparse(&sign(&v), &names),
-                    });
-                }
+                Some(old) if *old != v => fail(AlgebraError::ConflictingBracket {
+                    a: names[i].clone(),
+                    b: names[j].clone(),
+                    first: format_sparse(&as_given(old), &names),
+                    second: format_sparse(&as_given(&v), &names),
+                }),
                 Some(_) => {}
                 None => {
                     if !v.is_empty() {

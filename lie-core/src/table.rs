@@ -26,11 +26,7 @@ impl Table {
 
     /// `[e_i, e_j]`.
     pub(crate) fn cell(&self, i: usize, j: usize) -> &[(usize, Rational)] {
-        self.cell_at(i * self.n + j)
-    }
-
-    /// The cell at `at = i n + j`.
-    pub(crate) fn cell_at(&self, at: usize) -> &[(usize, Rational)] {
+        let at = i * self.n + j;
         &self.entries[self.offsets[at] as usize..self.offsets[at + 1] as usize]
     }
 

@@ -622,12 +622,18 @@ impl<'a> Cursor<'a> {
         }
     }
 
-    /// The token tree after the next one.
-    fn second(&self) -> Option<&'a Token> {
+    /// The index of the token tree after the next one, when there is one.
+    fn second_at(&self) -> Option<usize> {
         if self.is_empty() {
             return None;
         }
-        self.get(self.after(self.pos))
+        let at = self.after(self.pos);
+        (at < self.end).then_some(at)
+    }
+
+    /// The token tree after the next one.
+    fn second(&self) -> Option<&'a Token> {
+        self.second_at().map(|at| &self.toks[at])
     }
 
     /// The place of the next token (of a group: its opening bracket), or of the end.
@@ -770,14 +776,9 @@ impl<'a> Cursor<'a> {
     /// After a `-`, the literal that follows it: its text and span (`-2` reads as one negative
     /// literal, as syn reads it).
     pub(crate) fn peek2_lit(&self) -> Option<(&'a str, Span)> {
-        if self.is_empty() {
-            return None;
-        }
-        let at = self.after(self.pos);
-        match self.get(at) {
-            Some(Token {
-                tok: Tok::Lit(lit), ..
-            }) => match &self.lx.lits[*lit as usize] {
+        let at = self.second_at()?;
+        match self.toks[at].tok {
+            Tok::Lit(lit) => match &self.lx.lits[lit as usize] {
                 (text, None) => Some((text, self.lx.span(at))),
                 _ => None,
             },
