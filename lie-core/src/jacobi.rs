@@ -1,6 +1,13 @@
 //! The Jacobi identity of a bracket table, checked as `ad` being a homomorphism:
 //! `[e_i, [e_j, e_k]] - [e_j, [e_i, e_k]] - [[e_i, e_j], e_k] = 0` for every `i < j < k`.
 //!
+//! First, where it pays, by generators: the elements whose `ad` is a derivation form a
+//! subalgebra, so the identity holds once `ad_s` is a derivation for each `s` of a set that
+//! generates the algebra (a root basis: its simple root vectors, 16 of E8's 248 elements), a check
+//! of `|S| n` rows instead of `n² / 2` pairs (see [`holds_by_generators`]). It can only prove the
+//! identity: when a defect is not zero, the pair loop below finds and reports every failing
+//! triple, as it does for every table where no small generating set is found.
+//!
 //! For each pair `i < j` the three terms are expanded product by product straight from the
 //! non-zero structure constants, into one accumulator indexed by `(k, m)`, so only the triples
 //! that contribute are visited and no candidate `k` is tried in vain: the two terms
@@ -48,11 +55,14 @@ pub(crate) fn failures(
             .map(|(t, res)| failure(names, t, &res))
             .collect()
     };
-    if let Some((flat, d)) = Flat::integers(table) {
+    if let Some((mut flat, d)) = Flat::integers(table) {
+        if holds_by_generators(&flat, limit) {
+            return Ok(Vec::new());
+        }
         // The table was scaled by d, the defect (quadratic) by d².
         let unscale = Rational::new(1, d).expect("d > 0");
         let unscale = &unscale * &unscale;
-        let raw = by_pair(&flat, limit)?;
+        let raw = by_pair(&mut flat, limit)?;
         return Ok(report(
             raw.into_iter()
                 .map(|(t, res)| {
@@ -65,7 +75,11 @@ pub(crate) fn failures(
                 .collect(),
         ));
     }
-    Ok(report(by_pair(&Flat::rationals(table), limit)?))
+    let mut flat = Flat::rationals(table);
+    if holds_by_generators(&flat, limit) {
+        return Ok(Vec::new());
+    }
+    Ok(report(by_pair(&mut flat, limit)?))
 }
 
 /// The triples `i < j < k` on which the identity fails, each with its residual
@@ -78,7 +92,7 @@ pub(crate) fn polynomial_failures(
     limit: u64,
 ) -> Result<Vec<Raw<Polynomial>>, u64> {
     by_pair(
-        &Flat::new(n, table.iter().map(Vec::as_slice), None, Clone::clone),
+        &mut Flat::new(n, table.iter().map(Vec::as_slice), None, Clone::clone),
         limit,
     )
 }
@@ -226,14 +240,18 @@ impl<'a, T: Clone + Default> Flat<'a, T> {
         }
         let mut entries = Vec::with_capacity(offsets.map_or(0, |o| o[n * n] as usize));
         let mut nb = vec![0u64; n * words];
-        for (at, cell) in cells.enumerate() {
+        let (mut a, mut b) = (0, 0);
+        for cell in cells {
             if !cell.is_empty() {
-                let (a, b) = (at / n, at % n);
                 nb[a * words + b / 64] |= 1 << (b % 64);
                 entries.extend(cell.iter().map(|(l, c)| (*l as u32, value(c))));
             }
             if offsets.is_none() {
                 own.push(u32::try_from(entries.len()).expect(TOO_MANY));
+            }
+            b += 1;
+            if b == n {
+                (a, b) = (a + 1, 0);
             }
         }
         let mut t = Flat {
@@ -249,54 +267,68 @@ impl<'a, T: Clone + Default> Flat<'a, T> {
             transposed: Vec::new(),
         };
         t.skip = skip(&t).unwrap_or_else(|| vec![false; n]);
+        let mut nbrs = vec![Vec::new(); n];
+        for (a, list) in nbrs.iter_mut().enumerate() {
+            let row = &t.nb[a * words..a * words + words];
+            for_each_bit(row.iter().copied(), |b| {
+                if !t.skip[b] {
+                    list.push(b as u32);
+                }
+            });
+        }
+        t.nbrs = nbrs;
+        t
+    }
+
+    /// The index the pair loop needs besides the table (see [`Flat`]): `img` and the transposed
+    /// table. Built apart, since the check by generators does without it.
+    fn index(&mut self) {
+        let (n, words) = (self.n, self.words);
         // The index of the third elements `k` of the triples the loop visits: first the count
         // of each `(a, l)`, then the end of its run in `transposed`, then, filled downwards,
         // its start.
         let mut t_offsets = vec![0u32; n * n + 1];
-        let (mut nbrs, mut img) = (vec![Vec::new(); n], vec![0u64; n * words]);
-        for a in 0..n {
-            let row = &t.nb[a * words..a * words + words];
-            for_each_bit(row.iter().copied(), |b| {
-                if t.skip[b] {
-                    return;
-                }
-                nbrs[a].push(b as u32);
-                for (l, _) in t.cell(a, b) {
+        let mut img = vec![0u64; n * words];
+        for (a, ks) in self.nbrs.iter().enumerate() {
+            for &b in ks {
+                let b = b as usize;
+                for (l, _) in self.cell(a, b) {
                     let l = *l as usize;
                     if b > a {
                         img[a * words + l / 64] |= 1 << (l % 64);
                     }
                     t_offsets[a * n + l] += 1;
                 }
-            });
+            }
         }
-        (t.nbrs, t.img) = (nbrs, img);
         for at in 1..t_offsets.len() {
             t_offsets[at] += t_offsets[at - 1];
         }
         // Filled downwards with `k` increasing: each run ends up with `k` decreasing.
         let mut transposed = vec![(0u32, T::default()); t_offsets[n * n] as usize];
-        for (a, ks) in t.nbrs.iter().enumerate() {
+        for (a, ks) in self.nbrs.iter().enumerate() {
             for &k in ks {
                 let k = k as usize;
-                for (l, c) in t.cell(a, k) {
+                for (l, c) in self.cell(a, k) {
                     let slot = &mut t_offsets[a * n + *l as usize];
                     *slot -= 1;
                     transposed[*slot as usize] = (k as u32, c.clone());
                 }
             }
         }
-        t.transposed = transposed;
-        t.t_offsets = t_offsets;
-        t
+        self.img = img;
+        self.transposed = transposed;
+        self.t_offsets = t_offsets;
     }
 
+    #[inline]
     fn cell(&self, a: usize, b: usize) -> &[(u32, T)] {
         let at = a * self.n + b;
         &self.entries[self.offsets[at] as usize..self.offsets[at + 1] as usize]
     }
 
     /// The neighbours `k > j` of `a`.
+    #[inline]
     fn above(&self, a: usize, j: usize) -> &[u32] {
         let v = &self.nbrs[a];
         &v[v.partition_point(|&k| k as usize <= j)..]
@@ -453,6 +485,265 @@ fn diagonal(t: &Flat<'_, i32>) -> Option<Vec<bool>> {
     Some(skip)
 }
 
+/// A set `S` of basis elements that generates the algebra, found greedily: the elements checked
+/// as derivations by [`diagonal`] (the `skip` marks) count as generated, then each basis element
+/// not generated by those before it joins `S`, in basis order. An element counts as generated when
+/// it is one of these, or when some `[e_a, e_b]` of generated `e_a`, `e_b` has it as its only
+/// element outside the generated ones (so a multiple of it lies in the subalgebra they
+/// generate). Linear in the size of the table.
+fn generating_set<T: Clone + Default>(t: &Flat<'_, T>) -> Vec<usize> {
+    let (n, w) = (t.n, t.words);
+    // The non-zero cells `a < b`, and for each element the cells it occurs in (as `a`, `b` or
+    // in the bracket), each cell with the count of its occurrences not yet generated.
+    let mut cells: Vec<(u32, u32)> = Vec::new();
+    let mut open: Vec<u32> = Vec::new();
+    let mut start = vec![0u32; n + 1];
+    for a in 0..n {
+        for_each_bit(t.nb[a * w..a * w + w].iter().copied(), |b| {
+            if b > a {
+                let c = t.cell(a, b);
+                cells.push((a as u32, b as u32));
+                open.push(2 + c.len() as u32);
+                start[a] += 1;
+                start[b] += 1;
+                for (l, _) in c {
+                    start[*l as usize] += 1;
+                }
+            }
+        });
+    }
+    let mut total = 0;
+    for x in start.iter_mut() {
+        total += std::mem::replace(x, total);
+    }
+    let mut fill = start.clone();
+    let mut index = vec![0u32; total as usize];
+    for (id, &(a, b)) in cells.iter().enumerate() {
+        let c = t.cell(a as usize, b as usize);
+        for x in [a, b].into_iter().chain(c.iter().map(|(l, _)| *l)) {
+            index[fill[x as usize] as usize] = id as u32;
+            fill[x as usize] += 1;
+        }
+    }
+    let mut generated = vec![false; n];
+    let mut queue: Vec<usize> = Vec::new();
+    let mut set = Vec::new();
+    let seeds = (0..n).filter(|&x| t.skip[x]);
+    for x in seeds.chain(n..2 * n) {
+        let x = if x >= n {
+            let x = x - n;
+            if generated[x] {
+                continue;
+            }
+            set.push(x);
+            x
+        } else {
+            x
+        };
+        generated[x] = true;
+        queue.push(x);
+        while let Some(y) = queue.pop() {
+            for &id in &index[start[y] as usize..start[y + 1] as usize] {
+                let id = id as usize;
+                open[id] -= 1;
+                let (a, b) = (cells[id].0 as usize, cells[id].1 as usize);
+                if open[id] == 1 && generated[a] && generated[b] {
+                    let rest = t.cell(a, b).iter().find(|(l, _)| !generated[*l as usize]);
+                    if let Some(&(l, _)) = rest {
+                        generated[l as usize] = true;
+                        queue.push(l as usize);
+                    }
+                }
+            }
+        }
+    }
+    set
+}
+
+/// Whether the identity is shown to hold by checking `ad_s` to be a derivation,
+/// `[e_s, [e_y, e_z]] = [[e_s, e_y], e_z] + [e_y, [e_s, e_z]]`, for the `s` of a generating set
+/// only (see [`generating_set`]): the elements whose `ad` is a derivation form a subalgebra
+/// (`ad_{[x, y]} = [ad_x, ad_y]` once `ad_x` is a derivation, and the commutator of two
+/// derivations is one), so it is the whole algebra once it holds the generators. The defect of
+/// the derivation rule on `(s, y, z)` is the Jacobiator of that triple, which vanishes once
+/// either of `y`, `z` is known to act as a derivation: those are left out. `false` when the set
+/// is too large to pay, when a defect is not zero (the pair loop then finds and reports every
+/// failure) or past `limit`.
+fn holds_by_generators<T: Coef>(t: &Flat<'_, T>, limit: u64) -> bool {
+    let n = t.n;
+    let set = generating_set(t);
+    // Each `s` costs a row per `y`, about what a row of pairs `(i, ·)` costs the pair loop.
+    if set.len() * GENERATORS_SHARE > n {
+        return false;
+    }
+    // The position of each generator in `set` (later ones are checked after it).
+    let mut rank = vec![u32::MAX; n];
+    for (r, &s) in set.iter().enumerate() {
+        rank[s] = r as u32;
+    }
+    let rows = set.len() * n;
+    let threads = if n < THREADS_FROM {
+        1
+    } else {
+        std::thread::available_parallelism().map_or(1, |p| p.get().min(8))
+    };
+    let next = AtomicUsize::new(0);
+    let work = AtomicU64::new(0);
+    let failed = std::sync::atomic::AtomicBool::new(false);
+    let part = || generators_part(t, &set, &rank, rows, limit, &next, &work, &failed);
+    if threads == 1 {
+        part();
+    } else {
+        std::thread::scope(|s| {
+            for _ in 1..threads {
+                s.spawn(part);
+            }
+            part();
+        });
+    }
+    !failed.load(Ordering::Relaxed)
+}
+
+/// How many times the generating set must fit in the dimension for [`holds_by_generators`] to
+/// be tried.
+const GENERATORS_SHARE: usize = 3;
+
+/// [`holds_by_generators`] on the rows `(s, y)` it takes from `next` (row `r` is generator
+/// `set[r / n]` and `y = r % n`), until none is left or `failed` is set; sets `failed` on a
+/// non-zero defect or past `limit`.
+#[allow(clippy::too_many_arguments)]
+fn generators_part<T: Coef>(
+    t: &Flat<'_, T>,
+    set: &[usize],
+    rank: &[u32],
+    rows: usize,
+    limit: u64,
+    next: &AtomicUsize,
+    shared: &AtomicU64,
+    failed: &std::sync::atomic::AtomicBool,
+) {
+    let n = t.n;
+    let mut first_m: Vec<u32> = vec![u32::MAX; n];
+    let mut first_v: Vec<T::Sum> = vec![T::Sum::default(); n];
+    let mut zs: Vec<u32> = Vec::new();
+    let mut spill: Vec<(u32, T::Sum)> = Vec::new();
+    let mut work: u64 = 0;
+    macro_rules! add {
+        ($z:expr, $m:expr, $op:path, $a:expr, $b:expr) => {{
+            let (z, m) = ($z, *$m);
+            let fm = first_m[z];
+            work = work.saturating_add(T::cost($a, $b));
+            if fm == m {
+                $op(&mut first_v[z], $a, $b);
+            } else if fm == u32::MAX {
+                first_m[z] = m;
+                zs.push(z as u32);
+                $op(&mut first_v[z], $a, $b);
+            } else {
+                let mut p = T::Sum::default();
+                $op(&mut p, $a, $b);
+                spill.push(((z * n + m as usize) as u32, p));
+            }
+        }};
+    }
+    // The rows are taken a block at a time, and the work published once a block: one row is
+    // about a microsecond, two atomic operations on shared lines a noticeable share of it.
+    let mut block = 0..0;
+    loop {
+        let Some(r) = block.next() else {
+            if failed.load(Ordering::Relaxed)
+                || shared
+                    .fetch_add(work, Ordering::Relaxed)
+                    .saturating_add(work)
+                    > limit
+            {
+                failed.store(true, Ordering::Relaxed);
+                return;
+            }
+            work = 0;
+            let at = next.fetch_add(ROW_BLOCK, Ordering::Relaxed);
+            if at >= rows {
+                return;
+            }
+            block = at..(at + ROW_BLOCK).min(rows);
+            continue;
+        };
+        let (k, y) = (r / n, r % n);
+        let s = set[k];
+        // `y` or `z` acting as a derivation already: a diagonal element, or a generator checked
+        // before `s` (the defect is the Jacobiator, alternating, and vanishes on those).
+        let known = |x: usize| t.skip[x] || (rank[x] as usize) <= k;
+        if known(y) {
+            continue;
+        }
+        // [e_s, [e_y, e_z]]
+        for &z in t.above(y, y) {
+            let z = z as usize;
+            if known(z) {
+                continue;
+            }
+            for (l, c) in t.cell(y, z) {
+                for (m, d) in t.cell(s, *l as usize) {
+                    add!(z, m, T::add_mul, c, d);
+                }
+            }
+        }
+        // - [[e_s, e_y], e_z]
+        for (l, a) in t.cell(s, y) {
+            let l = *l as usize;
+            for &z in t.above(l, y) {
+                let z = z as usize;
+                if known(z) {
+                    continue;
+                }
+                for (m, b) in t.cell(l, z) {
+                    add!(z, m, T::sub_mul, a, b);
+                }
+            }
+        }
+        // - [e_y, [e_s, e_z]]
+        for &z in t.above(s, y) {
+            let z = z as usize;
+            if known(z) {
+                continue;
+            }
+            for (l, a) in t.cell(s, z) {
+                for (m, b) in t.cell(y, *l as usize) {
+                    add!(z, m, T::sub_mul, a, b);
+                }
+            }
+        }
+        let mut clean = true;
+        for z in zs.drain(..) {
+            let z = z as usize;
+            clean &= T::is_zero(&std::mem::take(&mut first_v[z]));
+            first_m[z] = u32::MAX;
+        }
+        if !spill.is_empty() {
+            spill.sort_unstable_by_key(|e| e.0);
+            let mut x = 0;
+            while x < spill.len() {
+                let key = spill[x].0;
+                let mut sum = std::mem::take(&mut spill[x].1);
+                x += 1;
+                while x < spill.len() && spill[x].0 == key {
+                    T::add(&mut sum, std::mem::take(&mut spill[x].1));
+                    x += 1;
+                }
+                clean &= T::is_zero(&sum);
+            }
+            spill.clear();
+        }
+        if !clean {
+            failed.store(true, Ordering::Relaxed);
+            return;
+        }
+    }
+}
+
+/// The rows of [`generators_part`] a thread takes at a time.
+const ROW_BLOCK: usize = 16;
+
 /// Calls `f(l)` for every bit `l` set in the words.
 fn for_each_bit(words: impl IntoIterator<Item = u64>, mut f: impl FnMut(usize)) {
     for (x, mut bits) in words.into_iter().enumerate() {
@@ -471,7 +762,11 @@ const THREADS_FROM: usize = 96;
 /// The pairs are dealt to the available cores by their first index, each thread taking the next
 /// `i` not taken when it is done with one (the rows of pairs shrink as `i` grows), each with its
 /// own accumulator and one shared count of the work.
-fn by_pair<T: Coef>(t: &Flat<'_, T>, limit: u64) -> Result<Vec<Raw<T::Sum>>, u64> {
+fn by_pair<T: Coef>(t: &mut Flat<'_, T>, limit: u64) -> Result<Vec<Raw<T::Sum>>, u64> {
+    if t.t_offsets.is_empty() {
+        t.index();
+    }
+    let t = &*t;
     let threads = if t.n < THREADS_FROM {
         1
     } else {
@@ -813,7 +1108,7 @@ mod tests {
     }
 
     fn rational_raw(table: &Table) -> Vec<Raw<Rational>> {
-        by_pair(&Flat::rationals(table), u64::MAX).unwrap()
+        by_pair(&mut Flat::rationals(table), u64::MAX).unwrap()
     }
 
     fn names(n: usize) -> Vec<String> {
@@ -838,11 +1133,12 @@ mod tests {
                     let column = by_column(&names, &table, u64::MAX).unwrap();
                     let pair = failures(&names, &table, u64::MAX).unwrap();
                     assert_eq!(pair, column, "constants {p}, n = {n}, fill {fill}");
-                    let rational: Vec<JacobiFailure> = by_pair(&Flat::rationals(&table), u64::MAX)
-                        .unwrap()
-                        .into_iter()
-                        .map(|(t, res)| failure(&names, t, &res))
-                        .collect();
+                    let rational: Vec<JacobiFailure> =
+                        by_pair(&mut Flat::rationals(&table), u64::MAX)
+                            .unwrap()
+                            .into_iter()
+                            .map(|(t, res)| failure(&names, t, &res))
+                            .collect();
                     assert_eq!(rational, column, "constants {p}, n = {n}, fill {fill}");
                     // As constant polynomials: the same triples and residuals.
                     let poly_table: Vec<Vec<(usize, Polynomial)>> = table
@@ -963,6 +1259,158 @@ mod tests {
 
     /// Above [`THREADS_FROM`] the pairs are shared among threads: the same failures, in the same
     /// order, as the column loop finds alone.
+    /// Lie algebras of several kinds and sizes (classical, solvable, nilpotent, exceptional,
+    /// the threaded sizes too), each also in a basis whose first six elements have another one
+    /// added with a fractional coefficient (cells of several terms, fractional constants).
+    fn lie_algebras() -> Vec<crate::Algebra> {
+        use crate::chevalley::{simple, CartanType};
+        use crate::families;
+        let mut algs = vec![
+            families::so(7),
+            families::gl(5),
+            families::sp(3),
+            families::se(5),
+            families::heisenberg(3),
+            simple(CartanType::G(2)).unwrap(),
+            simple(CartanType::F(4)).unwrap(),
+            families::so(15),
+        ];
+        let mut rng = Lcg(11);
+        for a in algs.clone() {
+            let n = a.dim();
+            let mut rows = Vec::new();
+            for r in 0..n {
+                let mut row = vec![Rational::ZERO; n];
+                row[r] = Rational::ONE;
+                if r < 6 {
+                    // Above the diagonal: the matrix is unipotent, so invertible.
+                    let c = r + 1 + rng.next((n - r - 1) as u64) as usize;
+                    row[c] = Rational::new(1 + rng.next(2) as i64, 1 + rng.next(3) as i64).unwrap();
+                }
+                rows.push(row);
+            }
+            let p = crate::Matrix::from_rows(rows).unwrap();
+            algs.push(a.change_basis(a.names().to_vec(), &p).unwrap());
+        }
+        algs
+    }
+
+    /// The dimension of the subalgebra generated by `xs`, by exact linear algebra: each new
+    /// element of the span's basis bracketed with every earlier one.
+    fn generated_dimension(a: &crate::Algebra, xs: &[usize]) -> usize {
+        let mut span = crate::linalg::Echelon::new(a.dim());
+        let mut basis: Vec<SparseVec> = Vec::new();
+        let mut todo: Vec<SparseVec> = xs.iter().map(|&x| vec![(x, Rational::ONE)]).collect();
+        while let Some(v) = todo.pop() {
+            if !span.insert(v.clone()) {
+                continue;
+            }
+            for u in &basis {
+                todo.push(a.bracket_sparse(u, &v));
+            }
+            todo.push(a.bracket_sparse(&v, &v));
+            basis.push(v);
+        }
+        span.rank()
+    }
+
+    #[test]
+    fn a_generating_set_generates() {
+        let mut rng = Lcg(7);
+        let mut algs: Vec<crate::Algebra> = lie_algebras()
+            .into_iter()
+            .filter(|a| a.dim() <= 60)
+            .collect();
+        // Tables that are not Lie algebras: generation does not depend on the identity.
+        for (n, fill) in [(6, 50), (10, 20), (14, 10)] {
+            let table = random_table(&mut rng, n, fill, &|r| {
+                Rational::integer(r.next(3) as i64 - 1)
+            });
+            let names = names(n);
+            let brackets = (0..n)
+                .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+                .map(|(i, j)| (i, j, table.cell(i, j).to_vec()));
+            algs.push(crate::Algebra::from_brackets_unchecked(
+                names,
+                brackets.collect::<Vec<_>>(),
+            ));
+        }
+        for a in algs {
+            let table = a.table();
+            // The seeds (diagonal elements, in the integer index) and the set.
+            let mut starts = vec![generating_set(&Flat::rationals(table))];
+            if let Some((flat, _)) = Flat::integers(table) {
+                let mut xs: Vec<usize> = (0..a.dim()).filter(|&x| flat.skip[x]).collect();
+                xs.extend(generating_set(&flat));
+                starts.push(xs);
+            }
+            for xs in starts {
+                assert_eq!(generated_dimension(&a, &xs), a.dim(), "{:?}", a.names());
+            }
+        }
+    }
+
+    #[test]
+    fn generators_decide_as_the_pair_loop_does() {
+        let mut rng = Lcg(3);
+        let mut by_generators = 0;
+        for a in lie_algebras() {
+            let (n, table) = (a.dim(), a.table());
+            let names = names(n);
+            // A Lie algebra: shown by its generators, whichever the arithmetic.
+            let set = generating_set(&Flat::rationals(table));
+            if set.len() * GENERATORS_SHARE <= n {
+                by_generators += 1;
+                assert!(
+                    holds_by_generators(&Flat::rationals(table), u64::MAX),
+                    "n = {n}"
+                );
+                if let Some((flat, _)) = Flat::integers(table) {
+                    assert!(holds_by_generators(&flat, u64::MAX), "n = {n}");
+                }
+            }
+            assert!(failures(&names, table, u64::MAX).unwrap().is_empty());
+            // One constant changed: the generators' check must not pass what fails, and the
+            // failures reported are the column loop's.
+            for _ in 0..6 {
+                let (i, j) = loop {
+                    let (i, j) = (rng.next(n as u64) as usize, rng.next(n as u64) as usize);
+                    if i < j {
+                        break (i, j);
+                    }
+                };
+                let mut brackets: Vec<(usize, usize, SparseVec)> = Vec::new();
+                for x in 0..n {
+                    for y in x + 1..n {
+                        let mut v = table.cell(x, y).to_vec();
+                        if (x, y) == (i, j) {
+                            let k = rng.next(n as u64) as usize;
+                            let d = Rational::integer(rng.next(3) as i64 + 1);
+                            match v.iter_mut().find(|(l, _)| *l == k) {
+                                Some((_, c)) => *c = &*c + &d,
+                                None => v.push((k, d)),
+                            }
+                        }
+                        brackets.push((x, y, v));
+                    }
+                }
+                let b = crate::Algebra::from_brackets_unchecked(names.clone(), brackets);
+                let column = by_column(&names, b.table(), u64::MAX).unwrap();
+                if !column.is_empty() {
+                    assert!(!holds_by_generators(&Flat::rationals(b.table()), u64::MAX));
+                    if let Some((flat, _)) = Flat::integers(b.table()) {
+                        assert!(!holds_by_generators(&flat, u64::MAX));
+                    }
+                }
+                assert_eq!(failures(&names, b.table(), u64::MAX).unwrap(), column);
+            }
+        }
+        assert!(
+            by_generators >= 10,
+            "{by_generators} algebras shown by their generators"
+        );
+    }
+
     #[test]
     fn the_threads_find_the_same_failures() {
         let mut rng = Lcg(11);
