@@ -676,6 +676,8 @@ fn generators_part<T: Coef>(
         if known(y) {
             continue;
         }
+        let ns = &t.nb[s * t.words..(s + 1) * t.words];
+        let ny = &t.nb[y * t.words..(y + 1) * t.words];
         // [e_s, [e_y, e_z]]
         for &z in t.above(y, y) {
             let z = z as usize;
@@ -683,7 +685,12 @@ fn generators_part<T: Coef>(
                 continue;
             }
             for (l, c) in t.cell(y, z) {
-                for (m, d) in t.cell(s, *l as usize) {
+                // Most `e_l` commute with `e_s`: the bit set says so without the table.
+                let l = *l as usize;
+                if ns[l / 64] & (1 << (l % 64)) == 0 {
+                    continue;
+                }
+                for (m, d) in t.cell(s, l) {
                     add!(z, m, T::add_mul, c, d);
                 }
             }
@@ -708,7 +715,11 @@ fn generators_part<T: Coef>(
                 continue;
             }
             for (l, a) in t.cell(s, z) {
-                for (m, b) in t.cell(y, *l as usize) {
+                let l = *l as usize;
+                if ny[l / 64] & (1 << (l % 64)) == 0 {
+                    continue;
+                }
+                for (m, b) in t.cell(y, l) {
                     add!(z, m, T::sub_mul, a, b);
                 }
             }
