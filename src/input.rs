@@ -48,13 +48,18 @@ pub fn read_text(file: &str, limit: u64, what: &str) -> Result<String, CliError>
 
 /// Reads and loads a spec file; its errors are rendered as compiler-style diagnostics.
 pub fn load(file: &str) -> Result<Model, CliError> {
+    load_with_tree(file).map(|(_, model)| model)
+}
+
+/// [`load`], with the syntax tree the model was resolved from (see [`lie_spec::load_with_tree`]).
+pub fn load_with_tree(file: &str) -> Result<(lie_spec::ast::Spec, Model), CliError> {
     let limit = lie_spec::MAX_SPEC_BYTES;
     let text = read_text(
         file,
         limit as u64,
         &format!("the limit for a spec file is {limit} bytes"),
     )?;
-    lie_spec::load(&text).map_err(|error| {
+    lie_spec::load_with_tree(&text).map_err(|error| {
         let mut report = String::new();
         for err in error.errors() {
             report.push_str(&lie_spec::diag::render(file, &text, err));

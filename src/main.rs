@@ -12,6 +12,7 @@ use clap::Parser;
 use lie_cli::{run, Cli, CliError};
 
 fn main() -> ExitCode {
+    tune_allocator();
     let result = run(Cli::parse()).and_then(|out| {
         let mut stdout = std::io::stdout().lock();
         match stdout
@@ -31,3 +32,27 @@ fn main() -> ExitCode {
         }
     }
 }
+
+/// glibc's allocator returns every block larger than 128 kB to the system when it is freed, and
+/// gives the next one fresh pages, each of which costs a page fault when first written: a large
+/// spec's tokens, syntax tree and tables are such blocks, one after the other. A `lie` process is
+/// short-lived, so it keeps them: blocks up to 32 MB come from the heap and are reused, and up to
+/// 64 MB of free heap is kept (`lie check` of a 248-dimensional algebra: 1 480 page faults → 1 250).
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+fn tune_allocator() {
+    // From glibc's <malloc.h>.
+    const M_TRIM_THRESHOLD: i32 = -1;
+    const M_MMAP_THRESHOLD: i32 = -3;
+    extern "C" {
+        fn mallopt(param: i32, value: i32) -> i32;
+    }
+    // SAFETY: `mallopt` only sets allocator parameters; it is called before any thread starts.
+    unsafe {
+        mallopt(M_MMAP_THRESHOLD, 32 << 20);
+        mallopt(M_TRIM_THRESHOLD, 64 << 20);
+    }
+}
+
+/// Other platforms keep their allocator's defaults.
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+fn tune_allocator() {}

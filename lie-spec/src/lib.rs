@@ -165,6 +165,13 @@ fn span_at(text: &str, at: usize) -> Span {
 
 /// Parses and resolves spec text.
 pub fn load(text: &str) -> Result<Model, LoadError> {
+    load_with_tree(text).map(|(_, model)| model)
+}
+
+/// [`load`], with the syntax tree the model was resolved from: a caller about to exit may leave
+/// both to the system rather than free a large spec's tree piece by piece.
+pub fn load_with_tree(text: &str) -> Result<(ast::Spec, Model), LoadError> {
     let spec = parse(text).map_err(LoadError::parse)?;
-    resolve(&spec).map_err(|e| LoadError::invalid(&e))
+    let model = resolve(&spec).map_err(|e| LoadError::invalid(&e))?;
+    Ok((spec, model))
 }

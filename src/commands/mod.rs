@@ -12,20 +12,23 @@ pub mod stability;
 
 use crate::cli::{Cli, Command};
 use crate::error::CliError;
-use crate::input::load;
+use crate::input::load_with_tree;
 
 /// Runs a command line: its output on success, or the error whose variant gives the exit code.
-/// It runs as the `lie` process does, once before exiting: `check` leaves its model unfreed.
+/// It runs as the `lie` process does, once before exiting: `check` leaves its syntax tree and
+/// model unfreed.
 pub fn run(cli: Cli) -> Result<String, CliError> {
     let Some(command) = cli.command else {
         return main_job::main_job();
     };
     match command {
         Command::Check { file } => {
-            let model = load(&file)?;
+            let (tree, model) = load_with_tree(&file)?;
             let out = check::check(&model);
-            // The process ends with this command: its model is left to the system, not freed
-            // piece by piece (a large spec holds tens of thousands of allocations).
+            // The process ends with this command: its syntax tree and model are left to the
+            // system, not freed piece by piece (a large spec holds tens of thousands of
+            // allocations).
+            std::mem::forget(tree);
             std::mem::forget(model);
             Ok(out)
         }
