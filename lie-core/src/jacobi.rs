@@ -56,7 +56,7 @@ pub(crate) fn failures(
             .collect()
     };
     if let Some((mut flat, d)) = Flat::integers(table) {
-        if holds_by_generators(&flat, limit) {
+        if holds_by_generators(&mut flat, limit) {
             return Ok(Vec::new());
         }
         // The table was scaled by d, the defect (quadratic) by d².
@@ -76,7 +76,7 @@ pub(crate) fn failures(
         ));
     }
     let mut flat = Flat::rationals(table);
-    if holds_by_generators(&flat, limit) {
+    if holds_by_generators(&mut flat, limit) {
         return Ok(Vec::new());
     }
     Ok(report(by_pair(&mut flat, limit)?))
@@ -569,13 +569,17 @@ fn generating_set<T: Clone + Default>(t: &Flat<'_, T>) -> Vec<usize> {
 /// either of `y`, `z` is known to act as a derivation: those are left out. `false` when the set
 /// is too large to pay, when a defect is not zero (the pair loop then finds and reports every
 /// failure) or past `limit`.
-fn holds_by_generators<T: Coef>(t: &Flat<'_, T>, limit: u64) -> bool {
+fn holds_by_generators<T: Coef>(t: &mut Flat<'_, T>, limit: u64) -> bool {
     let n = t.n;
     let set = generating_set(t);
     // Each `s` costs a row per `y`, about what a row of pairs `(i, ·)` costs the pair loop.
     if set.len() * GENERATORS_SHARE > n {
         return false;
     }
+    if t.t_offsets.is_empty() {
+        t.index();
+    }
+    let t = &*t;
     // The position of each generator in `set` (later ones are checked after it).
     let mut rank = vec![u32::MAX; n];
     for (r, &s) in set.iter().enumerate() {
@@ -676,25 +680,24 @@ fn generators_part<T: Coef>(
         if known(y) {
             continue;
         }
-        let ns = &t.nb[s * t.words..(s + 1) * t.words];
         let ny = &t.nb[y * t.words..(y + 1) * t.words];
-        // [e_s, [e_y, e_z]]
-        for &z in t.above(y, y) {
-            let z = z as usize;
-            if known(z) {
-                continue;
-            }
-            for (l, c) in t.cell(y, z) {
-                // Most `e_l` commute with `e_s`: the bit set says so without the table.
-                let l = *l as usize;
-                if ns[l / 64] & (1 << (l % 64)) == 0 {
+        // [e_s, [e_y, e_z]]: through the `e_l` of some `[e_y, e_z]`, `z > y`, that bracket
+        // non-trivially with `e_s`, and the transposed table.
+        t.meet(s, t.img(y), |l| {
+            let sl = t.cell(s, l);
+            for (z, c) in t.containing(y, l) {
+                let z = *z as usize;
+                if z <= y {
+                    break;
+                }
+                if known(z) {
                     continue;
                 }
-                for (m, d) in t.cell(s, l) {
+                for (m, d) in sl {
                     add!(z, m, T::add_mul, c, d);
                 }
             }
-        }
+        });
         // - [[e_s, e_y], e_z]
         for (l, a) in t.cell(s, y) {
             let l = *l as usize;
@@ -1373,11 +1376,11 @@ mod tests {
             if set.len() * GENERATORS_SHARE <= n {
                 by_generators += 1;
                 assert!(
-                    holds_by_generators(&Flat::rationals(table), u64::MAX),
+                    holds_by_generators(&mut Flat::rationals(table), u64::MAX),
                     "n = {n}"
                 );
-                if let Some((flat, _)) = Flat::integers(table) {
-                    assert!(holds_by_generators(&flat, u64::MAX), "n = {n}");
+                if let Some((mut flat, _)) = Flat::integers(table) {
+                    assert!(holds_by_generators(&mut flat, u64::MAX), "n = {n}");
                 }
             }
             assert!(failures(&names, table, u64::MAX).unwrap().is_empty());
@@ -1408,9 +1411,12 @@ mod tests {
                 let b = crate::Algebra::from_brackets_unchecked(names.clone(), brackets);
                 let column = by_column(&names, b.table(), u64::MAX).unwrap();
                 if !column.is_empty() {
-                    assert!(!holds_by_generators(&Flat::rationals(b.table()), u64::MAX));
-                    if let Some((flat, _)) = Flat::integers(b.table()) {
-                        assert!(!holds_by_generators(&flat, u64::MAX));
+                    assert!(!holds_by_generators(
+                        &mut Flat::rationals(b.table()),
+                        u64::MAX
+                    ));
+                    if let Some((mut flat, _)) = Flat::integers(b.table()) {
+                        assert!(!holds_by_generators(&mut flat, u64::MAX));
                     }
                 }
                 assert_eq!(failures(&names, b.table(), u64::MAX).unwrap(), column);
