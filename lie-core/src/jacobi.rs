@@ -4,7 +4,7 @@
 //! First, where it pays, by generators: the elements whose `ad` is a derivation form a
 //! subalgebra, so the identity holds once `ad_s` is a derivation for each `s` of a set that
 //! generates the algebra (a root basis: its simple root vectors, 16 of E8's 248 elements), a check
-//! of `|S| n` rows instead of `n² / 2` pairs (see [`holds_by_generators`]). It can only prove the
+//! of `|S| n` rows instead of `n² / 2` pairs (see [`by_generators`]). It can only prove the
 //! identity: when a defect is not zero, the pair loop below finds and reports every failing
 //! triple, as it does for every table where no small generating set is found.
 //!
@@ -55,14 +55,18 @@ pub(crate) fn failures(
             .map(|(t, res)| failure(names, t, &res))
             .collect()
     };
+    // What the check by generators spent, when it does not prove the identity, is taken from
+    // the pair loop's budget.
+    let rest = |spent: u64| limit.saturating_sub(spent);
+    let spent_too = |spent: u64| move |work: u64| work.saturating_add(spent);
     if let Some((mut flat, d)) = Flat::integers(table) {
-        if holds_by_generators(&mut flat, limit) {
+        let Err(spent) = by_generators(&mut flat, limit) else {
             return Ok(Vec::new());
-        }
+        };
         // The table was scaled by d, the defect (quadratic) by d².
         let unscale = Rational::new(1, d).expect("d > 0");
         let unscale = &unscale * &unscale;
-        let raw = by_pair(&mut flat, limit)?;
+        let raw = by_pair(&mut flat, rest(spent)).map_err(spent_too(spent))?;
         return Ok(report(
             raw.into_iter()
                 .map(|(t, res)| {
@@ -76,10 +80,12 @@ pub(crate) fn failures(
         ));
     }
     let mut flat = Flat::rationals(table);
-    if holds_by_generators(&mut flat, limit) {
+    let Err(spent) = by_generators(&mut flat, limit) else {
         return Ok(Vec::new());
-    }
-    Ok(report(by_pair(&mut flat, limit)?))
+    };
+    Ok(report(
+        by_pair(&mut flat, rest(spent)).map_err(spent_too(spent))?,
+    ))
 }
 
 /// The triples `i < j < k` on which the identity fails, each with its residual
@@ -566,15 +572,15 @@ fn generating_set<T: Clone + Default>(t: &Flat<'_, T>) -> Vec<usize> {
 /// (`ad_{[x, y]} = [ad_x, ad_y]` once `ad_x` is a derivation, and the commutator of two
 /// derivations is one), so it is the whole algebra once it holds the generators. The defect of
 /// the derivation rule on `(s, y, z)` is the Jacobiator of that triple, which vanishes once
-/// either of `y`, `z` is known to act as a derivation: those are left out. `false` when the set
-/// is too large to pay, when a defect is not zero (the pair loop then finds and reports every
-/// failure) or past `limit`.
-fn holds_by_generators<T: Coef>(t: &mut Flat<'_, T>, limit: u64) -> bool {
+/// either of `y`, `z` is known to act as a derivation: those are left out. `Ok` when it holds;
+/// otherwise the work spent: when the set is too large to pay (none), when a defect is not zero
+/// (the pair loop then finds and reports every failure) or past `limit`.
+fn by_generators<T: Coef>(t: &mut Flat<'_, T>, limit: u64) -> Result<(), u64> {
     let n = t.n;
     let set = generating_set(t);
     // Each `s` costs a row per `y`, about what a row of pairs `(i, ·)` costs the pair loop.
     if set.len() * GENERATORS_SHARE > n {
-        return false;
+        return Err(0);
     }
     if t.t_offsets.is_empty() {
         t.index();
@@ -605,14 +611,24 @@ fn holds_by_generators<T: Coef>(t: &mut Flat<'_, T>, limit: u64) -> bool {
             part();
         });
     }
-    !failed.load(Ordering::Relaxed)
+    if failed.load(Ordering::Relaxed) {
+        Err(work.load(Ordering::Relaxed))
+    } else {
+        Ok(())
+    }
 }
 
-/// How many times the generating set must fit in the dimension for [`holds_by_generators`] to
+/// Whether [`by_generators`] proves the identity.
+#[cfg(test)]
+fn holds_by_generators<T: Coef>(t: &mut Flat<'_, T>, limit: u64) -> bool {
+    by_generators(t, limit).is_ok()
+}
+
+/// How many times the generating set must fit in the dimension for [`by_generators`] to
 /// be tried.
 const GENERATORS_SHARE: usize = 3;
 
-/// [`holds_by_generators`] on the rows `(s, y)` it takes from `next` (row `r` is generator
+/// [`by_generators`] on the rows `(s, y)` it takes from `next` (row `r` is generator
 /// `set[r / n]` and `y = r % n`), until none is left or `failed` is set; sets `failed` on a
 /// non-zero defect or past `limit`.
 #[allow(clippy::too_many_arguments)]
@@ -1469,5 +1485,15 @@ mod tests {
         });
         assert!(failures(&names(8), &table, 10).is_err());
         assert!(by_column(&names(8), &table, 10).is_err());
+        // A Lie algebra that the check by generators proves: stopped by the budget too.
+        let a = crate::families::so(15);
+        let names = names(a.dim());
+        assert!(by_generators(&mut Flat::rationals(a.table()), u64::MAX).is_ok());
+        let spent = match failures(&names, a.table(), 1000) {
+            Err(spent) => spent,
+            Ok(f) => panic!("so(15) checked within 1000 operations: {f:?}"),
+        };
+        assert!(spent > 1000);
+        assert!(failures(&names, a.table(), u64::MAX).unwrap().is_empty());
     }
 }
