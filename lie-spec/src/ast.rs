@@ -959,7 +959,9 @@ impl Item {
             let mut d = AlgebraDecl {
                 basis: None,
                 dual: None,
-                brackets: Vec::new(),
+                // Sized once: a large algebra has thousands of brackets, and a growing list
+                // would be copied at each doubling.
+                brackets: Vec::with_capacity(content.count_groups(Delim::Bracket)),
                 params: None,
             };
             while !content.is_empty() {

@@ -405,8 +405,10 @@ fn index(at: usize) -> u32 {
 /// The lexer of the common text, or `None` where the text needs the full tokenizer.
 fn fast(text: &str) -> Option<Lexed> {
     let b = text.as_bytes();
+    // Room for a token every two bytes (a large spec has one every 2.7): the vector then never
+    // grows, which would copy it; pages reserved and not written cost nothing.
     let mut lx = Lexed {
-        toks: Vec::with_capacity(text.len() / 3),
+        toks: Vec::with_capacity(text.len() / 2 + 16),
         ..Lexed::default()
     };
     let mut open: Vec<usize> = Vec::new();
@@ -723,6 +725,19 @@ impl<'a> Cursor<'a> {
             }
             _ => Err(self.error("expected identifier")),
         }
+    }
+
+    /// How many of the token trees left at this level are groups in brackets `d`: a bound on
+    /// the declarations they open, to size a list before reading them.
+    pub(crate) fn count_groups(&self, d: Delim) -> usize {
+        let (mut at, mut count) = (self.pos, 0);
+        while at < self.end {
+            if matches!(self.toks[at].tok, Tok::Open(x, _) if x == d) {
+                count += 1;
+            }
+            at = self.after(at);
+        }
+        count
     }
 
     pub(crate) fn peek_group(&self, d: Delim) -> bool {
