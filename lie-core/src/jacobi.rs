@@ -653,27 +653,13 @@ fn generators_part<T: Coef>(
     failed: &std::sync::atomic::AtomicBool,
 ) {
     let n = t.n;
-    let mut first_m: Vec<u32> = vec![u32::MAX; n];
-    let mut first_v: Vec<T::Sum> = vec![T::Sum::default(); n];
-    let mut zs: Vec<u32> = Vec::new();
-    let mut spill: Vec<(u32, T::Sum)> = Vec::new();
+    let mut acc = Acc::<T::Sum>::new(n);
     let mut work: u64 = 0;
+    // The entry `(z, m)` of the row's defect `+= a b` (with `$op`).
     macro_rules! add {
         ($z:expr, $m:expr, $op:path, $a:expr, $b:expr) => {{
-            let (z, m) = ($z, *$m);
-            let fm = first_m[z];
             work = work.saturating_add(T::cost($a, $b));
-            if fm == m {
-                $op(&mut first_v[z], $a, $b);
-            } else if fm == u32::MAX {
-                first_m[z] = m;
-                zs.push(z as u32);
-                $op(&mut first_v[z], $a, $b);
-            } else {
-                let mut p = T::Sum::default();
-                $op(&mut p, $a, $b);
-                spill.push(((z * n + m as usize) as u32, p));
-            }
+            acc.add($z, *$m, |sum| $op(sum, $a, $b));
         }};
     }
     // The rows are taken a block at a time, and the work published once a block: one row is
@@ -754,26 +740,7 @@ fn generators_part<T: Coef>(
             }
         }
         let mut clean = true;
-        for z in zs.drain(..) {
-            let z = z as usize;
-            clean &= T::is_zero(&std::mem::take(&mut first_v[z]));
-            first_m[z] = u32::MAX;
-        }
-        if !spill.is_empty() {
-            spill.sort_unstable_by_key(|e| e.0);
-            let mut x = 0;
-            while x < spill.len() {
-                let key = spill[x].0;
-                let mut sum = std::mem::take(&mut spill[x].1);
-                x += 1;
-                while x < spill.len() && spill[x].0 == key {
-                    T::add(&mut sum, std::mem::take(&mut spill[x].1));
-                    x += 1;
-                }
-                clean &= T::is_zero(&sum);
-            }
-            spill.clear();
-        }
+        acc.drain(T::add, |_, v| clean &= T::is_zero(&v));
         if !clean {
             failed.store(true, Ordering::Relaxed);
             return;
@@ -783,6 +750,75 @@ fn generators_part<T: Coef>(
 
 /// The rows of [`generators_part`] a thread takes at a time.
 const ROW_BLOCK: usize = 16;
+
+/// The accumulator of one pair's (or one row's) defect, entries `(k, m)`: for each `k`, the
+/// first `m` its products reach (`u32::MAX` while none has) and their sum, in two arrays of `n`
+/// that stay in the cache (in a graded basis the products of a `k` land on one `m`); products at
+/// any other `m` of that `k` are set aside in `spill` and summed when drained.
+struct Acc<S> {
+    n: usize,
+    first_m: Vec<u32>,
+    first_v: Vec<S>,
+    ks: Vec<u32>,
+    spill: Vec<(u32, S)>,
+}
+
+impl<S: Clone + Default> Acc<S> {
+    fn new(n: usize) -> Acc<S> {
+        Acc {
+            n,
+            first_m: vec![u32::MAX; n],
+            first_v: vec![S::default(); n],
+            ks: Vec::new(),
+            spill: Vec::new(),
+        }
+    }
+
+    /// Adds to entry `(k, m)` with `op` (a product, added or subtracted).
+    #[inline(always)]
+    fn add(&mut self, k: usize, m: u32, op: impl FnOnce(&mut S)) {
+        let fm = self.first_m[k];
+        if fm == m {
+            op(&mut self.first_v[k]);
+        } else if fm == u32::MAX {
+            self.first_m[k] = m;
+            self.ks.push(k as u32);
+            op(&mut self.first_v[k]);
+        } else {
+            let mut p = S::default();
+            op(&mut p);
+            self.spill.push(((k * self.n + m as usize) as u32, p));
+        }
+    }
+
+    /// Calls `f(k n + m, sum)` for every entry reached (with `add` summing the set-aside
+    /// products of one entry), and empties the accumulator. The first entries come by `k` in the
+    /// order reached, then the others by key: no key of the second kind is one of the first.
+    fn drain(&mut self, add: impl Fn(&mut S, S), mut f: impl FnMut(u32, S)) {
+        for k in self.ks.drain(..) {
+            let k = k as usize;
+            let v = std::mem::take(&mut self.first_v[k]);
+            f((k * self.n + self.first_m[k] as usize) as u32, v);
+            self.first_m[k] = u32::MAX;
+        }
+        if self.spill.is_empty() {
+            return;
+        }
+        self.spill.sort_unstable_by_key(|e| e.0);
+        let mut x = 0;
+        while x < self.spill.len() {
+            let key = self.spill[x].0;
+            let mut sum = std::mem::take(&mut self.spill[x].1);
+            x += 1;
+            while x < self.spill.len() && self.spill[x].0 == key {
+                add(&mut sum, std::mem::take(&mut self.spill[x].1));
+                x += 1;
+            }
+            f(key, sum);
+        }
+        self.spill.clear();
+    }
+}
 
 /// Calls `f(l)` for every bit `l` set in the words.
 fn for_each_bit(words: impl IntoIterator<Item = u64>, mut f: impl FnMut(usize)) {
@@ -845,13 +881,9 @@ fn by_pair_part<T: Coef>(
 ) -> Result<Vec<Raw<T::Sum>>, u64> {
     let n = t.n;
     let mut work: u64;
-    // The pair's accumulator: for each `k`, the first `m` its products reach (`u32::MAX`
-    // while none has) and their sum; products at any other `m` of that `k` (in a root basis,
-    // only those landing on Cartan elements) go to `spill`, summed once the pair is done.
-    let mut first_m: Vec<u32> = vec![u32::MAX; n];
-    let mut first_v: Vec<T::Sum> = vec![T::Sum::default(); n];
-    let mut ks: Vec<u32> = Vec::new();
-    let mut spill: Vec<(u32, T::Sum)> = Vec::new();
+    // The pair's accumulator (in a root basis, only the products landing on Cartan elements
+    // are set aside).
+    let mut acc = Acc::<T::Sum>::new(n);
     let mut fails = Vec::new();
     let mut found: Vec<(u32, T::Sum)> = Vec::new();
     let mut live: Vec<u64> = Vec::new();
@@ -859,20 +891,8 @@ fn by_pair_part<T: Coef>(
     // The entry `(k, m)` of the pair's defect `+= a b` (with `$op`).
     macro_rules! add {
         ($k:expr, $m:expr, $op:path, $a:expr, $b:expr) => {{
-            let (k, m) = ($k, *$m);
-            let fm = first_m[k];
             work = work.saturating_add(T::cost($a, $b));
-            if fm == m {
-                $op(&mut first_v[k], $a, $b);
-            } else if fm == u32::MAX {
-                first_m[k] = m;
-                ks.push(k as u32);
-                $op(&mut first_v[k], $a, $b);
-            } else {
-                let mut p = T::Sum::default();
-                $op(&mut p, $a, $b);
-                spill.push(((k * n + m as usize) as u32, p));
-            }
+            acc.add($k, *$m, |sum| $op(sum, $a, $b));
         }};
     }
     loop {
@@ -959,32 +979,11 @@ fn by_pair_part<T: Coef>(
                 }
             }
 
-            for k in ks.drain(..) {
-                let k = k as usize;
-                let v = std::mem::take(&mut first_v[k]);
+            acc.drain(T::add, |key, v| {
                 if !T::is_zero(&v) {
-                    found.push(((k * n + first_m[k] as usize) as u32, v));
+                    found.push((key, v));
                 }
-                first_m[k] = u32::MAX;
-            }
-            if !spill.is_empty() {
-                // No key here is a first `(k, m)`: the sums of equal keys are the entries.
-                spill.sort_unstable_by_key(|e| e.0);
-                let mut x = 0;
-                while x < spill.len() {
-                    let key = spill[x].0;
-                    let mut sum = std::mem::take(&mut spill[x].1);
-                    x += 1;
-                    while x < spill.len() && spill[x].0 == key {
-                        T::add(&mut sum, std::mem::take(&mut spill[x].1));
-                        x += 1;
-                    }
-                    if !T::is_zero(&sum) {
-                        found.push((key, sum));
-                    }
-                }
-                spill.clear();
-            }
+            });
             if found.is_empty() {
                 continue;
             }
