@@ -554,9 +554,41 @@ fn png(
             }
         }
     }
-    let mut out = BitMapBackend::new(path, (w, h));
-    out.blit_bitmap((0, 0), (w, h), &small).map_err(err)?;
-    out.present().map_err(err)
+    write_png(path, (w, h), &small)
+}
+
+/// Encodes RGB pixels as a PNG file (8 bits per channel, no other chunks, so the same pixels give
+/// the same bytes).
+fn write_png(path: &Path, (w, h): (u32, u32), rgb: &[u8]) -> Res {
+    let cannot = |e: &dyn std::fmt::Display| format!("cannot write `{}`: {e}", path.display());
+    let file = std::fs::File::create(path).map_err(|e| cannot(&e))?;
+    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), w, h);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    // Each row filtered as suits it best: a figure is mostly flat colour, and the files are a
+    // fifth to a seventh of the size with one filter for every row, at about the same speed.
+    encoder.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
+    encoder.set_compression(png::Compression::Default);
+    let mut writer = encoder.write_header().map_err(|e| cannot(&e))?;
+    writer.write_image_data(rgb).map_err(|e| cannot(&e))?;
+    writer.finish().map_err(|e| cannot(&e))
+}
+
+/// Makes the figures' one font family, `sans-serif`, DejaVu Sans (regular, bold, oblique), built
+/// into the program: the figures look the same on every machine and need no font installed.
+pub fn register_fonts() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        for (style, bytes) in [
+            (FontStyle::Normal, dejavu::sans::regular()),
+            (FontStyle::Bold, dejavu::sans::bold()),
+            (FontStyle::Oblique, dejavu::sans::oblique()),
+            (FontStyle::Italic, dejavu::sans::oblique()),
+        ] {
+            // The bytes are a valid TrueType font, checked by a test.
+            let _ = plotters::style::register_font("sans-serif", style, bytes);
+        }
+    });
 }
 
 /// Writes the figures of a run as SVG, PNG and PDF into `dir`; returns the paths: `coordinates` for
@@ -567,6 +599,7 @@ pub fn write_figures(
     info: &FigureInfo,
 ) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
+    register_fonts();
     let mut written = Vec::new();
     macro_rules! emit {
         ($name:literal, $size:expr, $draw:ident) => {{
@@ -710,6 +743,7 @@ pub fn write_portrait(
     p: &crate::portrait::Portrait,
 ) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
+    register_fonts();
     let size = (1200, 900);
     let svg = dir.join(format!("{prefix}portrait.svg"));
     draw_portrait(&SVGBackend::new(&svg, size).into_drawing_area(), p, 1)?;
@@ -718,4 +752,50 @@ pub fn write_portrait(
     let pdf = dir.join(format!("{prefix}portrait.pdf"));
     draw_portrait(&PdfBackend::new(&pdf, size).into_drawing_area(), p, 1)?;
     Ok(vec![svg, png_path, pdf])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_built_in_font_measures_every_style_and_the_figures_symbols() {
+        register_fonts();
+        for style in [
+            FontStyle::Normal,
+            FontStyle::Bold,
+            FontStyle::Oblique,
+            FontStyle::Italic,
+        ] {
+            let font = FontDesc::new(FontFamily::SansSerif, 20.0, style);
+            let (w, h) = font.box_size("2ΓΠ + ‖P‖² = C").unwrap();
+            let (w1, _) = font.box_size("2ΓΠ").unwrap();
+            assert!(
+                w > w1 && w1 > 0 && h > 0,
+                "{}: {w} × {h}, {w1}",
+                style.as_str()
+            );
+        }
+    }
+
+    #[test]
+    fn a_png_holds_the_pixels_it_was_given() {
+        let dir = std::env::temp_dir().join(format!("lie-png-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("t.png");
+        let (w, h) = (7u32, 5u32);
+        let rgb: Vec<u8> = (0..w * h * 3).map(|i| (i * 37 % 256) as u8).collect();
+        write_png(&path, (w, h), &rgb).unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        let mut reader = png::Decoder::new(&bytes[..]).read_info().unwrap();
+        let mut back = vec![0; reader.output_buffer_size()];
+        let info = reader.next_frame(&mut back).unwrap();
+        assert_eq!((info.width, info.height), (w, h));
+        assert_eq!(info.color_type, png::ColorType::Rgb);
+        assert_eq!(&back[..info.buffer_size()], &rgb[..]);
+        // The same pixels, the same bytes.
+        write_png(&path, (w, h), &rgb).unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), bytes);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
