@@ -527,7 +527,8 @@ fn checking_constructors_locate_each_error_at_its_declaration() {
         AlgebraError::ConflictingBracket { .. }
     ));
     assert_eq!(errs[1].origin, Some(4));
-    // A Jacobi failure on (a, b, c) is located at the first declared bracket among its pairs.
+    // A Jacobi failure on (a, b, c) is located at the first of its pairs, in the order (a, b),
+    // (b, c), (a, c), that was declared (not at the first declaration).
     let errs = Algebra::from_brackets_at(
         names.clone(),
         vec![(1, 2, vec![(1, r(1))], 7), (0, 1, vec![(2, r(1))], 8)],

@@ -22,6 +22,7 @@ runs, the peers at least one), so a microsecond computation is not timed cold on
 Run from the repository root:  python3 benches/peers/exact_peers.py [--quick]
 It installs SymPy and python-flint with pip and GAP with apt-get when they are missing.
 """
+import importlib.util
 import json
 import os
 import queue
@@ -38,21 +39,22 @@ os.environ.setdefault("SYMPY_GROUND_TYPES", "flint")
 
 
 def ensure(pkg, module=None):
-    try:
-        __import__(module or pkg)
-    except ImportError:
+    # Looked up, not imported: SymPy chooses its ground types when it is first imported, so
+    # python-flint must be installed before anything imports SymPy.
+    if importlib.util.find_spec(module or pkg) is None:
         subprocess.check_call([sys.executable, "-m", "pip", "install", "--quiet", pkg])
 
 
-ensure("sympy")
 try:
     ensure("python-flint", "flint")
 except subprocess.CalledProcessError:
     print("python-flint could not be installed; SymPy runs on its Python ground types")
+ensure("sympy")
 if shutil.which("gap") is None:
     subprocess.call(["apt-get", "install", "-y", "-q", "gap"], stdout=subprocess.DEVNULL)
 HAVE_GAP = shutil.which("gap") is not None
 
+import sympy  # noqa: E402
 from sympy import QQ  # noqa: E402
 from sympy.polys.matrices import DomainMatrix  # noqa: E402
 from sympy.polys.rings import ring  # noqa: E402
@@ -408,6 +410,9 @@ def main():
             algebras.append(gap_simple(kind, rank))
     else:
         print("GAP is not installed: the exceptional algebras and the GAP rows are left out")
+    from sympy.external.gmpy import GROUND_TYPES
+
+    print(f"SymPy {sympy.__version__}, ground types {GROUND_TYPES}")
     print(f"{'problem':<10} {'peer (path)':<22} {'alg':<6} {'dim':>4} {'lie (s)':>11} {'peer (s)':>11} {'ratio':>8}  same answer")
     for name, spec in algebras:
         first = lie_run(spec, name, "--derive-time")

@@ -59,9 +59,10 @@ impl<O: Clone> PairOrigins<O> {
         self.map.get(&(i.min(j), i.max(j)))
     }
 
-    /// The origin for a failure on the triple `(i, j, k)`: the first declared of its pairs
-    /// `(i, j)`, `(j, k)`, `(i, k)`, which are the data the identity combines; else the first
-    /// declared pair that involves one of the three, else `None`.
+    /// The origin for a failure on the triple `(i, j, k)`: the first of its pairs `(i, j)`,
+    /// `(j, k)`, `(i, k)` (in that order; they are the data the identity combines) that was
+    /// declared; else, of the declared pairs that involve one of the three, the smallest `(a, b)`
+    /// with `a < b`; else `None`. The order is that of the indices, not of the declarations.
     pub fn of_triple(&self, [i, j, k]: [usize; 3]) -> Option<O> {
         [(i, j), (j, k), (i, k)]
             .into_iter()
@@ -79,4 +80,29 @@ impl<O: Clone> PairOrigins<O> {
 pub(crate) fn indices_of(names: &[String], triple: &[String; 3]) -> Option<[usize; 3]> {
     let at = |s: &String| names.iter().position(|n| n == s);
     Some([at(&triple[0])?, at(&triple[1])?, at(&triple[2])?])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_triple_is_located_at_its_first_declared_pair_in_index_order() {
+        let mut o = PairOrigins::new();
+        o.insert(3, 2, "line 1: [e3, e2]");
+        o.insert(0, 1, "line 2: [e0, e1]");
+        o.insert(1, 0, "line 3: [e1, e0] again");
+        o.insert(4, 5, "line 4: [e4, e5]");
+        o.insert(2, 1, "line 5: [e2, e1]");
+        // A repeated pair keeps its first origin.
+        assert_eq!(o.get(1, 0), Some(&"line 2: [e0, e1]"));
+        // (1, 2) is the triple's first pair, though (2, 3) was declared before it.
+        assert_eq!(o.of_triple([1, 2, 3]), Some("line 5: [e2, e1]"));
+        assert_eq!(o.of_triple([2, 3, 4]), Some("line 1: [e3, e2]"));
+        // None of (0, 3), (3, 7), (0, 7) is declared: of the pairs that touch 0, 3 or 7, (0, 1)
+        // is the smallest.
+        assert_eq!(o.of_triple([0, 3, 7]), Some("line 2: [e0, e1]"));
+        assert_eq!(o.of_triple([5, 6, 7]), Some("line 4: [e4, e5]"));
+        assert_eq!(o.of_triple([6, 7, 8]), None);
+    }
 }
