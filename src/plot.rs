@@ -574,20 +574,18 @@ fn write_png(path: &Path, (w, h): (u32, u32), rgb: &[u8]) -> Res {
     writer.finish().map_err(|e| cannot(&e))
 }
 
-/// Makes the figures' one font family, `sans-serif`, DejaVu Sans (regular, bold, oblique), built
-/// into the program: the figures look the same on every machine and need no font installed.
+/// Makes the figures' one font family, `sans-serif`, DejaVu Sans, built into the program: the
+/// figures look the same on every machine and need no font installed. The figures use its regular
+/// style only; another style asked for falls back to it.
 pub fn register_fonts() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
-        for (style, bytes) in [
-            (FontStyle::Normal, dejavu::sans::regular()),
-            (FontStyle::Bold, dejavu::sans::bold()),
-            (FontStyle::Oblique, dejavu::sans::oblique()),
-            (FontStyle::Italic, dejavu::sans::oblique()),
-        ] {
-            // The bytes are a valid TrueType font, checked by a test.
-            let _ = plotters::style::register_font("sans-serif", style, bytes);
-        }
+        // The bytes are a valid TrueType font, checked by a test.
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
+        );
     });
 }
 
