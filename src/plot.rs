@@ -577,7 +577,7 @@ fn write_png(path: &Path, (w, h): (u32, u32), rgb: &[u8]) -> Res {
 /// Makes the figures' one font family, `sans-serif`, DejaVu Sans, built into the program: the
 /// figures look the same on every machine and need no font installed. The figures use its regular
 /// style only; another style asked for falls back to it.
-pub fn register_fonts() {
+fn register_fonts() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         // The bytes are a valid TrueType font, checked by a test.
