@@ -40,6 +40,7 @@ pub mod render;
 pub mod stability;
 mod structure;
 mod table;
+pub mod upoly;
 
 pub use algebra::{
     is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,
@@ -69,3 +70,4 @@ pub use poisson::{
 };
 pub use poly::{Monomial, PolyDisplay, Polynomial, Symbols};
 pub use rational::{ParseRationalError, Rational};
+pub use upoly::UPoly;
