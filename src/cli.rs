@@ -290,11 +290,20 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "text", global = true)]
         format: BodyFormat,
     },
-    /// The stability of a point: whether it is an equilibrium (the residual), the dimension of
-    /// its symplectic leaf, the eigenvalues of the linearization on the leaf, the energy–Casimir
-    /// test (multipliers and the definiteness of the second variation), and one verdict:
-    /// nonlinearly stable, spectrally stable, unstable, or not an equilibrium. Exit 0 whatever
-    /// the verdict.
+    /// The stability of a point, decided exactly: whether it is an equilibrium (the residual),
+    /// its symplectic leaf (dimension, and whether it is singular: smaller than the generic one),
+    /// the characteristic polynomial of the linearization over ℚ (on the leaf; in all of g* at a
+    /// singular point) and the eigenvalues from it, the energy–Casimir test (multipliers, the
+    /// definiteness of the second variation; with --conserved, energy–Casimir–momentum), the
+    /// higher-order terms of H where the second variation is degenerate, and one verdict with
+    /// its reason: nonlinearly stable, spectrally stable, linearly unstable, unstable,
+    /// undetermined, or not an equilibrium. Exit 0 whatever the verdict.
+    ///
+    /// --format json gives one object: point, exact, method ("exact"), equilibrium, residual,
+    /// leaf_dimension, generic_rank, singular, characteristic_polynomial (a polynomial in
+    /// `lambda` with exact coefficients), semisimple, eigenvalues ([re, im] pairs), growth (the
+    /// largest real part), energy_casimir {multipliers, free_multipliers, space_dimension,
+    /// second_variation}, higher_order {order, extremum} or null, verdict and reason.
     Stability {
         /// The spec file (`-` reads standard input).
         file: String,
@@ -307,6 +316,11 @@ pub enum Command {
         /// A parameter value, exact, like I1=1/3 (repeat for several).
         #[arg(long = "param")]
         params: Vec<String>,
+        /// A first integral that is not a Casimir, a polynomial in the coordinates and
+        /// parameters, like M3 (repeat for several); checked exactly to Poisson-commute with H,
+        /// then used in the energy–Casimir–momentum test.
+        #[arg(long = "conserved", allow_hyphen_values = true)]
+        conserved: Vec<String>,
         /// The mass matrix of a kinetic Hamiltonian, exactly (the diagonal or all entries).
         #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
         mass: Option<String>,

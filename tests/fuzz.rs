@@ -451,6 +451,7 @@ mod numeric {
                 system,
                 at,
                 params,
+                conserved,
                 mass,
                 body,
                 degree,
@@ -462,7 +463,7 @@ mod numeric {
                     standalone: false,
                 };
                 if let Ok(out) = lie_cli::commands::stability::stability(
-                    &file, &system, &at, &params, &extras, degree, format,
+                    &file, &system, &at, &params, &conserved, &extras, degree, format,
                 ) {
                     assert!(
                         !out.contains("NaN") && !out.contains("inf"),

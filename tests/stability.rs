@@ -100,7 +100,7 @@ fn the_free_rigid_body_is_stable_about_its_major_and_minor_axes_only() {
     ] {
         let mut at = vec![Rational::ZERO; 3];
         at[axis] = q(3, 2);
-        let r = stability(&s.tensor, &eq, &cas, &at, &[]).unwrap();
+        let r = stability(&s.tensor, &eq, &cas, &[], &at, &[]).unwrap();
         assert_eq!(r.verdict, want, "axis {axis}");
         assert_eq!(r.analysis.leaf_dimension, 2);
         let mu: [f64; 3] = std::array::from_fn(|i| at[i].to_f64());
@@ -116,7 +116,7 @@ fn the_free_rigid_body_is_stable_about_its_major_and_minor_axes_only() {
     }
     // The growth rate about the intermediate axis: √((1/I1 − 1/I2)(1/I2 − 1/I3))·|m|.
     let at = [Rational::ZERO, q(3, 2), Rational::ZERO];
-    let r = stability(&s.tensor, &eq, &cas, &at, &[]).unwrap();
+    let r = stability(&s.tensor, &eq, &cas, &[], &at, &[]).unwrap();
     let rate = ((1.0 / i1 - 1.0 / i2) * (1.0 / i2 - 1.0 / i3)).sqrt() * 1.5;
     assert!(
         (r.eigenvalues[0].0 - rate).abs() < 1e-12,
@@ -128,6 +128,7 @@ fn the_free_rigid_body_is_stable_about_its_major_and_minor_axes_only() {
         &s.tensor,
         &eq,
         &cas,
+        &[],
         &[q(1, 2), q(1, 2), Rational::ZERO],
         &[],
     )
@@ -154,7 +155,7 @@ fn kirchhoffs_ellipse_is_stable_broadside_and_unstable_end_on() {
         ([0, 1, 0], Verdict::Unstable),
     ] {
         let at: Vec<Rational> = at.iter().map(|x| Rational::from(*x)).collect();
-        let r = stability(&s.tensor, &eq, &cas, &at, &params).unwrap();
+        let r = stability(&s.tensor, &eq, &cas, &[], &at, &params).unwrap();
         assert_eq!(r.verdict, want, "{at:?}");
         let mu: [f64; 3] = std::array::from_fn(|i| at[i].to_f64());
         same_spectrum(&r.eigenvalues, &jacobian_eigenvalues(&field, &mu, 1));
@@ -192,7 +193,7 @@ fn the_sleeping_lagrange_top_is_stable_iff_it_spins_fast() {
             Rational::ZERO,
             Rational::ONE,
         ];
-        let r = stability(&s.tensor, &eq, &cas, &at, &params).unwrap();
+        let r = stability(&s.tensor, &eq, &cas, &[], &at, &params).unwrap();
         assert_eq!(r.verdict, want, "M3 = {m3}");
         assert_eq!(r.analysis.leaf_dimension, 4);
         let mu: [f64; 6] = std::array::from_fn(|i| at[i].to_f64());
@@ -224,7 +225,7 @@ fn second_variations_are_classified_exactly() {
     let cas = s.tensor.casimirs(2).unwrap();
     let ec = |at: [i64; 3]| {
         let at: Vec<Rational> = at.iter().map(|x| Rational::from(*x)).collect();
-        let r = stability(&s.tensor, &eq, &cas, &at, &[]).unwrap();
+        let r = stability(&s.tensor, &eq, &cas, &[], &at, &[]).unwrap();
         r.analysis.energy_casimir.unwrap()
     };
     // H = Σ m_i²/(2 I_i) on the sphere: a maximum at the minor axis, a minimum at the major.
@@ -239,7 +240,7 @@ fn second_variations_are_classified_exactly() {
     );
     assert_eq!(ec([0, 0, 2]).multipliers, Some(vec![q(-1, 6)]));
     // The origin is a point leaf: nothing to linearize, and stable.
-    let r = stability(&s.tensor, &eq, &cas, &[Rational::ZERO; 3], &[]).unwrap();
+    let r = stability(&s.tensor, &eq, &cas, &[], &[Rational::ZERO; 3], &[]).unwrap();
     assert_eq!(r.analysis.leaf_dimension, 0);
     assert_eq!(r.verdict, Verdict::NonlinearlyStable);
 }
@@ -718,9 +719,9 @@ fn kirchhoff_bodies_move_in_space_as_the_conservation_laws_say() {
 
 /// Inputs the numeric fuzzer found: a moment of inertia of 10⁻³⁰⁰ made the eigenvalues infinite
 /// (they were printed), and a point at 10¹⁸ kept the Schur form from converging (133 s). Both are
-/// refused now, at once.
+/// judged exactly now, at once; eigenvalues beyond the range of `f64` are not listed.
 #[test]
-fn stability_beyond_floating_point_is_refused() {
+fn stability_beyond_floating_point_is_judged_exactly() {
     let base = [
         "stability",
         "examples/specs/heavy_top.lie",
@@ -739,20 +740,23 @@ fn stability_beyond_floating_point_is_refused() {
         "--format",
         "json",
     ];
-    for (i3, at) in [
-        ("I3=1e-300", "0,0,3,0,0,1"),
-        ("I3=2", "0,0,3,0,0,1000000000000000000"),
+    // The symmetric top sleeps spectrally stably when M3² > 4 I1 m g l whatever I3 (9 > 4
+    // here); with G3 = 10¹⁸ it does not (9 < 4·10¹⁸).
+    for (i3, at, verdict) in [
+        ("I3=1e-300", "0,0,3,0,0,1", "spectrally stable"),
+        ("I3=2", "0,0,3,0,0,1000000000000000000", "unstable"),
     ] {
         let mut args = base.to_vec();
         args.extend(["--param", i3, "--at", at]);
         let began = std::time::Instant::now();
         let (code, out, err) = lie(&args);
         assert!(began.elapsed().as_secs() < 10, "{i3} {at}");
-        if code == 0 {
-            assert!(!out.contains("inf") && !out.contains("NaN"), "{out}");
-        } else {
-            assert_eq!(code, 1, "{err}");
-            assert!(err.contains("cannot be judged in floating point"), "{err}");
-        }
+        assert_eq!(code, 0, "{err}");
+        assert!(!out.contains("inf") && !out.contains("NaN"), "{out}");
+        assert!(out.contains("\"method\": \"exact\""), "{out}");
+        assert!(
+            out.contains(&format!("\"verdict\": \"{verdict}\"")),
+            "{out}"
+        );
     }
 }

@@ -285,6 +285,26 @@ impl Rational {
         }
     }
 
+    /// The exact value of a finite `f64` (every finite float is a dyadic rational); `None` for
+    /// NaN and ±∞. Read from the bits, with no floating-point arithmetic.
+    pub fn from_f64(x: f64) -> Option<Rational> {
+        let bits = x.to_bits();
+        let exp = ((bits >> 52) & 0x7ff) as i64;
+        let frac = bits & ((1u64 << 52) - 1);
+        if exp == 0x7ff {
+            return None;
+        }
+        let (mant, e) = if exp == 0 {
+            (frac, -1074)
+        } else {
+            (frac | (1u64 << 52), exp - 1075)
+        };
+        let m = Rational::from(mant as i64);
+        let p = Rational::from(2).pow(e.unsigned_abs() as u32);
+        let v = if e >= 0 { &m * &p } else { m.checked_div(&p)? };
+        Some(if bits >> 63 == 1 { -v } else { v })
+    }
+
     /// The value as a `num-rational` big fraction.
     pub fn to_big_rational(&self) -> BigRational {
         self.to_big()

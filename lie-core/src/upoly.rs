@@ -206,6 +206,34 @@ impl UPoly {
         self.div_rem(&g).0.monic()
     }
 
+    /// Yun's square-free factorization: monic, pairwise coprime, square-free `f_1, f_2, …` with
+    /// `p = c · Π f_i^i` (`f_i` is 1 where no root has multiplicity `i`). Empty for constants.
+    pub fn squarefree_factors(&self) -> Vec<UPoly> {
+        if self.deg() == 0 {
+            return Vec::new();
+        }
+        let one = UPoly::constant(Rational::ONE);
+        let d = self.derivative();
+        let a0 = self.gcd(&d);
+        let mut b = self.div_rem(&a0).0;
+        let mut c = d.div_rem(&a0).0;
+        let mut out = Vec::new();
+        loop {
+            let dd = c.sub(&b.derivative());
+            let a = b.gcd(&dd);
+            out.push(a.clone());
+            b = b.div_rem(&a).0;
+            if b.deg() == 0 {
+                break;
+            }
+            c = dd.div_rem(&a).0;
+        }
+        while out.last() == Some(&one) {
+            out.pop();
+        }
+        out
+    }
+
     /// The value at `x`, exactly (Horner).
     pub fn eval(&self, x: &Rational) -> Rational {
         let mut v = Rational::ZERO;
@@ -390,13 +418,16 @@ impl UPoly {
         let b = rest.root_bound();
         // Negative roots: those of rest(−x), positive, negated.
         let neg = rest.reflect();
-        let mut negs: Vec<f64> = positive_roots(&neg, &b).into_iter().map(|x| -x).collect();
+        let mut negs: Vec<f64> = positive_roots(&neg, &b)
+            .into_iter()
+            .map(|x| (-x).to_f64())
+            .collect();
         negs.reverse();
         out.extend(negs);
         if k > 0 {
             out.push(0.0);
         }
-        out.extend(positive_roots(&rest, &b));
+        out.extend(positive_roots(&rest, &b).iter().map(Rational::to_f64));
         out
     }
 
@@ -459,9 +490,9 @@ impl UPoly {
                     continue;
                 }
                 // row_j −= u·row_m, then col_m += u·col_j (the inverse on the right).
-                for k in 0..n {
-                    let v = &h[m][k] * &u;
-                    h[j][k] -= &v;
+                let (top, bottom) = h.split_at_mut(j);
+                for (x, y) in bottom[0].iter_mut().zip(&top[m]) {
+                    *x -= &(y * &u);
                 }
                 for row in h.iter_mut() {
                     let v = &row[j] * &u;
@@ -487,9 +518,9 @@ impl UPoly {
     }
 }
 
-/// The positive roots of a square-free `p` with `p(0) ≠ 0` whose roots are all below `bound`, as
-/// the nearest `f64`s, increasing.
-fn positive_roots(p: &UPoly, bound: &Rational) -> Vec<f64> {
+/// The positive roots of a square-free `p` with `p(0) ≠ 0` whose roots are all below `bound`,
+/// increasing, each as a rational within the same nearest `f64` as the root.
+fn positive_roots(p: &UPoly, bound: &Rational) -> Vec<Rational> {
     let mut out = Vec::new();
     let zero = Rational::ZERO;
     if p.count_real_roots(Some(&zero), Some(bound)) == 0 {
@@ -558,7 +589,7 @@ fn isolate(
     count: &dyn Fn(&Rational, &Rational) -> usize,
     lo: Rational,
     hi: Rational,
-    out: &mut Vec<f64>,
+    out: &mut Vec<Rational>,
 ) {
     let two = Rational::from(2);
     let mut stack = vec![(lo, hi)];
@@ -578,7 +609,7 @@ fn isolate(
     for (mut lo, mut hi) in found {
         // p changes sign across the root (square-free); the root is in (lo, hi].
         if p.eval(&hi).is_zero() {
-            out.push(hi.to_f64());
+            out.push(hi);
             continue;
         }
         let s_hi = p.eval(&hi).signum();
@@ -597,7 +628,7 @@ fn isolate(
             }
             steps += 1;
         }
-        out.push(hi.to_f64());
+        out.push(hi);
     }
 }
 
@@ -663,6 +694,12 @@ mod tests {
         let sq = p.mul(&p);
         assert_eq!(sq.count_real_roots(None, None), 3);
         assert_eq!(sq.squarefree(), p);
+        // Yun: p² · (x − 5) has factors (x − 5) once and p twice.
+        let f = sq.mul(&UPoly::from_i64(&[-5, 1]));
+        assert_eq!(
+            f.squarefree_factors(),
+            vec![UPoly::from_i64(&[-5, 1]), p.monic()]
+        );
     }
 
     #[test]

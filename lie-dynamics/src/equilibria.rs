@@ -43,7 +43,7 @@ pub struct NumericStability {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Found {
     /// At a rational point, verified and judged exactly.
-    Exact(Vec<Rational>, Stability),
+    Exact(Vec<Rational>, Box<Stability>),
     /// In floating point.
     Numeric(Vec<f64>, NumericStability),
 }
@@ -305,9 +305,9 @@ pub fn equilibria_on_level(
                 .zip(levels_q)
                 .all(|(cas, l)| cas.eval(&point).as_ref() == Some(l));
             if on_level {
-                if let Ok(st) = stability(tensor, eq, casimirs, q, params) {
+                if let Ok(st) = stability(tensor, eq, casimirs, &[], q, params) {
                     if st.analysis.is_equilibrium() {
-                        out.push(Found::Exact(q.clone(), st));
+                        out.push(Found::Exact(q.clone(), Box::new(st)));
                         continue;
                     }
                 }

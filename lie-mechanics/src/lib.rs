@@ -57,7 +57,7 @@ pub use lie_dynamics::{numeric_rank, AffineCoadjoint, VectorField};
 /// use lie::Rational;
 /// let at = [Rational::ZERO, Rational::ONE, Rational::ZERO];
 /// let casimirs = Body::casimirs(2).unwrap();
-/// let r = stability(&Body::tensor(), &Body::equations(), &casimirs, &at, &[]).unwrap();
+/// let r = stability(&Body::tensor(), &Body::equations(), &casimirs, &[], &at, &[]).unwrap();
 /// assert_eq!(r.verdict, Verdict::Unstable);
 /// // Growth rate √((1/I1 − 1/I2)(1/I2 − 1/I3))·|m| = √(1/12).
 /// assert!((r.eigenvalues[0].0 - (1.0f64 / 12.0).sqrt()).abs() < 1e-12);

@@ -98,6 +98,7 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
             system,
             at,
             params,
+            conserved,
             mass,
             body,
             degree,
@@ -107,6 +108,7 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
             &system,
             &at,
             &params,
+            &conserved,
             &derive::Extras {
                 mass,
                 body,

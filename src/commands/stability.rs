@@ -48,7 +48,11 @@ pub fn exact_params(given: &[String], names: &[String]) -> Result<Vec<Rational>,
 }
 
 fn number(x: f64) -> String {
-    // No "-0.000000" for a value that rounds to zero.
+    // Six significant digits in scientific notation at scales six decimals would hide or
+    // flood (1e-30, 1.87e15); no "-0.000000" for a value that rounds to zero.
+    if x != 0.0 && (x.abs() < 1e-4 || x.abs() >= 1e7) {
+        return format!("{x:.6e}");
+    }
     let s = format!("{x:.6}");
     if s.trim_start_matches('-')
         .bytes()
@@ -60,12 +64,35 @@ fn number(x: f64) -> String {
     }
 }
 
+/// Reads each `--conserved` expression as a polynomial in the coordinates and parameters.
+fn conserved_quantities(
+    given: &[String],
+    coords: &lie::Coordinates,
+) -> Result<Vec<lie::Polynomial>, CliError> {
+    let mut names = coords.dual.clone();
+    names.extend(coords.parameters.iter().cloned());
+    given
+        .iter()
+        .map(|text| {
+            lie_spec::parse_polynomial(text, &names).map_err(|e| {
+                invalid(format!(
+                    "--conserved `{text}`: {}; write a polynomial in {}",
+                    e.to_string().trim_end(),
+                    names.join(", ")
+                ))
+            })
+        })
+        .collect()
+}
+
 /// Runs the sub-command.
+#[allow(clippy::too_many_arguments)]
 pub fn stability(
     file: &str,
     system: &str,
     at: &str,
     params: &[String],
+    conserved: &[String],
     extras: &Extras,
     degree: u32,
     format: CohomologyFormat,
@@ -94,10 +121,21 @@ pub fn stability(
         .tensor
         .casimirs(degree)
         .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
+    let js = conserved_quantities(conserved, &coords)?;
     let eq = s.equations();
-    let r = analyse(&s.tensor, &eq, &casimirs, &mu, &p).map_err(|e| invalid(e.to_string()))?;
+    let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
+    let r = analyse(&s.tensor, &eq, &casimirs, &js, &mu, &p).map_err(|e| match e {
+        lie::stability::StabilityError::NotConserved { index, rate } => invalid(format!(
+            "--conserved `{}` is not a first integral of `{}`: {{J, H}} = {} at these parameter values, not 0",
+            conserved[index],
+            s.name,
+            lie::render::render_polynomial(&rate, lie::render::Style::Text, &vars)
+        )),
+        e => invalid(e.to_string()),
+    })?;
+    let integrals: Vec<lie::Polynomial> = casimirs.iter().chain(&js).cloned().collect();
     Ok(match format {
-        CohomologyFormat::Text => text(&s.name, &coords, &casimirs, &mu, &r),
+        CohomologyFormat::Text => text(&s.name, &coords, &integrals, &mu, &r),
         CohomologyFormat::Json => json(&s.name, &mu, &r),
     })
 }
@@ -129,7 +167,7 @@ fn eigen_text(ev: &[(f64, f64)]) -> String {
 fn text(
     name: &str,
     coords: &lie::Coordinates,
-    casimirs: &[lie::Polynomial],
+    integrals: &[lie::Polynomial],
     mu: &[Rational],
     r: &Stability,
 ) -> String {
@@ -148,43 +186,79 @@ fn text(
         ));
     }
     out.push_str(&format!(
-        "  leaf: dimension {} (the rank of Λ there)\n",
-        a.leaf_dimension
+        "  leaf: dimension {} (the rank of Λ there; the generic rank is {})\n",
+        a.leaf_dimension, a.generic_rank
     ));
-    if a.is_equilibrium() {
+    if a.is_singular() {
+        out.push_str("  singular: yes, the leaf is smaller than the generic one, so the linearization and the energy–Casimir test are taken in all of g*\n");
+    }
+    if let Some(sp) = &a.spectrum {
+        let place = if sp.in_dual { "in g*" } else { "on the leaf" };
         out.push_str(&format!(
-            "  eigenvalues of the linearization on the leaf: {}\n",
-            if r.eigenvalues.is_empty() {
+            "  characteristic polynomial {place} (exact): {}\n",
+            sp.characteristic.display_in("lambda")
+        ));
+        out.push_str(&format!(
+            "  eigenvalues {place}: {}{}\n",
+            if r.beyond_f64 {
+                "beyond the range of floating point, not listed (the verdict is exact)".to_string()
+            } else if r.eigenvalues.is_empty() {
                 "none (a point leaf)".to_string()
             } else {
                 eigen_text(&r.eigenvalues)
+            },
+            if sp.semisimple || r.eigenvalues.is_empty() {
+                ""
+            } else {
+                " (not semisimple)"
             }
         ));
-        if let Some(ec) = &a.energy_casimir {
-            let vars = lie::render::styled_vars(coords, lie::render::Style::Text);
-            let show = |c: &lie::Polynomial| {
-                lie::render::render_polynomial(c, lie::render::Style::Text, &vars)
-            };
-            match &ec.multipliers {
-                Some(l) => {
-                    let terms: Vec<String> = l
-                        .iter()
-                        .zip(casimirs)
-                        .filter(|(x, _)| !x.is_zero())
-                        .map(|(x, c)| format!("{x} for {}", show(c)))
-                        .collect();
-                    out.push_str(&format!(
-                        "  energy–Casimir: ∇H + Σ λ_i ∇C_i = 0 with λ = {}; the second variation on the leaf is {}\n",
-                        if terms.is_empty() { "0".to_string() } else { terms.join(", ") },
-                        ec.second_variation.as_str()
-                    ));
-                }
-                None => out.push_str(
-                    "  energy–Casimir: no multipliers (∇H is not a combination of the Casimirs' gradients there); inconclusive\n",
-                ),
+    }
+    if let Some(ec) = &a.energy_casimir {
+        let vars = lie::render::styled_vars(coords, lie::render::Style::Text);
+        let show = |c: &lie::Polynomial| {
+            lie::render::render_polynomial(c, lie::render::Style::Text, &vars)
+        };
+        match &ec.multipliers {
+            Some(l) => {
+                let terms: Vec<String> = l
+                    .iter()
+                    .zip(integrals)
+                    .filter(|(x, _)| !x.is_zero())
+                    .map(|(x, c)| format!("{x} for {}", show(c)))
+                    .collect();
+                out.push_str(&format!(
+                    "  energy–Casimir: ∇H + Σ λ_i ∇C_i = 0 with λ = {}{}; the second variation on a space of dimension {} is {}\n",
+                    if terms.is_empty() { "0".to_string() } else { terms.join(", ") },
+                    if ec.free > 0 { format!(" (from a family with {} free multiplier{})", ec.free, if ec.free == 1 { "" } else { "s" }) } else { String::new() },
+                    ec.space_dimension,
+                    ec.second_variation.as_str()
+                ));
             }
+            None => out.push_str(
+                "  energy–Casimir: no multipliers (∇H is not a combination of the gradients of the Casimirs and conserved quantities there); inconclusive\n",
+            ),
         }
     }
+    if let Some(h) = &a.higher_order {
+        out.push_str(&format!(
+            "  higher order: H on the leaf reduced to the kernel of the second variation {}\n",
+            match h.extremum {
+                lie::stability::Extremum::Undecided =>
+                    format!("vanishes to order {}; undecided", h.order),
+                e => format!(
+                    "begins at order {}: {}",
+                    h.order,
+                    match e {
+                        lie::stability::Extremum::Minimum => "a strict minimum",
+                        lie::stability::Extremum::Maximum => "a strict maximum",
+                        _ => "not an extremum",
+                    }
+                ),
+            }
+        ));
+    }
+    out.push_str(&format!("  reason: {}\n", a.reason));
     out.push_str(&format!("verdict: {}\n", r.verdict.as_str()));
     out
 }
@@ -198,6 +272,11 @@ fn json(name: &str, mu: &[Rational], r: &Stability) -> String {
     )
 }
 
+/// A float as JSON (finite by construction: the eigenvalues are checked).
+fn json_number(x: f64) -> String {
+    format!("{x:e}")
+}
+
 /// The fields of one stability object (without braces).
 fn json_fields(mu: &[Rational], r: &Stability) -> String {
     let a = &r.analysis;
@@ -208,26 +287,52 @@ fn json_fields(mu: &[Rational], r: &Stability) -> String {
     let ev: Vec<String> = r
         .eigenvalues
         .iter()
-        .map(|(re, im)| format!("[{re}, {im}]"))
+        .map(|(re, im)| format!("[{}, {}]", json_number(*re), json_number(*im)))
         .collect();
     let ec = match &a.energy_casimir {
         None => "null".to_string(),
         Some(e) => format!(
-            "{{\"multipliers\": {}, \"second_variation\": {}}}",
+            "{{\"multipliers\": {}, \"free_multipliers\": {}, \"space_dimension\": {}, \"second_variation\": {}}}",
             e.multipliers
                 .as_ref()
                 .map_or("null".to_string(), |m| strings(m)),
+            e.free,
+            e.space_dimension,
             json_string(e.second_variation.as_str())
         ),
     };
+    let (poly, semisimple) = match &a.spectrum {
+        Some(s) => (
+            json_string(&s.characteristic.display_in("lambda")),
+            s.semisimple.to_string(),
+        ),
+        None => ("null".to_string(), "null".to_string()),
+    };
+    let higher = match &a.higher_order {
+        None => "null".to_string(),
+        Some(h) => format!(
+            "{{\"order\": {}, \"extremum\": {}}}",
+            h.order,
+            json_string(match h.extremum {
+                lie::stability::Extremum::Minimum => "minimum",
+                lie::stability::Extremum::Maximum => "maximum",
+                lie::stability::Extremum::Saddle => "saddle",
+                lie::stability::Extremum::Undecided => "undecided",
+            })
+        ),
+    };
     format!(
-        "\"point\": {}, \"exact\": true, \"equilibrium\": {}, \"residual\": {}, \"leaf_dimension\": {}, \"eigenvalues\": [{}], \"energy_casimir\": {ec}, \"verdict\": {}",
+        "\"point\": {}, \"exact\": true, \"method\": \"exact\", \"equilibrium\": {}, \"residual\": {}, \"leaf_dimension\": {}, \"generic_rank\": {}, \"singular\": {}, \"characteristic_polynomial\": {poly}, \"semisimple\": {semisimple}, \"eigenvalues\": {}, \"growth\": {}, \"energy_casimir\": {ec}, \"higher_order\": {higher}, \"verdict\": {}, \"reason\": {}",
         strings(mu),
         a.is_equilibrium(),
         strings(&a.residual),
         a.leaf_dimension,
-        ev.join(", "),
-        json_string(r.verdict.as_str())
+        a.generic_rank,
+        a.is_singular(),
+        if r.beyond_f64 { "null".to_string() } else { format!("[{}]", ev.join(", ")) },
+        if r.beyond_f64 { "null".to_string() } else { json_number(r.growth()) },
+        json_string(r.verdict.as_str()),
+        json_string(&a.reason)
     )
 }
 
@@ -244,7 +349,7 @@ fn numeric_fields(mu: &[f64], r: &lie::stability::NumericStability) -> String {
         .map(|(a, b)| format!("[{a}, {b}]"))
         .collect();
     format!(
-        "\"point\": [{}], \"exact\": false, \"equilibrium\": true, \"residual\": {}, \"leaf_dimension\": {}, \"eigenvalues\": [{}], \"energy_casimir\": {{\"multipliers\": [{}], \"second_variation\": {}}}, \"verdict\": {}",
+        "\"point\": [{}], \"exact\": false, \"method\": \"numeric\", \"equilibrium\": true, \"residual\": {}, \"leaf_dimension\": {}, \"eigenvalues\": [{}], \"energy_casimir\": {{\"multipliers\": [{}], \"second_variation\": {}}}, \"verdict\": {}",
         nums(mu),
         r.residual,
         r.leaf_dimension,
