@@ -760,3 +760,333 @@ fn stability_beyond_floating_point_is_judged_exactly() {
         );
     }
 }
+
+fn spec(text: &str) -> lie_spec::Model {
+    lie_spec::load(text).unwrap()
+}
+
+fn poly(coeffs: &[Rational]) -> lie::UPoly {
+    lie::UPoly::new(coeffs.to_vec())
+}
+
+/// The sleeping Lagrange top with I3 < I1 (I1 = I2 = 1, I3 = 1/2, m g l = 1): the Hamiltonian–Hopf
+/// regime, where the eigenvalues form a quartet ±a ± ib below the threshold M3² = 4 I1 m g l. The
+/// characteristic polynomial on the leaf is written by hand: λ⁴ + 2(b² − a²)λ² + (a² + b²)² with
+/// b = M3 (1/I3 − 1/(2 I1)) and a² = (4 I1 mgl − M3²)/(4 I1²), checked for equality with the
+/// exact one; the verdicts by perturbed runs that leave or stay.
+#[test]
+fn the_lagrange_top_in_the_hamiltonian_hopf_regime() {
+    let m = load("examples/specs/heavy_top.lie");
+    let s = m.system("HeavyTop").unwrap();
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    let params = [q(1, 1), q(1, 1), q(1, 2), q(1, 1), q(1, 1), q(1, 1)];
+    let field = CompiledField::<6>::new(&eq, &f(&params), None).unwrap();
+    let m3_poly = lie_spec::parse_polynomial(
+        "M3",
+        &[
+            "M1", "M2", "M3", "G1", "G2", "G3", "I1", "I2", "I3", "m", "g", "l",
+        ]
+        .map(String::from),
+    )
+    .unwrap();
+    for (l, growth) in [(q(19, 10), 0.312250), (q(1, 1), 0.866025), (q(21, 10), 0.0)] {
+        let at = [
+            Rational::ZERO,
+            Rational::ZERO,
+            l.clone(),
+            Rational::ZERO,
+            Rational::ZERO,
+            Rational::ONE,
+        ];
+        let r = stability(&s.tensor, &eq, &cas, &[], &at, &params).unwrap();
+        let b = &l * &q(3, 2);
+        let a2 = (&q(4, 1) - &(&l * &l)) / &q(4, 1);
+        let b2 = &b * &b;
+        let by_hand = poly(&[
+            (&a2 + &b2).pow(2),
+            Rational::ZERO,
+            &q(2, 1) * &(&b2 - &a2),
+            Rational::ZERO,
+            Rational::ONE,
+        ]);
+        let sp = r.analysis.spectrum.as_ref().unwrap();
+        assert_eq!(sp.characteristic, by_hand, "M3 = {l}");
+        assert!(!sp.in_dual);
+        assert!(
+            (r.growth() - growth).abs() < 5e-7,
+            "{l}: {:?}",
+            r.eigenvalues
+        );
+        let mu: [f64; 6] = std::array::from_fn(|i| at[i].to_f64());
+        let far = excursion(&field, mu, [1e-3, -1e-3, 0.0, 1e-3, 0.0, 0.0], 60.0);
+        if growth > 0.0 {
+            assert_eq!(r.verdict, Verdict::Unstable, "M3 = {l}");
+            assert!(far > 0.3, "M3 = {l}: {far}");
+        } else {
+            // Above the threshold with I3 < I1 the energy–Casimir test alone is indefinite; with
+            // M3 conserved (I1 = I2) a free multiplier makes it definite (Holm, Marsden, Ratiu and
+            // Weinstein 1985).
+            assert_eq!(r.verdict, Verdict::SpectrallyStable, "M3 = {l}");
+            let with = stability(
+                &s.tensor,
+                &eq,
+                &cas,
+                std::slice::from_ref(&m3_poly),
+                &at,
+                &params,
+            )
+            .unwrap();
+            assert_eq!(with.verdict, Verdict::NonlinearlyStable);
+            let ec = with.analysis.energy_casimir.as_ref().unwrap();
+            assert_eq!(ec.free, 1);
+            assert!(far < 2e-2, "M3 = {l}: {far}");
+        }
+    }
+    // At the threshold M3 = 2 the quartet collides in ±3i, not semisimple: linearly unstable,
+    // and the linearization grows linearly in time (integrated here: twice the time, about
+    // twice the size).
+    let at = [
+        Rational::ZERO,
+        Rational::ZERO,
+        q(2, 1),
+        Rational::ZERO,
+        Rational::ZERO,
+        Rational::ONE,
+    ];
+    let r = stability(&s.tensor, &eq, &cas, &[m3_poly], &at, &params).unwrap();
+    assert_eq!(
+        r.verdict,
+        Verdict::LinearlyUnstable,
+        "{}",
+        r.analysis.reason
+    );
+    let a = r.analysis.restricted.as_ref().unwrap();
+    let n = a.nrows();
+    let af: Vec<Vec<f64>> = (0..n)
+        .map(|i| (0..n).map(|j| a.get(i, j).to_f64()).collect())
+        .collect();
+    let apply = |x: &[f64]| -> Vec<f64> {
+        (0..n)
+            .map(|i| (0..n).map(|j| af[i][j] * x[j]).sum())
+            .collect()
+    };
+    let mut x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64 * 0.1).collect();
+    let dt = 1e-3;
+    let mut norms = Vec::new();
+    for step in 1..=200_000 {
+        let k1 = apply(&x);
+        let y: Vec<f64> = x.iter().zip(&k1).map(|(a, k)| a + 0.5 * dt * k).collect();
+        let k2 = apply(&y);
+        let y: Vec<f64> = x.iter().zip(&k2).map(|(a, k)| a + 0.5 * dt * k).collect();
+        let k3 = apply(&y);
+        let y: Vec<f64> = x.iter().zip(&k3).map(|(a, k)| a + dt * k).collect();
+        let k4 = apply(&y);
+        for i in 0..n {
+            x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        if step % 100_000 == 0 {
+            norms.push(x.iter().map(|v| v * v).sum::<f64>().sqrt());
+        }
+    }
+    let ratio = norms[1] / norms[0];
+    assert!(ratio > 1.6 && ratio < 2.4, "{norms:?}");
+}
+
+/// Two uncoupled rigid bodies (I = (1, 2, 3) each): one on its intermediate axis at |m| = 1, the
+/// other on its major axis at |m| = 3·10⁷. The characteristic polynomial is the product of the
+/// two bodies' own, written by hand: (λ² − 1/12)(λ² + 10¹⁴); the growth √(1/12) is not hidden by
+/// the frequency 10⁷.
+#[test]
+fn a_slow_instability_beside_a_fast_rotation() {
+    let m = spec(
+        "algebra Pair = so(3) + so(3) { basis a1, a2, a3, b1, b2, b3; dual m1, m2, m3, n1, n2, n3; }
+         system Two on Pair { hamiltonian 1/2*m1^2 + 1/4*m2^2 + 1/6*m3^2 + 1/2*n1^2 + 1/4*n2^2 + 1/6*n3^2; }",
+    );
+    let s = m.system("Two").unwrap();
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    let big = Rational::from(30_000_000);
+    let at = [
+        Rational::ZERO,
+        Rational::ONE,
+        Rational::ZERO,
+        Rational::ZERO,
+        Rational::ZERO,
+        big,
+    ];
+    let r = stability(&s.tensor, &eq, &cas, &[], &at, &[]).unwrap();
+    assert_eq!(r.verdict, Verdict::Unstable);
+    let by_hand = poly(&[-q(1, 12), Rational::ZERO, Rational::ONE]).mul(&poly(&[
+        Rational::from(10).pow(14),
+        Rational::ZERO,
+        Rational::ONE,
+    ]));
+    assert_eq!(
+        r.analysis.spectrum.as_ref().unwrap().characteristic,
+        by_hand
+    );
+    assert_eq!(r.growth(), (1.0f64 / 12.0).sqrt());
+    assert!(r.eigenvalues.iter().any(|e| *e == (0.0, 1e7)));
+}
+
+/// Singular points: a leaf smaller than the generic one. The Bianchi family at h = 2 has the point
+/// leaf (0, 0, 1), where the Jacobian in g* is diag(1, 2, 0) (checked against the compiled field)
+/// and a perturbation leaves; se(2) with H = Px²/2 + Π Py at the origin, whose linearization is 0,
+/// is not called stable (a perturbation drifts away); the free rigid body at 0 is nonlinearly
+/// stable in g* (a perturbation stays, as |m| is conserved).
+#[test]
+fn singular_points_are_judged_in_the_whole_dual() {
+    let m = spec(
+        "algebra B { param h; basis e1, e2, e3; dual m1, m2, m3; [e3, e2] = h*e2; [e3, e1] = e1; }
+         system Flow on B { hamiltonian 1/2*m1^2 + 1/2*m2^2 + 1/2*m3^2; }
+         algebra Se2 { basis Omega, Vx, Vy; dual Pi, Px, Py; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }
+         system S on Se2 { hamiltonian 1/2*Px^2 + Pi*Py; }",
+    );
+    let s = m.system("Flow").unwrap();
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    let at = [Rational::ZERO, Rational::ZERO, Rational::ONE];
+    let r = stability(&s.tensor, &eq, &cas, &[], &at, &[q(2, 1)]).unwrap();
+    assert!(r.analysis.is_singular());
+    assert_eq!((r.analysis.leaf_dimension, r.analysis.generic_rank), (0, 2));
+    assert_eq!(r.verdict, Verdict::Unstable);
+    assert_eq!(r.growth(), 2.0);
+    let field = CompiledField::<3>::new(&eq, &[2.0], None).unwrap();
+    let mut jac = jacobian_eigenvalues(&field, &[0.0, 0.0, 1.0], 0);
+    jac.retain(|e| e.0.abs() > 1e-12);
+    same_spectrum(&r.eigenvalues[..2], &jac);
+    let far = excursion(&field, [0.0, 0.0, 1.0], [1e-4, 1e-4, 0.0], 20.0);
+    assert!(far > 0.3, "{far}");
+
+    let s = m.system("S").unwrap();
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    let r = stability(&s.tensor, &eq, &cas, &[], &[Rational::ZERO; 3], &[]).unwrap();
+    assert!(r.analysis.is_singular());
+    assert_eq!(r.verdict, Verdict::Undetermined, "{}", r.analysis.reason);
+    let field = CompiledField::<3>::new(&eq, &[], None).unwrap();
+    let far = excursion(&field, [0.0; 3], [0.0, 0.0, 1e-3], 20000.0);
+    assert!(far > 1.0, "{far}");
+
+    let m = load("examples/specs/so3.lie");
+    let s = m.system("RigidBody").unwrap();
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    let r = stability(&s.tensor, &eq, &cas, &[], &[Rational::ZERO; 3], &[]).unwrap();
+    assert!(r.analysis.is_singular());
+    assert_eq!(
+        r.verdict,
+        Verdict::NonlinearlyStable,
+        "{}",
+        r.analysis.reason
+    );
+    let field = CompiledField::<3>::new(&eq, &[], None).unwrap();
+    let far = excursion(&field, [0.0; 3], [1e-3, 1e-3, 1e-3], 200.0);
+    assert!(far < 2e-3, "{far}");
+}
+
+/// The body with circulation (I = 1, m1 = 2, m2 = 4, Γ = 1) spinning without translating: at
+/// Ω = Γ/m2 and Γ/m1 the second variation on the leaf is degenerate and the linearization a
+/// Jordan block (λ²). On the leaf, by hand, H − H₀ = Px²/8 + (Px² + Py²)²/8 at Π = 1/4 (a strict
+/// minimum) and −Py²/8 + (Px² + Py²)²/8 at Π = 1/2 (a degenerate saddle); perturbed runs stay
+/// and leave.
+#[test]
+fn pure_rotations_decided_by_higher_order_terms() {
+    let m = load("examples/specs/circulation.lie");
+    let mut s = m.system("Circulation").unwrap();
+    lie_cli::commands::derive::with_mass(
+        &mut s,
+        &lie_cli::commands::derive::Extras {
+            mass: Some("1,2,4".into()),
+            body: None,
+            standalone: false,
+        },
+    )
+    .unwrap();
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    let field = CompiledField::<3>::new(&eq, &[1.0], None).unwrap();
+    for (pi, want) in [
+        (q(1, 4), Verdict::NonlinearlyStable),
+        (q(1, 2), Verdict::Unstable),
+    ] {
+        let at = [pi.clone(), Rational::ZERO, Rational::ZERO];
+        let r = stability(&s.tensor, &eq, &cas, &[], &at, &[Rational::ONE]).unwrap();
+        assert_eq!(r.verdict, want, "Π = {pi}: {}", r.analysis.reason);
+        let sp = r.analysis.spectrum.as_ref().unwrap();
+        assert_eq!(
+            sp.characteristic,
+            poly(&[Rational::ZERO, Rational::ZERO, Rational::ONE])
+        );
+        assert!(!sp.semisimple);
+        let h = r.analysis.higher_order.unwrap();
+        assert_eq!(h.order, 4);
+        // Near a degenerate minimum a perturbation δ moves by about √δ (H grows as the fourth
+        // power along the kernel).
+        let x = [pi.to_f64(), 0.0, 0.0];
+        if want == Verdict::NonlinearlyStable {
+            let far = excursion(&field, x, [0.0, 1e-4, 1e-4], 400.0);
+            assert!(far < 0.05, "Π = {pi}: {far}");
+        } else {
+            let far = excursion(&field, x, [0.0, 1e-2, 1e-2], 400.0);
+            assert!(far > 0.3, "Π = {pi}: {far}");
+        }
+    }
+}
+
+/// The command's exact path: the characteristic polynomial and the method in JSON, `--conserved`
+/// used where it is a first integral and refused, with {J, H}, where it is not.
+#[test]
+fn the_command_reports_the_exact_path_and_checks_conserved_quantities() {
+    let top = |i2: &str, extra: &[&str]| {
+        let mut args = vec![
+            "stability",
+            "examples/specs/heavy_top.lie",
+            "--system",
+            "HeavyTop",
+            "--at",
+            "0,0,2.1,0,0,1",
+            "--param",
+            "I1=1",
+            "--param",
+            i2,
+            "--param",
+            "I3=1/2",
+            "--param",
+            "m=1",
+            "--param",
+            "g=1",
+            "--param",
+            "l=1",
+        ];
+        args.extend_from_slice(extra);
+        lie(&args)
+    };
+    let (code, out, err) = top("I2=1", &["--conserved", "M3", "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["method"], "exact");
+    assert_eq!(v["singular"], false);
+    assert_eq!(v["generic_rank"], 4);
+    assert_eq!(
+        v["characteristic_polynomial"],
+        "lambda^4 + 401/20*lambda^2 + 241081/2500"
+    );
+    assert_eq!(v["verdict"], "nonlinearly stable");
+    assert_eq!(v["energy_casimir"]["free_multipliers"], 1);
+    let (code, out, _) = top("I2=1", &[]);
+    assert_eq!(code, 0);
+    assert!(out.contains("verdict: spectrally stable"), "{out}");
+    assert!(out.contains("  reason: "), "{out}");
+    // Not conserved when I1 ≠ I2.
+    let (code, _, err) = top("I2=2", &["--conserved", "M3"]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("is not a first integral") && err.contains("{J, H} = −1/2·M1·M2"),
+        "{err}"
+    );
+    let (code, _, err) = top("I2=1", &["--conserved", "M3 +"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("--conserved `M3 +`"), "{err}");
+}

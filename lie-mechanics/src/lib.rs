@@ -29,7 +29,7 @@ pub use lie_core::{
     Equations, ExtensionError, Grading, Hamiltonian, InvariantCount, JacobiFailure, Located,
     Magnetic, MassError, Matrix, Monomial, PairOrigins, ParseRationalError, PoissonError,
     PoissonTensor, PolyDisplay, Polynomial, Rational, SchoutenFailure, SecondCohomology, Sign,
-    SparseVec, SpecialValue, Symbols, TwoForm, MAX_CASIMIR_MONOMIALS, MAX_CASIMIR_UNKNOWNS,
+    SparseVec, SpecialValue, Symbols, TwoForm, UPoly, MAX_CASIMIR_MONOMIALS, MAX_CASIMIR_UNKNOWNS,
     MAX_EXACT_WORK, MAX_RATE_WORK,
 };
 
