@@ -306,8 +306,11 @@ mod numeric {
     use lie_cli::simulate::{Sample, Sink, Trajectory};
     use std::ops::ControlFlow;
 
-    const BASES: [&str; 9] = [
+    const BASES: [&str; 12] = [
         "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,3,0,0,1 --param I1=1 --param I2=1 --param I3=2 --param m=1 --param g=1 --param l=1 --format json",
+        "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,2.1,0,0,1 --param I1=1 --param I2=1 --param I3=1/2 --param m=1 --param g=1 --param l=1 --conserved M3 --format json",
+        "stability examples/specs/so3.lie --system RigidBody --at 0,0,0 --conserved m1^2+m2^2+m3^2",
+        "stability examples/specs/circulation.lie --system Circulation --at 1/4,0,0 --mass 1,2,4 --param Gamma=1 --format json",
         "equilibria examples/specs/circulation.lie --system Circulation --casimir 1 --param Gamma=0 --mass 1,1,4 --format json",
         "simulate examples/specs/kirchhoff.lie --system Ellipsoid --param I1=1 --param I2=2 --param I3=3 --param m1=1 --param m2=2 --param m3=3 --mu0 1,0.5,0.2,1,0.3,2 --t-end 2 --dt 0.01 --method midpoint",
         "simulate examples/specs/circulation.lie --system Circulation --param Gamma=1 --body ellipse:1,0.5 --mu0 0.142353,2.356194,0 --t-end 2 --dt 0.01",
@@ -337,7 +340,9 @@ mod numeric {
         "12345678901234567890",
     ];
 
-    const SWAPS: [&str; 16] = [
+    const SWAPS: [&str; 18] = [
+        "--conserved",
+        "M3",
         "rk4",
         "dopri",
         "midpoint",

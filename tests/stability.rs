@@ -927,7 +927,7 @@ fn a_slow_instability_beside_a_fast_rotation() {
         by_hand
     );
     assert_eq!(r.growth(), (1.0f64 / 12.0).sqrt());
-    assert!(r.eigenvalues.iter().any(|e| *e == (0.0, 1e7)));
+    assert!(r.eigenvalues.contains(&(0.0, 1e7)));
 }
 
 /// Singular points: a leaf smaller than the generic one. The Bianchi family at h = 2 has the point
@@ -1089,4 +1089,40 @@ fn the_command_reports_the_exact_path_and_checks_conserved_quantities() {
     let (code, _, err) = top("I2=1", &["--conserved", "M3 +"]);
     assert_eq!(code, 1);
     assert!(err.contains("--conserved `M3 +`"), "{err}");
+}
+
+/// The asymmetric heavy top (I = (1, 2, 3), m g l = 1) sleeping at M3 = 3: a pair of eigenvalues
+/// at 0 (a threshold) and a degenerate second variation, decided at order four as a strict
+/// minimum of H on the leaf. Second way: perturbed runs move by about the square root of the
+/// perturbation (a degenerate minimum), not by a size of their own (an instability).
+#[test]
+fn a_degenerate_sleeping_top_is_decided_at_order_four() {
+    let m = load("examples/specs/heavy_top.lie");
+    let s = m.system("HeavyTop").unwrap();
+    let eq = s.equations();
+    let cas = s.tensor.casimirs(2).unwrap();
+    let params = [q(1, 1), q(2, 1), q(3, 1), q(1, 1), q(1, 1), q(1, 1)];
+    let at = [
+        Rational::ZERO,
+        Rational::ZERO,
+        q(3, 1),
+        Rational::ZERO,
+        Rational::ZERO,
+        Rational::ONE,
+    ];
+    let r = stability(&s.tensor, &eq, &cas, &[], &at, &params).unwrap();
+    assert_eq!(
+        r.verdict,
+        Verdict::NonlinearlyStable,
+        "{}",
+        r.analysis.reason
+    );
+    assert_eq!(r.analysis.higher_order.unwrap().order, 4);
+    let field = CompiledField::<6>::new(&eq, &f(&params), None).unwrap();
+    let mu = [0.0, 0.0, 3.0, 0.0, 0.0, 1.0];
+    let d = [1.0, -1.0, 0.5, 0.3, -0.2, 0.0];
+    let far = |s: f64| excursion(&field, mu, d.map(|x| x * s), 300.0);
+    let (a, b) = (far(1e-2), far(1e-4));
+    assert!(a < 0.5 && b < 0.05, "{a} {b}");
+    assert!(a / b > 3.0, "{a} {b}");
 }

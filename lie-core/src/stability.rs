@@ -163,6 +163,9 @@ pub struct EnergyCasimir {
     /// The definiteness of the second variation there for `multipliers` (`Degenerate` when
     /// there are no multipliers).
     pub second_variation: Definiteness,
+    /// True when H enters only as `(H − H₀)²` (at a singular point): the multipliers then solve
+    /// Σ λ_i ∇C_i + Σ ν_j ∇J_j = 0, and the space tested is also cut by ∇H.
+    pub energy_squared: bool,
 }
 
 /// What the terms of H beyond the second order decide along a one-dimensional kernel of the
@@ -574,6 +577,7 @@ fn energy_casimir(
             free: 0,
             space_dimension: space.len(),
             second_variation: Definiteness::Degenerate,
+            energy_squared: false,
         };
     };
     let mut l0 = vec![Rational::ZERO; m];
@@ -621,6 +625,7 @@ fn energy_casimir(
         free: free.len(),
         space_dimension: space.len(),
         second_variation: d,
+        energy_squared: false,
     };
     if first.is_definite() || free.is_empty() {
         return done(l0, first);
@@ -1083,7 +1088,23 @@ pub fn analyse(
     };
     let grad_h = grad(h)?;
     let hess_h = hess(h)?;
-    let ec = energy_casimir(&grad_h, &hess_h, &grads, &hessians, &space);
+    let mut ec = energy_casimir(&grad_h, &hess_h, &grads, &hessians, &space);
+    // At a singular point the gradients of the Casimirs may vanish, and H itself may serve as
+    // one more integral: Σ λ C with Σ λ ∇C = 0, definite on the kernel of ∇H as well, makes
+    // κ_H (H − H₀)² + Σ λ (C − c) + κ Σ (C − c)² a Lyapunov function.
+    let mut with_h = false;
+    if singular && !ec.second_variation.is_definite() && grad_h.iter().any(|x| !x.is_zero()) {
+        let zero = vec![Rational::ZERO; n];
+        let narrower = cut(&space, std::slice::from_ref(&grad_h));
+        let alt = energy_casimir(&zero, &Matrix::zeros(n, n), &grads, &hessians, &narrower);
+        if alt.second_variation.is_definite() {
+            ec = EnergyCasimir {
+                energy_squared: true,
+                ..alt
+            };
+            with_h = true;
+        }
+    }
     let definite = ec.second_variation.is_definite();
     let sign = match ec.second_variation {
         Definiteness::PositiveDefinite => "positive",
@@ -1101,6 +1122,11 @@ pub fn analyse(
             (
                 Verdict::Unstable,
                 format!("a singular point (Λ has rank {r} there, below the generic rank {generic_rank}): an eigenvalue of the linearization in g* has a positive real part"),
+            )
+        } else if definite && with_h {
+            (
+                Verdict::NonlinearlyStable,
+                format!("a singular point (rank {r} below the generic {generic_rank}): Σ λ C is critical there with a {sign} definite second variation on the common kernel of ∇H and the gradients, so (H − H₀)² + Σ λ (C − c) + κ Σ (C − c)² is a Lyapunov function"),
             )
         } else if definite {
             (

@@ -133,7 +133,9 @@ impl Problem<'_> {
         (f, jac)
     }
 
-    fn newton(&self, mut x: Vec<f64>, scale: f64) -> Option<Vec<f64>> {
+    /// Newton's method from `x`: the point and whether it converged to the round-off level
+    /// (`false`: only to 10⁻¹⁰, as near a degenerate equilibrium, where Newton is slow).
+    fn newton(&self, mut x: Vec<f64>, scale: f64) -> Option<(Vec<f64>, bool)> {
         for _ in 0..200 {
             let (f, jac) = self.system(&x);
             let norm = f.norm();
@@ -141,7 +143,7 @@ impl Problem<'_> {
                 return None;
             }
             if norm < 1e-13 * scale {
-                return Some(x);
+                return Some((x, true));
             }
             let step = jac.clone().lu().solve(&(-&f)).or_else(|| {
                 // A singular Jacobian: a least-squares step instead.
@@ -168,7 +170,7 @@ impl Problem<'_> {
             }
         }
         let (f, _) = self.system(&x);
-        (f.norm() < 1e-10 * scale).then_some(x)
+        (f.norm() < 1e-10 * scale).then_some((x, false))
     }
 }
 
@@ -260,43 +262,49 @@ pub fn equilibria_on_level(
     };
     let k = casimirs.len();
     let scale = scale.max(1e-3);
-    let mut found: Vec<Vec<f64>> = Vec::new();
+    let mut found: Vec<(Vec<f64>, bool)> = Vec::new();
     for s in starts(n + k, STARTS) {
         let x0: Vec<f64> = s
             .iter()
             .enumerate()
             .map(|(i, v)| if i < n { v * scale } else { *v })
             .collect();
-        if let Some(x) = prob.newton(x0, scale) {
+        if let Some((x, converged)) = prob.newton(x0, scale) {
             let mu = x[..n].to_vec();
-            let near = |y: &Vec<f64>| {
-                y.iter()
+            let near = |y: &(Vec<f64>, bool)| {
+                y.0.iter()
                     .zip(&mu)
                     .map(|(a, b)| (a - b).abs())
                     .fold(0.0, f64::max)
                     < 1e-7 * scale
             };
-            if !found.iter().any(near) {
-                found.push(x);
+            match found.iter_mut().find(|y| near(y)) {
+                Some(y) => y.1 |= converged,
+                None => found.push((x, converged)),
             }
         }
     }
     // A deterministic order: lexicographic in μ.
     found.sort_by(|a, b| {
-        a[..n]
+        a.0[..n]
             .iter()
-            .zip(&b[..n])
+            .zip(&b.0[..n])
             .map(|(x, y)| x.total_cmp(y))
             .find(|o| o.is_ne())
             .unwrap_or(std::cmp::Ordering::Equal)
     });
     let mut out = Vec::new();
-    for x in found {
+    for (x, converged) in found {
         let mu = &x[..n];
-        // Snap to small rationals and verify exactly.
-        let exact: Option<Vec<Rational>> =
-            mu.iter().map(|v| snap(*v, 10_000, 1e-9 * scale)).collect();
-        if let (Some(q), Some(levels_q)) = (&exact, exact_levels) {
+        // Snap to small rationals and verify exactly: first close, then looser (Newton converges
+        // only linearly to a degenerate equilibrium); the exact check keeps either sound.
+        let mut judged_exactly = false;
+        for tol in [1e-9, 1e-6] {
+            let exact: Option<Vec<Rational>> =
+                mu.iter().map(|v| snap(*v, 10_000, tol * scale)).collect();
+            let (Some(q), Some(levels_q)) = (&exact, exact_levels) else {
+                continue;
+            };
             let mut point: Vec<Rational> = q.clone();
             point.extend_from_slice(params);
             point.resize(prob.point_len, Rational::ZERO);
@@ -304,14 +312,30 @@ pub fn equilibria_on_level(
                 .iter()
                 .zip(levels_q)
                 .all(|(cas, l)| cas.eval(&point).as_ref() == Some(l));
-            if on_level {
-                if let Ok(st) = stability(tensor, eq, casimirs, &[], q, params) {
-                    if st.analysis.is_equilibrium() {
+            if !on_level {
+                continue;
+            }
+            if let Ok(st) = stability(tensor, eq, casimirs, &[], q, params) {
+                if st.analysis.is_equilibrium() {
+                    // Several starts may converge to the same point: list it once.
+                    let seen = out
+                        .iter()
+                        .any(|f| matches!(f, Found::Exact(p, _) if p == q));
+                    if !seen {
                         out.push(Found::Exact(q.clone(), Box::new(st)));
-                        continue;
                     }
+                    judged_exactly = true;
+                    break;
                 }
             }
+        }
+        if judged_exactly {
+            continue;
+        }
+        // A point Newton approached only slowly and that is no exact equilibrium is dropped: near
+        // a degenerate equilibrium such points are not equilibria of their own.
+        if !converged {
+            continue;
         }
         // An equilibrium that cannot be judged in floating point is refused, not printed.
         let judged = numeric_stability(tensor, eq, &prob, &x).ok_or(EquilibriaError::BeyondF64)?;
@@ -351,12 +375,19 @@ fn numeric_stability(
     if !finite(&a) {
         return None;
     }
-    let mut ev: Vec<(f64, f64)> =
-        nalgebra::linalg::Schur::try_new(a, f64::EPSILON, MAX_ITERATIONS)?
-            .complex_eigenvalues()
-            .iter()
-            .map(|z| (z.re, z.im))
-            .collect();
+    // The eigenvalues of the floating-point linearization, as the exact roots of the
+    // characteristic polynomial of its entries (each an exact dyadic rational): no iteration that
+    // can stall (a real Schur form does on a quartet ±a ± bi).
+    let exact = lie_core::Matrix::from_rows(
+        (0..r)
+            .map(|i| {
+                (0..r)
+                    .map(|j| Rational::from_f64(a[(i, j)]))
+                    .collect::<Option<Vec<_>>>()
+            })
+            .collect::<Option<Vec<_>>>()?,
+    )?;
+    let mut ev = crate::stability::eigenvalues(&exact)?;
     let scale = ev
         .iter()
         .map(|(x, y)| x.hypot(*y))

@@ -228,7 +228,8 @@ fn text(
                     .map(|(x, c)| format!("{x} for {}", show(c)))
                     .collect();
                 out.push_str(&format!(
-                    "  energy–Casimir: ∇H + Σ λ_i ∇C_i = 0 with λ = {}{}; the second variation on a space of dimension {} is {}\n",
+                    "  energy–Casimir: {} = 0 with λ = {}{}; the second variation on a space of dimension {} is {}\n",
+                    if ec.energy_squared { "Σ λ_i ∇C_i (H entering as (H − H₀)²)" } else { "∇H + Σ λ_i ∇C_i" },
                     if terms.is_empty() { "0".to_string() } else { terms.join(", ") },
                     if ec.free > 0 { format!(" (from a family with {} free multiplier{})", ec.free, if ec.free == 1 { "" } else { "s" }) } else { String::new() },
                     ec.space_dimension,
@@ -292,12 +293,13 @@ fn json_fields(mu: &[Rational], r: &Stability) -> String {
     let ec = match &a.energy_casimir {
         None => "null".to_string(),
         Some(e) => format!(
-            "{{\"multipliers\": {}, \"free_multipliers\": {}, \"space_dimension\": {}, \"second_variation\": {}}}",
+            "{{\"multipliers\": {}, \"free_multipliers\": {}, \"space_dimension\": {}, \"energy_squared\": {}, \"second_variation\": {}}}",
             e.multipliers
                 .as_ref()
                 .map_or("null".to_string(), |m| strings(m)),
             e.free,
             e.space_dimension,
+            e.energy_squared,
             json_string(e.second_variation.as_str())
         ),
     };
@@ -441,8 +443,50 @@ pub fn equilibria(
     };
     let lf: Vec<f64> = levels.iter().map(Rational::to_f64).collect();
     let eq = s.equations();
-    let found = equilibria_on_level(&s.tensor, &eq, &gens, &lf, Some(&levels), &p, scale)
-        .map_err(|e| invalid(e.to_string()))?;
+    // A parameter in a denominator set to 0: the same refusal as `lie stability`'s.
+    if eq
+        .denominator_parameters()
+        .iter()
+        .any(|&r| p.get(r).is_some_and(Rational::is_zero))
+    {
+        return Err(invalid(
+            lie::stability::StabilityError::Undefined.to_string(),
+        ));
+    }
+    // The leaf through --at: its dimension. The level set of the Casimirs may hold other,
+    // smaller leaves (or, without Casimirs, be all of g*); only equilibria on leaves of this
+    // dimension are on the leaf asked for, and a point leaf is its own only equilibrium.
+    let at_leaf = match at {
+        Some(text) => {
+            let mu = exact_numbers("--at", text)?;
+            let a = lie::stability::stability(&s.tensor, &eq, &all, &[], &mu, &p)
+                .map_err(|e| invalid(e.to_string()))?;
+            Some((mu, a))
+        }
+        None => None,
+    };
+    let found = match &at_leaf {
+        Some((mu, a)) if a.analysis.leaf_dimension == 0 => {
+            if a.analysis.is_equilibrium() {
+                vec![Found::Exact(mu.clone(), Box::new(a.clone()))]
+            } else {
+                Vec::new()
+            }
+        }
+        _ => {
+            let mut found =
+                equilibria_on_level(&s.tensor, &eq, &gens, &lf, Some(&levels), &p, scale)
+                    .map_err(|e| invalid(e.to_string()))?;
+            if let Some((_, a)) = &at_leaf {
+                let r = a.analysis.leaf_dimension;
+                found.retain(|f| match f {
+                    Found::Exact(_, st) => st.analysis.leaf_dimension == r,
+                    Found::Numeric(_, st) => st.leaf_dimension == r,
+                });
+            }
+            found
+        }
+    };
     // Exact when every equilibrium found was verified exactly (and some was found).
     let exact = !found.is_empty() && found.iter().all(|f| matches!(f, Found::Exact(..)));
     let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
@@ -476,10 +520,11 @@ pub fn equilibria(
             for f in &found {
                 match f {
                     Found::Exact(mu, r) => out.push_str(&format!(
-                        "  ({}) = ({}): {}; eigenvalues on the leaf {}; second variation {}\n",
+                        "  ({}) = ({}): {}; eigenvalues {} {}; second variation {}\n",
                         coords.dual.join(", "),
                         list(mu),
                         r.verdict.as_str(),
+                        if r.analysis.is_singular() { "in g* (a singular point)" } else { "on the leaf" },
                         if r.eigenvalues.is_empty() { "none".to_string() } else { eigen_text(&r.eigenvalues) },
                         r.analysis
                             .energy_casimir
