@@ -299,8 +299,12 @@ pub enum Command {
     /// its reason: nonlinearly stable, spectrally stable, linearly unstable, unstable,
     /// undetermined, or not an equilibrium. Exit 0 whatever the verdict.
     ///
+    /// With --body the masses are rounded data: a right-hand side within 16ε·Σ|terms| of 0
+    /// counts as vanishing (the tolerance is stated), and a decision the rounding could have made
+    /// is undetermined.
+    ///
     /// --format json gives one object: point, exact, method ("exact"), equilibrium, residual,
-    /// leaf_dimension, generic_rank, singular, characteristic_polynomial (a polynomial in
+    /// data_rounding, residual_tolerance, leaf_dimension, generic_rank, singular, characteristic_polynomial (a polynomial in
     /// `lambda` with exact coefficients), semisimple, eigenvalues ([re, im] pairs), growth (the
     /// largest real part), energy_casimir {multipliers, free_multipliers, space_dimension,
     /// second_variation}, higher_order {order, extremum} or null, verdict and reason.
@@ -337,7 +341,17 @@ pub enum Command {
     /// The equilibria on a symplectic leaf — the leaf through a point (--at) or the level set of
     /// the Casimirs' generators (--casimir) — each with its stability as `lie stability` gives it.
     /// Found by Newton's method from 64 deterministic starts; each snapped to a rational point and
-    /// judged exactly where the equations vanish there exactly, numerically otherwise.
+    /// judged exactly where the equations vanish there exactly (by the code of `lie stability`,
+    /// each point once), numerically otherwise. With --at, only equilibria on leaves of the
+    /// dimension of the leaf through that point are listed; a point leaf is its own only
+    /// equilibrium.
+    ///
+    /// --format json gives one object: format_version, system, leaf {casimirs (SymPy
+    /// expressions), values (exact)}, method ("exact" when every equilibrium was verified
+    /// exactly, "numeric" otherwise) and equilibria: a list of the objects `lie stability
+    /// --format json` writes ("method": "exact"), or, for a point judged in floating point,
+    /// {point, exact: false, method: "numeric", equilibrium, residual, leaf_dimension,
+    /// eigenvalues, energy_casimir {multipliers, second_variation}, verdict}.
     Equilibria {
         /// The spec file (`-` reads standard input).
         file: String,

@@ -1126,3 +1126,58 @@ fn a_degenerate_sleeping_top_is_decided_at_order_four() {
     assert!(a < 0.5 && b < 0.05, "{a} {b}");
     assert!(a / b > 3.0, "{a} {b}");
 }
+
+/// Floating-point data: the ellipse's masses (π in them) are rounded, so at (IΓ/m1, 1, 0) the
+/// right-hand side is 3·10⁻¹⁷, not 0. Judged within the rounding of the data (the tolerance
+/// stated), the end-on translation is unstable at the rate the compiled field's Jacobian gives,
+/// and a perturbation leaves; a point off by 10⁻⁶ is no equilibrium.
+#[test]
+fn rounded_data_are_judged_within_their_rounding() {
+    let base = [
+        "stability",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--body",
+        "ellipse:1,0.5",
+        "--param",
+        "Gamma=1",
+        "--format",
+        "json",
+        "--at",
+    ];
+    let run = |at: &str| {
+        let mut args = base.to_vec();
+        args.push(at);
+        let (code, out, err) = lie(&args);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str::<serde_json::Value>(&out).unwrap()
+    };
+    let v = run("29/96,1,0");
+    assert_eq!(v["equilibrium"], true);
+    assert_ne!(v["residual"][2], "0");
+    assert!(v["data_rounding"].is_string());
+    assert_eq!(v["verdict"], "unstable", "{v}");
+    let growth = v["growth"].as_f64().unwrap();
+    let m = load("examples/specs/circulation.lie");
+    let mut s = m.system("Circulation").unwrap();
+    lie_cli::commands::derive::with_mass(
+        &mut s,
+        &lie_cli::commands::derive::Extras {
+            mass: None,
+            body: Some("ellipse:1,0.5".into()),
+            standalone: false,
+        },
+    )
+    .unwrap();
+    let eq = s.equations();
+    let field = CompiledField::<3>::new(&eq, &[1.0], None).unwrap();
+    let x = [29.0 / 96.0, 1.0, 0.0];
+    let jac = jacobian_eigenvalues(&field, &x, 1);
+    assert!((jac[0].0 - growth).abs() < 1e-9, "{jac:?} vs {growth}");
+    let far = excursion(&field, x, [0.0, 0.0, 1e-3], 60.0);
+    assert!(far > 0.3, "{far}");
+    let v = run("0.302084,1,0");
+    assert_eq!(v["equilibrium"], false);
+    assert_eq!(v["verdict"], "not an equilibrium");
+}

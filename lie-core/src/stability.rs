@@ -221,11 +221,29 @@ pub struct PointAnalysis {
     pub verdict: Verdict,
     /// Why, in one line.
     pub reason: String,
+    /// For data known only to a relative rounding (masses of a body computed in floating point):
+    /// that rounding, as given to [`analyse_within`].
+    pub rounding: Option<Rational>,
+    /// With a rounding: the tolerance of each right-hand side, `16 ε Σ |terms|` at the point
+    /// (empty for exact data).
+    pub residual_tolerance: Vec<Rational>,
 }
 
 impl PointAnalysis {
-    /// True when every right-hand side vanishes at the point.
+    /// True when every right-hand side vanishes at the point, or, for rounded data, is within
+    /// its tolerance.
     pub fn is_equilibrium(&self) -> bool {
+        self.is_exact_equilibrium()
+            || (!self.residual_tolerance.is_empty()
+                && self
+                    .residual
+                    .iter()
+                    .zip(&self.residual_tolerance)
+                    .all(|(r, t)| r.abs() <= *t))
+    }
+
+    /// True when every right-hand side vanishes at the point exactly.
+    pub fn is_exact_equilibrium(&self) -> bool {
         self.residual.iter().all(Rational::is_zero)
     }
 
@@ -957,6 +975,24 @@ pub fn analyse(
     mu: &[Rational],
     params: &[Rational],
 ) -> Result<PointAnalysis, StabilityError> {
+    analyse_within(tensor, eq, casimirs, conserved, mu, params, None)
+}
+
+/// [`analyse`] for data known to a relative `rounding` ε (`None`: exact data). A right-hand side
+/// within `16 ε Σ |terms|` of 0 counts as vanishing; at such a point that is no exact equilibrium
+/// the multipliers are the least-squares ones (∇F = ∇H + Σ λ ∇C as small as the data allow) and
+/// the linearization on the leaf is `Λ(μ)∇²F`, its exact form at an equilibrium (Λ∇C = 0 makes
+/// f = Λ∇F, and ∇F = 0 there), so its spectrum keeps the symmetry of a Hamiltonian one; a
+/// singular point there is not judged (`Undetermined`), nor are higher-order terms taken.
+pub fn analyse_within(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    casimirs: &[Polynomial],
+    conserved: &[Polynomial],
+    mu: &[Rational],
+    params: &[Rational],
+    rounding: Option<&Rational>,
+) -> Result<PointAnalysis, StabilityError> {
     let c = tensor.coordinates();
     let n = tensor.dim();
     if mu.len() != n {
@@ -982,6 +1018,21 @@ pub fn analyse(
     point.extend(std::iter::repeat_n(Rational::ZERO, c.gradient.len()));
     let at = |p: &Polynomial| p.eval(&point).ok_or(StabilityError::Undefined);
     let residual: Vec<Rational> = (0..n).map(|i| at(&eq.rhs(i))).collect::<Result<_, _>>()?;
+    let residual_tolerance: Vec<Rational> = match rounding {
+        None => Vec::new(),
+        Some(eps) => {
+            let sixteen_eps = eps * &Rational::from(16);
+            (0..n)
+                .map(|i| {
+                    let mut s = Rational::ZERO;
+                    for (m, c) in eq.rhs(i).terms() {
+                        s += &at(&Polynomial::term(c.clone(), m.clone()))?.abs();
+                    }
+                    Ok(&s * &sixteen_eps)
+                })
+                .collect::<Result<_, StabilityError>>()?
+        }
+    };
     let mut jacobian = Matrix::zeros(n, n);
     for i in 0..n {
         let f = eq.rhs(i);
@@ -1015,45 +1066,25 @@ pub fn analyse(
         energy_casimir: None,
         higher_order: None,
         verdict: Verdict::NotAnEquilibrium,
-        reason: "the right-hand side does not vanish there".into(),
+        reason: if rounding.is_some() {
+            "the right-hand side there exceeds what the rounding of the data allows".into()
+        } else {
+            "the right-hand side does not vanish there".into()
+        },
+        rounding: rounding.cloned(),
+        residual_tolerance,
     };
     if !out.is_equilibrium() {
         return Ok(out);
     }
-    // J maps the tangent space of the leaf into itself at an equilibrium.
-    let mut tracked = Echelon::with_tracking(n);
-    for b in &leaf {
-        tracked.insert(sparse_from_dense(b));
-    }
-    let mut restricted = Matrix::zeros(r, r);
-    for (k, b) in leaf.iter().enumerate() {
-        let jb = out.jacobian.apply(b).expect("square");
-        // The flow preserves the leaf and fixes the point, so J maps the leaf's tangent space
-        // into itself; equations of another tensor need not.
-        let coords = tracked
-            .coordinates(&sparse_from_dense(&jb))
-            .ok_or(StabilityError::Mismatch)?;
-        for (l, v) in coords {
-            restricted.set(l, k, v);
-        }
-    }
     let singular = out.is_singular();
-    let judged = if singular { &out.jacobian } else { &restricted };
-    let characteristic = UPoly::characteristic(judged);
-    let semisimple = characteristic
-        .squarefree()
-        .eval_matrix(judged)
-        .as_slice()
-        .iter()
-        .all(Rational::is_zero);
-    let spectrum = Spectrum {
-        right_half_plane: characteristic.has_root_in_right_half_plane(),
-        characteristic,
-        in_dual: singular,
-        semisimple,
-    };
-    out.restricted = Some(restricted);
-    // Energy–Casimir(–momentum).
+    let exact_equilibrium = out.is_exact_equilibrium();
+    if !exact_equilibrium && singular {
+        out.verdict = Verdict::Undetermined;
+        out.reason = format!("a singular point (rank {r} below the generic {generic_rank}) that is an equilibrium only within the rounding of the data: not judged");
+        return Ok(out);
+    }
+    // Energy–Casimir(–momentum): the gradients and Hessians at the point.
     let grad = |p: &Polynomial| -> Result<Vec<Rational>, StabilityError> {
         (0..n).map(|j| at(&p.derivative(c.mu(j)))).collect()
     };
@@ -1076,6 +1107,94 @@ pub fn analyse(
         .iter()
         .map(|p| hess(p))
         .collect::<Result<_, _>>()?;
+    let mut grad_h = grad(h)?;
+    let hess_h = hess(h)?;
+    // The linearization the leaf is judged by: J, or, at an equilibrium within rounding,
+    // Λ(μ)∇²F with the least-squares multipliers (and ∇H replaced by its part in the span of
+    // the gradients, so the energy–Casimir test solves exactly).
+    let linear = if exact_equilibrium {
+        out.jacobian.clone()
+    } else {
+        let mut basis = Echelon::new(n);
+        let independent: Vec<usize> = (0..grads.len())
+            .filter(|&i| basis.insert(sparse_from_dense(&grads[i])))
+            .collect();
+        let k = independent.len();
+        let gram = Matrix::from_rows(
+            independent
+                .iter()
+                .map(|&a| {
+                    independent
+                        .iter()
+                        .map(|&b| form(&Matrix::identity(n), &grads[a], &grads[b]))
+                        .collect()
+                })
+                .collect(),
+        )
+        .unwrap_or_else(|| Matrix::zeros(0, 0));
+        let rhs: Vec<Rational> = independent
+            .iter()
+            .map(|&a| -form(&Matrix::identity(n), &grads[a], &grad_h))
+            .collect();
+        let lam = if k == 0 {
+            Vec::new()
+        } else {
+            gram.inverse()
+                .and_then(|g| g.apply(&rhs))
+                .ok_or(StabilityError::Mismatch)?
+        };
+        let mut projected = vec![Rational::ZERO; n];
+        let mut hf = hess_h.clone();
+        for (li, &a) in lam.iter().zip(&independent) {
+            for j in 0..n {
+                projected[j].add_mul(&-li, &grads[a][j]);
+                for m in 0..n {
+                    let v = hf.get(j, m) + &(li * hessians[a].get(j, m));
+                    hf.set(j, m, v);
+                }
+            }
+        }
+        grad_h = projected;
+        let mut lam_mat = Matrix::zeros(n, n);
+        for i in 0..n {
+            for j in 0..n {
+                lam_mat.set(i, j, at(&tensor.entry(i, j))?);
+            }
+        }
+        lam_mat.mul(&hf).expect("square")
+    };
+    // The linearization maps the tangent space of the leaf into itself at an equilibrium.
+    let mut tracked = Echelon::with_tracking(n);
+    for b in &leaf {
+        tracked.insert(sparse_from_dense(b));
+    }
+    let mut restricted = Matrix::zeros(r, r);
+    for (k, b) in leaf.iter().enumerate() {
+        let jb = linear.apply(b).expect("square");
+        // The flow preserves the leaf and fixes the point, so J maps the leaf's tangent space
+        // into itself; equations of another tensor need not.
+        let coords = tracked
+            .coordinates(&sparse_from_dense(&jb))
+            .ok_or(StabilityError::Mismatch)?;
+        for (l, v) in coords {
+            restricted.set(l, k, v);
+        }
+    }
+    let judged = if singular { &out.jacobian } else { &restricted };
+    let characteristic = UPoly::characteristic(judged);
+    let semisimple = characteristic
+        .squarefree()
+        .eval_matrix(judged)
+        .as_slice()
+        .iter()
+        .all(Rational::is_zero);
+    let spectrum = Spectrum {
+        right_half_plane: characteristic.has_root_in_right_half_plane(),
+        characteristic,
+        in_dual: singular,
+        semisimple,
+    };
+    out.restricted = Some(restricted);
     let conserved_grads = &grads[casimirs.len()..];
     let space = if singular {
         // The common kernel of every gradient in g*.
@@ -1086,8 +1205,6 @@ pub fn analyse(
     } else {
         cut(&leaf, conserved_grads)
     };
-    let grad_h = grad(h)?;
-    let hess_h = hess(h)?;
     let mut ec = energy_casimir(&grad_h, &hess_h, &grads, &hessians, &space);
     // At a singular point the gradients of the Casimirs may vanish, and H itself may serve as
     // one more integral: Σ λ C with Σ λ ∇C = 0, definite on the kernel of ∇H as well, makes
@@ -1152,7 +1269,9 @@ pub fn analyse(
             "an eigenvalue of the linearization on the leaf has a positive real part (decided exactly from its characteristic polynomial)".to_string(),
         )
     } else {
-        let higher = if ec.multipliers.is_some() && ec.second_variation == Definiteness::Degenerate
+        let higher = if exact_equilibrium
+            && ec.multipliers.is_some()
+            && ec.second_variation == Definiteness::Degenerate
         {
             let fixed = |p: &Polynomial| with_parameters(p, c, params);
             let hp = fixed(h).ok_or(StabilityError::Undefined)?;

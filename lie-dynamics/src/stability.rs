@@ -5,7 +5,7 @@
 //! to the nearest `f64` at any scale, the other complex roots by the Aberth–Ehrlich iteration
 //! on each square-free factor. The verdict never depends on them.
 
-use lie_core::stability::{analyse, PointAnalysis, StabilityError};
+use lie_core::stability::{analyse_within, PointAnalysis, StabilityError};
 use lie_core::{Equations, Matrix, PoissonTensor, Polynomial, Rational, UPoly};
 use nalgebra::Complex;
 
@@ -222,16 +222,64 @@ pub fn stability(
     mu: &[Rational],
     params: &[Rational],
 ) -> Result<Stability, StabilityError> {
-    let analysis = analyse(tensor, eq, casimirs, conserved, mu, params)?;
+    stability_within(tensor, eq, casimirs, conserved, mu, params, None)
+}
+
+/// [`stability`] for data known to a relative `rounding` ε (masses computed in floating point;
+/// see [`lie_core::stability::analyse_within`]). The exact decisions are made on the rounded
+/// data; where the rounding could have made them, the verdict is `undetermined`: a growth rate
+/// at most `√(16 ε)·ρ` (ρ the largest modulus: what a perturbation of relative size 16ε moves a
+/// double eigenvalue by), or, for a stable-looking spectrum, two eigenvalues within that of each
+/// other (a collision the rounding may have split).
+pub fn stability_within(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    casimirs: &[Polynomial],
+    conserved: &[Polynomial],
+    mu: &[Rational],
+    params: &[Rational],
+    rounding: Option<&Rational>,
+) -> Result<Stability, StabilityError> {
+    let mut analysis = analyse_within(tensor, eq, casimirs, conserved, mu, params, rounding)?;
     let roots = analysis
         .spectrum
         .as_ref()
         .map(|s| polynomial_roots(&s.characteristic));
     let beyond_f64 = matches!(roots, Some(None));
+    let eigenvalues = roots.flatten().unwrap_or_default();
+    if let (Some(eps), false) = (rounding, eigenvalues.is_empty()) {
+        let rho = eigenvalues
+            .iter()
+            .map(|(a, b)| a.hypot(*b))
+            .fold(0.0, f64::max);
+        let tol = (16.0 * eps.to_f64()).sqrt() * rho;
+        let growth = eigenvalues.iter().map(|e| e.0).fold(0.0, f64::max);
+        let close = eigenvalues.iter().enumerate().any(|(i, a)| {
+            eigenvalues[i + 1..]
+                .iter()
+                .any(|b| (a.0 - b.0).hypot(a.1 - b.1) <= tol)
+        });
+        use lie_core::stability::Verdict as V;
+        let undecided = match analysis.verdict {
+            V::Unstable if growth > 0.0 && growth <= tol => Some(format!(
+                "the largest growth rate, {growth:.3e}, is within what the rounding of the data can produce ({tol:.3e} = √(16ε)·ρ, ε = {:.3e})",
+                eps.to_f64()
+            )),
+            V::SpectrallyStable if close => Some(format!(
+                "two eigenvalues lie within {tol:.3e} (√(16ε)·ρ, ε = {:.3e}) of each other: a collision, which the rounding of the data may have split, cannot be excluded",
+                eps.to_f64()
+            )),
+            _ => None,
+        };
+        if let Some(reason) = undecided {
+            analysis.verdict = V::Undetermined;
+            analysis.reason = reason;
+        }
+    }
     let verdict = analysis.verdict;
     Ok(Stability {
         analysis,
-        eigenvalues: roots.flatten().unwrap_or_default(),
+        eigenvalues,
         beyond_f64,
         verdict,
     })

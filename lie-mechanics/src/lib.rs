@@ -61,6 +61,14 @@ pub use lie_dynamics::{numeric_rank, AffineCoadjoint, VectorField};
 /// assert_eq!(r.verdict, Verdict::Unstable);
 /// // Growth rate √((1/I1 − 1/I2)(1/I2 − 1/I3))·|m| = √(1/12).
 /// assert!((r.eigenvalues[0].0 - (1.0f64 / 12.0).sqrt()).abs() < 1e-12);
+/// // Decided from the exact characteristic polynomial on the leaf, λ² − 1/12.
+/// let p = &r.analysis.spectrum.as_ref().unwrap().characteristic;
+/// assert_eq!(p.display_in("lambda"), "lambda^2 - 1/12");
+/// // A first integral beside the Casimirs: m3 for a symmetric body (I1 = I2) is checked to
+/// // Poisson-commute with H; for this body it does not, and is refused.
+/// let m3 = lie::Polynomial::var(2);
+/// let e = stability(&Body::tensor(), &Body::equations(), &casimirs, &[m3], &at, &[]);
+/// assert!(matches!(e, Err(lie::stability::StabilityError::NotConserved { .. })));
 /// ```
 pub mod stability {
     pub use lie_core::stability::*;

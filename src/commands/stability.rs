@@ -1,13 +1,32 @@
 //! `lie stability`: the verdict on a point of a system, exactly where it can be.
 
 use lie::render::json_string;
-use lie::stability::{stability as analyse, Stability};
+use lie::stability::Stability;
 use lie::{Hamiltonian, Rational};
 
 use crate::cli::CohomologyFormat;
 use crate::commands::derive::{with_mass, Extras};
 use crate::error::{invalid, CliError};
-use crate::input::{exact_numbers, load, pick_systems};
+use crate::input::{exact_numbers, load, parse_body, pick_systems};
+
+/// The relative rounding of a body's masses: 2⁻⁵⁰ (a few units in the last place of the closed
+/// forms and conformal maps, computed in `f64`), plus the panel method's error estimate relative
+/// to the largest mass where it gives one.
+fn body_rounding(body: &str) -> Result<Rational, CliError> {
+    let masses = parse_body(body)?
+        .masses(1.0, 1.0)
+        .map_err(|e| invalid(e.to_string()))?;
+    let total = masses.total();
+    let largest = total.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
+    let estimate = masses.error.map_or(0.0, |e| {
+        e.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs())) / largest.max(f64::MIN_POSITIVE)
+    });
+    let base = Rational::from(2).pow(50).recip().expect("non-zero");
+    Ok(match Rational::from_f64(estimate) {
+        Some(r) if r > Rational::ZERO => &base + &r,
+        _ => base,
+    })
+}
 
 /// Reads `NAME=VALUE` pairs exactly, in the order of `names`; every parameter must be given once.
 pub fn exact_params(given: &[String], names: &[String]) -> Result<Vec<Rational>, CliError> {
@@ -124,7 +143,20 @@ pub fn stability(
     let js = conserved_quantities(conserved, &coords)?;
     let eq = s.equations();
     let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
-    let r = analyse(&s.tensor, &eq, &casimirs, &js, &mu, &p).map_err(|e| match e {
+    let rounding = match &extras.body {
+        Some(b) => Some(body_rounding(b)?),
+        None => None,
+    };
+    let r = lie::stability::stability_within(
+        &s.tensor,
+        &eq,
+        &casimirs,
+        &js,
+        &mu,
+        &p,
+        rounding.as_ref(),
+    )
+    .map_err(|e| match e {
         lie::stability::StabilityError::NotConserved { index, rate } => invalid(format!(
             "--conserved `{}` is not a first integral of `{}`: {{J, H}} = {} at these parameter values, not 0",
             conserved[index],
@@ -177,8 +209,38 @@ fn text(
         coords.dual.join(", "),
         list(mu)
     );
-    if a.is_equilibrium() {
+    let tolerance = || {
+        format!(
+            "each |f_i| allowed 16ε·Σ|terms of f_i| = ({}), ε = {:.3e} the relative rounding of the data",
+            a.residual_tolerance
+                .iter()
+                .map(|t| number(t.to_f64()))
+                .collect::<Vec<_>>()
+                .join(", "),
+            a.rounding.as_ref().map_or(0.0, Rational::to_f64)
+        )
+    };
+    let residual = || {
+        a.residual
+            .iter()
+            .map(|x| number(x.to_f64()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    if a.is_exact_equilibrium() {
         out.push_str("  equilibrium: yes, the right-hand side vanishes exactly\n");
+    } else if a.is_equilibrium() {
+        out.push_str(&format!(
+            "  equilibrium: yes, within the rounding of the data: the right-hand side there is ({}); {}\n",
+            residual(),
+            tolerance()
+        ));
+    } else if a.rounding.is_some() {
+        out.push_str(&format!(
+            "  equilibrium: no, the right-hand side there is ({}); {}\n",
+            residual(),
+            tolerance()
+        ));
     } else {
         out.push_str(&format!(
             "  equilibrium: no, the right-hand side there is ({})\n",
@@ -324,10 +386,18 @@ fn json_fields(mu: &[Rational], r: &Stability) -> String {
         ),
     };
     format!(
-        "\"point\": {}, \"exact\": true, \"method\": \"exact\", \"equilibrium\": {}, \"residual\": {}, \"leaf_dimension\": {}, \"generic_rank\": {}, \"singular\": {}, \"characteristic_polynomial\": {poly}, \"semisimple\": {semisimple}, \"eigenvalues\": {}, \"growth\": {}, \"energy_casimir\": {ec}, \"higher_order\": {higher}, \"verdict\": {}, \"reason\": {}",
+        "\"point\": {}, \"exact\": true, \"method\": \"exact\", \"equilibrium\": {}, \"residual\": {}, \"data_rounding\": {}, \"residual_tolerance\": {}, \"leaf_dimension\": {}, \"generic_rank\": {}, \"singular\": {}, \"characteristic_polynomial\": {poly}, \"semisimple\": {semisimple}, \"eigenvalues\": {}, \"growth\": {}, \"energy_casimir\": {ec}, \"higher_order\": {higher}, \"verdict\": {}, \"reason\": {}",
         strings(mu),
         a.is_equilibrium(),
         strings(&a.residual),
+        a.rounding
+            .as_ref()
+            .map_or("null".to_string(), |e| json_string(&e.to_string())),
+        if a.rounding.is_some() {
+            strings(&a.residual_tolerance)
+        } else {
+            "null".to_string()
+        },
         a.leaf_dimension,
         a.generic_rank,
         a.is_singular(),
