@@ -1181,3 +1181,97 @@ fn rounded_data_are_judged_within_their_rounding() {
     assert_eq!(v["equilibrium"], false);
     assert_eq!(v["verdict"], "not an equilibrium");
 }
+
+/// `lie equilibria` lists each point once and only on the leaf asked for: the point leaf at the
+/// origin of the rigid body once; the origin of the Bianchi family (a leaf of its own) not on the
+/// leaf of (1, 1, 1); a point leaf (circulation at Γ = 0, (1, 0, 0)) as its own only
+/// equilibrium; and the line (Π, 0, 0) of Kirchhoff's body on ‖P‖² = 0 as one line, whose points
+/// the compiled field confirms to be equilibria.
+#[test]
+fn equilibria_once_each_on_the_leaf_asked_for_and_lines_as_lines() {
+    let json = |args: &[&str]| {
+        let mut a = vec!["equilibria"];
+        a.extend_from_slice(args);
+        a.extend(["--format", "json"]);
+        let (code, out, err) = lie(&a);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str::<serde_json::Value>(&out).unwrap()
+    };
+    let v = json(&[
+        "examples/specs/so3.lie",
+        "--system",
+        "RigidBody",
+        "--casimir",
+        "0",
+    ]);
+    assert_eq!(v["equilibria"].as_array().unwrap().len(), 1, "{v}");
+    assert_eq!(v["equilibria"][0]["verdict"], "nonlinearly stable");
+    assert_eq!(v["equilibria"][0]["singular"], true);
+
+    let dir = std::env::temp_dir().join(format!("lie-equilibria-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bianchi.lie");
+    std::fs::write(
+        &file,
+        "algebra B { param h; basis e1, e2, e3; dual m1, m2, m3; [e3, e2] = h*e2; [e3, e1] = e1; }
+         system Flow on B { hamiltonian 1/2*m1^2 + 1/2*m2^2 + 1/2*m3^2; }",
+    )
+    .unwrap();
+    let v = json(&[
+        file.to_str().unwrap(),
+        "--system",
+        "Flow",
+        "--at",
+        "1,1,1",
+        "--param",
+        "h=2",
+    ]);
+    assert!(
+        v["equilibria"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|e| e["leaf_dimension"] == 2),
+        "{v}"
+    );
+
+    let circ = |args: &[&str]| {
+        let mut a = vec![
+            "examples/specs/circulation.lie",
+            "--system",
+            "Circulation",
+            "--mass",
+            "1,2,4",
+            "--param",
+            "Gamma=0",
+        ];
+        a.extend_from_slice(args);
+        json(&a)
+    };
+    let v = circ(&["--at", "1,0,0"]);
+    let eqs = v["equilibria"].as_array().unwrap();
+    assert_eq!(eqs.len(), 1, "{v}");
+    assert_eq!(eqs[0]["point"], serde_json::json!(["1", "0", "0"]));
+
+    let v = circ(&["--casimir", "0"]);
+    let lines = v["families"].as_array().unwrap();
+    assert_eq!(lines.len(), 1, "{v}");
+    assert_eq!(lines[0]["tangent"], serde_json::json!(["1", "0", "0"]));
+    assert!(v["equilibria"].as_array().unwrap().is_empty(), "{v}");
+    let m = load("examples/specs/circulation.lie");
+    let mut s = m.system("Circulation").unwrap();
+    lie_cli::commands::derive::with_mass(
+        &mut s,
+        &lie_cli::commands::derive::Extras {
+            mass: Some("1,2,4".into()),
+            body: None,
+            standalone: false,
+        },
+    )
+    .unwrap();
+    let field = CompiledField::<3>::new(&s.equations(), &[0.0], None).unwrap();
+    for t in [-3.0, -0.5, 0.25, 7.0] {
+        assert!(field.rhs(&[t, 0.0, 0.0]).iter().all(|v| *v == 0.0));
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

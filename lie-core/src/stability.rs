@@ -1321,6 +1321,59 @@ pub fn analyse_within(
     Ok(out)
 }
 
+/// A straight line of equilibria through the equilibrium `mu` on its level set of `casimirs`:
+/// a direction `d` in the kernel of the Jacobian and of the Casimirs' gradients there (exact)
+/// along which every right-hand side vanishes and every Casimir is constant identically,
+/// `f(μ + t d) ≡ 0`, `C(μ + t d) ≡ C(μ)` as polynomials in `t` (with the parameters at `params`).
+/// `None` when no kernel direction of the basis tried is such a line (an isolated equilibrium,
+/// or a curved family).
+pub fn line_of_equilibria(
+    eq: &Equations,
+    casimirs: &[Polynomial],
+    mu: &[Rational],
+    params: &[Rational],
+) -> Result<Option<Vec<Rational>>, StabilityError> {
+    let c = eq.coordinates();
+    let n = mu.len();
+    let fixed = |p: &Polynomial| with_parameters(p, c, params).ok_or(StabilityError::Undefined);
+    let rhs: Vec<Polynomial> = (0..n)
+        .map(|i| fixed(&eq.rhs(i)))
+        .collect::<Result<_, _>>()?;
+    let cas: Vec<Polynomial> = casimirs.iter().map(fixed).collect::<Result<_, _>>()?;
+    let at = |p: &Polynomial| p.eval(mu).ok_or(StabilityError::Undefined);
+    let mut rows = Echelon::new(n);
+    for p in rhs.iter().chain(&cas) {
+        let g: Vec<Rational> = (0..n)
+            .map(|j| at(&p.derivative(j)))
+            .collect::<Result<_, _>>()?;
+        rows.insert(sparse_from_dense(&g));
+    }
+    // t is variable n (past the coordinates).
+    let t = Polynomial::var(n);
+    for k in rows.kernel() {
+        let d = dense_from_sparse(&k, n);
+        let line = |p: &Polynomial| -> Polynomial {
+            let mut q = p.clone();
+            for j in 0..n {
+                let v = &Polynomial::constant(mu[j].clone()) + &t.scale(&d[j]);
+                q = q.substitute(j, &v);
+            }
+            q
+        };
+        let flat = rhs.iter().all(|f| line(f).is_zero())
+            && cas
+                .iter()
+                .map(|p| Ok((line(p), at(p)?)))
+                .collect::<Result<Vec<_>, StabilityError>>()?
+                .into_iter()
+                .all(|(q, v)| (&q - &Polynomial::constant(v)).is_zero());
+        if flat {
+            return Ok(Some(d));
+        }
+    }
+    Ok(None)
+}
+
 /// `∇²H + Σ λ_k ∇²G_k` (just `∇²H` without multipliers).
 fn hess_h_plus(hess_h: &Matrix, hessians: &[Matrix], l: Option<&[Rational]>) -> Matrix {
     let mut m = hess_h.clone();

@@ -87,6 +87,8 @@ struct Problem<'a> {
     grad_c: Vec<Vec<Polynomial>>,
     hess_c: Vec<Vec<Vec<Polynomial>>>,
     levels: &'a [f64],
+    rhs: Vec<Polynomial>,
+    jac_rhs: Vec<Vec<Polynomial>>,
 }
 
 impl Problem<'_> {
@@ -174,6 +176,61 @@ impl Problem<'_> {
     }
 }
 
+impl Problem<'_> {
+    /// `(f(μ), C(μ) − c)` and its Jacobian: equilibria on the level set on whatever leaf, the
+    /// singular ones (where the gradients of the Casimirs are dependent, as on ‖P‖² = 0) too.
+    fn level_system(&self, mu: &[f64]) -> (DVector<f64>, DMatrix<f64>) {
+        let (n, k) = (self.n, self.cas.len());
+        let at = self.point(mu);
+        let mut f = DVector::zeros(n + k);
+        let mut jac = DMatrix::zeros(n + k, n);
+        for i in 0..n {
+            f[i] = Self::ev(&self.rhs[i], &at);
+            for j in 0..n {
+                jac[(i, j)] = Self::ev(&self.jac_rhs[i][j], &at);
+            }
+        }
+        for i in 0..k {
+            f[n + i] = Self::ev(&self.cas[i], &at) - self.levels[i];
+            for j in 0..n {
+                jac[(n + i, j)] = Self::ev(&self.grad_c[i][j], &at);
+            }
+        }
+        (f, jac)
+    }
+
+    /// Gauss–Newton on [`Problem::level_system`] (least-squares steps, which move a point onto a
+    /// family of solutions the shortest way), with whether it converged to round-off.
+    fn gauss_newton(&self, mut mu: Vec<f64>, scale: f64) -> Option<(Vec<f64>, bool)> {
+        for _ in 0..200 {
+            let (f, jac) = self.level_system(&mu);
+            let norm = f.norm();
+            if !norm.is_finite() {
+                return None;
+            }
+            if norm < 1e-13 * scale {
+                return Some((mu, true));
+            }
+            let step =
+                nalgebra::linalg::SVD::try_new(jac, true, true, f64::EPSILON, MAX_ITERATIONS)?
+                    .solve(&(-&f), 1e-12)
+                    .ok()?;
+            let mut t = 1.0;
+            loop {
+                let y: Vec<f64> = mu.iter().zip(step.iter()).map(|(a, d)| a + t * d).collect();
+                let (fy, _) = self.level_system(&y);
+                if fy.norm() < norm || t < 1e-6 {
+                    mu = y;
+                    break;
+                }
+                t *= 0.5;
+            }
+        }
+        let (f, _) = self.level_system(&mu);
+        (f.norm() < 1e-10 * scale).then_some((mu, false))
+    }
+}
+
 /// The nearest rational with denominator at most `max_den` (continued fractions), if it is
 /// within `tol` of `x`.
 fn snap(x: f64, max_den: i64, tol: f64) -> Option<Rational> {
@@ -220,11 +277,121 @@ fn starts(len: usize, count: usize) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// A straight line of equilibria on the level set, verified exactly
+/// ([`lie_core::stability::line_of_equilibria`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Family {
+    /// Its point nearest the origin.
+    pub point: Vec<Rational>,
+    /// Its direction.
+    pub tangent: Vec<Rational>,
+    /// The verdict at `point`.
+    pub stability: Box<Stability>,
+}
+
+/// The equilibria found on a level set: isolated points and straight lines of them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Equilibria {
+    /// The points not on a family, in lexicographic order.
+    pub points: Vec<Found>,
+    /// The lines of equilibria, each listed once with the points found on it left out of
+    /// `points`.
+    pub families: Vec<Family>,
+}
+
+/// [`equilibria_on_level`] with the points that lie on a straight line of equilibria gathered into
+/// that line.
+pub fn equilibria_and_families(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    casimirs: &[Polynomial],
+    levels: &[f64],
+    exact_levels: Option<&[Rational]>,
+    params: &[Rational],
+    scale: f64,
+) -> Result<Equilibria, EquilibriaError> {
+    let points = search(tensor, eq, casimirs, levels, exact_levels, params, scale)?;
+    let mut families: Vec<Family> = Vec::new();
+    let on = |fam: &Family, mu: &[f64]| -> bool {
+        let p: Vec<f64> = fam.point.iter().map(Rational::to_f64).collect();
+        let d: Vec<f64> = fam.tangent.iter().map(Rational::to_f64).collect();
+        let dd: f64 = d.iter().map(|x| x * x).sum();
+        let w: Vec<f64> = mu.iter().zip(&p).map(|(a, b)| a - b).collect();
+        let t = w.iter().zip(&d).map(|(a, b)| a * b).sum::<f64>() / dd;
+        w.iter()
+            .zip(&d)
+            .map(|(a, b)| (a - t * b).abs())
+            .fold(0.0, f64::max)
+            < 1e-6 * scale.max(1e-3)
+    };
+    for f in &points {
+        let Found::Exact(q, _) = f else { continue };
+        let qf: Vec<f64> = q.iter().map(Rational::to_f64).collect();
+        if families.iter().any(|fam| on(fam, &qf)) {
+            continue;
+        }
+        let Ok(Some(d)) = lie_core::stability::line_of_equilibria(eq, casimirs, q, params) else {
+            continue;
+        };
+        // The point of the line nearest the origin.
+        let mut qd = Rational::ZERO;
+        let mut dd = Rational::ZERO;
+        for (a, b) in q.iter().zip(&d) {
+            qd.add_mul(a, b);
+            dd.add_mul(b, b);
+        }
+        let t = qd.checked_div(&dd).unwrap_or(Rational::ZERO);
+        let point: Vec<Rational> = q.iter().zip(&d).map(|(a, b)| a - &(&t * b)).collect();
+        let Ok(st) = stability(tensor, eq, casimirs, &[], &point, params) else {
+            continue;
+        };
+        families.push(Family {
+            point,
+            tangent: d,
+            stability: Box::new(st),
+        });
+    }
+    let points = points
+        .into_iter()
+        .filter(|f| {
+            let mu: Vec<f64> = match f {
+                Found::Exact(q, _) => q.iter().map(Rational::to_f64).collect(),
+                Found::Numeric(m, _) => m.clone(),
+            };
+            !families.iter().any(|fam| on(fam, &mu))
+        })
+        .collect();
+    Ok(Equilibria { points, families })
+}
+
 /// The equilibria on the level set `C_i = levels[i]` of the Casimirs `casimirs` (independent ones:
 /// the generators), with parameter values `params` (exact; they are also used in floating
-/// point), searched within `|μ_i| ≲ scale`. Exact levels (`exact_levels`) let a snapped point
-/// be verified exactly; without them every equilibrium is judged numerically.
+/// point), searched within `|μ_i| ≲ scale`: the critical points of H there (Newton on
+/// ∇H + Σ λ ∇C = 0, C = c) and the zeros of the equations there (Gauss–Newton on f = 0, C = c,
+/// which finds those on smaller leaves of a singular level set). Exact levels (`exact_levels`)
+/// let a snapped point be verified exactly; without them every equilibrium is judged
+/// numerically. A straight line of equilibria appears as its point nearest the origin
+/// ([`equilibria_and_families`] says which are lines).
 pub fn equilibria_on_level(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    casimirs: &[Polynomial],
+    levels: &[f64],
+    exact_levels: Option<&[Rational]>,
+    params: &[Rational],
+    scale: f64,
+) -> Result<Vec<Found>, EquilibriaError> {
+    let e = equilibria_and_families(tensor, eq, casimirs, levels, exact_levels, params, scale)?;
+    let mut out = e.points;
+    out.extend(
+        e.families
+            .into_iter()
+            .map(|f| Found::Exact(f.point, f.stability)),
+    );
+    Ok(out)
+}
+
+fn search(
     tensor: &PoissonTensor,
     eq: &Equations,
     casimirs: &[Polynomial],
@@ -259,6 +426,8 @@ pub fn equilibria_on_level(
         grad_c: casimirs.iter().map(grad).collect(),
         hess_c: casimirs.iter().map(hess).collect(),
         levels,
+        rhs: (0..n).map(|i| eq.rhs(i)).collect(),
+        jac_rhs: (0..n).map(|i| grad(&eq.rhs(i))).collect(),
     };
     let k = casimirs.len();
     let scale = scale.max(1e-3);
@@ -282,6 +451,41 @@ pub fn equilibria_on_level(
                 Some(y) => y.1 |= converged,
                 None => found.push((x, converged)),
             }
+        }
+    }
+    // The level set as a union of leaves: equilibria of the equations themselves on it.
+    for st in starts(n, STARTS) {
+        let x0: Vec<f64> = st.iter().map(|v| v * scale).collect();
+        if let Some((mu, _)) = prob.gauss_newton(x0, scale) {
+            let near = |y: &(Vec<f64>, bool)| {
+                y.0.iter()
+                    .zip(&mu)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max)
+                    < 1e-7 * scale
+            };
+            if found.iter().any(near) {
+                continue;
+            }
+            // The least-squares multipliers, ∇H + Σ λ ∇C as small as it gets there.
+            let at = prob.point(&mu);
+            let g = DMatrix::from_fn(n, k, |j, i| Problem::ev(&prob.grad_c[i][j], &at));
+            let gh = DVector::from_fn(n, |j, _| -Problem::ev(&prob.grad_h[j], &at));
+            let lam: Vec<f64> = if k == 0 {
+                Vec::new()
+            } else {
+                match nalgebra::linalg::SVD::try_new(g, true, true, f64::EPSILON, MAX_ITERATIONS)
+                    .and_then(|svd| svd.solve(&gh, 1e-12).ok())
+                {
+                    Some(l) => l.iter().copied().collect(),
+                    None => continue,
+                }
+            };
+            // Kept only where it verifies exactly (below): near a degenerate equilibrium the
+            // equations are flat, and a residual at round-off proves nothing.
+            let mut x = mu;
+            x.extend(lam);
+            found.push((x, false));
         }
     }
     // A deterministic order: lexicographic in μ.

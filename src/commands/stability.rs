@@ -444,7 +444,7 @@ pub fn equilibria(
     degree: u32,
     format: CohomologyFormat,
 ) -> Result<String, CliError> {
-    use lie::stability::{equilibria_on_level, Found};
+    use lie::stability::Found;
     let model = load(file)?;
     let mut s = pick_systems(&model, Some(system))?.remove(0);
     if matches!(s.hamiltonian, Hamiltonian::Kinetic)
@@ -535,30 +535,43 @@ pub fn equilibria(
         }
         None => None,
     };
-    let found = match &at_leaf {
+    let (found, families) = match &at_leaf {
         Some((mu, a)) if a.analysis.leaf_dimension == 0 => {
             if a.analysis.is_equilibrium() {
-                vec![Found::Exact(mu.clone(), Box::new(a.clone()))]
+                (
+                    vec![Found::Exact(mu.clone(), Box::new(a.clone()))],
+                    Vec::new(),
+                )
             } else {
-                Vec::new()
+                (Vec::new(), Vec::new())
             }
         }
         _ => {
-            let mut found =
-                equilibria_on_level(&s.tensor, &eq, &gens, &lf, Some(&levels), &p, scale)
-                    .map_err(|e| invalid(e.to_string()))?;
+            let e = lie::stability::equilibria_and_families(
+                &s.tensor,
+                &eq,
+                &gens,
+                &lf,
+                Some(&levels),
+                &p,
+                scale,
+            )
+            .map_err(|e| invalid(e.to_string()))?;
+            let (mut found, mut families) = (e.points, e.families);
             if let Some((_, a)) = &at_leaf {
                 let r = a.analysis.leaf_dimension;
                 found.retain(|f| match f {
                     Found::Exact(_, st) => st.analysis.leaf_dimension == r,
                     Found::Numeric(_, st) => st.leaf_dimension == r,
                 });
+                families.retain(|f| f.stability.analysis.leaf_dimension == r);
             }
-            found
+            (found, families)
         }
     };
     // Exact when every equilibrium found was verified exactly (and some was found).
-    let exact = !found.is_empty() && found.iter().all(|f| matches!(f, Found::Exact(..)));
+    let exact = !(found.is_empty() && families.is_empty())
+        && found.iter().all(|f| matches!(f, Found::Exact(..)));
     let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
     let show =
         |c: &lie::Polynomial| lie::render::render_polynomial(c, lie::render::Style::Text, &vars);
@@ -570,7 +583,7 @@ pub fn equilibria(
                 .map(|(c, l)| format!("{} = {l}", show(c)))
                 .collect();
             let mut out = format!(
-                "system {}, on the leaf {}: {} equilibri{} found ({})\n",
+                "system {}, on the leaf {}: {} equilibri{}{} found ({})\n",
                 s.name,
                 if leaf.is_empty() {
                     "(no Casimirs)".to_string()
@@ -579,7 +592,12 @@ pub fn equilibria(
                 },
                 found.len(),
                 if found.len() == 1 { "um" } else { "a" },
-                if found.is_empty() {
+                match families.len() {
+                    0 => String::new(),
+                    1 => " and 1 line of equilibria".to_string(),
+                    k => format!(" and {k} lines of equilibria"),
+                },
+                if found.is_empty() && families.is_empty() {
                     "the search found none"
                 } else if exact {
                     "each verified exactly"
@@ -612,7 +630,17 @@ pub fn equilibria(
                     )),
                 }
             }
-            out.push_str("(Newton's method from 64 starts: what they converged to, not a proof that there are no others)\n");
+            for f in &families {
+                out.push_str(&format!(
+                    "  a line of equilibria, verified exactly: ({}) = ({}) + t·({}); at that point: {} ({})\n",
+                    coords.dual.join(", "),
+                    list(&f.point),
+                    list(&f.tangent),
+                    f.stability.verdict.as_str(),
+                    f.stability.analysis.reason
+                ));
+            }
+            out.push_str("(Newton's method from 64 starts, and Gauss–Newton on the equations from 64 more: what they converged to, not a proof that there are no others)\n");
             out
         }
         CohomologyFormat::Json => {
@@ -635,14 +663,30 @@ pub fn equilibria(
                 })
                 .collect();
             let ls: Vec<String> = levels.iter().map(|l| json_string(&l.to_string())).collect();
+            let strings = |v: &[Rational]| {
+                let s: Vec<String> = v.iter().map(|x| json_string(&x.to_string())).collect();
+                format!("[{}]", s.join(", "))
+            };
+            let fams: Vec<String> = families
+                .iter()
+                .map(|f| {
+                    format!(
+                        "{{\"dimension\": 1, \"point\": {}, \"tangent\": {}, \"at_point\": {{{}}}}}",
+                        strings(&f.point),
+                        strings(&f.tangent),
+                        json_fields(&f.point, &f.stability)
+                    )
+                })
+                .collect();
             format!(
-                "{{\"format_version\": {}, \"system\": {}, \"leaf\": {{\"casimirs\": [{}], \"values\": [{}]}}, \"method\": {}, \"equilibria\": [{}]}}\n",
+                "{{\"format_version\": {}, \"system\": {}, \"leaf\": {{\"casimirs\": [{}], \"values\": [{}]}}, \"method\": {}, \"equilibria\": [{}], \"families\": [{}]}}\n",
                 crate::commands::derive::JSON_FORMAT_VERSION,
                 json_string(&s.name),
                 cs.join(", "),
                 ls.join(", "),
                 json_string(if exact { "exact" } else { "numeric" }),
-                objs.join(", ")
+                objs.join(", "),
+                fams.join(", ")
             )
         }
     })
