@@ -33,6 +33,14 @@ use crate::{
 
 /// The order to which H is expanded along the leaf where the second variation is degenerate.
 pub const HIGHER_ORDER: u32 = 6;
+
+/// The largest leaf the higher-order test expands H on (the expansion has a term for every
+/// monomial of degree ≤ [`HIGHER_ORDER`] in the leaf's coordinates: 3003 for 8 of them).
+pub const MAX_HIGHER_ORDER_LEAF: usize = 8;
+
+/// The largest space on which a grid of multipliers is searched (two or three free ones: 13²
+/// or 13³ exact definiteness tests).
+const MAX_GRID_SPACE: usize = 12;
 /// The definiteness of the second variation on the tangent space of the leaf.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Definiteness {
@@ -665,7 +673,7 @@ fn energy_casimir(
             .into_iter()
             .map(|t| vec![t])
             .collect()
-    } else if free.len() <= 3 {
+    } else if free.len() <= 3 && space.len() <= MAX_GRID_SPACE {
         // A grid of rational points, each checked exactly.
         let values: Vec<Rational> = [-4i64, -2, -1, 1, 2, 4]
             .iter()
@@ -1270,6 +1278,7 @@ pub fn analyse_within(
         )
     } else {
         let higher = if exact_equilibrium
+            && r <= MAX_HIGHER_ORDER_LEAF
             && ec.multipliers.is_some()
             && ec.second_variation == Definiteness::Degenerate
         {

@@ -135,45 +135,54 @@ impl Problem<'_> {
         (f, jac)
     }
 
-    /// Newton's method from `x`: the point and whether it converged to the round-off level
-    /// (`false`: only to 10⁻¹⁰, as near a degenerate equilibrium, where Newton is slow).
-    fn newton(&self, mut x: Vec<f64>, scale: f64) -> Option<(Vec<f64>, bool)> {
-        for _ in 0..200 {
-            let (f, jac) = self.system(&x);
-            let norm = f.norm();
-            if !norm.is_finite() {
-                return None;
-            }
-            if norm < 1e-13 * scale {
-                return Some((x, true));
-            }
-            let step = jac.clone().lu().solve(&(-&f)).or_else(|| {
-                // A singular Jacobian: a least-squares step instead.
-                nalgebra::linalg::SVD::try_new(
-                    jac.clone(),
-                    true,
-                    true,
-                    f64::EPSILON,
-                    MAX_ITERATIONS,
-                )?
+    /// Newton's method from `x` on [`Problem::system`]: the point and whether it converged to
+    /// the round-off level (`false`: only to 10⁻¹⁰, as near a degenerate equilibrium, where
+    /// Newton is slow).
+    fn newton(&self, x: Vec<f64>, scale: f64) -> Option<(Vec<f64>, bool)> {
+        damped_newton(x, scale, |y| self.system(y))
+    }
+}
+
+/// Damped Newton on `system` (values and Jacobian) from `x`: LU steps on a square non-singular
+/// Jacobian, least-squares (SVD) steps otherwise, each halved until the residual decreases; the
+/// point and whether it converged to 10⁻¹³ (`false`: only to 10⁻¹⁰).
+fn damped_newton(
+    mut x: Vec<f64>,
+    scale: f64,
+    system: impl Fn(&[f64]) -> (DVector<f64>, DMatrix<f64>),
+) -> Option<(Vec<f64>, bool)> {
+    for _ in 0..200 {
+        let (f, jac) = system(&x);
+        let norm = f.norm();
+        if !norm.is_finite() {
+            return None;
+        }
+        if norm < 1e-13 * scale {
+            return Some((x, true));
+        }
+        let lu = if jac.is_square() {
+            jac.clone().lu().solve(&(-&f))
+        } else {
+            None
+        };
+        let step = lu.or_else(|| {
+            nalgebra::linalg::SVD::try_new(jac, true, true, f64::EPSILON, MAX_ITERATIONS)?
                 .solve(&(-&f), 1e-12)
                 .ok()
-            })?;
-            // Damped: halve the step until the residual decreases.
-            let mut t = 1.0;
-            loop {
-                let y: Vec<f64> = x.iter().zip(step.iter()).map(|(a, d)| a + t * d).collect();
-                let (fy, _) = self.system(&y);
-                if fy.norm() < norm || t < 1e-6 {
-                    x = y;
-                    break;
-                }
-                t *= 0.5;
+        })?;
+        let mut t = 1.0;
+        loop {
+            let y: Vec<f64> = x.iter().zip(step.iter()).map(|(a, d)| a + t * d).collect();
+            let (fy, _) = system(&y);
+            if fy.norm() < norm || t < 1e-6 {
+                x = y;
+                break;
             }
+            t *= 0.5;
         }
-        let (f, _) = self.system(&x);
-        (f.norm() < 1e-10 * scale).then_some((x, false))
     }
+    let (f, _) = system(&x);
+    (f.norm() < 1e-10 * scale).then_some((x, false))
 }
 
 impl Problem<'_> {
@@ -201,33 +210,8 @@ impl Problem<'_> {
 
     /// Gauss–Newton on [`Problem::level_system`] (least-squares steps, which move a point onto a
     /// family of solutions the shortest way), with whether it converged to round-off.
-    fn gauss_newton(&self, mut mu: Vec<f64>, scale: f64) -> Option<(Vec<f64>, bool)> {
-        for _ in 0..200 {
-            let (f, jac) = self.level_system(&mu);
-            let norm = f.norm();
-            if !norm.is_finite() {
-                return None;
-            }
-            if norm < 1e-13 * scale {
-                return Some((mu, true));
-            }
-            let step =
-                nalgebra::linalg::SVD::try_new(jac, true, true, f64::EPSILON, MAX_ITERATIONS)?
-                    .solve(&(-&f), 1e-12)
-                    .ok()?;
-            let mut t = 1.0;
-            loop {
-                let y: Vec<f64> = mu.iter().zip(step.iter()).map(|(a, d)| a + t * d).collect();
-                let (fy, _) = self.level_system(&y);
-                if fy.norm() < norm || t < 1e-6 {
-                    mu = y;
-                    break;
-                }
-                t *= 0.5;
-            }
-        }
-        let (f, _) = self.level_system(&mu);
-        (f.norm() < 1e-10 * scale).then_some((mu, false))
+    fn gauss_newton(&self, mu: Vec<f64>, scale: f64) -> Option<(Vec<f64>, bool)> {
+        damped_newton(mu, scale, |y| self.level_system(y))
     }
 }
 
