@@ -18,29 +18,20 @@
 #![warn(missing_docs)]
 #![deny(clippy::float_arithmetic)]
 
-mod algebra;
-mod casimirs;
-pub mod chevalley;
-mod cocycle;
-mod cohomology;
-mod declared;
-mod equations;
-mod extension;
-pub mod families;
-mod float;
-pub mod grading;
-mod jacobi;
-pub mod linalg;
-mod origin;
-mod parametric;
-mod poisson;
-mod poly;
-mod rational;
+mod algebras;
+mod extensions;
+mod mechanics;
+mod numbers;
 pub mod render;
-pub mod stability;
-mod structure;
-mod table;
-pub mod upoly;
+
+// The layers' modules, at the paths they have always had.
+use algebras::{algebra, declared, jacobi, origin, parametric, table};
+pub use algebras::{chevalley, families, grading};
+use extensions::{cocycle, cohomology, extension};
+pub use mechanics::stability;
+use mechanics::{casimirs, equations, poisson};
+use numbers::{float, poly, rational};
+pub use numbers::{linalg, upoly};
 
 pub use algebra::{
     is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,
