@@ -98,43 +98,43 @@ pub enum BodyShape {
     /// A circle of radius r.
     Circle {
         /// The radius.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
         r: f64,
     },
     /// An ellipse with semi-axes a (along x) and b (closed form).
     Ellipse {
         /// The semi-axis along x.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
         a: f64,
         /// The semi-axis along y.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
         b: f64,
     },
     /// A flat plate of half-length c along x (closed form).
     Plate {
         /// The half-length.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
         c: f64,
     },
     /// The Joukowski airfoil of the circle through 1 with centre (−ε, δ) (conformal map).
     Joukowski {
         /// The thickness parameter ε ≥ 0.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
         epsilon: f64,
         /// The camber parameter δ.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
         delta: f64,
     },
     /// The Kármán–Trefftz airfoil, trailing-edge angle τ (conformal map).
     KarmanTrefftz {
         /// The thickness parameter ε ≥ 0.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
         epsilon: f64,
         /// The camber parameter δ.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
         delta: f64,
         /// The trailing-edge angle τ in radians, 0 ≤ τ < π.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
         tau: f64,
     },
     /// A closed polygon from a CSV file of `x,y` lines (panel method).
@@ -160,10 +160,10 @@ pub struct SimArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub mu0: String,
     /// The final time.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
     pub t_end: f64,
     /// The step (the output interval for dopri).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
     pub dt: f64,
     /// The method.
     #[arg(long, value_enum, default_value = "rk4")]
@@ -182,10 +182,10 @@ pub struct SimArgs {
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
     pub every: u32,
     /// Absolute tolerance of dopri [default: 1e-10]
-    #[arg(long)]
+    #[arg(long, value_parser = crate::input::f64_arg)]
     pub atol: Option<f64>,
     /// Relative tolerance of dopri [default: 1e-10]
-    #[arg(long)]
+    #[arg(long, value_parser = crate::input::f64_arg)]
     pub rtol: Option<f64>,
 }
 
@@ -281,10 +281,10 @@ pub enum Command {
         #[command(subcommand)]
         shape: BodyShape,
         /// The fluid density ρ.
-        #[arg(long, default_value_t = 1.0, global = true)]
+        #[arg(long, default_value_t = 1.0, global = true, value_parser = crate::input::f64_arg)]
         rho: f64,
         /// The body's density (default: the fluid's, a neutrally buoyant body).
-        #[arg(long, global = true)]
+        #[arg(long, global = true, value_parser = crate::input::f64_arg)]
         body_density: Option<f64>,
         /// The output format.
         #[arg(long, value_enum, default_value = "text", global = true)]

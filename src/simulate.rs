@@ -156,7 +156,11 @@ impl Trajectory {
 
     /// One sample as a CSV line, with its newline.
     pub fn csv_line(&self, s: &Sample) -> String {
-        let cells: Vec<String> = self.row(s).iter().map(|x| format!("{x}")).collect();
+        let cells: Vec<String> = self
+            .row(s)
+            .iter()
+            .map(|x| crate::input::format_f64(*x))
+            .collect();
         format!("{}\n", cells.join(","))
     }
 
@@ -186,7 +190,7 @@ impl Trajectory {
             .iter()
             .map(|x| {
                 if x.is_finite() {
-                    format!("{x}")
+                    crate::input::format_f64(*x)
                 } else {
                     "null".into()
                 }

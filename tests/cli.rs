@@ -933,3 +933,54 @@ fn a_zero_in_a_denominator_of_the_brackets_is_refused() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// One number syntax for every numeric argument: fractions in `--param`, `--mu0`, `--dt` and
+/// `--t-end` of `lie simulate`, and samples of 10⁻³⁰⁰ written in exponent form, not as 300 digits.
+#[test]
+fn simulate_reads_fractions_and_writes_extremes_in_exponent_form() {
+    let (code, out, err) = lie(&[
+        "simulate",
+        "examples/specs/heavy_top.lie",
+        "--system",
+        "HeavyTop",
+        "--param",
+        "I1=1",
+        "--param",
+        "I2=1",
+        "--param",
+        "I3=1/2",
+        "--param",
+        "m=1",
+        "--param",
+        "g=1",
+        "--param",
+        "l=1",
+        "--mu0",
+        "0,0,19/10,0,1e-300,1",
+        "--t-end",
+        "1/2",
+        "--dt",
+        "1/4",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let second = out.lines().nth(1).unwrap();
+    assert!(second.contains(",1e-300,"), "{second}");
+    assert!(out.len() < 2000, "{out}");
+    let (code, _, err) = lie(&[
+        "simulate",
+        "examples/specs/so3.lie",
+        "--system",
+        "RigidBody",
+        "--mu0",
+        "1e-401,0,1",
+        "--t-end",
+        "1",
+        "--dt",
+        "0.5",
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("the exponent -401 is beyond the limit ±400"),
+        "{err}"
+    );
+}

@@ -23,10 +23,8 @@ pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
             let (n, v) = p
                 .split_once('=')
                 .ok_or_else(|| invalid(format!("--param `{p}`: write NAME=VALUE, like Gamma=1")))?;
-            let v: f64 = v
-                .trim()
-                .parse()
-                .map_err(|_| invalid(format!("--param `{p}`: `{v}` is not a number")))?;
+            let v = crate::input::number_f64(v.trim())
+                .map_err(|why| invalid(format!("--param `{p}`: {why}")))?;
             Ok((n.trim().to_string(), v))
         })
         .collect::<Result<Vec<_>, CliError>>()?;

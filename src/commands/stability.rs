@@ -337,7 +337,7 @@ fn json(name: &str, mu: &[Rational], r: &Stability) -> String {
 
 /// A float as JSON (finite by construction: the eigenvalues are checked).
 fn json_number(x: f64) -> String {
-    format!("{x:e}")
+    crate::input::format_f64(x)
 }
 
 /// The fields of one stability object (without braces).
@@ -411,19 +411,19 @@ fn json_fields(mu: &[Rational], r: &Stability) -> String {
 fn numeric_fields(mu: &[f64], r: &lie::stability::NumericStability) -> String {
     let nums = |v: &[f64]| {
         v.iter()
-            .map(|x| format!("{x}"))
+            .map(|x| json_number(*x))
             .collect::<Vec<_>>()
             .join(", ")
     };
     let ev: Vec<String> = r
         .eigenvalues
         .iter()
-        .map(|(a, b)| format!("[{a}, {b}]"))
+        .map(|(a, b)| format!("[{}, {}]", json_number(*a), json_number(*b)))
         .collect();
     format!(
         "\"point\": [{}], \"exact\": false, \"method\": \"numeric\", \"equilibrium\": true, \"residual\": {}, \"leaf_dimension\": {}, \"eigenvalues\": [{}], \"energy_casimir\": {{\"multipliers\": [{}], \"second_variation\": {}}}, \"verdict\": {}",
         nums(mu),
-        r.residual,
+        json_number(r.residual),
         r.leaf_dimension,
         ev.join(", "),
         nums(&r.multipliers),
