@@ -260,3 +260,24 @@ fn the_casimir_search_limits_count_graded_unknowns() {
     );
     assert_eq!(t.casimirs(2).unwrap().len(), 1);
 }
+
+/// The answer's own size is bounded: an abelian algebra has every monomial as a Casimir, and
+/// abelian(144) to degree 3 would give 518 664 of them (a search that once ran past a minute and a
+/// gigabyte); it is refused as soon as the count passes `MAX_CASIMIRS`, with the count of the
+/// unknowns. abelian(50) to degree 3, 23 425 Casimirs, is below the limit and found.
+#[test]
+fn the_casimir_search_bounds_its_answer() {
+    use lie::{PoissonTensor, Sign};
+    let tensor = |n: usize| {
+        let g = lie::Algebra::abelian((0..n).map(|i| format!("e{i}"))).unwrap();
+        let dual: Vec<String> = (0..n).map(|i| format!("m{i}")).collect();
+        PoissonTensor::lie_poisson(&g, Sign::Minus, dual).unwrap()
+    };
+    let e = tensor(144).casimirs(3).unwrap_err().to_string();
+    assert!(
+        e.starts_with("degree 3 in 144 variables has more than 25000 independent Casimirs"),
+        "{e}"
+    );
+    assert!(e.contains("of the 518664 monomials"), "{e}");
+    assert_eq!(tensor(50).casimirs(3).unwrap().len(), 23_425);
+}

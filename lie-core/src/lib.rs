@@ -37,7 +37,7 @@ pub use algebra::{
     is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,
 };
 pub use casimirs::{
-    casimir_generators, primitive, CasimirError, InvariantCount, SpecialValue,
+    casimir_generators, primitive, CasimirError, InvariantCount, SpecialValue, MAX_CASIMIRS,
     MAX_CASIMIR_MONOMIALS, MAX_CASIMIR_UNKNOWNS,
 };
 pub use cocycle::{

@@ -29,8 +29,8 @@ pub use lie_core::{
     Equations, ExtensionError, Grading, Hamiltonian, InvariantCount, JacobiFailure, Located,
     Magnetic, MassError, Matrix, Monomial, PairOrigins, ParseRationalError, PoissonError,
     PoissonTensor, PolyDisplay, Polynomial, Rational, SchoutenFailure, SecondCohomology, Sign,
-    SparseVec, SpecialValue, Symbols, TwoForm, UPoly, MAX_CASIMIR_MONOMIALS, MAX_CASIMIR_UNKNOWNS,
-    MAX_EXACT_WORK, MAX_RATE_WORK,
+    SparseVec, SpecialValue, Symbols, TwoForm, UPoly, MAX_CASIMIRS, MAX_CASIMIR_MONOMIALS,
+    MAX_CASIMIR_UNKNOWNS, MAX_EXACT_WORK, MAX_RATE_WORK,
 };
 
 /// Rigid bodies in planar potential flow: added masses from closed forms, conformal maps and the

@@ -26,6 +26,11 @@ pub const MAX_CASIMIR_UNKNOWNS: u128 = 20_000;
 /// The most monomials a Casimir search sorts by weight to find its unknowns (about half a second).
 pub const MAX_CASIMIR_MONOMIALS: u128 = 10_000_000;
 
+/// The most independent Casimirs a search returns: the answer's own size (an abelian algebra has
+/// every monomial as a Casimir, 518 665 of degree ≤ 3 in 144 variables). The search stops as soon
+/// as it has found more.
+pub const MAX_CASIMIRS: usize = 25_000;
+
 /// Why a Casimir search was refused.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum CasimirError {
@@ -52,6 +57,15 @@ pub enum CasimirError {
         /// Whether the basis is graded (or has diagonal elements): the limit is then per block.
         split: bool,
     },
+    /// The answer itself is too large: more than [`MAX_CASIMIRS`] independent Casimirs.
+    TooMany {
+        /// The degree asked for.
+        degree: u32,
+        /// The number of variables.
+        variables: usize,
+        /// The unknowns (monomials that may enter a Casimir) of the search.
+        unknowns: usize,
+    },
 }
 
 impl fmt::Display for CasimirError {
@@ -60,6 +74,14 @@ impl fmt::Display for CasimirError {
             CasimirError::NotPoisson => write!(
                 f,
                 "the magnetic term is not a 2-cocycle, so the bracket is not Poisson and has no Casimirs to find"
+            ),
+            CasimirError::TooMany {
+                degree,
+                variables,
+                unknowns,
+            } => write!(
+                f,
+                "degree {degree} in {variables} variables has more than {MAX_CASIMIRS} independent Casimirs (the limit on the answer; of the {unknowns} monomials that may enter one, the search had found that many when it stopped), so ask for a lower degree"
             ),
             CasimirError::TooLarge {
                 degree,
@@ -391,12 +413,16 @@ fn graded_casimir_kernel(
     }
     let monos = neutral_monomials(n, d, &diag);
     // Blocks of columns by weight (in ℤʳ, and modulo 2), each in increasing column order.
-    let mut blocks: std::collections::BTreeMap<(Vec<i64>, u64), Vec<usize>> = Default::default();
+    // Weights are kept by their non-zero entries: a grading of large rank (ℤ¹⁴⁴ for an abelian
+    // algebra) gives each monomial of low degree only a few.
+    let mut blocks: std::collections::BTreeMap<(Vec<(usize, i64)>, u64), Vec<usize>> =
+        Default::default();
     for (col, m) in monos.iter().enumerate() {
-        let w = grading
+        let w: Vec<(usize, i64)> = grading
             .weight_of(m.factors().iter().map(|(v, e)| (*v, i64::from(*e))))
+            .map(|w| w.into_iter().enumerate().filter(|(_, x)| *x != 0).collect())
             // A weight beyond i64 cannot be told apart: one block of its own for all of those.
-            .unwrap_or_else(|| vec![i64::MIN; grading.rank()]);
+            .unwrap_or_else(|| vec![(usize::MAX, i64::MIN)]);
         let p = m
             .factors()
             .iter()
@@ -413,6 +439,13 @@ fn graded_casimir_kernel(
         let block: Vec<&Monomial> = cols.iter().map(|&c| &monos[c]).collect();
         for v in casimir_block(&block, &lams) {
             kernel.push(v.into_iter().map(|(c, x)| (cols[c], x)).collect());
+        }
+        if kernel.len() > MAX_CASIMIRS {
+            return Err(CasimirError::TooMany {
+                degree: d,
+                variables: n,
+                unknowns: monos.len(),
+            });
         }
     }
     // One vector per free column, which is its last entry: the whole system's order.
