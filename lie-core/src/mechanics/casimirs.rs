@@ -26,6 +26,9 @@ pub const MAX_CASIMIR_UNKNOWNS: u128 = 20_000;
 /// The most monomials a Casimir search sorts by weight to find its unknowns (about half a second).
 pub const MAX_CASIMIR_MONOMIALS: u128 = 10_000_000;
 
+/// A weight by its non-zero entries (index, value).
+type SparseWeight = Vec<(usize, i64)>;
+
 /// The most independent Casimirs a search returns: the answer's own size (an abelian algebra has
 /// every monomial as a Casimir, 518 665 of degree ≤ 3 in 144 variables). The search stops as soon
 /// as it has found more.
@@ -415,8 +418,7 @@ fn graded_casimir_kernel(
     // Blocks of columns by weight (in ℤʳ, and modulo 2), each in increasing column order.
     // Weights are kept by their non-zero entries: a grading of large rank (ℤ¹⁴⁴ for an abelian
     // algebra) gives each monomial of low degree only a few.
-    let mut blocks: std::collections::BTreeMap<(Vec<(usize, i64)>, u64), Vec<usize>> =
-        Default::default();
+    let mut blocks: BTreeMap<(SparseWeight, u64), Vec<usize>> = BTreeMap::new();
     for (col, m) in monos.iter().enumerate() {
         let w: Vec<(usize, i64)> = grading
             .weight_of(m.factors().iter().map(|(v, e)| (*v, i64::from(*e))))
