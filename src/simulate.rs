@@ -497,8 +497,25 @@ impl Watch {
         let mut initial = vec![first.energy];
         initial.extend_from_slice(&first.casimirs);
         if let Some(k) = initial.iter().position(|x| !x.is_finite()) {
+            let big = first.mu.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            let tiny = o
+                .params
+                .iter()
+                .filter(|(_, v)| *v != 0.0 && v.abs() < 1e-100)
+                .map(|(n, v)| format!("{n} = {v:e}"))
+                .collect::<Vec<_>>();
+            let why = if !tiny.is_empty() {
+                format!(
+                    "a parameter is so small that dividing by it leaves floating point ({}); scale the system",
+                    tiny.join(", ")
+                )
+            } else if big > 1e100 {
+                format!("the initial momentum is too large for floating point (|μ| up to {big:e}); scale it down")
+            } else {
+                "a value of the system there is beyond the range of floating point (about 1.8e308); scale the system".to_string()
+            };
             return Err(format!(
-                "{} is not a finite number at the initial state ({}): the momentum is too large for floating point",
+                "{} is not a finite number at the initial state ({}): {why}",
                 names[k], initial[k]
             ));
         }

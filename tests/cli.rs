@@ -984,3 +984,63 @@ fn simulate_reads_fractions_and_writes_extremes_in_exponent_form() {
         "{err}"
     );
 }
+
+/// Messages that say what is wrong, where, and what would be right: a first matrix that is not
+/// square, an empty one, one of another size than the first; a raw name that cannot be raw; a
+/// parameter so small that H leaves floating point.
+#[test]
+fn messages_name_the_real_cause() {
+    let check = |text: &str| {
+        let dir =
+            std::env::temp_dir().join(format!("lie-msg-{}-{}", std::process::id(), text.len()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("m.lie");
+        std::fs::write(&f, text).unwrap();
+        let (code, _, err) = lie(&["check", f.to_str().unwrap()]);
+        std::fs::remove_dir_all(&dir).ok();
+        // 1 for invalid content, 2 for text that does not parse.
+        assert!(code == 1 || code == 2, "{err}");
+        err
+    };
+    let err = check("algebra M = matrices { X = [[0,1,0],[0,0,1]]; }");
+    assert!(
+        err.contains("the matrix of `X` has 2 rows of 3, 3 entries; a matrix must be square"),
+        "{err}"
+    );
+    let err = check("algebra M = matrices { X = [[]]; }");
+    assert!(err.contains("the matrix of `X` is empty"), "{err}");
+    let err = check("algebra M = matrices { X = [[0,1],[0,0]]; Y = [[1,0,0],[0,1,0],[0,0,1]]; }");
+    assert!(err.contains("but the first one, `X`, is 2 × 2"), "{err}");
+    let err = check("algebra A { basis e1, e2; dual r#self, p; [e1, e2] = e2; }");
+    assert!(err.contains("`r#self` cannot be a raw name"), "{err}");
+    assert!(!err.contains("token stream"), "{err}");
+    let (code, _, err) = lie(&[
+        "simulate",
+        "examples/specs/heavy_top.lie",
+        "--system",
+        "HeavyTop",
+        "--param",
+        "I1=1e-320",
+        "--param",
+        "I2=1",
+        "--param",
+        "I3=1/2",
+        "--param",
+        "m=1",
+        "--param",
+        "g=1",
+        "--param",
+        "l=1",
+        "--mu0",
+        "1,0,1.9,0,0,1",
+        "--t-end",
+        "1",
+        "--dt",
+        "0.5",
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("a parameter is so small") && err.contains("I1 = 1e-320"),
+        "{err}"
+    );
+}

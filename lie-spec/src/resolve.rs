@@ -935,10 +935,25 @@ fn rep_matrices(
             continue;
         }
         if m.rows.len() != size || m.rows.iter().any(|r| r.len() != size) {
-            errs.push(SpecError::new(
-                m.span,
-                format!("the matrix of `{s}` is not {size} × {size} like the first one; every matrix must be square of one size"),
-            ));
+            let rows = m.rows.len();
+            let lengths: Vec<String> = m.rows.iter().map(|r| r.len().to_string()).collect();
+            let msg = if rows == 0 || m.rows.iter().all(|r| r.is_empty()) {
+                format!("the matrix of `{s}` is empty; write its rows, like `[[0, -1], [1, 0]]`")
+            } else if std::ptr::eq(m, &d.matrices[0]) {
+                format!(
+                    "the matrix of `{s}` has {rows} row{} of {} entries; a matrix must be square, {rows} rows of {rows} entries",
+                    if rows == 1 { "" } else { "s" },
+                    lengths.join(", ")
+                )
+            } else {
+                format!(
+                    "the matrix of `{s}` has {rows} row{} of {} entries, but the first one, `{}`, is {size} × {size}; every matrix must be square of one size",
+                    if rows == 1 { "" } else { "s" },
+                    lengths.join(", "),
+                    d.matrices[0].name
+                )
+            };
+            errs.push(SpecError::new(m.span, msg));
             continue;
         }
         let mut x = Matrix::zeros(size, size);

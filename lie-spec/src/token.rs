@@ -313,9 +313,35 @@ pub(crate) fn lex(text: &str) -> Result<Lexed, SpecError> {
     }
     crate::check_nesting(text)?;
     proc_macro2::extra::invalidate_current_thread_spans();
-    let ts: TokenStream = text.parse().map_err(|e: proc_macro2::LexError| SpecError {
-        span: Span::Text(Location::of(e.span())),
-        message: e.to_string(),
+    let ts: TokenStream = text.parse().map_err(|e: proc_macro2::LexError| {
+        let at = Location::of(e.span());
+        // The tokenizer says only "cannot parse string into token stream": say what it cannot
+        // read, from the text at its place.
+        let rest = text
+            .lines()
+            .nth(at.line.saturating_sub(1) as usize)
+            .map(|l| l.chars().skip(at.column as usize).collect::<String>())
+            .unwrap_or_default();
+        let message = if let Some(raw) = rest.strip_prefix("r#") {
+            let word: String = raw
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_')
+                .collect();
+            format!("`r#{word}` cannot be a raw name (`self`, `Self`, `super`, `crate` and `_` cannot be raw); choose another name")
+        } else if rest.starts_with('"') || rest.starts_with("/*") {
+            "this string or comment is not closed; close it (`\"` or `*/`)".to_string()
+        } else {
+            format!(
+                "the text here cannot be read as tokens{}; write names, numbers and the punctuation of the spec language",
+                rest.chars()
+                    .next()
+                    .map_or(String::new(), |c| format!(" (at `{c}`)"))
+            )
+        };
+        SpecError {
+            span: Span::Text(at),
+            message,
+        }
     })?;
     let mut out = Lexed::default();
     convert(ts, true, &mut out);

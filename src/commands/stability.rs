@@ -298,6 +298,9 @@ fn text(
                     ec.second_variation.as_str()
                 ));
             }
+            None if integrals.is_empty() => out.push_str(
+                "  energy–Casimir: no Casimirs up to the degree searched (--degree) and no --conserved quantity, so no multipliers; inconclusive\n",
+            ),
             None => out.push_str(
                 "  energy–Casimir: no multipliers (∇H is not a combination of the gradients of the Casimirs and conserved quantities there); inconclusive\n",
             ),
