@@ -686,6 +686,9 @@ fn run_se3(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
     if sink.start(&layout).is_break() {
         return Ok(layout);
     }
+    if let Some(w) = midpoint_resolution(o, &p.field, &p.mu0) {
+        sink.warning(&w);
+    }
     let aug = WithPath3 { field: &p.field };
     let step = |y: &[f64; 18], h: f64| -> Result<[f64; 18], String> {
         match o.method {
@@ -736,6 +739,36 @@ fn output_time(o: &SimOptions, k: usize, total: usize) -> f64 {
     } else {
         k as f64 * o.dt
     }
+}
+
+/// For the implicit midpoint rule: a warning when the step does not resolve the motion at the
+/// start, `dt·ω > 2` for ω the largest modulus of an eigenvalue of the linearization there (the
+/// rule rotates a mode of frequency ω by 2·atan(dt·ω/2) per step: past π/2, fewer than four steps
+/// a period, and towards π the states alias and flip sign, while the quadratic invariants, kept
+/// exactly, show nothing).
+fn midpoint_resolution<const N: usize, F: lie_dynamics::VectorField<N>>(
+    o: &SimOptions,
+    f: &F,
+    mu0: &[f64; N],
+) -> Option<String> {
+    if o.method != Method::Midpoint {
+        return None;
+    }
+    let j = f.jacobian(mu0);
+    let rows: Option<Vec<Vec<lie::Rational>>> = j
+        .iter()
+        .map(|r| r.iter().map(|x| lie::Rational::from_f64(*x)).collect())
+        .collect();
+    let ev = lie::stability::eigenvalues(&lie::Matrix::from_rows(rows?)?)?;
+    let omega = ev.iter().map(|(a, b)| a.hypot(*b)).fold(0.0, f64::max);
+    let r = o.dt * omega;
+    (r > 2.0).then(|| {
+        format!(
+            "--method midpoint with --dt {} does not resolve the motion: dt·ω = {r:.3e} at the start (ω = {omega:.3e}, the largest modulus of an eigenvalue of the linearization there), fewer than four steps a period; the states alias while H and the Casimirs stay exact; take --dt below 2/ω = {:.3e}",
+            o.dt,
+            2.0 / omega
+        )
+    })
 }
 
 /// Integrates `f` from `y0` with the chosen method (`step` for the fixed-step ones), calling
@@ -858,6 +891,9 @@ fn run<const N: usize>(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory
         }
     };
     let mut watch: Option<Watch> = None;
+    if let Some(w) = midpoint_resolution(o, &p.field, &p.mu0) {
+        sink.warning(&w);
+    }
     let mut record = |t: f64, mu: &[f64; N]| -> Result<ControlFlow<()>, String> {
         let s = Sample {
             t,
@@ -931,6 +967,9 @@ fn run_se2(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
         }
     };
     let mut watch: Option<Watch> = None;
+    if let Some(w) = midpoint_resolution(o, &p.field, &p.mu0) {
+        sink.warning(&w);
+    }
     let mut record = |t: f64, y: &[f64; 6]| -> Result<ControlFlow<()>, String> {
         let mu = [y[0], y[1], y[2]];
         let g = Se2Element::new(y[3], [y[4], y[5]]);

@@ -1044,3 +1044,34 @@ fn messages_name_the_real_cause() {
         "{err}"
     );
 }
+
+/// The implicit midpoint rule keeps H and the Casimirs exactly even when its step is far too
+/// long for the motion, so the drift watch cannot see aliasing: a step with dt·ω > 2 at the start
+/// is warned about (ω from the linearization's eigenvalues), a resolved one is not.
+#[test]
+fn the_midpoint_rule_warns_when_its_step_does_not_resolve_the_motion() {
+    let run = |mu0: &str| {
+        let (code, _, err) = lie(&[
+            "simulate",
+            "examples/specs/so3.lie",
+            "--system",
+            "RigidBody",
+            "--mu0",
+            mu0,
+            "--t-end",
+            "2",
+            "--dt",
+            "0.5",
+            "--method",
+            "midpoint",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        err
+    };
+    let err = run("0,1000000,1");
+    assert!(
+        err.contains("does not resolve the motion: dt·ω = 1.443e5"),
+        "{err}"
+    );
+    assert!(!run("0,1,1").contains("does not resolve"));
+}
