@@ -348,7 +348,7 @@ where
     let mut drifts = vec![("H".to_string(), t.energies())];
     for c in 0..t.casimir_count {
         if let Some(v) = t.casimir(c) {
-            drifts.push((format!("C{} (Casimir)", c + 1), v));
+            drifts.push((format!("{} (Casimir)", t.casimir_names[c]), v));
         }
     }
     let rel: Vec<(String, Vec<f64>)> = drifts
@@ -369,13 +369,9 @@ where
         "the energy H".to_string()
     } else {
         format!(
-            "H and the Casimir{} C1{}",
+            "H and the Casimir{} {}",
             if t.casimir_count > 1 { "s" } else { "" },
-            if t.casimir_count > 1 {
-                format!("…C{}", t.casimir_count)
-            } else {
-                String::new()
-            }
+            t.casimir_names.join(", ")
         )
     };
     let mut chart = ChartBuilder::on(&plot)

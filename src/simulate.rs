@@ -111,8 +111,11 @@ pub struct Trajectory {
     pub has_pose: bool,
     /// True when every sample has a pose in space (the system is on se(3)).
     pub has_pose3: bool,
-    /// How many Casimirs every sample carries (named `C1`, `C2`, …).
+    /// How many Casimirs every sample carries.
     pub casimir_count: usize,
+    /// Their names: the generators as `lie casimirs` lists them at the degree searched (`C2` for
+    /// the rigid body's |m|², the second Casimir of degree ≤ 4), in its order.
+    pub casimir_names: Vec<String>,
     /// The samples, in time order.
     pub samples: Vec<Sample>,
 }
@@ -129,7 +132,7 @@ impl Trajectory {
             c.extend(["x", "y", "z", "rx", "ry", "rz"].map(String::from));
         }
         c.push("H".into());
-        c.extend((1..=self.casimir_count).map(|k| format!("C{k}")));
+        c.extend(self.casimir_names.iter().cloned());
         c
     }
 
@@ -343,6 +346,7 @@ struct Prepared<const N: usize> {
     mu0: [f64; N],
     mass: Option<[[f64; N]; N]>,
     casimirs: Vec<Polynomial>,
+    casimir_names: Vec<String>,
     params: Vec<f64>,
     steps: usize,
 }
@@ -468,12 +472,23 @@ fn prepare<const N: usize>(o: &SimOptions) -> Result<Prepared<N>, String> {
     // The degree counts the parameters of Λ: a family's quadratic Casimirs (`eps*m1^2 + m2^2`)
     // are of degree 2 plus their parameters'.
     let extra = s.tensor.family().map_or(0, |f| f.parameters().len() as u32);
-    let casimirs: Vec<Polynomial> = s.tensor.casimirs(2 + extra).unwrap_or_default();
+    let all: Vec<Polynomial> = s.tensor.casimirs(2 + extra).unwrap_or_default();
+    // The generators only (no products of lower ones), named by their place in `lie casimirs`.
+    let casimirs = lie::casimir_generators(&all, &coords, 2 + extra);
+    let casimir_names = casimirs
+        .iter()
+        .map(|g| {
+            all.iter()
+                .position(|c| c == g)
+                .map_or_else(|| "C?".to_string(), |i| format!("C{}", i + 1))
+        })
+        .collect();
     Ok(Prepared {
         field,
         mu0,
         mass,
         casimirs,
+        casimir_names,
         params,
         steps: steps_f as usize,
     })
@@ -491,9 +506,9 @@ struct Watch {
 }
 
 impl Watch {
-    fn new(first: &Sample, casimir_count: usize, o: &SimOptions) -> Result<Watch, String> {
+    fn new(first: &Sample, casimir_names: &[String], o: &SimOptions) -> Result<Watch, String> {
         let mut names = vec!["the energy H".to_string()];
-        names.extend((1..=casimir_count).map(|k| format!("the Casimir C{k}")));
+        names.extend(casimir_names.iter().map(|k| format!("the Casimir {k}")));
         let mut initial = vec![first.energy];
         initial.extend_from_slice(&first.casimirs);
         if let Some(k) = initial.iter().position(|x| !x.is_finite()) {
@@ -681,6 +696,7 @@ fn run_se3(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
         has_pose: false,
         has_pose3: true,
         casimir_count: p.casimirs.len(),
+        casimir_names: p.casimir_names.clone(),
         samples: Vec::new(),
     };
     if sink.start(&layout).is_break() {
@@ -714,7 +730,7 @@ fn run_se3(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
         };
         let w = match &mut watch {
             Some(w) => w,
-            None => watch.insert(Watch::new(&s, p.casimirs.len(), o)?),
+            None => watch.insert(Watch::new(&s, &p.casimir_names, o)?),
         };
         w.check(&s, sink)?;
         Ok(sink.sample(&layout, &s))
@@ -879,6 +895,7 @@ fn run<const N: usize>(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory
         has_pose: false,
         has_pose3: false,
         casimir_count: p.casimirs.len(),
+        casimir_names: p.casimir_names.clone(),
         samples: Vec::new(),
     };
     if sink.start(&layout).is_break() {
@@ -906,7 +923,7 @@ fn run<const N: usize>(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory
         };
         let w = match &mut watch {
             Some(w) => w,
-            None => watch.insert(Watch::new(&s, p.casimirs.len(), o)?),
+            None => watch.insert(Watch::new(&s, &p.casimir_names, o)?),
         };
         w.check(&s, sink)?;
         Ok(sink.sample(&layout, &s))
@@ -924,6 +941,7 @@ fn run_se2(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
         has_pose: true,
         has_pose3: false,
         casimir_count: p.casimirs.len(),
+        casimir_names: p.casimir_names.clone(),
         samples: Vec::new(),
     };
     let split = if o.method == Method::Splitting {
@@ -984,7 +1002,7 @@ fn run_se2(o: &SimOptions, sink: &mut dyn Sink) -> Result<Trajectory, String> {
         };
         let w = match &mut watch {
             Some(w) => w,
-            None => watch.insert(Watch::new(&s, p.casimirs.len(), o)?),
+            None => watch.insert(Watch::new(&s, &p.casimir_names, o)?),
         };
         w.check(&s, sink)?;
         Ok(sink.sample(&layout, &s))

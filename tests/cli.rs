@@ -1075,3 +1075,33 @@ fn the_midpoint_rule_warns_when_its_step_does_not_resolve_the_motion() {
     );
     assert!(!run("0,1,1").contains("does not resolve"));
 }
+
+/// The Casimir columns of a run are the generators, under the names `lie casimirs` gives them at
+/// the degree searched: for an abelian plane, x and y (C4, C5), not their products.
+#[test]
+fn casimir_columns_are_the_generators_by_their_names() {
+    let dir = std::env::temp_dir().join(format!("lie-columns-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("ab.lie");
+    std::fs::write(
+        &f,
+        "algebra A = abelian(2) { dual x, y; }\nsystem S on A { hamiltonian x*y; }\n",
+    )
+    .unwrap();
+    let file = f.to_str().unwrap();
+    let (code, out, err) = lie(&["casimirs", file, "--system", "S", "--degree", "2"]);
+    assert_eq!(code, 0, "{err}");
+    let gens = out
+        .lines()
+        .find_map(|l| l.strip_prefix("generators (no products of lower ones): "))
+        .unwrap()
+        .to_string();
+    let (code, out, err) = lie(&[
+        "simulate", file, "--system", "S", "--mu0", "1,2", "--t-end", "1", "--dt", "0.5",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let header = out.lines().next().unwrap();
+    assert_eq!(header, format!("t,x,y,H,{}", gens.replace(", ", ",")));
+    assert_eq!(header, "t,x,y,H,C4,C5");
+    std::fs::remove_dir_all(&dir).ok();
+}
