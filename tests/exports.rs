@@ -275,3 +275,36 @@ fn the_latex_document_compiles_where_a_tex_engine_is_installed() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Coordinates named like the builtins the module calls (`dict`, `zip`, `list`), and a magnetic
+/// parameter named like a mass entry (`mass_11`): the module binds other Python names, keeps the
+/// declared symbol names, and the mass entry gets a symbol of its own, so the physics is the
+/// declared one and `lambdify` takes every argument.
+#[test]
+fn builtins_and_mass_entries_do_not_capture_user_names() {
+    let text = "algebra Se2 { basis Omega, Vx, Vy; dual dict, zip, list; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }
+                system C on Se2 { bracket minus; magnetic (Vx, Vy) = mass_11; hamiltonian kinetic; }";
+    let dir = std::env::temp_dir().join(format!("lie-exports-b-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("names.lie");
+    std::fs::write(&path, text).unwrap();
+    let (code, module, err) = lie(&["derive", path.to_str().unwrap(), "--format", "sympy"]);
+    assert_eq!(code, 0, "{err}");
+    let script = format!(
+        "{module}
+import sympy
+names = [str(p) for p in parameters]
+assert len(set(names)) == len(names), names
+f = sympy.lambdify(coordinates + parameters, rhs)
+# Γ = 2, M = diag(1, 2, 4): dPx/dt = Py Ω − Γ Vy at μ = (1, 0, 4), Ω = Vy = 1: 4 − 2 = 2.
+print([str(c) for c in coordinates], names[0], f(1, 0, 4, 2, 1, 0, 0, 2, 0, 4))
+"
+    );
+    if let Some(out) = python(&script) {
+        assert_eq!(
+            out.trim(),
+            "['dict', 'zip', 'list'] mass_11 [0.0, 2.0, -0.0]"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

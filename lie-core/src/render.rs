@@ -265,6 +265,25 @@ pub fn python_names(names: &[String]) -> Vec<String> {
     safe_identifiers(names, PYTHON_RESERVED)
 }
 
+/// The names a SymPy module binds or calls besides the user's: a coordinate or parameter named
+/// like one of them gets a Python variable of another name (`dict_`), its SymPy symbol keeping the
+/// declared name.
+const SYMPY_MODULE_NAMES: &[&str] = &[
+    "H",
+    "Matrix",
+    "Rational",
+    "_velocity",
+    "coordinates",
+    "dict",
+    "equations",
+    "list",
+    "mass",
+    "parameters",
+    "rhs",
+    "symbols",
+    "zip",
+];
+
 /// Each name as an ASCII identifier: itself when it is one and not `reserved`, `name_` when
 /// reserved, non-ASCII characters spelled `_u<hex>`; then made distinct from every other name.
 fn safe_identifiers(names: &[String], reserved: &[&str]) -> Vec<String> {
@@ -656,20 +675,31 @@ impl Equations {
         let n = self.len();
         let kinetic = self.in_gradient();
         let mut names: Vec<String> = c.symbols().names().to_vec();
+        let user = names.len();
         let mut mass: Vec<(usize, usize)> = Vec::new();
         if kinetic {
             for i in 0..n {
                 for j in i..n {
                     mass.push((i, j));
-                    names.push(if n < 10 {
+                    // A symbol of its own: never the name of a coordinate or parameter.
+                    let mut m = if n < 10 {
                         format!("mass_{}{}", i + 1, j + 1)
                     } else {
                         format!("mass_{}_{}", i + 1, j + 1)
-                    });
+                    };
+                    while names[..user].contains(&m) {
+                        m.push('_');
+                    }
+                    names.push(m);
                 }
             }
         }
-        let py = python_names(&names);
+        let reserved: Vec<&str> = PYTHON_RESERVED
+            .iter()
+            .chain(SYMPY_MODULE_NAMES)
+            .copied()
+            .collect();
+        let py = safe_identifiers(&names, &reserved);
         let dual = &py[..n];
         let params = &py[n..n + c.parameters.len()];
         let grad = &py[n + c.parameters.len()..n + c.parameters.len() + c.gradient.len()];
