@@ -308,3 +308,40 @@ print([str(c) for c in coordinates], names[0], f(1, 0, 4, 2, 1, 0, 0, 2, 0, 4))
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Julia: coordinates named like the functions the file calls (`collect`, `Symmetric`, `dot`)
+/// become other locals, a parameter named like a mass entry keeps its name while the entry takes
+/// another, and a collision of two systems' functions is called a Julia function.
+#[test]
+fn julia_names_do_not_capture_what_the_file_calls() {
+    let text = "algebra Se2 { basis Omega, Vx, Vy; dual collect, Symmetric, dot; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }
+                system C on Se2 { bracket minus; magnetic (Vx, Vy) = mass_1_1; hamiltonian kinetic; }
+                system c on Se2 { bracket minus; hamiltonian kinetic; }";
+    let dir = std::env::temp_dir().join(format!("lie-exports-j-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("names.lie");
+    std::fs::write(&path, text).unwrap();
+    let file = path.to_str().unwrap();
+    let (code, module, err) = lie(&["derive", file, "--system", "C", "--format", "julia"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        module.contains("    collect_, Symmetric_, dot_ = u\n"),
+        "{module}"
+    );
+    assert!(
+        module.contains("velocity = Symmetric(mass) \\ collect(u)"),
+        "{module}"
+    );
+    assert!(
+        module.contains("du[2] = dot_*Omega - mass_1_1*Vy"),
+        "{module}"
+    );
+    assert!(module.contains("mass = [mass_1_1_ "), "{module}");
+    let (code, _, err) = lie(&["derive", file, "--format", "julia"]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("would both be the Julia function `c_rhs!`"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -1000,6 +1000,11 @@ const JULIA_RESERVED: &[&str] = &[
     "t",
     "mass",
     "velocity",
+    // The functions they call (Base and LinearAlgebra).
+    "Symmetric",
+    "collect",
+    "dot",
+    "String",
 ];
 
 /// The Julia variables of the names: ASCII identifiers as they are unless reserved (then with a
@@ -1064,9 +1069,15 @@ impl Equations {
         let mut all: Vec<String> = c.symbols().names().to_vec();
         let mut mass_names = Vec::new();
         if kinetic {
+            let user = all.len();
             for i in 0..n {
                 for j in i..n {
-                    mass_names.push(format!("mass_{}_{}", i + 1, j + 1));
+                    // A name of its own: never a coordinate's or a parameter's.
+                    let mut m = format!("mass_{}_{}", i + 1, j + 1);
+                    while all[..user].contains(&m) {
+                        m.push('_');
+                    }
+                    mass_names.push(m);
                 }
             }
             all.extend(mass_names.iter().cloned());

@@ -145,15 +145,17 @@ pub fn derive(
     })
 }
 
-/// Refuses systems whose Rust functions (`<snake_case name>_<suffix>`) would share a name.
+/// Refuses systems whose generated functions (`<snake_case name>_<suffix>`, Rust, or Julia for a
+/// suffix ending in `!`) would share a name.
 pub fn rust_names(systems: &[lie_spec::SystemModel], suffix: &str) -> Result<(), CliError> {
     let mut names: Vec<(String, &str)> = Vec::new();
     for s in systems {
         let f = lie::render::snake_case(&s.name);
         if let Some((_, other)) = names.iter().find(|(g, _)| *g == f) {
             return Err(invalid(format!(
-                "`{other}` and `{}` would both be the Rust function `{f}_{suffix}`; rename one of them, or take one at a time with --system",
-                s.name
+                "`{other}` and `{}` would both be the {} function `{f}_{suffix}`; rename one of them, or take one at a time with --system",
+                s.name,
+                if suffix.ends_with('!') { "Julia" } else { "Rust" }
             )));
         }
         names.push((f, &s.name));
