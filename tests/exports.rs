@@ -345,3 +345,52 @@ fn julia_names_do_not_capture_what_the_file_calls() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Names beyond ASCII (α, ℏ, µ, 𝐱, ж) and a word (`eps`): the standalone LaTeX document is ASCII,
+/// with their commands (`\mu`, `\mathbf{x}`, `\mathrm{eps}`), and compiles where a TeX engine is
+/// installed.
+#[test]
+fn latex_with_names_beyond_ascii_compiles() {
+    let text = "algebra G { basis α, β, ℏ; dual µ, 𝐱, ж; [α, β] = ℏ; [β, ℏ] = α; [ℏ, α] = β; }
+                system S on G { hamiltonian 1/2*µ^2 + 1/4*𝐱^2 + 1/6*ж^2 + eps*µ; }";
+    let dir = std::env::temp_dir().join(format!("lie-latex-u-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("greek.lie");
+    std::fs::write(&path, text).unwrap();
+    let (code, doc, err) = lie(&[
+        "derive",
+        path.to_str().unwrap(),
+        "--format",
+        "latex",
+        "--standalone",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(doc.is_ascii(), "{doc}");
+    assert!(
+        doc.contains("\\dot{{\\mu}}") && doc.contains("{\\mathbf{x}}"),
+        "{doc}"
+    );
+    assert!(doc.contains("\\mathrm{eps}"), "{doc}");
+    let engine = ["pdflatex", "lualatex", "xelatex"].into_iter().find(|e| {
+        Command::new(e)
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| o.status.success())
+    });
+    if let Some(engine) = engine {
+        std::fs::write(dir.join("eq.tex"), &doc).unwrap();
+        let out = Command::new(engine)
+            .args(["-interaction=nonstopmode", "-halt-on-error", "eq.tex"])
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stdout)
+        );
+    } else {
+        eprintln!("skipped: no TeX engine (pdflatex, lualatex, xelatex) is installed");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

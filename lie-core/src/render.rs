@@ -142,6 +142,7 @@ pub fn display_name(name: &str, style: Style) -> String {
                 _ => name.to_string(),
             },
         },
+        Style::Latex if !name.is_ascii() => latex_unicode(name),
         Style::Latex if !latex_shaped(name) => latex_mathrm(name),
         Style::Latex => {
             let (head, rest) = match split_greek(name) {
@@ -150,11 +151,22 @@ pub fn display_name(name: &str, style: Style) -> String {
                     let mut it = name.char_indices();
                     let first_len = it.next().map_or(0, |(_, c)| c.len_utf8());
                     let (h, r) = name.split_at(first_len);
-                    let r_clean = r.strip_prefix('_').unwrap_or(r);
-                    if r.starts_with('_') || r_clean.chars().count() <= 2 {
+                    // `Px` is P_x and `P12` is P_{12}; a longer word (`eps`, `end`) is
+                    // upright, whatever other names stand beside it, with a trailing index as a
+                    // subscript (`eps1`).
+                    let one_more = r.chars().count() == 1;
+                    let digits = !r.is_empty() && r.chars().all(|c| c.is_ascii_digit());
+                    if r.starts_with('_') || r.is_empty() || one_more || digits {
                         (h.to_string(), r)
                     } else {
-                        return format!("\\mathrm{{{}}}", name.replace('_', "\\_"));
+                        let word = name.trim_end_matches(|c: char| c.is_ascii_digit());
+                        let index = &name[word.len()..];
+                        let upright = format!("\\mathrm{{{}}}", word.replace('_', "\\_"));
+                        return if index.is_empty() || word.ends_with('_') {
+                            latex_mathrm(name)
+                        } else {
+                            format!("{upright}_{{{index}}}")
+                        };
                     }
                 }
             };
@@ -168,6 +180,46 @@ pub fn display_name(name: &str, style: Style) -> String {
                 format!("{head}_{{{}}}", display_name(rest, Style::Latex))
             }
         }
+    }
+}
+
+/// A name with characters beyond ASCII, for pdflatex: Greek letters as their commands (`α`
+/// `\\alpha`, `µ` `\\mu`), `ℏ` as `\\hbar`, mathematical bold letters as `\\mathbf`, any other
+/// character spelled by its code point; ASCII kept (underscores escaped), a trailing index as a
+/// subscript.
+fn latex_unicode(name: &str) -> String {
+    let word = name.trim_end_matches(|c: char| c.is_ascii_digit());
+    let index = &name[word.len()..];
+    let mut out = String::new();
+    for c in word.chars() {
+        let s = c.to_string();
+        if let Some((_, _, tex)) = GREEK.iter().find(|(_, uni, _)| *uni == s) {
+            out.push_str(tex);
+            out.push(' ');
+            continue;
+        }
+        let code = c as u32;
+        match c {
+            'µ' => out.push_str("\\mu "),
+            'ℏ' => out.push_str("\\hbar "),
+            '_' => out.push_str("\\_"),
+            c if c.is_ascii() => out.push(c),
+            _ if (0x1D400..0x1D41A).contains(&code) => out.push_str(&format!(
+                "\\mathbf{{{}}}",
+                char::from(b'A' + (code - 0x1D400) as u8)
+            )),
+            _ if (0x1D41A..0x1D434).contains(&code) => out.push_str(&format!(
+                "\\mathbf{{{}}}",
+                char::from(b'a' + (code - 0x1D41A) as u8)
+            )),
+            _ => out.push_str(&format!("\\mathrm{{u{code:x}}}")),
+        }
+    }
+    let out = format!("{{{}}}", out.trim_end());
+    if index.is_empty() {
+        out
+    } else {
+        format!("{out}_{{{index}}}")
     }
 }
 
@@ -1191,6 +1243,29 @@ mod tests {
         let b = tex.as_bytes();
         (0..b.len())
             .all(|i| b[i] != b'_' || b.get(i + 1) == Some(&b'{') || (i > 0 && b[i - 1] == b'\\'))
+    }
+
+    #[test]
+    fn latex_names_are_the_same_in_every_file_and_pdflatex_can_set_them() {
+        let l = |n: &str| display_name(n, Style::Latex);
+        // Words upright, a trailing index a subscript; two letters are a letter and its index.
+        assert_eq!(l("eps"), "\\mathrm{eps}");
+        assert_eq!(l("end"), "\\mathrm{end}");
+        assert_eq!(l("abc"), "\\mathrm{abc}");
+        assert_eq!(l("eps1"), "\\mathrm{eps}_{1}");
+        assert_eq!(l("Px"), "P_{x}");
+        assert_eq!(l("P12"), "P_{12}");
+        assert_eq!(l("mu_Omega"), "\\mu_{\\Omega}");
+        // Beyond ASCII: commands pdflatex knows, never the raw character.
+        assert_eq!(l("α"), "{\\alpha}");
+        assert_eq!(l("µ"), "{\\mu}");
+        assert_eq!(l("ℏ"), "{\\hbar}");
+        assert_eq!(l("𝐱"), "{\\mathbf{x}}");
+        assert_eq!(l("α2"), "{\\alpha}_{2}");
+        assert_eq!(l("ж"), "{\\mathrm{u436}}");
+        for n in ["α", "µ", "ℏ", "𝐱", "αβx", "ж_1"] {
+            assert!(l(n).is_ascii(), "{n}: {}", l(n));
+        }
     }
 
     #[test]
