@@ -771,12 +771,23 @@ fn midpoint_resolution<const N: usize, F: lie_dynamics::VectorField<N>>(
         return None;
     }
     let j = f.jacobian(mu0);
-    let rows: Option<Vec<Vec<lie::Rational>>> = j
-        .iter()
-        .map(|r| r.iter().map(|x| lie::Rational::from_f64(*x)).collect())
-        .collect();
-    let ev = lie::stability::eigenvalues(&lie::Matrix::from_rows(rows?)?)?;
-    let omega = ev.iter().map(|(a, b)| a.hypot(*b)).fold(0.0, f64::max);
+    if j.iter().flatten().any(|x| !x.is_finite()) {
+        return None;
+    }
+    // The eigenvalues in floating point (a bounded Schur iteration: this is a warning, not a
+    // verdict); where it does not converge, the row-sum norm, which bounds every modulus.
+    let m = nalgebra::DMatrix::from_fn(N, N, |a, b| j[a][b]);
+    let omega = match nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000) {
+        Some(schur) => schur
+            .complex_eigenvalues()
+            .iter()
+            .map(|z| z.norm())
+            .fold(0.0, f64::max),
+        None => j
+            .iter()
+            .map(|r| r.iter().map(|x| x.abs()).sum::<f64>())
+            .fold(0.0, f64::max),
+    };
     let r = o.dt * omega;
     (r > 2.0).then(|| {
         format!(
