@@ -215,6 +215,16 @@ impl Problem<'_> {
     }
 }
 
+/// True when the coordinates of `x` (a point, possibly followed by multipliers) are within
+/// `10⁻⁷·scale` of `mu` in every entry: the same equilibrium found twice.
+fn near(x: &[f64], mu: &[f64], scale: f64) -> bool {
+    x.iter()
+        .zip(mu)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max)
+        < 1e-7 * scale
+}
+
 /// The nearest rational with denominator at most `max_den` (continued fractions), if it is
 /// within `tol` of `x`.
 fn snap(x: f64, max_den: i64, tol: f64) -> Option<Rational> {
@@ -424,14 +434,7 @@ fn search(
             .collect();
         if let Some((x, converged)) = prob.newton(x0, scale) {
             let mu = x[..n].to_vec();
-            let near = |y: &(Vec<f64>, bool)| {
-                y.0.iter()
-                    .zip(&mu)
-                    .map(|(a, b)| (a - b).abs())
-                    .fold(0.0, f64::max)
-                    < 1e-7 * scale
-            };
-            match found.iter_mut().find(|y| near(y)) {
+            match found.iter_mut().find(|y| near(&y.0, &mu, scale)) {
                 Some(y) => y.1 |= converged,
                 None => found.push((x, converged)),
             }
@@ -441,14 +444,7 @@ fn search(
     for st in starts(n, STARTS) {
         let x0: Vec<f64> = st.iter().map(|v| v * scale).collect();
         if let Some((mu, _)) = prob.gauss_newton(x0, scale) {
-            let near = |y: &(Vec<f64>, bool)| {
-                y.0.iter()
-                    .zip(&mu)
-                    .map(|(a, b)| (a - b).abs())
-                    .fold(0.0, f64::max)
-                    < 1e-7 * scale
-            };
-            if found.iter().any(near) {
+            if found.iter().any(|y| near(&y.0, &mu, scale)) {
                 continue;
             }
             // The least-squares multipliers, ∇H + Σ λ ∇C as small as it gets there.

@@ -622,19 +622,7 @@ fn energy_casimir(
         .map(|k| dense_from_sparse(k, m))
         .collect();
     let q_of = |l: &[Rational]| -> Matrix {
-        let mut h = hess_h.clone();
-        for (li, hi) in l.iter().zip(hessians) {
-            if li.is_zero() {
-                continue;
-            }
-            for a in 0..n {
-                for b in 0..n {
-                    let v = h.get(a, b) + &(li * hi.get(a, b));
-                    h.set(a, b, v);
-                }
-            }
-        }
-        restrict_form(&h, space)
+        restrict_form(&hess_h_plus(hess_h, hessians, Some(l)), space)
     };
     let combine = |ts: &[Rational]| -> Vec<Rational> {
         let mut l = l0.clone();
