@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-use lie_spec::LoadError;
+use lie::spec_file::LoadError;
 
 /// Why a command failed. The exit code comes from the variant: 2 when the input cannot be read
 /// or parsed (or the output cannot be written), 1 when it is read but describes something
@@ -119,8 +119,8 @@ mod tests {
 
     #[test]
     fn exit_codes_come_from_the_variant() {
-        let parse = lie_spec::load("algebra X { basis a b; }").unwrap_err();
-        let bad = lie_spec::load("algebra X { basis a; [a, a] = a; }").unwrap_err();
+        let parse = lie::spec_file::load("algebra X { basis a b; }").unwrap_err();
+        let bad = lie::spec_file::load("algebra X { basis a; [a, a] = a; }").unwrap_err();
         let spec = |error| CliError::Spec {
             error,
             report: String::new(),

@@ -5,7 +5,7 @@ use lie::Rational;
 use std::io::Read;
 
 use lie::body::Shape;
-use lie_spec::{Model, SystemModel};
+use lie::spec_file::{Model, SystemModel};
 
 use crate::error::{invalid, CliError};
 
@@ -51,18 +51,18 @@ pub fn load(file: &str) -> Result<Model, CliError> {
     load_with_tree(file).map(|(_, model)| model)
 }
 
-/// [`load`], with the syntax tree the model was resolved from (see [`lie_spec::load_with_tree`]).
-pub fn load_with_tree(file: &str) -> Result<(lie_spec::ast::Spec, Model), CliError> {
-    let limit = lie_spec::MAX_SPEC_BYTES;
+/// [`load`], with the syntax tree the model was resolved from (see [`lie::spec_file::load_with_tree`]).
+pub fn load_with_tree(file: &str) -> Result<(lie::spec_file::ast::Spec, Model), CliError> {
+    let limit = lie::spec_file::MAX_SPEC_BYTES;
     let text = read_text(
         file,
         limit as u64,
         &format!("the limit for a spec file is {limit} bytes"),
     )?;
-    lie_spec::load_with_tree(&text).map_err(|error| {
+    lie::spec_file::load_with_tree(&text).map_err(|error| {
         let mut report = String::new();
         for err in error.errors() {
-            report.push_str(&lie_spec::diag::render(file, &text, err));
+            report.push_str(&lie::spec_file::diag::render(file, &text, err));
         }
         let n = error.errors().len();
         report.push_str(&format!(

@@ -18,4 +18,4 @@ pub use cli::Cli;
 pub use commands::run;
 pub use error::CliError;
 /// The checked model of a spec file that the commands and [`simulate::SimOptions`] work on.
-pub use lie_spec::{AlgebraModel, Model, SystemModel};
+pub use lie::spec_file::{AlgebraModel, Model, SystemModel};

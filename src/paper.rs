@@ -7,15 +7,15 @@
 //! groups (group laws, cocycles, the affine action). A failing claim reports the residual and the
 //! corrected form the toolkit derives.
 
-use lie_core::{
-    check_cocycle, coboundary_potential, families, Algebra, Equations, Hamiltonian, PoissonTensor,
-    Polynomial, Rational, Sign, Symbols, TwoForm,
-};
-use lie_dynamics::groups::{
+use lie::dynamics::groups::{
     algebra_cocycle_of, circulation_psi, group_cocycle_defect, j, omega, oscillator_cocycle,
     rotate, Se2Element,
 };
-use lie_dynamics::AffineCoadjoint;
+use lie::dynamics::AffineCoadjoint;
+use lie::exact::{
+    check_cocycle, coboundary_potential, families, Algebra, Equations, Hamiltonian, PoissonTensor,
+    Polynomial, Rational, Sign, Symbols, TwoForm,
+};
 
 /// A verdict on one claim.
 #[derive(Clone, Debug, PartialEq)]

@@ -56,7 +56,7 @@ pub fn portrait(a: &SimArgs) -> Result<Portrait, CliError> {
 /// The portrait of the leaf through `mu0` of a system with a polynomial Hamiltonian, with exact
 /// parameter values, the trajectories run to `t_end` with step `dt` (RK4).
 pub fn portrait_of(
-    s: &lie_spec::SystemModel,
+    s: &lie::spec_file::SystemModel,
     params: &[Rational],
     mu0: &[Rational],
     t_end: f64,

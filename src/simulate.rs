@@ -3,13 +3,13 @@
 
 use std::ops::ControlFlow;
 
-use lie_core::{families, Hamiltonian, Polynomial};
-use lie_dynamics::field::CompiledField;
-use lie_dynamics::groups::{spatial_momentum, Se2Element};
-use lie_dynamics::integrate::{
+use lie::dynamics::field::CompiledField;
+use lie::dynamics::groups::{spatial_momentum, Se2Element};
+use lie::dynamics::integrate::{
     dopri_until, midpoint_step, rk4_step, CirculationSplitting, DopriOptions,
 };
-use lie_spec::SystemModel;
+use lie::exact::{families, Hamiltonian, Polynomial};
+use lie::spec_file::SystemModel;
 
 /// The integration method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -32,7 +32,7 @@ pub enum MassSpec {
     /// Diagonal entries, or all `n²` entries row by row.
     Values(Vec<f64>),
     /// A neutrally buoyant body of this shape in a fluid of density 1 (systems on se(2)).
-    Shape(lie_bodies::Shape),
+    Shape(lie::body::Shape),
 }
 
 /// What to simulate.
@@ -95,8 +95,8 @@ pub struct Pose3 {
 impl Pose3 {
     /// The rotation vector of `R` (axis times angle in [0, π]), by the logarithm of SO(3).
     pub fn rotation_vector(&self) -> [f64; 3] {
-        use lie_dynamics::groups::LieGroup;
-        let q = lie_dynamics::groups::So3 { r: self.r };
+        use lie::dynamics::groups::LieGroup;
+        let q = lie::dynamics::groups::So3 { r: self.r };
         let w = q.log();
         [w[0], w[1], w[2]]
     }
@@ -181,7 +181,7 @@ impl Trajectory {
         let cols: Vec<String> = self
             .columns()
             .iter()
-            .map(|c| lie_core::render::json_string(c))
+            .map(|c| lie::exact::render::json_string(c))
             .collect();
         format!("{{\"columns\": [{}], \"rows\": [", cols.join(", "))
     }
@@ -592,7 +592,7 @@ struct WithPath<'a> {
     field: &'a CompiledField<3>,
 }
 
-impl lie_dynamics::VectorField<6> for WithPath<'_> {
+impl lie::dynamics::VectorField<6> for WithPath<'_> {
     fn rhs(&self, y: &[f64; 6]) -> [f64; 6] {
         let mu = [y[0], y[1], y[2]];
         let f = self.field.rhs(&mu);
@@ -647,7 +647,7 @@ struct WithPath3<'a> {
     field: &'a CompiledField<6>,
 }
 
-impl lie_dynamics::VectorField<18> for WithPath3<'_> {
+impl lie::dynamics::VectorField<18> for WithPath3<'_> {
     fn rhs(&self, y: &[f64; 18]) -> [f64; 18] {
         let mu: [f64; 6] = std::array::from_fn(|i| y[i]);
         let f = self.field.rhs(&mu);
@@ -762,7 +762,7 @@ fn output_time(o: &SimOptions, k: usize, total: usize) -> f64 {
 /// rule rotates a mode of frequency ω by 2·atan(dt·ω/2) per step: past π/2, fewer than four steps
 /// a period, and towards π the states alias and flip sign, while the quadratic invariants, kept
 /// exactly, show nothing).
-fn midpoint_resolution<const N: usize, F: lie_dynamics::VectorField<N>>(
+fn midpoint_resolution<const N: usize, F: lie::dynamics::VectorField<N>>(
     o: &SimOptions,
     f: &F,
     mu0: &[f64; N],
@@ -776,8 +776,8 @@ fn midpoint_resolution<const N: usize, F: lie_dynamics::VectorField<N>>(
     }
     // The eigenvalues in floating point (a bounded Schur iteration: this is a warning, not a
     // verdict); where it does not converge, the row-sum norm, which bounds every modulus.
-    let m = nalgebra::DMatrix::from_fn(N, N, |a, b| j[a][b]);
-    let omega = match nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000) {
+    let m = lie::nalgebra::DMatrix::from_fn(N, N, |a, b| j[a][b]);
+    let omega = match lie::nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000) {
         Some(schur) => schur
             .complex_eigenvalues()
             .iter()
@@ -800,7 +800,7 @@ fn midpoint_resolution<const N: usize, F: lie_dynamics::VectorField<N>>(
 
 /// Integrates `f` from `y0` with the chosen method (`step` for the fixed-step ones), calling
 /// `record` at every kept time; `Break` from `record` ends the run early.
-fn drive<const M: usize, F: lie_dynamics::VectorField<M>>(
+fn drive<const M: usize, F: lie::dynamics::VectorField<M>>(
     o: &SimOptions,
     f: &F,
     y0: [f64; M],

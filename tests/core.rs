@@ -641,8 +641,8 @@ fn exact_work_on_long_coefficients_is_bounded_and_the_same_within_the_bound() {
         "{errs:?}"
     );
     // Through the spec language, whose budget is MAX_EXACT_WORK: this one fits and reloads.
-    let text = lie_spec::print_algebra("Long", &a, &[], &[]);
-    let m = lie_spec::load(&text).unwrap();
+    let text = lie::spec_file::print_algebra("Long", &a, &[], &[]);
+    let m = lie::spec_file::load(&text).unwrap();
     assert_eq!(m.algebra("Long").unwrap().algebra, a);
     // The standard families need little.
     for g in [families::so(8), families::gl(6), families::sp(3)] {

@@ -143,22 +143,22 @@ fn mutate(rng: &mut Rng, text: &str) -> String {
 
 /// Everything the command does with an input; returns normally unless something panics.
 fn exercise(text: &str) {
-    let Ok(model) = lie_spec::load(text) else {
+    let Ok(model) = lie::spec_file::load(text) else {
         return;
     };
     for a in &model.algebras {
-        let printed = lie_spec::print_algebra(&a.name, &a.algebra, &a.dual, &a.docs);
+        let printed = lie::spec_file::print_algebra(&a.name, &a.algebra, &a.dual, &a.docs);
         // A sum of large blocks can print past the spec size limit; below it, it parses back.
-        if printed.len() <= lie_spec::MAX_SPEC_BYTES {
-            let again = lie_spec::load(&printed).expect("printed specs parse");
+        if printed.len() <= lie::spec_file::MAX_SPEC_BYTES {
+            let again = lie::spec_file::load(&printed).expect("printed specs parse");
             assert_eq!(again.algebras[0].algebra, a.algebra);
         }
         let _ = a.algebra.second_cohomology();
     }
     for f in &model.families {
-        let printed = lie_spec::print_family(&f.name, &f.family, &f.dual, &f.docs);
-        if printed.len() <= lie_spec::MAX_SPEC_BYTES {
-            let again = lie_spec::load(&printed).expect("printed families parse");
+        let printed = lie::spec_file::print_family(&f.name, &f.family, &f.dual, &f.docs);
+        if printed.len() <= lie::spec_file::MAX_SPEC_BYTES {
+            let again = lie::spec_file::load(&printed).expect("printed families parse");
             assert_eq!(again.families[0].family, f.family);
         }
     }

@@ -10,9 +10,9 @@ mod generated {
     include!("generated/rigid_body_rhs.rs");
 }
 
-fn system(spec: &str, name: &str) -> lie_spec::SystemModel {
+fn system(spec: &str, name: &str) -> lie::spec_file::SystemModel {
     let path = format!("{}/examples/specs/{spec}.lie", env!("CARGO_MANIFEST_DIR"));
-    let model = lie_spec::load(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let model = lie::spec_file::load(&std::fs::read_to_string(path).unwrap()).unwrap();
     model.system(name).unwrap()
 }
 

@@ -238,7 +238,7 @@ fn brackets_and_algebras_agree_with_the_command() {
         let text =
             std::fs::read_to_string(format!("{}/examples/specs/{f}", env!("CARGO_MANIFEST_DIR")))
                 .unwrap();
-        lie_spec::load(&text).unwrap()
+        lie::spec_file::load(&text).unwrap()
     };
     assert_eq!(
         Se2::algebra(),

@@ -4,206 +4,10 @@
 
 use lie::{families, Algebra, Hamiltonian, Rational};
 
-fn load(text: &str) -> lie_spec::Model {
-    match lie_spec::load(text) {
+fn load(text: &str) -> lie::spec_file::Model {
+    match lie::spec_file::load(text) {
         Ok(m) => m,
         Err(e) => panic!("{:?}", e.errors()),
-    }
-}
-
-fn algebra(text: &str, name: &str) -> Algebra {
-    load(text).algebra(name).expect("declared").algebra.clone()
-}
-
-#[test]
-fn families_are_the_cores_constructors() {
-    let text = "algebra A = gl(3); algebra B = sl(3); algebra C = so(5); algebra D = sp(4);
-                algebra E = se(4); algebra F = heisenberg(5); algebra G = upper(3);
-                algebra H = strictly_upper(4); algebra I = oscillator; algebra J = so(3);
-                algebra K = se(2); algebra L = sl(2); algebra M = heisenberg(3);";
-    let m = load(text);
-    let expect = [
-        ("A", families::gl(3)),
-        ("B", families::sl(3)),
-        ("C", families::so(5)),
-        ("D", families::sp(2)),
-        ("E", families::se(4)),
-        ("F", families::heisenberg(2)),
-        ("G", families::upper_triangular(3)),
-        ("H", families::strictly_upper_triangular(4)),
-        ("I", families::oscillator()),
-        ("J", families::so3()),
-        ("K", families::se2()),
-        ("L", families::sl2()),
-        ("M", families::h3()),
-    ];
-    for (name, alg) in expect {
-        assert_eq!(m.algebra(name).unwrap().algebra, alg, "{name}");
-    }
-}
-
-#[test]
-fn a_renamed_family_keeps_its_brackets() {
-    let a = algebra(
-        "algebra So3 = so(3) { basis X, Y, Z; dual m1, m2, m3; }",
-        "So3",
-    );
-    assert_eq!(a, families::so3().renamed(["X", "Y", "Z"]).unwrap());
-    let m = load("algebra So3 = so(3) { basis X, Y, Z; dual m1, m2, m3; }");
-    assert_eq!(m.algebra("So3").unwrap().dual, ["m1", "m2", "m3"]);
-}
-
-#[test]
-fn the_standard_semidirect_product_of_so3_is_se3() {
-    let a = algebra(
-        "algebra Se3 = semidirect(so(3), standard) { basis e1, e2, e3, t1, t2, t3; }",
-        "Se3",
-    );
-    assert_eq!(a, families::se3());
-    // se(2) = so(2) ⋉ ℝ² the same way, against the core's se(n) built from (n+1)-matrices.
-    let b = algebra(
-        "algebra B = semidirect(so(2), standard) { basis L12, T1, T2; }",
-        "B",
-    );
-    assert_eq!(b, families::se(2));
-}
-
-#[test]
-fn direct_sums_put_the_blocks_side_by_side() {
-    let a = algebra(
-        "algebra S = so(3); algebra D = S + sl(2) + abelian(1);",
-        "D",
-    );
-    let expect = families::so3()
-        .direct_sum(&families::sl2())
-        .unwrap()
-        .direct_sum(&Algebra::abelian(["a1"]).unwrap())
-        .unwrap();
-    assert_eq!(a, expect);
-}
-
-/// `[x, v] = ρ(x) v` read off the algebra, against ad and −adᵀ computed from the base.
-#[test]
-fn adjoint_and_coadjoint_semidirect_products_follow_the_definition() {
-    for (rep, sign, transpose) in [("adjoint", 1, false), ("coadjoint", -1, true)] {
-        let text = format!("algebra G = semidirect(sl(2), {rep});");
-        let g = algebra(&text, "G");
-        let base = families::sl2();
-        let n = base.dim();
-        for i in 0..n {
-            for q in 0..n {
-                // [e_i, v_q] = Σ_r ρ(e_i)_{rq} v_r with ρ(e_i)_{rq} = c_{iq}^r (adjoint) or
-                // −c_{ir}^q (coadjoint).
-                for r in 0..n {
-                    let c = if transpose {
-                        base.structure_constant(i, r, q)
-                    } else {
-                        base.structure_constant(i, q, r)
-                    };
-                    let want = &c * &Rational::from(sign);
-                    assert_eq!(
-                        g.structure_constant(i, n + q, n + r),
-                        want,
-                        "{rep}: [e{i}, v{q}] on v{r}"
-                    );
-                }
-            }
-        }
-        // The module is abelian and the base keeps its brackets.
-        for q in n..2 * n {
-            for r in n..2 * n {
-                assert!(g.bracket_basis(q, r).is_empty());
-            }
-        }
-        assert_eq!(g.check_jacobi(), vec![]);
-    }
-}
-
-#[test]
-fn matrices_give_the_algebra_they_span() {
-    let a = algebra(
-        "algebra M = matrices { X = [[0, 1], [0, 0]]; Y = [[0, 0], [1, 0]]; H = [[1, 0], [0, -1]]; }",
-        "M",
-    );
-    // [X, Y] = H, [H, X] = 2X, [H, Y] = −2Y: sl(2) with E = X, F = Y.
-    let sl2 = families::sl2();
-    let renamed = sl2.renamed(["H", "X", "Y"]).unwrap();
-    for (i, j) in [(0, 1), (0, 2), (1, 2)] {
-        let (a1, b1) = (renamed.names()[i].as_str(), renamed.names()[j].as_str());
-        let (ia, ib) = (a.index(a1).unwrap(), a.index(b1).unwrap());
-        let got: Vec<(String, Rational)> = a
-            .bracket_basis(ia, ib)
-            .iter()
-            .map(|(k, c)| (a.names()[*k].clone(), c.clone()))
-            .collect();
-        let want: Vec<(String, Rational)> = renamed
-            .bracket_basis(i, j)
-            .iter()
-            .map(|(k, c)| (renamed.names()[*k].clone(), c.clone()))
-            .collect();
-        let mut got = got;
-        let mut want = want;
-        got.sort();
-        want.sort();
-        assert_eq!(got, want, "[{a1}, {b1}]");
-    }
-}
-
-/// The Galilei algebra of 2+1 dimensions as (so(2) ⊕ ℝ) ⋉ ℝ⁴ by matrices, against its brackets
-/// typed in: [J, K_i] = ε_ij K_j, [J, P_i] = ε_ij P_j, [H, K_i] = −P_i.
-#[test]
-fn a_semidirect_product_by_matrices_is_the_galilei_algebra() {
-    let text = "algebra Gal = semidirect(so(2) + abelian(1), matrices) {
-        basis J, H, K1, K2, P1, P2;
-        L12 = [[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1], [0, 0, -1, 0]];
-        a1 = [[0, 0, 0, 0], [0, 0, 0, 0], [-1, 0, 0, 0], [0, -1, 0, 0]];
-    }
-    algebra Typed {
-        basis J, H, K1, K2, P1, P2;
-        [J, K1] = -K2; [J, K2] = K1; [J, P1] = -P2; [J, P2] = P1;
-        [H, K1] = -P1; [H, K2] = -P2;
-    }";
-    let m = load(text);
-    assert_eq!(
-        m.algebra("Gal").unwrap().algebra,
-        m.algebra("Typed").unwrap().algebra
-    );
-}
-
-/// The simple algebras by Cartan type are the core's and print back to the same algebra.
-#[test]
-fn the_simple_algebras_by_type_are_the_cores() {
-    use lie::chevalley::{simple, CartanType};
-    let m = load("algebra E8 = e(8); algebra G2 = g(2); algebra B3 = b(3); algebra A2 = a(2);");
-    for (name, kind) in [
-        ("E8", CartanType::E(8)),
-        ("G2", CartanType::G(2)),
-        ("B3", CartanType::B(3)),
-        ("A2", CartanType::A(2)),
-    ] {
-        assert_eq!(
-            m.algebra(name).unwrap().algebra,
-            simple(kind).unwrap(),
-            "{name}"
-        );
-    }
-}
-
-#[test]
-fn printed_blocks_parse_back_to_the_same_algebra() {
-    let text = "algebra Se3 = semidirect(so(3), standard) { basis e1, e2, e3, f1, f2, f3; dual M1, M2, M3, G1, G2, G3; }
-                algebra D = so(3) + so(3) { basis a1, a2, a3, b1, b2, b3; }
-                algebra C = semidirect(sl(2), coadjoint);
-                algebra G = g(2);
-                algebra F = f(4);
-                algebra E = e(6) + abelian(1);";
-    let m = load(text);
-    for a in &m.algebras {
-        let printed = lie_spec::print_algebra(&a.name, &a.algebra, &a.dual, &a.docs);
-        let again = load(&printed);
-        let b = again.algebra(&a.name).unwrap();
-        assert_eq!(b.algebra, a.algebra, "{printed}");
-        assert_eq!(b.dual, a.dual);
     }
 }
 
@@ -282,34 +86,6 @@ fn a_parameter_in_a_denominator_gives_the_euler_poisson_equations() {
     let names = eq.coordinates().symbols();
     let shown: Vec<String> = cas.iter().map(|c| c.display(&names).to_string()).collect();
     assert_eq!(shown, ["M1*G1 + M2*G2 + M3*G3", "G1^2 + G2^2 + G3^2"]);
-}
-
-#[test]
-fn denominators_take_parameters_only() {
-    for (h, what) in [
-        ("1/2*m1^2/m2", "a coordinate may not stand in a denominator"),
-        ("m1^2/(a + b)", "a sum there is not taken"),
-        ("m1^2/(a - a)", "division by zero"),
-        ("m1^2/(2*a*b^2)", ""),
-    ] {
-        let text = format!(
-            "algebra S = so(3) {{ dual m1, m2, m3; }} system T on S {{ hamiltonian {h}; }}"
-        );
-        match lie_spec::load(&text) {
-            Ok(m) if what.is_empty() => {
-                let s = m.system("T").unwrap();
-                let eq = s.equations();
-                let shown = eq.rhs(1).display(&eq.coordinates().symbols()).to_string();
-                // ṁ = m × ∇H with ∇H = (m1/(a b²), 0, 0).
-                assert_eq!(shown, "m1*m3/a/b^2");
-            }
-            Ok(_) => panic!("{h} was accepted"),
-            Err(e) => {
-                let msg = format!("{:?}", e.errors());
-                assert!(!what.is_empty() && msg.contains(what), "{h}: {msg}");
-            }
-        }
-    }
 }
 
 mod generated {
@@ -398,7 +174,7 @@ fn the_galilei_and_bargmann_casimirs_are_the_known_ones() {
     ))
     .unwrap();
     let m = load(&text);
-    let parse = |s: &str, names: &[String]| lie_spec::parse_polynomial(s, names).unwrap();
+    let parse = |s: &str, names: &[String]| lie::spec_file::parse_polynomial(s, names).unwrap();
     // Galilei(2+1): ‖p‖² and the planar k ∧ p; Bargmann: the mass m, the mass shell
     // 2hm − ‖p‖² and the spin jm + k ∧ p (literature: Lévy-Leblond; Bose 1995 for 2+1).
     for (alg, known) in [
@@ -409,7 +185,7 @@ fn the_galilei_and_bargmann_casimirs_are_the_known_ones() {
         ),
     ] {
         let a = m.algebra(alg).unwrap();
-        let sys = lie_spec::implicit_system(a);
+        let sys = lie::spec_file::implicit_system(a);
         let cas = sys.tensor.casimirs(3).unwrap();
         let names = sys.tensor.coordinates().symbols().names().to_vec();
         for k in &known {
@@ -428,34 +204,6 @@ fn the_galilei_and_bargmann_casimirs_are_the_known_ones() {
     // H² of Galilei(2+1) is three-dimensional (mass, the exotic K1∧K2, and J∧H).
     let g = &m.algebra("Galilei").unwrap().algebra;
     assert_eq!(g.second_cohomology().dim(), 3);
-}
-
-#[test]
-fn param_declares_the_parameters_and_their_order() {
-    let text = "algebra S = so(3) { dual m1, m2, m3; }
-                system T on S { param g, I1; hamiltonian 1/2*m1^2/I1 + g*m3; }";
-    let m = load(text);
-    let eq = m.system("T").unwrap().equations();
-    assert_eq!(eq.coordinates().parameters, ["g", "I1"]);
-    // Without the declaration the order is that of appearance.
-    let text = "algebra S = so(3) { dual m1, m2, m3; }
-                system T on S { hamiltonian 1/2*m1^2/I1 + g*m3; }";
-    let eq = load(text).system("T").unwrap().equations();
-    assert_eq!(eq.coordinates().parameters, ["I1", "g"]);
-    for (bad, what) in [
-        ("param m1;", "is a basis or coordinate name"),
-        ("param a, a;", "used twice"),
-        ("param a; param b;", "`param` is given twice"),
-    ] {
-        let text = format!(
-            "algebra S = so(3) {{ dual m1, m2, m3; }} system T on S {{ {bad} hamiltonian m1^2; }}"
-        );
-        let e = lie_spec::load(&text)
-            .err()
-            .unwrap_or_else(|| panic!("{bad} accepted"));
-        let msg = format!("{:?}", e.errors());
-        assert!(msg.contains(what), "{bad}: {msg}");
-    }
 }
 
 /// The README's example of every building block loads as it is printed there.
@@ -498,17 +246,17 @@ fn the_galilei_and_bargmann_algebras_of_3_plus_1_dimensions() {
     assert_eq!(g.dim(), 10);
     assert_eq!(g.second_cohomology().dim(), 1);
     let b = m.algebra("Bargmann").unwrap();
-    let sys = lie_spec::implicit_system(b);
+    let sys = lie::spec_file::implicit_system(b);
     let names = sys.tensor.coordinates().symbols().names().to_vec();
     let spin = "(m*j1 - k2*p3 + k3*p2)^2 + (m*j2 - k3*p1 + k1*p3)^2 + (m*j3 - k1*p2 + k2*p1)^2";
     let cas = sys.tensor.casimirs(4).unwrap();
     for k in ["m", "2*h*m - p1^2 - p2^2 - p3^2", spin] {
-        let c = lie_spec::parse_polynomial(k, &names).unwrap();
+        let c = lie::spec_file::parse_polynomial(k, &names).unwrap();
         assert!(commutes_with_every_coordinate(&b.algebra, &c), "{k}");
         assert!(in_span(&cas, &c), "{k}");
     }
     // The spin without its boost term is not invariant: the check can fail.
-    let wrong = lie_spec::parse_polynomial("j1^2 + j2^2 + j3^2", &names).unwrap();
+    let wrong = lie::spec_file::parse_polynomial("j1^2 + j2^2 + j3^2", &names).unwrap();
     assert!(!commutes_with_every_coordinate(&b.algebra, &wrong));
 }
 
@@ -583,7 +331,7 @@ fn the_cocycle_check_agrees_with_the_schouten_bracket() {
             }
         }
         let text = format!("{alg} system S on G {{ {lines} hamiltonian kinetic; }}");
-        let ok = lie_spec::load(&text).is_ok();
+        let ok = lie::spec_file::load(&text).is_ok();
         // The explicit check, on the tensor built without the language.
         let g = load(alg).algebra("G").unwrap().algebra.clone();
         let mut form = lie::TwoForm::zero(4);
@@ -769,7 +517,7 @@ fn the_casimirs_change_where_the_circulation_vanishes() {
     assert!(c.tensor.special_values(2, &generic).is_empty());
 }
 
-fn contraction() -> lie_spec::Model {
+fn contraction() -> lie::spec_file::Model {
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/examples/specs/contraction.lie"
@@ -884,65 +632,6 @@ fn a_family_reports_the_parameter_value_where_its_casimirs_change() {
     }
 }
 
-#[test]
-fn families_are_refused_where_brackets_must_be_rational_and_checked_identically() {
-    for (text, what) in [
-        (
-            "algebra B { param h; basis x, y, z; [x, y] = y; [x, z] = h*z; [y, z] = x; }",
-            "(h + 1)*x",
-        ),
-        (
-            "algebra B { param h; basis x, y; [x, y] = h*y; } algebra C = extend B { central z; cocycle (x, y) = 1; }",
-            "has parameters in its brackets",
-        ),
-        (
-            "algebra B { param h; basis x, y; [x, y] = h*y; } algebra C = B + so(3);",
-            "has parameters in its brackets",
-        ),
-        (
-            "algebra B { param h; basis x, y; [x, y] = h*x*y; }",
-            "is not an element times a coefficient",
-        ),
-        (
-            "algebra B { param h; basis x, y; [x, y] = k*y; }",
-            "`k` is neither a basis element nor a parameter",
-        ),
-        (
-            "algebra B { basis x, y; [x, y] = h*y; }",
-            "declare them in `B` with `param h;`",
-        ),
-        (
-            "algebra B { param x; basis x, y; [x, y] = x*y; }",
-            "a parameter needs a name of its own",
-        ),
-        (
-            "algebra B { basis x, y, z; } algebra C = extend B { central w; cocycle (x, y) = c*w; }",
-            "declare them in `C` with `param c;`",
-        ),
-        (
-            "algebra B { basis x, y, z; } algebra C = extend B { param c; central w; cocycle (x, y) = c*w*w; }",
-            "is not an element times a coefficient",
-        ),
-        (
-            "algebra B { param h; basis x, y, z; [x, y] = h*z; } system S on B { magnetic (x, z) = 1; }",
-            "",
-        ),
-        (
-            "algebra B { param h; basis x, y, z; [z, x] = x; [z, y] = h*y; } system S on B { magnetic (x, y) = c; }",
-            "h*c + c",
-        ),
-    ] {
-        let r = lie_spec::load(text);
-        if what.is_empty() {
-            assert!(r.is_ok(), "{text}: {:?}", r.err());
-            continue;
-        }
-        let e = r.expect_err(text);
-        let msg: Vec<String> = e.errors().iter().map(|d| d.message.clone()).collect();
-        assert!(msg.iter().any(|m| m.contains(what)), "{text}: {msg:?}");
-    }
-}
-
 /// A parameter in a cocycle value: the extension is a family, the oscillator algebra at c = 1
 /// (the core's), se(2) ⊕ ℝ at c = 0; its Casimir 2Πpc + ‖P‖² is the oscillator's at c = 1; a
 /// value that is not a cocycle for any c is refused with the residual in c.
@@ -980,7 +669,7 @@ fn a_parameter_in_a_cocycle_value_gives_a_family_of_extensions() {
         .map(|p| p.display(&osc.coordinates().symbols()).to_string())
         .collect();
     assert!(own.contains(&"2*Pi*p + Px^2 + Py^2".to_string()), "{own:?}");
-    let bad = lie_spec::load(
+    let bad = lie::spec_file::load(
         "algebra B { basis e1, e2, e3; [e3, e1] = e1; [e3, e2] = e2; }
          algebra E = extend B { param c; central Z; cocycle (e1, e2) = c; }",
     )
@@ -1061,63 +750,4 @@ mod generated_family {
             assert!((got[i] - want[i]).abs() < 1e-12, "{got:?} vs {want:?}");
         }
     }
-}
-
-/// Magnetic values with products and quotients of parameters: `rho*Gamma` is the circulation
-/// system with Γ replaced by ρΓ (equations compared term by term after the substitution), its
-/// Casimir 2ρΓΠ + ‖P‖²; `Gamma/m` stands in a denominator, so m = 0 is not probed; a value that
-/// is not a cocycle is refused with its residual in the parameters.
-#[test]
-fn magnetic_values_take_products_and_quotients_of_parameters() {
-    let se2 = "algebra Se2 { basis Omega, Vx, Vy; dual Pi, Px, Py; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }";
-    let h = "hamiltonian 1/2*Pi^2 + 1/2*Px^2 + 1/4*Py^2;";
-    let m = load(&format!(
-        "{se2} system Rho on Se2 {{ magnetic (Vx, Vy) = rho*Gamma; {h} }}
-         system Plain on Se2 {{ magnetic (Vx, Vy) = Gamma; {h} }}
-         system Quotient on Se2 {{ magnetic (Vx, Vy) = Gamma/m; {h} }}"
-    ));
-    let rho = m.system("Rho").unwrap();
-    let plain = m.system("Plain").unwrap();
-    assert_eq!(rho.tensor.coordinates().parameters, ["rho", "Gamma"]);
-    // Plain's Γ (variable 3) becomes ρΓ (variables 3 and 4 of Rho's layout).
-    let (er, ep) = (rho.equations(), plain.equations());
-    let c = rho.tensor.coordinates();
-    let rho_gamma = &lie::Polynomial::var(c.param(0)) * &lie::Polynomial::var(c.param(1));
-    for i in 0..3 {
-        let substituted = ep
-            .rhs(i)
-            .map_vars(|v| if v == 3 { 1000 } else { v })
-            .substitute(1000, &rho_gamma);
-        assert_eq!(er.rhs(i), substituted, "equation {i}");
-    }
-    let cas = rho.tensor.casimirs(3).unwrap();
-    let names = c.symbols();
-    let shown: Vec<String> = cas.iter().map(|p| p.display(&names).to_string()).collect();
-    assert!(
-        shown.contains(&"2*Pi*rho*Gamma + Px^2 + Py^2".to_string()),
-        "{shown:?}"
-    );
-    for p in &cas {
-        for j in 0..3 {
-            let mu = lie::Polynomial::var(c.mu(j));
-            assert!(rho.tensor.bracket(p, &mu).is_zero());
-        }
-    }
-    let q = m.system("Quotient").unwrap();
-    let qc = q.tensor.coordinates();
-    assert_eq!(qc.parameters, ["Gamma", "m"]);
-    let shown = q.equations().rhs(1).display(&qc.symbols()).to_string();
-    assert!(
-        shown.contains("Py*Gamma/m") || shown.contains("Gamma*Py/m"),
-        "{shown}"
-    );
-    let special = q.tensor.special_values(3, &q.tensor.casimirs(3).unwrap());
-    assert!(special.iter().all(|v| v.parameter == 0), "{special:?}");
-    assert!(q.tensor.with_parameter_zero(1).is_none());
-    let bad = lie_spec::load(
-        "algebra B { basis e1, e2, e3; [e3, e1] = e1; [e3, e2] = e2; }
-         system S on B { magnetic (e1, e2) = rho*c; }",
-    )
-    .unwrap_err();
-    assert!(bad.errors()[0].message.contains("= 2*rho*c"), "{bad}");
 }

@@ -259,7 +259,7 @@ fn the_oscillator_cocycle_is_twice_the_area_form_by_the_group_commutator() {
 #[test]
 fn with_c_twice_the_area_form_the_oscillator_tensor_has_2p() {
     // The command's path: spec text with algcocycle's C = 2 V1·J V2.
-    let model = lie_spec::load(
+    let model = lie::spec_file::load(
         "algebra Se2 { basis Omega, Vx, Vy; dual Pi, Px, Py; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }
          algebra Osc = extend Se2 { central A; dual p; cocycle (Vx, Vy) = 2; }",
     )

@@ -228,11 +228,11 @@ proptest! {
 
     #[test]
     fn the_parser_never_panics_on_token_soup(text in soup()) {
-        if let Ok(model) = lie_spec::load(&text) {
+        if let Ok(model) = lie::spec_file::load(&text) {
             // Whatever parses prints back to the same algebras.
             for a in &model.algebras {
-                let printed = lie_spec::print_algebra(&a.name, &a.algebra, &a.dual, &a.docs);
-                let again = lie_spec::load(&printed).unwrap();
+                let printed = lie::spec_file::print_algebra(&a.name, &a.algebra, &a.dual, &a.docs);
+                let again = lie::spec_file::load(&printed).unwrap();
                 prop_assert_eq!(&again.algebras[0].algebra, &a.algebra);
             }
         }
@@ -240,6 +240,6 @@ proptest! {
 
     #[test]
     fn the_parser_never_panics_on_arbitrary_text(text in "\\PC{0,200}") {
-        let _ = lie_spec::load(&text);
+        let _ = lie::spec_file::load(&text);
     }
 }

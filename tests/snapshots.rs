@@ -30,21 +30,26 @@ const FORMATS: [(&str, Format); 6] = [
 ];
 
 /// The plain system of every algebra, then the declared systems.
-fn systems(model: &lie_spec::Model) -> Vec<lie_spec::SystemModel> {
-    let mut v: Vec<lie_spec::SystemModel> = model
+fn systems(model: &lie::spec_file::Model) -> Vec<lie::spec_file::SystemModel> {
+    let mut v: Vec<lie::spec_file::SystemModel> = model
         .algebras
         .iter()
-        .map(lie_spec::implicit_system)
+        .map(lie::spec_file::implicit_system)
         .collect();
-    v.extend(model.families.iter().map(lie_spec::implicit_family_system));
+    v.extend(
+        model
+            .families
+            .iter()
+            .map(lie::spec_file::implicit_family_system),
+    );
     v.extend(model.systems.iter().cloned());
     v
 }
 
-fn load(spec: &str) -> lie_spec::Model {
+fn load(spec: &str) -> lie::spec_file::Model {
     let path = format!("{}/examples/specs/{spec}.lie", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap();
-    match lie_spec::load(&text) {
+    match lie::spec_file::load(&text) {
         Ok(m) => m,
         Err(e) => panic!("{path}: {:?}", e.errors()),
     }
@@ -123,27 +128,27 @@ fn cohomology_of_every_algebra() {
 fn printed_algebras_parse_back_to_the_same_algebra() {
     for spec in SPECS {
         for a in load(spec).algebras {
-            let text = lie_spec::print_algebra(&a.name, &a.algebra, &a.dual, &a.docs);
+            let text = lie::spec_file::print_algebra(&a.name, &a.algebra, &a.dual, &a.docs);
             let again =
-                lie_spec::load(&text).unwrap_or_else(|e| panic!("{text}\n{:?}", e.errors()));
+                lie::spec_file::load(&text).unwrap_or_else(|e| panic!("{text}\n{:?}", e.errors()));
             let b = &again.algebras[0];
             assert_eq!(b.algebra, a.algebra, "{text}");
             assert_eq!(b.dual, a.dual);
             assert_eq!(b.docs, a.docs);
             assert_eq!(
-                lie_spec::print_algebra(&b.name, &b.algebra, &b.dual, &b.docs),
+                lie::spec_file::print_algebra(&b.name, &b.algebra, &b.dual, &b.docs),
                 text
             );
         }
         for f in load(spec).families {
-            let text = lie_spec::print_family(&f.name, &f.family, &f.dual, &f.docs);
+            let text = lie::spec_file::print_family(&f.name, &f.family, &f.dual, &f.docs);
             let again =
-                lie_spec::load(&text).unwrap_or_else(|e| panic!("{text}\n{:?}", e.errors()));
+                lie::spec_file::load(&text).unwrap_or_else(|e| panic!("{text}\n{:?}", e.errors()));
             let b = &again.families[0];
             assert_eq!(b.family, f.family, "{text}");
             assert_eq!((&b.dual, &b.docs), (&f.dual, &f.docs));
             assert_eq!(
-                lie_spec::print_family(&b.name, &b.family, &b.dual, &b.docs),
+                lie::spec_file::print_family(&b.name, &b.family, &b.dual, &b.docs),
                 text
             );
         }
@@ -161,12 +166,12 @@ fn json_and_sympy_expressions_parse_back_to_the_same_polynomials() {
                 serde_json::from_str(&eq.render(&s.name, Format::Json)).unwrap();
             for (i, coord) in s.tensor.coordinates().dual.iter().enumerate() {
                 let text = json["equations"][coord].as_str().unwrap();
-                let back = lie_spec::parse_polynomial(text, &names)
+                let back = lie::spec_file::parse_polynomial(text, &names)
                     .unwrap_or_else(|e| panic!("{spec}/{}: `{text}`: {e:?}", s.name));
                 assert_eq!(back, eq.rhs(i), "{spec}/{}: {text}", s.name);
                 let mag = json["magnetic"][coord].as_str().unwrap();
                 assert_eq!(
-                    &lie_spec::parse_polynomial(mag, &names).unwrap(),
+                    &lie::spec_file::parse_polynomial(mag, &names).unwrap(),
                     eq.magnetic_part(i)
                 );
             }
@@ -174,7 +179,8 @@ fn json_and_sympy_expressions_parse_back_to_the_same_polynomials() {
             let out = render_casimirs(&s.name, s.tensor.coordinates(), 3, &c, Format::Json);
             let v: serde_json::Value = serde_json::from_str(&out).unwrap();
             for (k, text) in v["casimirs"].as_array().unwrap().iter().enumerate() {
-                let back = lie_spec::parse_polynomial(text.as_str().unwrap(), &names).unwrap();
+                let back =
+                    lie::spec_file::parse_polynomial(text.as_str().unwrap(), &names).unwrap();
                 assert_eq!(back, c[k], "{spec}/{}", s.name);
             }
         }

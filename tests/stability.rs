@@ -7,9 +7,9 @@ use lie::field::CompiledField;
 use lie::stability::{stability, Definiteness, Verdict};
 use lie::{Hamiltonian, Rational, VectorField};
 
-fn load(path: &str) -> lie_spec::Model {
+fn load(path: &str) -> lie::spec_file::Model {
     let text = std::fs::read_to_string(format!("{}/{path}", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    lie_spec::load(&text).unwrap()
+    lie::spec_file::load(&text).unwrap()
 }
 
 fn q(n: i64, d: i64) -> Rational {
@@ -28,7 +28,7 @@ fn jacobian_eigenvalues<const N: usize, F: VectorField<N>>(
     zeros: usize,
 ) -> Vec<(f64, f64)> {
     let j = field.jacobian(mu);
-    let m = nalgebra::DMatrix::from_fn(N, N, |a, b| j[a][b]);
+    let m = lie::nalgebra::DMatrix::from_fn(N, N, |a, b| j[a][b]);
     let mut ev: Vec<(f64, f64)> = m
         .complex_eigenvalues()
         .iter()
@@ -397,7 +397,7 @@ fn generators_and_the_count_of_invariants() {
         ),
     ];
     for (text, name, degree, want_degrees, invariants) in cases {
-        let m = lie_spec::load(text).unwrap();
+        let m = lie::spec_file::load(text).unwrap();
         let s = m.system(name).unwrap();
         let cas = s.tensor.casimirs(degree).unwrap();
         let gens = lie::casimir_generators(&cas, s.tensor.coordinates(), degree);
@@ -761,8 +761,8 @@ fn stability_beyond_floating_point_is_judged_exactly() {
     }
 }
 
-fn spec(text: &str) -> lie_spec::Model {
-    lie_spec::load(text).unwrap()
+fn spec(text: &str) -> lie::spec_file::Model {
+    lie::spec_file::load(text).unwrap()
 }
 
 fn poly(coeffs: &[Rational]) -> lie::UPoly {
@@ -782,7 +782,7 @@ fn the_lagrange_top_in_the_hamiltonian_hopf_regime() {
     let cas = s.tensor.casimirs(2).unwrap();
     let params = [q(1, 1), q(1, 1), q(1, 2), q(1, 1), q(1, 1), q(1, 1)];
     let field = CompiledField::<6>::new(&eq, &f(&params), None).unwrap();
-    let m3_poly = lie_spec::parse_polynomial(
+    let m3_poly = lie::spec_file::parse_polynomial(
         "M3",
         &[
             "M1", "M2", "M3", "G1", "G2", "G3", "I1", "I2", "I3", "m", "g", "l",

@@ -20,18 +20,38 @@
 #![doc = include_str!("../tour.md")]
 #![warn(missing_docs)]
 
+/// The exact layer whole (`lie-core`): every number a [`Rational`], every module at its own path
+/// (`lie::exact::linalg`, `lie::exact::render`, `lie::exact::stability`, …). The common names are
+/// also at the crate's root and in [`prelude`].
+pub use lie_core as exact;
+/// The numeric layer whole (`lie-dynamics`): compiled fields, integrators, Lie groups, numeric
+/// equilibria and eigenvalues (`lie::dynamics::integrate`, `lie::dynamics::groups`, …).
+pub use lie_dynamics as dynamics;
+/// The linear algebra of the numeric layer, at the version this crate uses.
+pub use nalgebra;
+
 pub use lie_core::render;
 pub use lie_core::{
     casimir_generators, check_cocycle, chevalley, coboundary, coboundary_potential, families,
     format_dual, grading, is_identifier, linalg, monomial_count, pair_index, pairs, primitive,
-    two_forms_at, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, CasimirError,
+    two_forms_at, upoly, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, CasimirError,
     CentralExtension, CentralValue, Cocycle, CocycleError, Conserved, Coordinates, DeclaredAlgebra,
     Equations, ExtensionError, Grading, Hamiltonian, InvariantCount, JacobiFailure, Located,
-    Magnetic, MassError, Matrix, Monomial, PairOrigins, ParseRationalError, PoissonError,
-    PoissonTensor, PolyDisplay, Polynomial, Rational, SchoutenFailure, SecondCohomology, Sign,
-    SparseVec, SpecialValue, Symbols, TwoForm, UPoly, MAX_CASIMIRS, MAX_CASIMIR_MONOMIALS,
-    MAX_CASIMIR_UNKNOWNS, MAX_EXACT_WORK, MAX_RATE_WORK,
+    Magnetic, MassError, Matrix, Monomial, PairOrigins, ParametricAlgebra, ParametricVec,
+    ParseRationalError, PoissonError, PoissonTensor, PolyDisplay, Polynomial, Rational,
+    SchoutenFailure, SecondCohomology, Sign, SparseVec, SpecialValue, Symbols, TwoForm, UPoly,
+    MAX_CASIMIRS, MAX_CASIMIR_MONOMIALS, MAX_CASIMIR_UNKNOWNS, MAX_EXACT_WORK, MAX_RATE_WORK,
 };
+
+/// The names most programs use: `use lie::prelude::*;`.
+pub mod prelude {
+    pub use lie_core::{
+        families, Algebra, CentralExtension, Cocycle, Equations, Hamiltonian, Matrix,
+        PoissonTensor, Polynomial, Rational, SecondCohomology, TwoForm,
+    };
+    pub use lie_dynamics::integrate::{dopri, midpoint_step, rk4_step};
+    pub use lie_dynamics::VectorField;
+}
 
 /// Rigid bodies in planar potential flow: added masses from closed forms, conformal maps and the
 /// panel method (`lie-bodies`; feature `bodies`).
@@ -71,9 +91,22 @@ pub use lie_dynamics::{numeric_rank, AffineCoadjoint, VectorField};
 /// assert!(matches!(e, Err(lie::stability::StabilityError::NotConserved { .. })));
 /// ```
 pub mod stability {
-    pub use lie_core::stability::*;
-    pub use lie_dynamics::equilibria::*;
-    pub use lie_dynamics::stability::*;
+    /// The exact analysis of a point, which decides without floating point where it can.
+    pub use lie_core::stability::{
+        analyse, analyse_within, check_conserved, definiteness, line_of_equilibria,
+        with_parameters, Definiteness, EnergyCasimir, Extremum, HigherOrder, PointAnalysis,
+        Spectrum, StabilityError, Verdict, HIGHER_ORDER, MAX_HIGHER_ORDER_LEAF,
+    };
+    /// Equilibria on a level set of the Casimirs, found numerically and verified.
+    pub use lie_dynamics::equilibria::{
+        equilibria_and_families, equilibria_on_level, Equilibria, EquilibriaError, Family, Found,
+        NumericStability, STARTS,
+    };
+    /// The verdict with the eigenvalues: [`analyse`]'s exact analysis and the roots of its
+    /// characteristic polynomial (or of a rounded matrix's).
+    pub use lie_dynamics::stability::{
+        eigenvalues, polynomial_roots, stability, stability_within, Stability, GROWTH_TOLERANCE,
+    };
 }
 /// The spec language at run time: parse and check spec text into a `Model` (`lie-spec`; feature
 /// `spec-files`).

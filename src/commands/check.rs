@@ -1,6 +1,6 @@
 //! `lie check`: validate every item of a spec file and say what was checked.
 
-use lie_spec::Model;
+use lie::spec_file::Model;
 
 /// The verdicts on every item of a file.
 pub fn check(model: &Model) -> String {

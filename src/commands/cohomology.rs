@@ -13,7 +13,7 @@ pub fn cohomology(
     format: CohomologyFormat,
 ) -> Result<String, CliError> {
     let model = load(file)?;
-    let algebras: Vec<&lie_spec::AlgebraModel> = match algebra {
+    let algebras: Vec<&lie::spec_file::AlgebraModel> = match algebra {
         None => model.algebras.iter().collect(),
         Some(n) if model.family(n).is_some() => {
             return Err(invalid(format!(

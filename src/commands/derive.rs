@@ -88,7 +88,7 @@ pub fn exact_mass(x: &Extras, n: usize) -> Result<Option<Matrix>, CliError> {
 
 /// Makes the kinetic Hamiltonian of `s` the polynomial ½ μᵀ M⁻¹ μ of the exact mass matrix of
 /// `--mass` or `--body`; refuses them for a polynomial Hamiltonian.
-pub fn with_mass(s: &mut lie_spec::SystemModel, extras: &Extras) -> Result<(), CliError> {
+pub fn with_mass(s: &mut lie::spec_file::SystemModel, extras: &Extras) -> Result<(), CliError> {
     if !matches!(s.hamiltonian, Hamiltonian::Kinetic) {
         return Err(invalid(format!(
             "`{}` has a polynomial Hamiltonian; --mass and --body apply to `hamiltonian kinetic` only",
@@ -147,7 +147,7 @@ pub fn derive(
 
 /// Refuses systems whose generated functions (`<snake_case name>_<suffix>`, Rust, or Julia for a
 /// suffix ending in `!`) would share a name.
-pub fn rust_names(systems: &[lie_spec::SystemModel], suffix: &str) -> Result<(), CliError> {
+pub fn rust_names(systems: &[lie::spec_file::SystemModel], suffix: &str) -> Result<(), CliError> {
     let mut names: Vec<(String, &str)> = Vec::new();
     for s in systems {
         let f = lie::render::snake_case(&s.name);

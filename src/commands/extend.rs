@@ -7,12 +7,14 @@ use crate::input::load;
 pub fn extend(file: &str, algebra: &str) -> Result<String, CliError> {
     let model = load(file)?;
     if let Some(f) = model.family(algebra) {
-        return Ok(lie_spec::print_family(&f.name, &f.family, &f.dual, &f.docs));
+        return Ok(lie::spec_file::print_family(
+            &f.name, &f.family, &f.dual, &f.docs,
+        ));
     }
     let a = model
         .algebra(algebra)
         .ok_or_else(|| invalid(format!("no algebra named `{algebra}` in `{file}`")))?;
-    Ok(lie_spec::print_algebra(
+    Ok(lie::spec_file::print_algebra(
         &a.name, &a.algebra, &a.dual, &a.docs,
     ))
 }

@@ -62,7 +62,7 @@ fn simulate_and_draw(
 /// The main job: the circulation case on an embedded default.
 pub fn main_job() -> Result<String, CliError> {
     const SPEC: &str = include_str!("../../examples/specs/circulation.lie");
-    let model = lie_spec::load(SPEC)
+    let model = lie::spec_file::load(SPEC)
         .map_err(|e| invalid(format!("the embedded spec is invalid: {:?}", e.errors())))?;
     let sys = model
         .system("Circulation")

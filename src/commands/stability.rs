@@ -93,7 +93,7 @@ fn conserved_quantities(
     given
         .iter()
         .map(|text| {
-            lie_spec::parse_polynomial(text, &names).map_err(|e| {
+            lie::spec_file::parse_polynomial(text, &names).map_err(|e| {
                 invalid(format!(
                     "--conserved `{text}`: {}; write a polynomial in {}",
                     e.to_string().trim_end(),

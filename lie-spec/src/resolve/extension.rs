@@ -1,0 +1,192 @@
+//! Central extensions by a cocycle with numbers for values.
+
+use super::*;
+
+pub(super) fn resolve_extend(
+    item: &Item,
+    d: &ExtendDecl,
+    known: &[AlgebraModel],
+    errs: &mut Vec<SpecError>,
+) -> Option<AlgebraModel> {
+    let base_name = d.base.to_string();
+    let Some(base) = known.iter().find(|a| a.name == base_name) else {
+        let names: Vec<&str> = known.iter().map(|a| a.name.as_str()).collect();
+        errs.push(SpecError::new(
+            d.base.span(),
+            if names.is_empty() {
+                format!("`{base_name}` is not an algebra declared before this item; declare it first")
+            } else {
+                format!("`{base_name}` is not an algebra declared before this item; the algebras are {}", names.join(", "))
+            },
+        ));
+        return None;
+    };
+    let Some(central) = &d.central else {
+        errs.push(SpecError::new(
+            item.name.span(),
+            format!(
+                "the extension `{}` has no `central` element; declare one like `central A;`",
+                item.name
+            ),
+        ));
+        return None;
+    };
+    let before = errs.len();
+    let cnames = names_of(&central.names);
+    let mut all: Vec<&Ident> = central.names.iter().collect();
+    all.dedup();
+    check_unique(&all, "central", errs);
+    for c in &central.names {
+        if base.algebra.index(&c.to_string()).is_some() {
+            errs.push(SpecError::new(
+                c.span(),
+                format!("`{c}` is already a basis element of `{base_name}`; a central element needs a new name"),
+            ));
+        }
+    }
+    for c in &central.names {
+        if base.dual.iter().any(|x| c == x) {
+            errs.push(SpecError::new(
+                c.span(),
+                format!("`{c}` is a dual coordinate of `{base_name}`; the gradient components are named after the basis, so give the central element another name"),
+            ));
+        }
+    }
+    let cdual = dual_names(&cnames, d.dual.as_ref(), errs);
+    if let Some(dl) = &d.dual {
+        for n in &dl.names {
+            if basis_names_of(base).iter().any(|b| n == b) || base.dual.iter().any(|x| n == x) {
+                errs.push(SpecError::new(
+                    n.span(),
+                    format!("`{n}` is already a basis element or a dual coordinate of `{base_name}`; the dual of a central element needs a new name"),
+                ));
+            }
+        }
+    }
+    for c in d.cocycles.iter().filter(|c| c.expr.is_some()) {
+        errs.push(SpecError::new(
+            c.rhs.span,
+            format!(
+                "this value is not a combination like `2*{}`; to give cocycle values with parameters (`c*{}`), declare them in `{}` with `param c;`",
+                cnames[0], cnames[0], item.name
+            ),
+        ));
+    }
+    let basis = base.algebra.names().to_vec();
+    // Cocycle values: a number (one central element) or a combination of central names.
+    let m = cnames.len();
+    let mut declared = Vec::new();
+    for decl in &d.cocycles {
+        let (a, b) = (decl.a.to_string(), decl.b.to_string());
+        let ia = base.algebra.index(&a);
+        let ib = base.algebra.index(&b);
+        for (id, i) in [(&decl.a, ia), (&decl.b, ib)] {
+            if i.is_none() {
+                errs.push(SpecError::new(
+                    id.span(),
+                    format!(
+                        "`{id}` is not a basis element of `{base_name}`; the basis is {}",
+                        basis.join(", ")
+                    ),
+                ));
+            }
+        }
+        let mut vals = vec![Rational::ZERO; m];
+        let mut ok = true;
+        for t in &decl.rhs.terms {
+            match &t.name {
+                None if m == 1 => vals[0] += &t.coef,
+                None => {
+                    ok = false;
+                    errs.push(SpecError::new(
+                        t.span,
+                        format!("with several central elements, give the value as a combination of them, like `2*{}`", cnames[0]),
+                    ));
+                }
+                Some(n) => match cnames.iter().position(|c| n == c) {
+                    Some(r) => vals[r] += &t.coef,
+                    None => {
+                        ok = false;
+                        errs.push(SpecError::new(
+                            n.span(),
+                            format!(
+                                "`{n}` is not a central element; the central elements are {}",
+                                cnames.join(", ")
+                            ),
+                        ));
+                    }
+                },
+            }
+        }
+        let (Some(i), Some(j), true) = (ia, ib, ok) else {
+            continue;
+        };
+        declared.push((i, j, vals, decl.span));
+    }
+    if errs.len() > before {
+        return None;
+    }
+    // Antisymmetry, agreement of repeats and the cocycle condition are lie-core's checks; each
+    // error comes back at the declaration it is about.
+    let (forms, origins) = match lie_core::two_forms_at(&basis, &cnames, declared) {
+        Ok(f) => f,
+        Err(es) => {
+            for e in es {
+                errs.push(SpecError::new(
+                    e.origin.unwrap_or_else(|| item.name.span()),
+                    format!("in `{}`: {}", item.name, e.error),
+                ));
+            }
+            return None;
+        }
+    };
+    let mut cocycles = Vec::new();
+    for (r, f) in forms.into_iter().enumerate() {
+        match Cocycle::check_at(&base.algebra, f, &origins) {
+            Ok(c) => cocycles.push(c),
+            Err(es) => {
+                for e in es {
+                    errs.push(SpecError::new(
+                        e.origin.unwrap_or_else(|| central.names[r].span()),
+                        format!(
+                            "in `{}`, for `{}`: {}; only a 2-cocycle extends to a Lie algebra",
+                            item.name, cnames[r], e.error
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    if errs.len() > before {
+        return None;
+    }
+    let forms: Vec<TwoForm> = cocycles.iter().map(|c| c.form().clone()).collect();
+    let refs: Vec<&str> = cnames.iter().map(String::as_str).collect();
+    match base.algebra.central_extension(&refs, &forms) {
+        Ok(ext) => {
+            let mut dual = base.dual.clone();
+            dual.extend(cdual);
+            Some(AlgebraModel {
+                name: item.name.to_string(),
+                docs: item.docs.clone(),
+                algebra: ext.algebra.clone(),
+                dual,
+                extension: Some(ExtensionModel {
+                    base: base_name,
+                    cocycles,
+                    split: ext.is_split(),
+                }),
+                matrices: None,
+            })
+        }
+        Err(es) => {
+            for e in es {
+                errs.push(SpecError::new(
+                    item.name.span(),
+                    format!("in `{}`: {e}", item.name),
+                ));
+            }
+            None
+        }
+    }
+}

@@ -1,0 +1,398 @@
+//! Families: algebras whose brackets, or whose extension's cocycle, take parameters.
+
+use super::*;
+
+/// An algebra with `param`: its brackets are polynomials in the basis and the parameters, each
+/// term a basis element times a coefficient in the parameters (Laurent: parameters may stand in
+/// denominators).
+pub(super) fn resolve_family(
+    item: &Item,
+    d: &AlgebraDecl,
+    errs: &mut Vec<SpecError>,
+    work: &mut u64,
+) -> Option<FamilyModel> {
+    let before = errs.len();
+    let (basis, dual) = basis_and_dual(item, d, errs)?;
+    let param_list = d.params.as_ref().expect("a family declares `param`");
+    let ids: Vec<&Ident> = param_list.names.iter().collect();
+    check_unique(&ids, "parameter", errs);
+    let params = names_of(&param_list.names);
+    for id in &param_list.names {
+        let s = id.to_string();
+        if basis.contains(&s) || dual.contains(&s) {
+            errs.push(SpecError::new(
+                id.span(),
+                format!("`{s}` is a basis or coordinate name of `{}`; a parameter needs a name of its own", item.name),
+            ));
+        }
+    }
+    let n = basis.len();
+    let mut vars = BTreeMap::new();
+    for (i, b) in basis.iter().enumerate() {
+        vars.insert(b.clone(), i);
+    }
+    for (r, p) in params.iter().enumerate() {
+        vars.entry(p.clone()).or_insert(n + r);
+    }
+    let listing = format!(
+        "the basis is {}; the parameters are {}",
+        basis.join(", "),
+        params.join(", ")
+    );
+    let mut brackets: Vec<(usize, usize, ParametricVec, usize)> = Vec::new();
+    for (k, decl) in d.brackets.iter().enumerate() {
+        let mut ok = true;
+        let mut idx = |id: &Ident| {
+            let i = basis.iter().position(|b| id == b);
+            if i.is_none() {
+                ok = false;
+                errs.push(SpecError::new(
+                    id.span(),
+                    format!(
+                        "`{id}` is not a basis element; the basis is {}",
+                        basis.join(", ")
+                    ),
+                ));
+            }
+            i
+        };
+        let (i, j) = (idx(&decl.a), idx(&decl.b));
+        // The right-hand side as a polynomial in the basis (variables 0..n) and the parameters.
+        let value = match &decl.expr {
+            Some(e) => {
+                let what = format!("a basis element nor a parameter of `{}`", item.name);
+                let hint = format!("{listing} (declare a parameter with `param`)");
+                let p = expand_known(e, &vars, n, &what, &hint, errs, work);
+                ok &= p.is_some();
+                p
+            }
+            None => {
+                let mut p = Polynomial::zero();
+                for t in &decl.rhs.terms {
+                    match &t.name {
+                        Some(id) => match vars.get(&id.to_string()) {
+                            Some(v) if *v < n => p.add_term(Monomial::var(*v), &t.coef),
+                            _ => {
+                                ok = false;
+                                errs.push(SpecError::new(
+                                    id.span(),
+                                    format!("`{id}` is not a basis element; a bracket is a combination of basis elements with coefficients in the parameters, like `h*{}`; {listing}", basis[0]),
+                                ));
+                            }
+                        },
+                        None if t.coef.is_zero() => {}
+                        None => {
+                            ok = false;
+                            errs.push(SpecError::new(
+                                t.span,
+                                format!("a bracket is an element of the algebra, not a number; write the right-hand side as a combination like `2*{}`", basis[0]),
+                            ));
+                        }
+                    }
+                }
+                Some(p)
+            }
+        };
+        let Some(value) = value else {
+            continue;
+        };
+        // Each term: one basis element to the first power, times numbers and parameters.
+        let span = decl.expr.as_ref().map_or(decl.rhs.span, |e| e.span());
+        let shown: Vec<String> = basis.iter().chain(&params).cloned().collect();
+        let Some(v) = linear_terms(&value, n, &shown, span, errs) else {
+            continue;
+        };
+        if let (Some(i), Some(j), true) = (i, j, ok) {
+            brackets.push((i, j, v, k));
+        }
+    }
+    if errs.len() > before {
+        return None;
+    }
+    match ParametricAlgebra::from_brackets_at(basis, params, brackets, lie_core::MAX_EXACT_WORK) {
+        Ok(family) => Some(FamilyModel {
+            name: item.name.to_string(),
+            docs: item.docs.clone(),
+            family,
+            dual,
+        }),
+        Err(es) => {
+            let mut at_decl = Vec::new();
+            for e in es {
+                let msg = match &e.error {
+                    AlgebraError::Jacobi(j) => format!(
+                        "in `{}`: {j}, identically in the parameters; fix the brackets among {}",
+                        item.name,
+                        j.triple.join(", ")
+                    ),
+                    other => format!("in `{}`: {other}", item.name),
+                };
+                match e.origin {
+                    Some(k) => at_decl.push((k, SpecError::new(d.brackets[k].span, msg))),
+                    None => errs.push(SpecError::new(item.name.span(), msg)),
+                }
+            }
+            at_decl.sort_by_key(|(k, _)| *k);
+            errs.extend(at_decl.into_iter().map(|(_, e)| e));
+            None
+        }
+    }
+}
+
+/// The terms of `value` (a polynomial in `n` element variables, then the parameters) as
+/// elements with coefficients in the parameters: each term must be one element variable to the
+/// first power times numbers and parameters; `names` names all variables, for the message.
+pub(super) fn linear_terms(
+    value: &Polynomial,
+    n: usize,
+    names: &[String],
+    span: Span,
+    errs: &mut Vec<SpecError>,
+) -> Option<ParametricVec> {
+    let mut v: ParametricVec = Vec::new();
+    let mut ok = true;
+    for (m, c) in value.terms() {
+        let (inside, outside): (Vec<_>, Vec<_>) = m.factors().iter().partition(|(x, _)| *x < n);
+        match inside.as_slice() {
+            [(b, 1)] => {
+                let coef = Monomial::from_pairs(outside.iter().map(|(x, e)| (x - n, *e)));
+                v.push((*b, Polynomial::term(c.clone(), coef)));
+            }
+            _ => {
+                ok = false;
+                errs.push(SpecError::new(
+                    span,
+                    format!(
+                        "the term `{}` is not an element times a coefficient; each term is one of {} times numbers and parameters, like `h*{}`",
+                        Polynomial::term(c.clone(), m.clone())
+                            .display(&lie_core::Symbols::new(names.iter().cloned())),
+                        names[..n].join(", "),
+                        names[0]
+                    ),
+                ));
+            }
+        }
+    }
+    ok.then_some(v)
+}
+
+/// An extension whose cocycle values take parameters (`param c; cocycle (Vx, Vy) = c*A;`): a
+/// family, the base's brackets plus the cocycle's central parts, whose Jacobi identity
+/// (identically in the parameters) is the cocycle condition.
+pub(super) fn resolve_family_extend(
+    item: &Item,
+    d: &ExtendDecl,
+    known: &[AlgebraModel],
+    errs: &mut Vec<SpecError>,
+    work: &mut u64,
+) -> Option<FamilyModel> {
+    let base_name = d.base.to_string();
+    let Some(base) = known.iter().find(|a| a.name == base_name) else {
+        errs.push(SpecError::new(
+            d.base.span(),
+            format!("`{base_name}` is not an algebra declared before this item; declare it first"),
+        ));
+        return None;
+    };
+    let Some(central) = &d.central else {
+        errs.push(SpecError::new(
+            item.name.span(),
+            format!(
+                "the extension `{}` has no `central` element; declare one like `central A;`",
+                item.name
+            ),
+        ));
+        return None;
+    };
+    let before = errs.len();
+    let basis = base.algebra.names().to_vec();
+    let n = basis.len();
+    let cnames = names_of(&central.names);
+    let m = cnames.len();
+    let all: Vec<&Ident> = central.names.iter().collect();
+    check_unique(&all, "central", errs);
+    let param_list = d
+        .params
+        .as_ref()
+        .expect("a family extension declares `param`");
+    let pids: Vec<&Ident> = param_list.names.iter().collect();
+    check_unique(&pids, "parameter", errs);
+    let params = names_of(&param_list.names);
+    let cdual = dual_names(&cnames, d.dual.as_ref(), errs);
+    let mut dual = base.dual.clone();
+    dual.extend(cdual);
+    for id in central.names.iter().chain(&param_list.names) {
+        let s = id.to_string();
+        let clash =
+            basis.contains(&s) || dual.contains(&s) || (cnames.contains(&s) && params.contains(&s));
+        if clash {
+            errs.push(SpecError::new(
+                id.span(),
+                format!("`{s}` is already a name of `{base_name}` or of this extension; give it a name of its own"),
+            ));
+        }
+    }
+    // Variables: the central elements 0..m, then the parameters.
+    let mut vars = BTreeMap::new();
+    for (r, c) in cnames.iter().enumerate() {
+        vars.insert(c.clone(), r);
+    }
+    for (r, p) in params.iter().enumerate() {
+        vars.entry(p.clone()).or_insert(m + r);
+    }
+    let listing = format!(
+        "the central elements are {}; the parameters are {}",
+        cnames.join(", "),
+        params.join(", ")
+    );
+    let shown: Vec<String> = cnames.iter().chain(&params).cloned().collect();
+    let mut values: BTreeMap<(usize, usize), (ParametricVec, usize)> = BTreeMap::new();
+    for (k, decl) in d.cocycles.iter().enumerate() {
+        let ia = base.algebra.index(&decl.a.to_string());
+        let ib = base.algebra.index(&decl.b.to_string());
+        for (id, i) in [(&decl.a, ia), (&decl.b, ib)] {
+            if i.is_none() {
+                errs.push(SpecError::new(
+                    id.span(),
+                    format!(
+                        "`{id}` is not a basis element of `{base_name}`; the basis is {}",
+                        basis.join(", ")
+                    ),
+                ));
+            }
+        }
+        let value = match &decl.expr {
+            Some(e) => {
+                let what = format!("a central element nor a parameter of `{}`", item.name);
+                let Some(p) = expand_known(e, &vars, m, &what, &listing, errs, work) else {
+                    continue;
+                };
+                Some(p)
+            }
+            None => {
+                let mut p = Polynomial::zero();
+                for t in &decl.rhs.terms {
+                    match t.name.as_ref().map(|id| (id, vars.get(&id.to_string()))) {
+                        Some((_, Some(v))) if *v < m => p.add_term(Monomial::var(*v), &t.coef),
+                        // A parameter alone stands for itself times the only central element.
+                        Some((_, Some(v))) if m == 1 => p.add_term(
+                            Monomial::from_pairs([(0, 1), (*v, 1)]),
+                            &t.coef,
+                        ),
+                        None if m == 1 => p.add_term(Monomial::var(0), &t.coef),
+                        Some((id, _)) => errs.push(SpecError::new(
+                            id.span(),
+                            format!("`{id}` is not a central element; {listing}"),
+                        )),
+                        None => errs.push(SpecError::new(
+                            t.span,
+                            format!("with several central elements, give the value as a combination of them, like `2*{}`", cnames[0]),
+                        )),
+                    }
+                }
+                Some(p)
+            }
+        };
+        let Some(value) = value else { continue };
+        // With one central element, a value in the parameters alone multiplies it.
+        let value = if m == 1 && value.terms().any(|(mono, _)| mono.exponent(0) == 0) {
+            let mut q = Polynomial::zero();
+            for (mono, c) in value.terms() {
+                let mono = if mono.exponent(0) == 0 {
+                    mono.mul(&Monomial::var(0))
+                } else {
+                    mono.clone()
+                };
+                q.add_term(mono, c);
+            }
+            q
+        } else {
+            value
+        };
+        let span = decl.expr.as_ref().map_or(decl.rhs.span, |e| e.span());
+        let Some(v) = linear_terms(&value, m, &shown, span, errs) else {
+            continue;
+        };
+        let (Some(i), Some(j)) = (ia, ib) else {
+            continue;
+        };
+        if i == j {
+            errs.push(SpecError::new(
+                decl.span,
+                format!(
+                    "({0}, {0}) must not be given: a cocycle is antisymmetric",
+                    basis[i]
+                ),
+            ));
+            continue;
+        }
+        let (key, v) = if i < j {
+            ((i, j), v)
+        } else {
+            ((j, i), v.into_iter().map(|(r, c)| (r, -c)).collect())
+        };
+        match values.get(&key) {
+            Some((old, _)) if *old != v => errs.push(SpecError::new(
+                decl.span,
+                format!(
+                    "the cocycle on ({}, {}) is given twice with different values; give each pair once",
+                    basis[key.0], basis[key.1]
+                ),
+            )),
+            Some(_) => {}
+            None => {
+                values.insert(key, (v, k));
+            }
+        }
+    }
+    if errs.len() > before {
+        return None;
+    }
+    // The extension's brackets: the base's, then each cocycle value on the central elements
+    // (indices n..n + m). The origin is the declaration (a base bracket has none).
+    let mut brackets: Vec<(usize, usize, ParametricVec, Option<usize>)> = Vec::new();
+    for i in 0..n {
+        for j in i + 1..n {
+            let mut v: ParametricVec = base
+                .algebra
+                .bracket_basis(i, j)
+                .iter()
+                .map(|(k, c)| (*k, Polynomial::constant(c.clone())))
+                .collect();
+            let mut origin = None;
+            if let Some((c, k)) = values.get(&(i, j)) {
+                v.extend(c.iter().map(|(r, p)| (n + r, p.clone())));
+                origin = Some(*k);
+            }
+            if !v.is_empty() {
+                brackets.push((i, j, v, origin));
+            }
+        }
+    }
+    let names: Vec<String> = basis.iter().chain(&cnames).cloned().collect();
+    match ParametricAlgebra::from_brackets_at(names, params, brackets, lie_core::MAX_EXACT_WORK) {
+        Ok(family) => Some(FamilyModel {
+            name: item.name.to_string(),
+            docs: item.docs.clone(),
+            family,
+            dual,
+        }),
+        Err(es) => {
+            for e in es {
+                let msg = match &e.error {
+                    AlgebraError::Jacobi(j) => format!(
+                        "in `{}`: the cocycle condition fails identically in the parameters: {j}; only a 2-cocycle extends to a Lie algebra",
+                        item.name
+                    ),
+                    other => format!("in `{}`: {other}", item.name),
+                };
+                let span = e
+                    .origin
+                    .flatten()
+                    .map_or_else(|| item.name.span(), |k| d.cocycles[k].span);
+                errs.push(SpecError::new(span, msg));
+            }
+            None
+        }
+    }
+}
