@@ -49,6 +49,8 @@ pub enum CliError {
     /// The input is read but asks for something invalid or impossible (exit 1): an unknown
     /// system, a bad argument value, a simulation that fails.
     Invalid(String),
+    /// A simulation was refused or stopped (exit 1), said in the command's flags.
+    Simulation(lie::dynamics::simulate::SimError),
     /// The output could not be written (exit 2).
     Output(std::io::Error),
 }
@@ -66,7 +68,7 @@ impl CliError {
                 LoadError::Parse(_) => 2,
                 LoadError::Invalid(_) => 1,
             },
-            CliError::Invalid(_) => 1,
+            CliError::Invalid(_) | CliError::Simulation(_) => 1,
         }
     }
 
@@ -93,6 +95,9 @@ impl fmt::Display for CliError {
             CliError::Spec { error, .. } => write!(f, "{error}"),
             CliError::Polygon { file, message } => write!(f, "{file}: {message}"),
             CliError::Invalid(message) => f.write_str(message),
+            CliError::Simulation(e) => {
+                f.write_str(&e.message(lie::dynamics::simulate::Words::Flags))
+            }
             CliError::Output(e) => write!(f, "could not write the output: {e}"),
         }
     }
@@ -103,8 +108,15 @@ impl std::error::Error for CliError {
         match self {
             CliError::Spec { error, .. } => Some(error),
             CliError::Output(e) => Some(e),
+            CliError::Simulation(e) => Some(e),
             _ => None,
         }
+    }
+}
+
+impl From<lie::dynamics::simulate::SimError> for CliError {
+    fn from(e: lie::dynamics::simulate::SimError) -> Self {
+        CliError::Simulation(e)
     }
 }
 

@@ -2,9 +2,10 @@
 //! generating Casimir, the leaf through the initial point (drawn as points of it), trajectories
 //! on it — the level curves of H on the leaf — and its equilibria marked by their verdict.
 
+use lie::dynamics::simulate::leaf::Leaf;
 use lie::field::CompiledField;
 use lie::stability::{equilibria_on_level, Found};
-use lie::{Hamiltonian, Polynomial, Rational};
+use lie::{Hamiltonian, Rational};
 
 use crate::cli::SimArgs;
 use crate::commands::derive::{with_mass, Extras};
@@ -140,69 +141,20 @@ pub fn portrait_of(
         let pad = (0.3 * (hi - lo)).max(0.5 * scale);
         *b = (lo - pad, hi + pad);
     }
-    let at = |x: &[f64; 3]| {
-        let mut p = x.to_vec();
-        p.extend_from_slice(&pf);
-        p.resize(len, 0.0);
-        p
+    let leaf = Leaf {
+        casimir: cas,
+        level: level.to_f64(),
+        coordinates: &coords,
+        params: &pf,
+        bounds,
     };
-    let grad: Vec<Polynomial> = (0..3).map(|j| cas.derivative(coords.mu(j))).collect();
-    let c0 = level.to_f64();
-    // Points of the box moved onto the leaf along ∇C (Newton on C = c).
-    let project = |mut x: [f64; 3]| -> Option<[f64; 3]> {
-        for _ in 0..40 {
-            let p = at(&x);
-            let r = cas.eval_f64(&p)? - c0;
-            let g: Vec<f64> = grad.iter().map(|q| q.eval_f64(&p).unwrap_or(0.0)).collect();
-            let g2: f64 = g.iter().map(|v| v * v).sum();
-            if g2 < 1e-300 {
-                return None;
-            }
-            if r.abs() < 1e-12 * (1.0 + c0.abs()) {
-                return Some(x);
-            }
-            for k in 0..3 {
-                x[k] -= r / g2 * g[k];
-            }
-        }
-        None
-    };
-    let inside = |x: &[f64; 3]| (0..3).all(|k| x[k] >= bounds[k].0 && x[k] <= bounds[k].1);
-    let mut state: u64 = 0x853c_49e6_748f_ea9b;
-    let mut uniform = || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let mut cloud = Vec::new();
-    for _ in 0..CLOUD * 4 {
-        let x: [f64; 3] =
-            std::array::from_fn(|k| bounds[k].0 + (bounds[k].1 - bounds[k].0) * uniform());
-        if let Some(y) = project(x).filter(inside) {
-            cloud.push(y);
-            if cloud.len() == CLOUD {
-                break;
-            }
-        }
-    }
+    let cloud = leaf.sample(CLOUD);
     let field = CompiledField::<3>::new(&eq, &pf, None).map_err(|e| invalid(e.to_string()))?;
     if !(a_dt.is_finite() && a_dt > 0.0 && a_t_end.is_finite() && a_t_end > 0.0) {
         return Err(invalid("--dt and --t-end must be positive numbers"));
     }
     let steps = ((a_t_end / a_dt).ceil() as usize).min(200_000);
-    let run = |start: [f64; 3]| {
-        let mut y = start;
-        let mut pts = vec![y];
-        for _ in 0..steps {
-            y = lie::integrate::rk4_step(&field, &y, a_dt);
-            if !y.iter().all(|v| v.is_finite()) || !inside(&y) {
-                break;
-            }
-            pts.push(y);
-        }
-        pts
-    };
+    let run = |start: [f64; 3]| leaf.motion(&field, start, a_dt, steps);
     let mut curves = vec![run(m0)];
     let stride = (cloud.len() / CURVES).max(1);
     for seed in cloud.iter().step_by(stride).take(CURVES) {

@@ -497,7 +497,9 @@ fn semidirect_products_with_a_representation() {
         err.errors()[0],
         AlgebraError::NotARepresentation {
             a: "e1".into(),
-            b: "e2".into()
+            b: "e2".into(),
+            i: 0,
+            j: 1
         }
     );
 }

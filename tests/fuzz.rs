@@ -303,7 +303,7 @@ mod numeric {
     use super::*;
     use clap::Parser;
     use lie_cli::cli::{Cli, Command};
-    use lie_cli::simulate::{Sample, Sink, Trajectory};
+    use lie_cli::simulate::{Sample, Sink, Trajectory, Warning};
     use std::ops::ControlFlow;
 
     const BASES: [&str; 12] = [
@@ -421,7 +421,7 @@ mod numeric {
             self.0 += 1;
             ControlFlow::Continue(())
         }
-        fn warning(&mut self, _: &str) {}
+        fn warning(&mut self, _: &Warning) {}
     }
 
     fn steps(args: &[String]) -> f64 {
@@ -448,7 +448,7 @@ mod numeric {
                     return;
                 }
                 if let Ok((opts, _)) = lie_cli::commands::simulate::sim_options(&run) {
-                    let _ = lie_cli::simulate::simulate_into(&opts, &mut Finite(0));
+                    let _ = opts.run_into(&mut Finite(0));
                 }
             }
             Some(Command::Stability {

@@ -435,20 +435,16 @@ fn a_circular_heavy_body_with_circulation_drifts_horizontally_at_w_over_gamma() 
         ("a", 0.0),
         ("b", 0.0),
     ];
-    let opts = lie_cli::simulate::SimOptions {
-        system: s,
+    let opts = lie_cli::simulate::Simulation {
         // Spinning at Π/I = 1.4, tilted, starting at rest.
         mu0: vec![0.7, 0.0, 0.0, 0.6, 0.8],
         t_end: 5.0,
         dt: 0.0005,
         method: lie_cli::simulate::Method::Rk4,
         params: params.iter().map(|(n, v)| (n.to_string(), *v)).collect(),
-        mass: lie_cli::simulate::MassSpec::None,
-        every: 1,
-        tol: (1e-10, 1e-10),
-        progress: None,
+        ..lie_cli::simulate::simulation(&s)
     };
-    let t = lie_cli::simulate::simulate(&opts).unwrap().0;
+    let t = opts.run().unwrap().0;
     let space = |mu: &[f64]| {
         let (vx, vy) = (mu[1] / m, mu[2] / m);
         (vx * mu[4] - vy * mu[3], vx * mu[3] + vy * mu[4])

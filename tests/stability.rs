@@ -644,8 +644,7 @@ fn kirchhoff_run(
     let m = load("examples/specs/kirchhoff.lie");
     let s = m.system("Ellipsoid").unwrap();
     let names = ["I1", "I2", "I3", "m1", "m2", "m3"];
-    let opts = lie_cli::simulate::SimOptions {
-        system: s,
+    let opts = lie_cli::simulate::Simulation {
         mu0: mu0.to_vec(),
         t_end: 5.0,
         dt: 0.001,
@@ -655,12 +654,10 @@ fn kirchhoff_run(
             .zip(params)
             .map(|(n, v)| (n.to_string(), v))
             .collect(),
-        mass: lie_cli::simulate::MassSpec::None,
         every: 100,
-        tol: (1e-10, 1e-10),
-        progress: None,
+        ..lie_cli::simulate::simulation(&s)
     };
-    lie_cli::simulate::simulate(&opts).unwrap().0
+    opts.run().unwrap().0
 }
 
 /// On se(3) the body's pose is integrated with its momentum: an isotropic body moves on a straight

@@ -11,6 +11,7 @@ pub mod field;
 pub mod groups;
 pub mod integrate;
 pub mod numeric;
+pub mod simulate;
 pub mod stability;
 mod vector_field;
 

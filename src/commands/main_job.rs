@@ -5,19 +5,19 @@
 use crate::commands::body::body_outline;
 use crate::error::{invalid, CliError};
 use crate::plot::FigureInfo;
-use crate::simulate::{MassSpec, Method, SimOptions};
+use crate::simulate::{body_mass, simulation, Method, Simulation, Words};
 
 /// Runs a simulation for the main job, writes its figures, and reports the end state and the
 /// largest relative drifts of the energy and the Casimir.
 fn simulate_and_draw(
-    opts: &SimOptions,
+    opts: &Simulation,
     info: &FigureInfo,
     what: &str,
     out: &mut String,
 ) -> Result<(), CliError> {
-    let (traj, warnings) = crate::simulate::simulate(opts).map_err(invalid)?;
+    let (traj, warnings) = opts.run()?;
     for w in warnings {
-        out.push_str(&format!("  warning: {w}\n"));
+        out.push_str(&format!("  warning: {}\n", w.message(Words::Flags)));
     }
     let last = traj
         .samples
@@ -121,20 +121,18 @@ pub fn main_job() -> Result<String, CliError> {
     // The simulation: the exact-subflow splitting (M is diagonal), and the figures in ./out/.
     let t_end = 60.0;
     let dt = 0.01;
-    let opts = SimOptions {
-        system: sys.clone(),
+    let opts = Simulation {
         mu0: mu0.to_vec(),
         t_end,
         dt,
         method: Method::Splitting,
         params: vec![("Gamma".into(), gamma)],
-        mass: MassSpec::Shape(lie::body::Shape::Ellipse {
+        mass: body_mass(&lie::body::Shape::Ellipse {
             a: body.a,
             b: body.b,
-        }),
+        })?,
         every: 5,
-        tol: (1e-10, 1e-10),
-        progress: None,
+        ..simulation(&sys)
     };
     out.push_str("\nThe simulation (the Lie–Poisson splitting, dt = 0.01):\n");
     let info = FigureInfo {
@@ -210,17 +208,15 @@ pub fn main_job() -> Result<String, CliError> {
     let mu_f: Vec<f64> = (0..3)
         .map(|i| (0..3).map(|k| mf[i][k] * xi0[k]).sum())
         .collect();
-    let opts = SimOptions {
-        system: sys.clone(),
+    let opts = Simulation {
         mu0: mu_f,
         t_end: 30.0,
         dt: 0.01,
         method: Method::Midpoint,
         params: vec![("Gamma".into(), gamma)],
-        mass: MassSpec::Shape(foil.clone()),
+        mass: body_mass(&foil)?,
         every: 5,
-        tol: (1e-10, 1e-10),
-        progress: None,
+        ..simulation(&sys)
     };
     let info = FigureInfo {
         title: "Joukowski airfoil ε = 0.1, δ = 0.05, Γ = 1".into(),

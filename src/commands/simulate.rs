@@ -9,10 +9,13 @@ use crate::plot::FigureInfo;
 use std::io::Write;
 use std::ops::ControlFlow;
 
-use crate::simulate::{MassSpec, Method, Sample, SimOptions, Sink, Trajectory};
+use crate::simulate::{
+    body_mass, simulation, Mass, Method, Sample, Simulation, Sink, Table, Trajectory, Warning,
+    Words, JSON_TAIL,
+};
 
 /// The simulation a command line asks for, and what its figures should say.
-pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
+pub fn sim_options(a: &SimArgs) -> Result<(Simulation, FigureInfo), CliError> {
     let model = load(&a.file)?;
     let sys = pick_systems(&model, Some(&a.system))?.remove(0);
     let mu0 = numbers("--mu0", &a.mu0)?;
@@ -30,13 +33,13 @@ pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
         .collect::<Result<Vec<_>, CliError>>()?;
     let mut outline = None;
     let mass = match (&a.mass, &a.body) {
-        (Some(m), _) => MassSpec::Values(numbers("--mass", m)?),
+        (Some(m), _) => Mass::Values(numbers("--mass", m)?),
         (None, Some(b)) => {
             let shape = parse_body(b)?;
             outline = body_outline(&shape);
-            MassSpec::Shape(shape)
+            body_mass(&shape)?
         }
-        (None, None) => MassSpec::None,
+        (None, None) => Mass::None,
     };
     if (a.atol.is_some() || a.rtol.is_some()) && !matches!(a.method, SimMethod::Dopri) {
         eprintln!(
@@ -71,8 +74,8 @@ pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
         .iter()
         .map(|p| params.iter().find(|(n, _)| n == p).map_or(0.0, |(_, v)| *v))
         .collect();
-    let gamma = crate::simulate::on_se2(&sys)
-        .then(|| crate::simulate::circulation_of(&sys, &values))
+    let gamma = crate::simulate::on_se2(&sys.tensor)
+        .then(|| crate::simulate::circulation_of(&sys.tensor, &values))
         .flatten();
     let shown: Vec<String> = params.iter().map(|(n, v)| format!("{n} = {v}")).collect();
     let info = FigureInfo {
@@ -86,8 +89,7 @@ pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
         gamma,
     };
     Ok((
-        SimOptions {
-            system: sys,
+        Simulation {
             mu0,
             t_end: a.t_end,
             dt: a.dt,
@@ -97,6 +99,7 @@ pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
             every: a.every as usize,
             tol: (a.atol.unwrap_or(1e-10), a.rtol.unwrap_or(1e-10)),
             progress,
+            ..simulation(&sys)
         },
         info,
     ))
@@ -104,17 +107,17 @@ pub fn sim_options(a: &SimArgs) -> Result<(SimOptions, FigureInfo), CliError> {
 
 /// Runs a simulation and keeps every sample, with a progress bar on a terminal; warnings go to
 /// standard error.
-pub fn run_simulation(opts: &SimOptions) -> Result<Trajectory, CliError> {
-    let result = crate::simulate::simulate(opts);
+pub fn run_simulation(opts: &Simulation) -> Result<Trajectory, CliError> {
+    let result = opts.run();
     clear_progress(opts);
-    let (traj, warnings) = result.map_err(invalid)?;
+    let (traj, warnings) = result?;
     for w in warnings {
-        eprintln!("warning: {w}");
+        eprintln!("warning: {}", w.message(Words::Flags));
     }
     Ok(traj)
 }
 
-fn clear_progress(opts: &SimOptions) {
+fn clear_progress(opts: &Simulation) {
     if opts.progress.is_some() {
         eprint!("\r{}\r", " ".repeat(48));
     }
@@ -162,8 +165,8 @@ impl Sink for Stream {
         self.rows += 1;
         self.write(&text)
     }
-    fn warning(&mut self, message: &str) {
-        eprintln!("warning: {message}");
+    fn warning(&mut self, warning: &Warning) {
+        eprintln!("warning: {}", warning.message(Words::Flags));
     }
 }
 
@@ -178,14 +181,14 @@ pub fn simulate(run: &SimArgs, format: SimFormat) -> Result<String, CliError> {
         broken: false,
         error: None,
     };
-    let result = crate::simulate::simulate_into(&opts, &mut sink);
+    let result = opts.run_into(&mut sink);
     clear_progress(&opts);
-    result.map_err(invalid)?;
+    result?;
     if let Some(e) = sink.error.take() {
         return Err(CliError::Output(e));
     }
     if matches!(format, SimFormat::Json) && !sink.broken {
-        let _ = sink.write(Trajectory::JSON_TAIL);
+        let _ = sink.write(JSON_TAIL);
     }
     match sink.out.flush() {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Output(e)),

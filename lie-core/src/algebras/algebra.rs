@@ -110,6 +110,10 @@ pub enum AlgebraError {
         a: String,
         /// Second element.
         b: String,
+        /// The first element's index in the basis.
+        i: usize,
+        /// The second element's index in the basis.
+        j: usize,
     },
     /// The commutator of two basis matrices leaves their span.
     NotClosed {
@@ -182,7 +186,7 @@ impl fmt::Display for AlgebraError {
                 f,
                 "the matrix of `{name}` is a linear combination of the matrices before it; a basis must be linearly independent"
             ),
-            AlgebraError::NotARepresentation { a, b } => write!(
+            AlgebraError::NotARepresentation { a, b, .. } => write!(
                 f,
                 "the matrices are not a representation: ρ([{a}, {b}]) differs from [ρ({a}), ρ({b})]"
             ),
@@ -740,6 +744,19 @@ impl Algebra {
         let mut e = vec![Rational::ZERO; self.dim()];
         e[i] = Rational::ONE;
         self.ad(&e).expect("length matches")
+    }
+
+    /// The matrix of `e_i` in the coadjoint representation, `−ad_{e_i}ᵀ` (on the dual basis).
+    pub fn coad_basis(&self, i: usize) -> Matrix {
+        let t = self.ad_basis(i).transpose();
+        let n = self.dim();
+        let mut m = Matrix::zeros(n, n);
+        for r in 0..n {
+            for c in 0..n {
+                m.set(r, c, -t.get(r, c));
+            }
+        }
+        m
     }
 
     /// Every triple `i < j < k` on which the Jacobi identity fails, with its residual.

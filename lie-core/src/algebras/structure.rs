@@ -214,6 +214,8 @@ impl Algebra {
                     return Err(AlgebraError::NotARepresentation {
                         a: self.names()[i].clone(),
                         b: self.names()[j].clone(),
+                        i,
+                        j,
                     }
                     .into());
                 }

@@ -974,21 +974,61 @@ pub fn analyse(
     analyse_within(tensor, eq, casimirs, conserved, mu, params, None)
 }
 
-/// [`analyse`] for data known to a relative `rounding` ε (`None`: exact data). A right-hand side
-/// within `16 ε Σ |terms|` of 0 counts as vanishing; at such a point that is no exact equilibrium
-/// the multipliers are the least-squares ones (∇F = ∇H + Σ λ ∇C as small as the data allow) and
-/// the linearization on the leaf is `Λ(μ)∇²F`, its exact form at an equilibrium (Λ∇C = 0 makes
-/// f = Λ∇F, and ∇F = 0 there), so its spectrum keeps the symmetry of a Hamiltonian one; a
-/// singular point there is not judged (`Undetermined`), nor are higher-order terms taken.
-pub fn analyse_within(
-    tensor: &PoissonTensor,
-    eq: &Equations,
-    casimirs: &[Polynomial],
+/// The point in the layout of the equations (coordinates, parameters, zeros for the gradient),
+/// with the exact evaluations the analysis takes there.
+struct At<'a> {
+    point: Vec<Rational>,
+    c: &'a Coordinates,
+    n: usize,
+}
+
+impl At<'_> {
+    fn value(&self, p: &Polynomial) -> Result<Rational, StabilityError> {
+        p.eval(&self.point).ok_or(StabilityError::Undefined)
+    }
+
+    fn grad(&self, p: &Polynomial) -> Result<Vec<Rational>, StabilityError> {
+        (0..self.n)
+            .map(|j| self.value(&p.derivative(self.c.mu(j))))
+            .collect()
+    }
+
+    fn hess(&self, p: &Polynomial) -> Result<Matrix, StabilityError> {
+        let n = self.n;
+        let mut m = Matrix::zeros(n, n);
+        for j in 0..n {
+            let dj = p.derivative(self.c.mu(j));
+            for k in 0..n {
+                m.set(j, k, self.value(&dj.derivative(self.c.mu(k)))?);
+            }
+        }
+        Ok(m)
+    }
+
+    /// Λ(μ).
+    fn tensor(&self, tensor: &PoissonTensor) -> Result<Matrix, StabilityError> {
+        let n = self.n;
+        let mut m = Matrix::zeros(n, n);
+        for i in 0..n {
+            for j in 0..n {
+                m.set(i, j, self.value(&tensor.entry(i, j))?);
+            }
+        }
+        Ok(m)
+    }
+}
+
+/// The first stage: the request checked, the residual (and its tolerance for rounded data), the
+/// Jacobian and the leaf's tangent space; the analysis as far as it goes without the verdict.
+#[allow(clippy::type_complexity)]
+fn point_data<'a>(
+    tensor: &'a PoissonTensor,
+    eq: &'a Equations,
     conserved: &[Polynomial],
     mu: &[Rational],
     params: &[Rational],
     rounding: Option<&Rational>,
-) -> Result<PointAnalysis, StabilityError> {
+) -> Result<(PointAnalysis, At<'a>, &'a Polynomial), StabilityError> {
     let c = tensor.coordinates();
     let n = tensor.dim();
     if mu.len() != n {
@@ -1012,8 +1052,10 @@ pub fn analyse_within(
     let mut point: Vec<Rational> = mu.to_vec();
     point.extend_from_slice(params);
     point.extend(std::iter::repeat_n(Rational::ZERO, c.gradient.len()));
-    let at = |p: &Polynomial| p.eval(&point).ok_or(StabilityError::Undefined);
-    let residual: Vec<Rational> = (0..n).map(|i| at(&eq.rhs(i))).collect::<Result<_, _>>()?;
+    let at = At { point, c, n };
+    let residual: Vec<Rational> = (0..n)
+        .map(|i| at.value(&eq.rhs(i)))
+        .collect::<Result<_, _>>()?;
     let residual_tolerance: Vec<Rational> = match rounding {
         None => Vec::new(),
         Some(eps) => {
@@ -1022,7 +1064,7 @@ pub fn analyse_within(
                 .map(|i| {
                     let mut s = Rational::ZERO;
                     for (m, c) in eq.rhs(i).terms() {
-                        s += &at(&Polynomial::term(c.clone(), m.clone()))?.abs();
+                        s += &at.value(&Polynomial::term(c.clone(), m.clone()))?.abs();
                     }
                     Ok(&s * &sixteen_eps)
                 })
@@ -1033,15 +1075,14 @@ pub fn analyse_within(
     for i in 0..n {
         let f = eq.rhs(i);
         for k in 0..n {
-            jacobian.set(i, k, at(&f.derivative(c.mu(k)))?);
+            jacobian.set(i, k, at.value(&f.derivative(c.mu(k)))?);
         }
     }
     // The tangent space of the leaf: the row space of Λ(μ) (= its image, Λ being antisymmetric).
+    let lambda = at.tensor(tensor)?;
     let mut image = Echelon::new(n);
     for i in 0..n {
-        let row: Vec<Rational> = (0..n)
-            .map(|j| at(&tensor.entry(i, j)))
-            .collect::<Result<_, _>>()?;
+        let row: Vec<Rational> = (0..n).map(|j| lambda.get(i, j).clone()).collect();
         image.insert(sparse_from_dense(&row));
     }
     let leaf: Vec<Vec<Rational>> = image
@@ -1051,11 +1092,11 @@ pub fn analyse_within(
         .collect();
     let r = leaf.len();
     let generic_rank = generic_rank_at(tensor, params)?.max(r);
-    let mut out = PointAnalysis {
+    let out = PointAnalysis {
         residual,
         leaf_dimension: r,
         generic_rank,
-        leaf_basis: leaf.clone(),
+        leaf_basis: leaf,
         jacobian,
         restricted: None,
         spectrum: None,
@@ -1070,9 +1111,222 @@ pub fn analyse_within(
         rounding: rounding.cloned(),
         residual_tolerance,
     };
+    Ok((out, at, h))
+}
+
+/// At an equilibrium within rounding: the linearization `Λ(μ)∇²F` with the least-squares
+/// multipliers, and ∇H replaced by its part in the span of the gradients (so the energy–Casimir
+/// test solves exactly).
+fn rounded_linearization(
+    at: &At,
+    tensor: &PoissonTensor,
+    grads: &[Vec<Rational>],
+    hessians: &[Matrix],
+    grad_h: &mut Vec<Rational>,
+    hess_h: &Matrix,
+) -> Result<Matrix, StabilityError> {
+    let n = at.n;
+    let mut basis = Echelon::new(n);
+    let independent: Vec<usize> = (0..grads.len())
+        .filter(|&i| basis.insert(sparse_from_dense(&grads[i])))
+        .collect();
+    let k = independent.len();
+    let gram = Matrix::from_rows(
+        independent
+            .iter()
+            .map(|&a| {
+                independent
+                    .iter()
+                    .map(|&b| form(&Matrix::identity(n), &grads[a], &grads[b]))
+                    .collect()
+            })
+            .collect(),
+    )
+    .unwrap_or_else(|| Matrix::zeros(0, 0));
+    let rhs: Vec<Rational> = independent
+        .iter()
+        .map(|&a| -form(&Matrix::identity(n), &grads[a], grad_h))
+        .collect();
+    let lam = if k == 0 {
+        Vec::new()
+    } else {
+        gram.inverse()
+            .and_then(|g| g.apply(&rhs))
+            .ok_or(StabilityError::Mismatch)?
+    };
+    let mut projected = vec![Rational::ZERO; n];
+    let mut hf = hess_h.clone();
+    for (li, &a) in lam.iter().zip(&independent) {
+        for j in 0..n {
+            projected[j].add_mul(&-li, &grads[a][j]);
+            for m in 0..n {
+                let v = hf.get(j, m) + &(li * hessians[a].get(j, m));
+                hf.set(j, m, v);
+            }
+        }
+    }
+    *grad_h = projected;
+    Ok(at.tensor(tensor)?.mul(&hf).expect("square"))
+}
+
+/// The linearization on the leaf's tangent space, in its basis: at an equilibrium the flow
+/// preserves the leaf and fixes the point, so `linear` maps the tangent space into itself
+/// (equations of another tensor need not: `Mismatch`).
+fn restrict_to_leaf(linear: &Matrix, leaf: &[Vec<Rational>]) -> Result<Matrix, StabilityError> {
+    let n = linear.nrows();
+    let r = leaf.len();
+    let mut tracked = Echelon::with_tracking(n);
+    for b in leaf {
+        tracked.insert(sparse_from_dense(b));
+    }
+    let mut restricted = Matrix::zeros(r, r);
+    for (k, b) in leaf.iter().enumerate() {
+        let jb = linear.apply(b).expect("square");
+        let coords = tracked
+            .coordinates(&sparse_from_dense(&jb))
+            .ok_or(StabilityError::Mismatch)?;
+        for (l, v) in coords {
+            restricted.set(l, k, v);
+        }
+    }
+    Ok(restricted)
+}
+
+/// What the exact characteristic polynomial of `judged` decides.
+fn spectrum_of(judged: &Matrix, in_dual: bool) -> Spectrum {
+    let characteristic = UPoly::characteristic(judged);
+    let semisimple = characteristic
+        .squarefree()
+        .eval_matrix(judged)
+        .as_slice()
+        .iter()
+        .all(Rational::is_zero);
+    Spectrum {
+        right_half_plane: characteristic.has_root_in_right_half_plane(),
+        characteristic,
+        in_dual,
+        semisimple,
+    }
+}
+
+/// The energy–Casimir(–momentum) test on `space`; at a singular point, where the gradients of
+/// the Casimirs may vanish, H itself may serve as one more integral: Σ λ C with Σ λ ∇C = 0,
+/// definite on the kernel of ∇H as well, makes κ_H (H − H₀)² + Σ λ (C − c) + κ Σ (C − c)² a
+/// Lyapunov function (the second value: H entered squared).
+fn energy_casimir_at(
+    singular: bool,
+    grad_h: &[Rational],
+    hess_h: &Matrix,
+    grads: &[Vec<Rational>],
+    hessians: &[Matrix],
+    space: &[Vec<Rational>],
+) -> (EnergyCasimir, bool) {
+    let n = hess_h.nrows();
+    let ec = energy_casimir(grad_h, hess_h, grads, hessians, space);
+    if singular && !ec.second_variation.is_definite() && grad_h.iter().any(|x| !x.is_zero()) {
+        let zero = vec![Rational::ZERO; n];
+        let narrower = cut(space, &[grad_h.to_vec()]);
+        let alt = energy_casimir(&zero, &Matrix::zeros(n, n), grads, hessians, &narrower);
+        if alt.second_variation.is_definite() {
+            return (
+                EnergyCasimir {
+                    energy_squared: true,
+                    ..alt
+                },
+                true,
+            );
+        }
+    }
+    (ec, false)
+}
+
+/// The verdict at a singular point: the linearization and the energy test in all of g*.
+fn singular_verdict(
+    spectrum: &Spectrum,
+    ec: &EnergyCasimir,
+    with_h: bool,
+    r: usize,
+    generic_rank: usize,
+) -> (Verdict, String) {
+    let definite = ec.second_variation.is_definite();
+    let sign = match ec.second_variation {
+        Definiteness::PositiveDefinite => "positive",
+        _ => "negative",
+    };
+    let where_ = "in g* (on the common kernel of the gradients)";
+    if spectrum.right_half_plane {
+        (
+            Verdict::Unstable,
+            format!("a singular point (Λ has rank {r} there, below the generic rank {generic_rank}): an eigenvalue of the linearization in g* has a positive real part"),
+        )
+    } else if definite && with_h {
+        (
+            Verdict::NonlinearlyStable,
+            format!("a singular point (rank {r} below the generic {generic_rank}): Σ λ C is critical there with a {sign} definite second variation on the common kernel of ∇H and the gradients, so (H − H₀)² + Σ λ (C − c) + κ Σ (C − c)² is a Lyapunov function"),
+        )
+    } else if definite {
+        (
+            Verdict::NonlinearlyStable,
+            format!("a singular point (rank {r} below the generic {generic_rank}): the second variation of H + Σ λ C is {sign} definite {where_}, so H + Σ λ C + κ Σ (C − c)² is a Lyapunov function"),
+        )
+    } else {
+        (
+            Verdict::Undetermined,
+            format!("a singular point (rank {r} below the generic {generic_rank}): no eigenvalue of the linearization in g* has a positive real part, and no second variation of H + Σ λ C tried is definite in g*; the tests on the leaf do not apply"),
+        )
+    }
+}
+
+/// The verdict at a regular point without a definite second variation or an eigenvalue off the
+/// axis to the right: the higher-order test where it applies, else the spectrum's.
+fn axis_verdict(spectrum: &Spectrum, higher: Option<HigherOrder>, r: usize) -> (Verdict, String) {
+    match higher.map(|x| x.extremum) {
+        Some(Extremum::Minimum | Extremum::Maximum) => (
+            Verdict::NonlinearlyStable,
+            format!(
+                "the second variation on the leaf is degenerate along one direction, and H reduced to it begins at order {}: a strict local {} of H on the leaf",
+                higher.expect("some").order,
+                if higher.map(|x| x.extremum) == Some(Extremum::Minimum) { "minimum" } else { "maximum" }
+            ),
+        ),
+        Some(Extremum::Saddle) if r == 2 => (
+            Verdict::Unstable,
+            format!(
+                "the second variation on the leaf is degenerate, and H reduced to its kernel begins at order {}: not an extremum of H on a one-degree-of-freedom leaf, a degenerate saddle",
+                higher.expect("some").order
+            ),
+        ),
+        _ if !spectrum.semisimple => (
+            Verdict::LinearlyUnstable,
+            "every eigenvalue on the leaf is on the imaginary axis, but one is not semisimple (a Jordan block): the linearization grows polynomially, and the energy tests do not decide".to_string(),
+        ),
+        _ => (
+            Verdict::SpectrallyStable,
+            "every eigenvalue of the linearization on the leaf is on the imaginary axis and semisimple; the energy–Casimir test is not definite".to_string(),
+        ),
+    }
+}
+
+/// [`analyse`] for data known to a relative `rounding` ε (`None`: exact data). A right-hand side
+/// within `16 ε Σ |terms|` of 0 counts as vanishing; at such a point that is no exact equilibrium
+/// the multipliers are the least-squares ones (∇F = ∇H + Σ λ ∇C as small as the data allow) and
+/// the linearization on the leaf is `Λ(μ)∇²F`, its exact form at an equilibrium (Λ∇C = 0 makes
+/// f = Λ∇F, and ∇F = 0 there), so its spectrum keeps the symmetry of a Hamiltonian one; a
+/// singular point there is not judged (`Undetermined`), nor are higher-order terms taken.
+pub fn analyse_within(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    casimirs: &[Polynomial],
+    conserved: &[Polynomial],
+    mu: &[Rational],
+    params: &[Rational],
+    rounding: Option<&Rational>,
+) -> Result<PointAnalysis, StabilityError> {
+    let (mut out, at, h) = point_data(tensor, eq, conserved, mu, params, rounding)?;
     if !out.is_equilibrium() {
         return Ok(out);
     }
+    let (n, r, generic_rank) = (at.n, out.leaf_dimension, out.generic_rank);
     let singular = out.is_singular();
     let exact_equilibrium = out.is_exact_equilibrium();
     if !exact_equilibrium && singular {
@@ -1081,117 +1335,27 @@ pub fn analyse_within(
         return Ok(out);
     }
     // Energy–Casimir(–momentum): the gradients and Hessians at the point.
-    let grad = |p: &Polynomial| -> Result<Vec<Rational>, StabilityError> {
-        (0..n).map(|j| at(&p.derivative(c.mu(j)))).collect()
-    };
-    let hess = |p: &Polynomial| -> Result<Matrix, StabilityError> {
-        let mut m = Matrix::zeros(n, n);
-        for j in 0..n {
-            let dj = p.derivative(c.mu(j));
-            for k in 0..n {
-                m.set(j, k, at(&dj.derivative(c.mu(k)))?);
-            }
-        }
-        Ok(m)
-    };
     let integrals: Vec<&Polynomial> = casimirs.iter().chain(conserved).collect();
     let grads: Vec<Vec<Rational>> = integrals
         .iter()
-        .map(|p| grad(p))
+        .map(|p| at.grad(p))
         .collect::<Result<_, _>>()?;
     let hessians: Vec<Matrix> = integrals
         .iter()
-        .map(|p| hess(p))
+        .map(|p| at.hess(p))
         .collect::<Result<_, _>>()?;
-    let mut grad_h = grad(h)?;
-    let hess_h = hess(h)?;
-    // The linearization the leaf is judged by: J, or, at an equilibrium within rounding,
-    // Λ(μ)∇²F with the least-squares multipliers (and ∇H replaced by its part in the span of
-    // the gradients, so the energy–Casimir test solves exactly).
+    let mut grad_h = at.grad(h)?;
+    let hess_h = at.hess(h)?;
+    // The linearization the leaf is judged by: J, or Λ(μ)∇²F at an equilibrium within rounding.
     let linear = if exact_equilibrium {
         out.jacobian.clone()
     } else {
-        let mut basis = Echelon::new(n);
-        let independent: Vec<usize> = (0..grads.len())
-            .filter(|&i| basis.insert(sparse_from_dense(&grads[i])))
-            .collect();
-        let k = independent.len();
-        let gram = Matrix::from_rows(
-            independent
-                .iter()
-                .map(|&a| {
-                    independent
-                        .iter()
-                        .map(|&b| form(&Matrix::identity(n), &grads[a], &grads[b]))
-                        .collect()
-                })
-                .collect(),
-        )
-        .unwrap_or_else(|| Matrix::zeros(0, 0));
-        let rhs: Vec<Rational> = independent
-            .iter()
-            .map(|&a| -form(&Matrix::identity(n), &grads[a], &grad_h))
-            .collect();
-        let lam = if k == 0 {
-            Vec::new()
-        } else {
-            gram.inverse()
-                .and_then(|g| g.apply(&rhs))
-                .ok_or(StabilityError::Mismatch)?
-        };
-        let mut projected = vec![Rational::ZERO; n];
-        let mut hf = hess_h.clone();
-        for (li, &a) in lam.iter().zip(&independent) {
-            for j in 0..n {
-                projected[j].add_mul(&-li, &grads[a][j]);
-                for m in 0..n {
-                    let v = hf.get(j, m) + &(li * hessians[a].get(j, m));
-                    hf.set(j, m, v);
-                }
-            }
-        }
-        grad_h = projected;
-        let mut lam_mat = Matrix::zeros(n, n);
-        for i in 0..n {
-            for j in 0..n {
-                lam_mat.set(i, j, at(&tensor.entry(i, j))?);
-            }
-        }
-        lam_mat.mul(&hf).expect("square")
+        rounded_linearization(&at, tensor, &grads, &hessians, &mut grad_h, &hess_h)?
     };
-    // The linearization maps the tangent space of the leaf into itself at an equilibrium.
-    let mut tracked = Echelon::with_tracking(n);
-    for b in &leaf {
-        tracked.insert(sparse_from_dense(b));
-    }
-    let mut restricted = Matrix::zeros(r, r);
-    for (k, b) in leaf.iter().enumerate() {
-        let jb = linear.apply(b).expect("square");
-        // The flow preserves the leaf and fixes the point, so J maps the leaf's tangent space
-        // into itself; equations of another tensor need not.
-        let coords = tracked
-            .coordinates(&sparse_from_dense(&jb))
-            .ok_or(StabilityError::Mismatch)?;
-        for (l, v) in coords {
-            restricted.set(l, k, v);
-        }
-    }
-    let judged = if singular { &out.jacobian } else { &restricted };
-    let characteristic = UPoly::characteristic(judged);
-    let semisimple = characteristic
-        .squarefree()
-        .eval_matrix(judged)
-        .as_slice()
-        .iter()
-        .all(Rational::is_zero);
-    let spectrum = Spectrum {
-        right_half_plane: characteristic.has_root_in_right_half_plane(),
-        characteristic,
-        in_dual: singular,
-        semisimple,
-    };
+    let leaf = out.leaf_basis.clone();
+    let restricted = restrict_to_leaf(&linear, &leaf)?;
+    let spectrum = spectrum_of(if singular { &out.jacobian } else { &restricted }, singular);
     out.restricted = Some(restricted);
-    let conserved_grads = &grads[casimirs.len()..];
     let space = if singular {
         // The common kernel of every gradient in g*.
         let identity: Vec<Vec<Rational>> = (0..n)
@@ -1199,60 +1363,22 @@ pub fn analyse_within(
             .collect();
         cut(&identity, &grads)
     } else {
-        cut(&leaf, conserved_grads)
+        cut(&leaf, &grads[casimirs.len()..])
     };
-    let mut ec = energy_casimir(&grad_h, &hess_h, &grads, &hessians, &space);
-    // At a singular point the gradients of the Casimirs may vanish, and H itself may serve as
-    // one more integral: Σ λ C with Σ λ ∇C = 0, definite on the kernel of ∇H as well, makes
-    // κ_H (H − H₀)² + Σ λ (C − c) + κ Σ (C − c)² a Lyapunov function.
-    let mut with_h = false;
-    if singular && !ec.second_variation.is_definite() && grad_h.iter().any(|x| !x.is_zero()) {
-        let zero = vec![Rational::ZERO; n];
-        let narrower = cut(&space, std::slice::from_ref(&grad_h));
-        let alt = energy_casimir(&zero, &Matrix::zeros(n, n), &grads, &hessians, &narrower);
-        if alt.second_variation.is_definite() {
-            ec = EnergyCasimir {
-                energy_squared: true,
-                ..alt
-            };
-            with_h = true;
-        }
-    }
+    let (ec, with_h) = energy_casimir_at(singular, &grad_h, &hess_h, &grads, &hessians, &space);
     let definite = ec.second_variation.is_definite();
-    let sign = match ec.second_variation {
-        Definiteness::PositiveDefinite => "positive",
-        _ => "negative",
-    };
-    let where_ = if singular {
-        "in g* (on the common kernel of the gradients)"
-    } else if conserved.is_empty() {
-        "on the tangent space of the leaf"
-    } else {
-        "on the tangent space of the leaf and the level set of the conserved quantities"
-    };
     let (verdict, reason) = if singular {
-        if spectrum.right_half_plane {
-            (
-                Verdict::Unstable,
-                format!("a singular point (Λ has rank {r} there, below the generic rank {generic_rank}): an eigenvalue of the linearization in g* has a positive real part"),
-            )
-        } else if definite && with_h {
-            (
-                Verdict::NonlinearlyStable,
-                format!("a singular point (rank {r} below the generic {generic_rank}): Σ λ C is critical there with a {sign} definite second variation on the common kernel of ∇H and the gradients, so (H − H₀)² + Σ λ (C − c) + κ Σ (C − c)² is a Lyapunov function"),
-            )
-        } else if definite {
-            (
-                Verdict::NonlinearlyStable,
-                format!("a singular point (rank {r} below the generic {generic_rank}): the second variation of H + Σ λ C is {sign} definite {where_}, so H + Σ λ C + κ Σ (C − c)² is a Lyapunov function"),
-            )
-        } else {
-            (
-                Verdict::Undetermined,
-                format!("a singular point (rank {r} below the generic {generic_rank}): no eigenvalue of the linearization in g* has a positive real part, and no second variation of H + Σ λ C tried is definite in g*; the tests on the leaf do not apply"),
-            )
-        }
+        singular_verdict(&spectrum, &ec, with_h, r, generic_rank)
     } else if definite {
+        let sign = match ec.second_variation {
+            Definiteness::PositiveDefinite => "positive",
+            _ => "negative",
+        };
+        let where_ = if conserved.is_empty() {
+            "on the tangent space of the leaf"
+        } else {
+            "on the tangent space of the leaf and the level set of the conserved quantities"
+        };
         (
             Verdict::NonlinearlyStable,
             format!(
@@ -1270,7 +1396,7 @@ pub fn analyse_within(
             && ec.multipliers.is_some()
             && ec.second_variation == Definiteness::Degenerate
         {
-            let fixed = |p: &Polynomial| with_parameters(p, c, params);
+            let fixed = |p: &Polynomial| with_parameters(p, at.c, params);
             let hp = fixed(h).ok_or(StabilityError::Undefined)?;
             let cs: Vec<Polynomial> = casimirs
                 .iter()
@@ -1285,31 +1411,7 @@ pub fn analyse_within(
             None
         };
         out.higher_order = higher;
-        match higher.map(|x| x.extremum) {
-            Some(Extremum::Minimum | Extremum::Maximum) => (
-                Verdict::NonlinearlyStable,
-                format!(
-                    "the second variation on the leaf is degenerate along one direction, and H reduced to it begins at order {}: a strict local {} of H on the leaf",
-                    higher.expect("some").order,
-                    if higher.map(|x| x.extremum) == Some(Extremum::Minimum) { "minimum" } else { "maximum" }
-                ),
-            ),
-            Some(Extremum::Saddle) if r == 2 => (
-                Verdict::Unstable,
-                format!(
-                    "the second variation on the leaf is degenerate, and H reduced to its kernel begins at order {}: not an extremum of H on a one-degree-of-freedom leaf, a degenerate saddle",
-                    higher.expect("some").order
-                ),
-            ),
-            _ if !spectrum.semisimple => (
-                Verdict::LinearlyUnstable,
-                "every eigenvalue on the leaf is on the imaginary axis, but one is not semisimple (a Jordan block): the linearization grows polynomially, and the energy tests do not decide".to_string(),
-            ),
-            _ => (
-                Verdict::SpectrallyStable,
-                "every eigenvalue of the linearization on the leaf is on the imaginary axis and semisimple; the energy–Casimir test is not definite".to_string(),
-            ),
-        }
+        axis_verdict(&spectrum, higher, r)
     };
     out.spectrum = Some(spectrum);
     out.energy_casimir = Some(ec);

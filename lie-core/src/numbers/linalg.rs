@@ -735,6 +735,32 @@ impl Matrix {
         &self.data
     }
 
+    /// The block-diagonal matrices of representations side by side: for each part (a list of
+    /// square matrices of one size), each of its matrices placed in that part's diagonal block,
+    /// zero elsewhere; the parts in order.
+    pub fn block_diagonal(parts: &[Vec<Matrix>]) -> Vec<Matrix> {
+        let size: usize = parts
+            .iter()
+            .map(|p| p.first().map_or(0, Matrix::nrows))
+            .sum();
+        let mut out = Vec::new();
+        let mut off = 0;
+        for p in parts {
+            let m = p.first().map_or(0, Matrix::nrows);
+            for x in p {
+                let mut big = Matrix::zeros(size, size);
+                for r in 0..m {
+                    for c in 0..m {
+                        big.set(off + r, off + c, x.get(r, c).clone());
+                    }
+                }
+                out.push(big);
+            }
+            off += m;
+        }
+        out
+    }
+
     /// The transpose.
     pub fn transpose(&self) -> Matrix {
         let mut t = Matrix::zeros(self.cols, self.rows);

@@ -104,3 +104,23 @@ impl Se3 {
         })
     }
 }
+
+impl Se3 {
+    /// The Cayley map of se(3), `cay(ξ) = (I − ξ̂/2)⁻¹(I + ξ̂/2)` for the 4 × 4 matrix ξ̂ of
+    /// `ξ = (ω, v)`: `(cay(ω̂), (I − ω̂/2)⁻¹ v)`, with `cay(ω̂) = I + 4/(4 + θ²)(ω̂ + ω̂²/2)`. It is
+    /// what the implicit midpoint rule does to `ġ = g ξ` in matrices, and its rotation is
+    /// orthogonal to round-off.
+    pub fn cayley(xi: &[f64; 6]) -> Se3 {
+        let (w, v) = split(xi);
+        let t2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+        let c = 4.0 / (4.0 + t2);
+        // (I − ω̂/2)⁻¹ = I + (ω̂/2 + ω̂²/4)/(1 + θ²/4).
+        let inv = series(&w, 0.5 / (1.0 + t2 / 4.0), 0.25 / (1.0 + t2 / 4.0));
+        Se3 {
+            rotation: So3 {
+                r: series(&w, c, 0.5 * c),
+            },
+            t: mat_vec(&inv, &v),
+        }
+    }
+}

@@ -137,3 +137,31 @@ impl LieGroup for So3 {
         mat_vec(&self.r, mu)
     }
 }
+
+impl So3 {
+    /// The rotation of a quaternion `(w, x, y, z)`, normalised first (so any non-zero quaternion
+    /// gives a rotation, orthogonal to round-off).
+    pub fn from_quaternion(q: &[f64; 4]) -> So3 {
+        let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+        let [w, x, y, z] = q.map(|c| c / n);
+        So3 {
+            r: [
+                [
+                    1.0 - 2.0 * (y * y + z * z),
+                    2.0 * (x * y - w * z),
+                    2.0 * (x * z + w * y),
+                ],
+                [
+                    2.0 * (x * y + w * z),
+                    1.0 - 2.0 * (x * x + z * z),
+                    2.0 * (y * z - w * x),
+                ],
+                [
+                    2.0 * (x * z - w * y),
+                    2.0 * (y * z + w * x),
+                    1.0 - 2.0 * (x * x + y * y),
+                ],
+            ],
+        }
+    }
+}

@@ -32,29 +32,6 @@ pub(super) fn internal(a: &Algebra, prefix: &str) -> Algebra {
         .expect("positional names are distinct identifiers")
 }
 
-pub(super) fn block_diagonal(parts: &[Vec<Matrix>]) -> Vec<Matrix> {
-    let size: usize = parts
-        .iter()
-        .map(|p| p.first().map_or(0, Matrix::nrows))
-        .sum();
-    let mut out = Vec::new();
-    let mut off = 0;
-    for p in parts {
-        let m = p.first().map_or(0, Matrix::nrows);
-        for x in p {
-            let mut big = Matrix::zeros(size, size);
-            for r in 0..m {
-                for c in 0..m {
-                    big.set(off + r, off + c, x.get(r, c).clone());
-                }
-            }
-            out.push(big);
-        }
-        off += m;
-    }
-    out
-}
-
 /// The matrices of the `X = [[…]];` lines for the basis `names` (an element not given acts as
 /// 0), all square of one size; `None` after reporting a mistake.
 pub(super) fn rep_matrices(
@@ -134,6 +111,147 @@ pub(super) fn rep_matrices(
     )
 }
 
+/// A block named by an algebra declared before, or by a family without an argument.
+fn named_block(id: &Ident, known: &[AlgebraModel], errs: &mut Vec<SpecError>) -> Option<Block> {
+    let s = id.to_string();
+    if let Some(a) = known.iter().find(|a| a.name == s) {
+        return Some(Block {
+            algebra: internal(&a.algebra, "x"),
+            names: a.algebra.names().to_vec(),
+            matrices: a.matrices.clone(),
+        });
+    }
+    match Family::named(&s, None) {
+        Ok(f) => Some(build_family(f)),
+        Err(lie_core::families::FamilyError::Unknown { .. }) => {
+            let names: Vec<&str> = known.iter().map(|a| a.name.as_str()).collect();
+            errs.push(SpecError::new(
+                id.span(),
+                format!(
+                    "`{s}` is neither an algebra declared before this item{} nor a family ({})",
+                    if names.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" ({})", names.join(", "))
+                    },
+                    Family::NAMES.join(", ")
+                ),
+            ));
+            None
+        }
+        Err(err) => {
+            errs.push(SpecError::new(id.span(), err.to_string()));
+            None
+        }
+    }
+}
+
+/// The direct sum of blocks, their matrices block-diagonal where every block has them.
+fn sum_block(
+    parts: &[AlgExpr],
+    d: &ComposeDecl,
+    known: &[AlgebraModel],
+    errs: &mut Vec<SpecError>,
+) -> Option<Block> {
+    let blocks: Vec<Option<Block>> = parts
+        .iter()
+        .map(|p| build_block(p, d, known, errs))
+        .collect();
+    let blocks: Vec<Block> = blocks.into_iter().collect::<Option<_>>()?;
+    let mut acc: Option<Algebra> = None;
+    for (k, b) in blocks.iter().enumerate() {
+        let a = internal(&b.algebra, &format!("s{k}_"));
+        acc = Some(match acc {
+            None => a,
+            Some(x) => x.direct_sum(&a).expect("prefixed names are distinct"),
+        });
+    }
+    let algebra = internal(&acc.expect("a sum has terms"), "x");
+    let mats: Option<Vec<Vec<Matrix>>> = blocks.iter().map(|b| b.matrices.clone()).collect();
+    Some(Block {
+        algebra,
+        names: blocks.iter().flat_map(|b| b.names.clone()).collect(),
+        matrices: mats.map(|m| Matrix::block_diagonal(&m)),
+    })
+}
+
+/// `semidirect(base, rep)`: the base acting on ℝᵐ by the representation's matrices.
+fn semidirect_block(
+    base: &AlgExpr,
+    rep: &Rep,
+    span: Span,
+    d: &ComposeDecl,
+    known: &[AlgebraModel],
+    errs: &mut Vec<SpecError>,
+) -> Option<Block> {
+    let b = build_block(base, d, known, errs)?;
+    let n = b.algebra.dim();
+    let rho: Vec<Matrix> = match rep {
+        Rep::Standard => match &b.matrices {
+            Some(m) => m.clone(),
+            None => {
+                errs.push(SpecError::new(
+                    span,
+                    "this algebra has no standard representation (only families, `matrices` and their sums do); use `adjoint`, `coadjoint` or `matrices`",
+                ));
+                return None;
+            }
+        },
+        Rep::Adjoint => (0..n).map(|i| b.algebra.ad_basis(i)).collect(),
+        Rep::Coadjoint => (0..n).map(|i| b.algebra.coad_basis(i)).collect(),
+        Rep::Matrices => rep_matrices(d, &b.names, span, errs)?,
+    };
+    let m = rho.first().map_or(0, Matrix::nrows);
+    let module: Vec<String> = (0..m).map(|q| format!("v_{q}")).collect();
+    match b.algebra.semidirect_product(&rho, module) {
+        Ok(a) => {
+            let mut names = b.names.clone();
+            names.extend((1..=m).map(|q| format!("v{q}")));
+            Some(Block {
+                algebra: internal(&a, "x"),
+                names,
+                matrices: None,
+            })
+        }
+        Err(es) => {
+            let shown: Vec<String> = es
+                .errors()
+                .iter()
+                .map(|e| match e {
+                    // Named by the block's own names (the algebra's are positional).
+                    AlgebraError::NotARepresentation { i, j, .. } => format!(
+                        "the matrices are not a representation: ρ([{0}, {1}]) ≠ [ρ({0}), ρ({1})]",
+                        b.names[*i], b.names[*j]
+                    ),
+                    other => other.to_string(),
+                })
+                .collect();
+            errs.push(SpecError::new(span, shown.join("; ")));
+            None
+        }
+    }
+}
+
+/// `matrices { X = …; }`: the algebra the matrices span.
+fn matrices_block(d: &ComposeDecl, span: Span, errs: &mut Vec<SpecError>) -> Option<Block> {
+    let names: Vec<String> = d.matrices.iter().map(|m| m.name.to_string()).collect();
+    let mats = rep_matrices(d, &names, span, errs)?;
+    match Algebra::from_matrices(names.clone(), &mats) {
+        Ok(a) => Some(Block {
+            algebra: internal(&a, "x"),
+            names,
+            matrices: Some(mats),
+        }),
+        Err(es) => {
+            for e in es.errors() {
+                errs.push(SpecError::new(span, format!("{e}")));
+            }
+            None
+        }
+    }
+}
+
+/// The block an algebra expression builds; `None` after reporting every mistake.
 pub(super) fn build_block(
     e: &AlgExpr,
     d: &ComposeDecl,
@@ -141,35 +259,7 @@ pub(super) fn build_block(
     errs: &mut Vec<SpecError>,
 ) -> Option<Block> {
     match e {
-        AlgExpr::Name(id) => {
-            let s = id.to_string();
-            if let Some(a) = known.iter().find(|a| a.name == s) {
-                return Some(Block {
-                    algebra: internal(&a.algebra, "x"),
-                    names: a.algebra.names().to_vec(),
-                    matrices: a.matrices.clone(),
-                });
-            }
-            match Family::named(&s, None) {
-                Ok(f) => Some(build_family(f)),
-                Err(lie_core::families::FamilyError::Unknown { .. }) => {
-                    let names: Vec<&str> = known.iter().map(|a| a.name.as_str()).collect();
-                    errs.push(SpecError::new(
-                        id.span(),
-                        format!(
-                            "`{s}` is neither an algebra declared before this item{} nor a family ({})",
-                            if names.is_empty() { String::new() } else { format!(" ({})", names.join(", ")) },
-                            Family::NAMES.join(", ")
-                        ),
-                    ));
-                    None
-                }
-                Err(err) => {
-                    errs.push(SpecError::new(id.span(), err.to_string()));
-                    None
-                }
-            }
-        }
+        AlgExpr::Name(id) => named_block(id, known, errs),
         AlgExpr::Family(id, arg) => match Family::named(&id.to_string(), arg.map(|(n, _)| n)) {
             Ok(f) => Some(build_family(f)),
             Err(err) => {
@@ -181,108 +271,9 @@ pub(super) fn build_block(
                 None
             }
         },
-        AlgExpr::Sum(parts) => {
-            let blocks: Vec<Option<Block>> = parts
-                .iter()
-                .map(|p| build_block(p, d, known, errs))
-                .collect();
-            let blocks: Vec<Block> = blocks.into_iter().collect::<Option<_>>()?;
-            let mut acc: Option<Algebra> = None;
-            for (k, b) in blocks.iter().enumerate() {
-                let a = internal(&b.algebra, &format!("s{k}_"));
-                acc = Some(match acc {
-                    None => a,
-                    Some(x) => x.direct_sum(&a).expect("prefixed names are distinct"),
-                });
-            }
-            let algebra = internal(&acc.expect("a sum has terms"), "x");
-            let mats: Option<Vec<Vec<Matrix>>> =
-                blocks.iter().map(|b| b.matrices.clone()).collect();
-            Some(Block {
-                algebra,
-                names: blocks.iter().flat_map(|b| b.names.clone()).collect(),
-                matrices: mats.map(|m| block_diagonal(&m)),
-            })
-        }
-        AlgExpr::Semidirect(base, rep, span) => {
-            let b = build_block(base, d, known, errs)?;
-            let n = b.algebra.dim();
-            let rho: Vec<Matrix> = match rep {
-                Rep::Standard => match &b.matrices {
-                    Some(m) => m.clone(),
-                    None => {
-                        errs.push(SpecError::new(
-                            *span,
-                            "this algebra has no standard representation (only families, `matrices` and their sums do); use `adjoint`, `coadjoint` or `matrices`",
-                        ));
-                        return None;
-                    }
-                },
-                Rep::Adjoint => (0..n).map(|i| b.algebra.ad_basis(i)).collect(),
-                Rep::Coadjoint => (0..n)
-                    .map(|i| {
-                        let t = b.algebra.ad_basis(i).transpose();
-                        let mut m = Matrix::zeros(n, n);
-                        for r in 0..n {
-                            for c in 0..n {
-                                m.set(r, c, -t.get(r, c));
-                            }
-                        }
-                        m
-                    })
-                    .collect(),
-                Rep::Matrices => rep_matrices(d, &b.names, *span, errs)?,
-            };
-            let m = rho.first().map_or(0, Matrix::nrows);
-            let module: Vec<String> = (0..m).map(|q| format!("v_{q}")).collect();
-            match b.algebra.semidirect_product(&rho, module) {
-                Ok(a) => {
-                    let mut names = b.names.clone();
-                    names.extend((1..=m).map(|q| format!("v{q}")));
-                    Some(Block {
-                        algebra: internal(&a, "x"),
-                        names,
-                        matrices: None,
-                    })
-                }
-                Err(es) => {
-                    let shown: Vec<String> = es
-                        .errors()
-                        .iter()
-                        .map(|e| match e {
-                            AlgebraError::NotARepresentation { a, b: bb } => {
-                                let ix = |x: &str| x[1..].parse::<usize>().ok().and_then(|i| b.names.get(i)).cloned();
-                                format!(
-                                    "the matrices are not a representation: ρ([{0}, {1}]) ≠ [ρ({0}), ρ({1})]",
-                                    ix(a).unwrap_or_else(|| a.clone()),
-                                    ix(bb).unwrap_or_else(|| bb.clone())
-                                )
-                            }
-                            other => other.to_string(),
-                        })
-                        .collect();
-                    errs.push(SpecError::new(*span, shown.join("; ")));
-                    None
-                }
-            }
-        }
-        AlgExpr::Matrices(span) => {
-            let names: Vec<String> = d.matrices.iter().map(|m| m.name.to_string()).collect();
-            let mats = rep_matrices(d, &names, *span, errs)?;
-            match Algebra::from_matrices(names.clone(), &mats) {
-                Ok(a) => Some(Block {
-                    algebra: internal(&a, "x"),
-                    names,
-                    matrices: Some(mats),
-                }),
-                Err(es) => {
-                    for e in es.errors() {
-                        errs.push(SpecError::new(*span, format!("{e}")));
-                    }
-                    None
-                }
-            }
-        }
+        AlgExpr::Sum(parts) => sum_block(parts, d, known, errs),
+        AlgExpr::Semidirect(base, rep, span) => semidirect_block(base, rep, *span, d, known, errs),
+        AlgExpr::Matrices(span) => matrices_block(d, *span, errs),
     }
 }
 

@@ -2,14 +2,15 @@
 
 use super::*;
 
-pub(super) fn resolve_extend(
-    item: &Item,
+/// The algebra an extension extends; `None` (reported) when it is not declared before.
+pub(super) fn extension_base<'k>(
     d: &ExtendDecl,
-    known: &[AlgebraModel],
+    known: &'k [AlgebraModel],
     errs: &mut Vec<SpecError>,
-) -> Option<AlgebraModel> {
+) -> Option<&'k AlgebraModel> {
     let base_name = d.base.to_string();
-    let Some(base) = known.iter().find(|a| a.name == base_name) else {
+    let found = known.iter().find(|a| a.name == base_name);
+    if found.is_none() {
         let names: Vec<&str> = known.iter().map(|a| a.name.as_str()).collect();
         errs.push(SpecError::new(
             d.base.span(),
@@ -19,9 +20,17 @@ pub(super) fn resolve_extend(
                 format!("`{base_name}` is not an algebra declared before this item; the algebras are {}", names.join(", "))
             },
         ));
-        return None;
-    };
-    let Some(central) = &d.central else {
+    }
+    found
+}
+
+/// An extension's `central` list; `None` (reported) without one.
+pub(super) fn extension_central<'d>(
+    item: &Item,
+    d: &'d ExtendDecl,
+    errs: &mut Vec<SpecError>,
+) -> Option<&'d crate::ast::NameList> {
+    if d.central.is_none() {
         errs.push(SpecError::new(
             item.name.span(),
             format!(
@@ -29,51 +38,24 @@ pub(super) fn resolve_extend(
                 item.name
             ),
         ));
-        return None;
-    };
-    let before = errs.len();
-    let cnames = names_of(&central.names);
-    let mut all: Vec<&Ident> = central.names.iter().collect();
-    all.dedup();
-    check_unique(&all, "central", errs);
-    for c in &central.names {
-        if base.algebra.index(&c.to_string()).is_some() {
-            errs.push(SpecError::new(
-                c.span(),
-                format!("`{c}` is already a basis element of `{base_name}`; a central element needs a new name"),
-            ));
-        }
     }
-    for c in &central.names {
-        if base.dual.iter().any(|x| c == x) {
-            errs.push(SpecError::new(
-                c.span(),
-                format!("`{c}` is a dual coordinate of `{base_name}`; the gradient components are named after the basis, so give the central element another name"),
-            ));
-        }
-    }
-    let cdual = dual_names(&cnames, d.dual.as_ref(), errs);
-    if let Some(dl) = &d.dual {
-        for n in &dl.names {
-            if basis_names_of(base).iter().any(|b| n == b) || base.dual.iter().any(|x| n == x) {
-                errs.push(SpecError::new(
-                    n.span(),
-                    format!("`{n}` is already a basis element or a dual coordinate of `{base_name}`; the dual of a central element needs a new name"),
-                ));
-            }
-        }
-    }
-    for c in d.cocycles.iter().filter(|c| c.expr.is_some()) {
-        errs.push(SpecError::new(
-            c.rhs.span,
-            format!(
-                "this value is not a combination like `2*{}`; to give cocycle values with parameters (`c*{}`), declare them in `{}` with `param c;`",
-                cnames[0], cnames[0], item.name
-            ),
-        ));
-    }
+    d.central.as_ref()
+}
+
+/// A declared cocycle value with numbers: the pair's indices, the value on each central element
+/// and the declaration's span.
+type NumericValue = (usize, usize, Vec<Rational>, Span);
+
+/// The cocycle values of an extension with numbers for values: a number (one central element) or
+/// a combination of central names; every mistake reported.
+fn numeric_values(
+    d: &ExtendDecl,
+    base: &AlgebraModel,
+    cnames: &[String],
+    errs: &mut Vec<SpecError>,
+) -> Vec<NumericValue> {
+    let base_name = d.base.to_string();
     let basis = base.algebra.names().to_vec();
-    // Cocycle values: a number (one central element) or a combination of central names.
     let m = cnames.len();
     let mut declared = Vec::new();
     for decl in &d.cocycles {
@@ -123,12 +105,21 @@ pub(super) fn resolve_extend(
         };
         declared.push((i, j, vals, decl.span));
     }
-    if errs.len() > before {
-        return None;
-    }
-    // Antisymmetry, agreement of repeats and the cocycle condition are lie-core's checks; each
-    // error comes back at the declaration it is about.
-    let (forms, origins) = match lie_core::two_forms_at(&basis, &cnames, declared) {
+    declared
+}
+
+/// The cocycles of the declared values: antisymmetry, agreement of repeats and the cocycle
+/// condition are lie-core's checks; each error comes back at the declaration it is about.
+fn checked_cocycles(
+    item: &Item,
+    base: &AlgebraModel,
+    central: &crate::ast::NameList,
+    cnames: &[String],
+    declared: Vec<NumericValue>,
+    errs: &mut Vec<SpecError>,
+) -> Option<Vec<Cocycle>> {
+    let basis = base.algebra.names().to_vec();
+    let (forms, origins) = match lie_core::two_forms_at(&basis, cnames, declared) {
         Ok(f) => f,
         Err(es) => {
             for e in es {
@@ -157,6 +148,64 @@ pub(super) fn resolve_extend(
             }
         }
     }
+    Some(cocycles)
+}
+
+pub(super) fn resolve_extend(
+    item: &Item,
+    d: &ExtendDecl,
+    known: &[AlgebraModel],
+    errs: &mut Vec<SpecError>,
+) -> Option<AlgebraModel> {
+    let base_name = d.base.to_string();
+    let base = extension_base(d, known, errs)?;
+    let central = extension_central(item, d, errs)?;
+    let before = errs.len();
+    let cnames = names_of(&central.names);
+    let mut all: Vec<&Ident> = central.names.iter().collect();
+    all.dedup();
+    check_unique(&all, "central", errs);
+    for c in &central.names {
+        if base.algebra.index(&c.to_string()).is_some() {
+            errs.push(SpecError::new(
+                c.span(),
+                format!("`{c}` is already a basis element of `{base_name}`; a central element needs a new name"),
+            ));
+        }
+    }
+    for c in &central.names {
+        if base.dual.iter().any(|x| c == x) {
+            errs.push(SpecError::new(
+                c.span(),
+                format!("`{c}` is a dual coordinate of `{base_name}`; the gradient components are named after the basis, so give the central element another name"),
+            ));
+        }
+    }
+    let cdual = dual_names(&cnames, d.dual.as_ref(), errs);
+    if let Some(dl) = &d.dual {
+        for n in &dl.names {
+            if basis_names_of(base).iter().any(|b| n == b) || base.dual.iter().any(|x| n == x) {
+                errs.push(SpecError::new(
+                    n.span(),
+                    format!("`{n}` is already a basis element or a dual coordinate of `{base_name}`; the dual of a central element needs a new name"),
+                ));
+            }
+        }
+    }
+    for c in d.cocycles.iter().filter(|c| c.expr.is_some()) {
+        errs.push(SpecError::new(
+            c.rhs.span,
+            format!(
+                "this value is not a combination like `2*{}`; to give cocycle values with parameters (`c*{}`), declare them in `{}` with `param c;`",
+                cnames[0], cnames[0], item.name
+            ),
+        ));
+    }
+    let declared = numeric_values(d, base, &cnames, errs);
+    if errs.len() > before {
+        return None;
+    }
+    let cocycles = checked_cocycles(item, base, central, &cnames, declared, errs)?;
     if errs.len() > before {
         return None;
     }

@@ -179,6 +179,98 @@ pub(super) fn linear_terms(
 /// An extension whose cocycle values take parameters (`param c; cocycle (Vx, Vy) = c*A;`): a
 /// family, the base's brackets plus the cocycle's central parts, whose Jacobi identity
 /// (identically in the parameters) is the cocycle condition.
+/// One declared cocycle value of a family extension as a polynomial in the central elements
+/// (variables `0..m`) and the parameters, a value in the parameters alone multiplying the only
+/// central element; `None` (reported) where it does not expand.
+#[allow(clippy::too_many_arguments)]
+fn cocycle_value(
+    item: &Item,
+    decl: &PairDecl,
+    vars: &BTreeMap<String, usize>,
+    m: usize,
+    cnames: &[String],
+    listing: &str,
+    errs: &mut Vec<SpecError>,
+    work: &mut u64,
+) -> Option<Polynomial> {
+    let value = match &decl.expr {
+        Some(e) => {
+            let what = format!("a central element nor a parameter of `{}`", item.name);
+            expand_known(e, vars, m, &what, listing, errs, work)
+        }
+        None => {
+            let mut p = Polynomial::zero();
+            for t in &decl.rhs.terms {
+                match t.name.as_ref().map(|id| (id, vars.get(&id.to_string()))) {
+                    Some((_, Some(v))) if *v < m => p.add_term(Monomial::var(*v), &t.coef),
+                    // A parameter alone stands for itself times the only central element.
+                    Some((_, Some(v))) if m == 1 => p.add_term(
+                        Monomial::from_pairs([(0, 1), (*v, 1)]),
+                        &t.coef,
+                    ),
+                    None if m == 1 => p.add_term(Monomial::var(0), &t.coef),
+                    Some((id, _)) => errs.push(SpecError::new(
+                        id.span(),
+                        format!("`{id}` is not a central element; {listing}"),
+                    )),
+                    None => errs.push(SpecError::new(
+                        t.span,
+                        format!("with several central elements, give the value as a combination of them, like `2*{}`", cnames[0]),
+                    )),
+                }
+            }
+            Some(p)
+        }
+    };
+    // With one central element, a value in the parameters alone multiplies it.
+    let value = value?;
+    Some(
+        if m == 1 && value.terms().any(|(mono, _)| mono.exponent(0) == 0) {
+            let mut q = Polynomial::zero();
+            for (mono, c) in value.terms() {
+                let mono = if mono.exponent(0) == 0 {
+                    mono.mul(&Monomial::var(0))
+                } else {
+                    mono.clone()
+                };
+                q.add_term(mono, c);
+            }
+            q
+        } else {
+            value
+        },
+    )
+}
+
+/// The brackets of a family extension: the base's, then each cocycle value on the central
+/// elements (indices `n..n + m`); the origin is the declaration (a base bracket has none).
+#[allow(clippy::type_complexity)]
+fn extension_brackets(
+    base: &Algebra,
+    values: &BTreeMap<(usize, usize), (ParametricVec, usize)>,
+) -> Vec<(usize, usize, ParametricVec, Option<usize>)> {
+    let n = base.names().len();
+    let mut brackets: Vec<(usize, usize, ParametricVec, Option<usize>)> = Vec::new();
+    for i in 0..n {
+        for j in i + 1..n {
+            let mut v: ParametricVec = base
+                .bracket_basis(i, j)
+                .iter()
+                .map(|(k, c)| (*k, Polynomial::constant(c.clone())))
+                .collect();
+            let mut origin = None;
+            if let Some((c, k)) = values.get(&(i, j)) {
+                v.extend(c.iter().map(|(r, p)| (n + r, p.clone())));
+                origin = Some(*k);
+            }
+            if !v.is_empty() {
+                brackets.push((i, j, v, origin));
+            }
+        }
+    }
+    brackets
+}
+
 pub(super) fn resolve_family_extend(
     item: &Item,
     d: &ExtendDecl,
@@ -187,26 +279,10 @@ pub(super) fn resolve_family_extend(
     work: &mut u64,
 ) -> Option<FamilyModel> {
     let base_name = d.base.to_string();
-    let Some(base) = known.iter().find(|a| a.name == base_name) else {
-        errs.push(SpecError::new(
-            d.base.span(),
-            format!("`{base_name}` is not an algebra declared before this item; declare it first"),
-        ));
-        return None;
-    };
-    let Some(central) = &d.central else {
-        errs.push(SpecError::new(
-            item.name.span(),
-            format!(
-                "the extension `{}` has no `central` element; declare one like `central A;`",
-                item.name
-            ),
-        ));
-        return None;
-    };
+    let base = super::extension::extension_base(d, known, errs)?;
+    let central = super::extension::extension_central(item, d, errs)?;
     let before = errs.len();
     let basis = base.algebra.names().to_vec();
-    let n = basis.len();
     let cnames = names_of(&central.names);
     let m = cnames.len();
     let all: Vec<&Ident> = central.names.iter().collect();
@@ -261,53 +337,8 @@ pub(super) fn resolve_family_extend(
                 ));
             }
         }
-        let value = match &decl.expr {
-            Some(e) => {
-                let what = format!("a central element nor a parameter of `{}`", item.name);
-                let Some(p) = expand_known(e, &vars, m, &what, &listing, errs, work) else {
-                    continue;
-                };
-                Some(p)
-            }
-            None => {
-                let mut p = Polynomial::zero();
-                for t in &decl.rhs.terms {
-                    match t.name.as_ref().map(|id| (id, vars.get(&id.to_string()))) {
-                        Some((_, Some(v))) if *v < m => p.add_term(Monomial::var(*v), &t.coef),
-                        // A parameter alone stands for itself times the only central element.
-                        Some((_, Some(v))) if m == 1 => p.add_term(
-                            Monomial::from_pairs([(0, 1), (*v, 1)]),
-                            &t.coef,
-                        ),
-                        None if m == 1 => p.add_term(Monomial::var(0), &t.coef),
-                        Some((id, _)) => errs.push(SpecError::new(
-                            id.span(),
-                            format!("`{id}` is not a central element; {listing}"),
-                        )),
-                        None => errs.push(SpecError::new(
-                            t.span,
-                            format!("with several central elements, give the value as a combination of them, like `2*{}`", cnames[0]),
-                        )),
-                    }
-                }
-                Some(p)
-            }
-        };
-        let Some(value) = value else { continue };
-        // With one central element, a value in the parameters alone multiplies it.
-        let value = if m == 1 && value.terms().any(|(mono, _)| mono.exponent(0) == 0) {
-            let mut q = Polynomial::zero();
-            for (mono, c) in value.terms() {
-                let mono = if mono.exponent(0) == 0 {
-                    mono.mul(&Monomial::var(0))
-                } else {
-                    mono.clone()
-                };
-                q.add_term(mono, c);
-            }
-            q
-        } else {
-            value
+        let Some(value) = cocycle_value(item, decl, &vars, m, &cnames, &listing, errs, work) else {
+            continue;
         };
         let span = decl.expr.as_ref().map_or(decl.rhs.span, |e| e.span());
         let Some(v) = linear_terms(&value, m, &shown, span, errs) else {
@@ -348,27 +379,7 @@ pub(super) fn resolve_family_extend(
     if errs.len() > before {
         return None;
     }
-    // The extension's brackets: the base's, then each cocycle value on the central elements
-    // (indices n..n + m). The origin is the declaration (a base bracket has none).
-    let mut brackets: Vec<(usize, usize, ParametricVec, Option<usize>)> = Vec::new();
-    for i in 0..n {
-        for j in i + 1..n {
-            let mut v: ParametricVec = base
-                .algebra
-                .bracket_basis(i, j)
-                .iter()
-                .map(|(k, c)| (*k, Polynomial::constant(c.clone())))
-                .collect();
-            let mut origin = None;
-            if let Some((c, k)) = values.get(&(i, j)) {
-                v.extend(c.iter().map(|(r, p)| (n + r, p.clone())));
-                origin = Some(*k);
-            }
-            if !v.is_empty() {
-                brackets.push((i, j, v, origin));
-            }
-        }
-    }
+    let brackets = extension_brackets(&base.algebra, &values);
     let names: Vec<String> = basis.iter().chain(&cnames).cloned().collect();
     match ParametricAlgebra::from_brackets_at(names, params, brackets, lie_core::MAX_EXACT_WORK) {
         Ok(family) => Some(FamilyModel {

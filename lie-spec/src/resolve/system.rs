@@ -2,13 +2,13 @@
 
 use super::*;
 
-pub(super) fn resolve_system(
-    item: &Item,
+/// The Lie–Poisson tensor of the algebra or family a system lives on, its dual names, and the
+/// algebra (none for a family); `None` (reported) when `on` names neither.
+fn system_base<'m>(
     d: &SystemDecl,
-    model: &Model,
+    model: &'m Model,
     errs: &mut Vec<SpecError>,
-    work: &mut u64,
-) -> Option<SystemModel> {
+) -> Option<(PoissonTensor, Vec<String>, Option<&'m Algebra>)> {
     let on = d.on.to_string();
     let sign = d.bracket.map_or(Sign::Minus, |(s, _)| s);
     // The algebra or family the system lives on, its dual names and its Lie–Poisson tensor.
@@ -48,11 +48,20 @@ pub(super) fn resolve_system(
         return None;
     };
     let base = base.expect("an algebra model has one dual name per basis element");
-    let before = errs.len();
-    let basis = base.basis().to_vec();
-    let n = basis.len();
-    // Parameters: the family's (they come first), those declared with `param`, then the names in
-    // magnetic right-hand sides, in order of first appearance.
+    Some((base, dual, algebra))
+}
+
+/// The system's parameters: the family's (they come first), those declared with `param`, then
+/// the names in magnetic right-hand sides, then those of a polynomial Hamiltonian, each in order
+/// of first appearance.
+fn system_parameters(
+    d: &SystemDecl,
+    on: &str,
+    base: &PoissonTensor,
+    basis: &[String],
+    dual: &[String],
+    errs: &mut Vec<SpecError>,
+) -> Vec<String> {
     let mut params: Vec<String> = base.coordinates().parameters.clone();
     if let Some(list) = &d.params {
         let ids: Vec<&Ident> = list.names.iter().collect();
@@ -106,6 +115,28 @@ pub(super) fn resolve_system(
             }
         }
     }
+    params
+}
+
+/// A magnetic term's parts: a form per parameter, a constant one, and one per other monomial in
+/// the parameters, with the origins of the declared pairs.
+struct MagneticParts {
+    per_param: Vec<TwoForm>,
+    constant: TwoForm,
+    monomials: BTreeMap<Monomial, TwoForm>,
+    origins: lie_core::PairOrigins<Span>,
+}
+
+/// The magnetic declarations of a system as forms, every mistake reported.
+fn magnetic_parts(
+    d: &SystemDecl,
+    on: &str,
+    basis: &[String],
+    params: &[String],
+    errs: &mut Vec<SpecError>,
+    work: &mut u64,
+) -> MagneticParts {
+    let n = basis.len();
     let mut per_param = vec![TwoForm::zero(n); params.len()];
     let mut constant = TwoForm::zero(n);
     let mut monomials: BTreeMap<Monomial, TwoForm> = BTreeMap::new();
@@ -193,20 +224,23 @@ pub(super) fn resolve_system(
             target.set(i, j, &cur + &t.coef);
         }
     }
-    let tensor = match base
-        .with_magnetic(params.clone(), per_param, constant)
-        .and_then(|t| t.with_magnetic_monomials(monomials.into_iter().collect()))
-    {
-        Ok(t) => t,
-        Err(e) => {
-            errs.push(SpecError::new(
-                item.name.span(),
-                format!("in `{}`: {e}", item.name),
-            ));
-            return None;
-        }
-    };
-    let hamiltonian = match &d.hamiltonian {
+    MagneticParts {
+        per_param,
+        constant,
+        monomials,
+        origins,
+    }
+}
+
+/// The Hamiltonian: kinetic, or a polynomial in the coordinates and the parameters; `None`
+/// (reported) where it does not expand.
+fn hamiltonian(
+    d: &SystemDecl,
+    tensor: &PoissonTensor,
+    errs: &mut Vec<SpecError>,
+    work: &mut u64,
+) -> Option<Hamiltonian> {
+    Some(match &d.hamiltonian {
         None | Some(HamiltonianDecl::Kinetic(_)) => Hamiltonian::Kinetic,
         Some(HamiltonianDecl::Polynomial(e)) => {
             let coords = tensor.coordinates();
@@ -231,10 +265,21 @@ pub(super) fn resolve_system(
                 None => return None,
             }
         }
-    };
-    if errs.len() > before {
-        return None;
-    }
+    })
+}
+
+/// Reports every triple where the magnetic term fails the cocycle condition; true when none
+/// does.
+fn magnetic_is_cocycle(
+    item: &Item,
+    d: &SystemDecl,
+    on: &str,
+    tensor: &PoissonTensor,
+    algebra: Option<&Algebra>,
+    origins: &lie_core::PairOrigins<Span>,
+    errs: &mut Vec<SpecError>,
+) -> bool {
+    let basis = tensor.basis();
     // Poisson by construction: the Lie–Poisson tensor is Poisson because the algebra satisfies
     // Jacobi (checked when it was built), and the magnetic term B = Σ p_r C_r + C_0 keeps it so
     // exactly when every C_r and C_0 is a 2-cocycle (B is constant in μ, so [Λ, Λ] = 2 δB). The
@@ -289,6 +334,42 @@ pub(super) fn resolve_system(
                 ),
             ));
         }
+        return false;
+    }
+    true
+}
+
+pub(super) fn resolve_system(
+    item: &Item,
+    d: &SystemDecl,
+    model: &Model,
+    errs: &mut Vec<SpecError>,
+    work: &mut u64,
+) -> Option<SystemModel> {
+    let on = d.on.to_string();
+    let (base, dual, algebra) = system_base(d, model, errs)?;
+    let before = errs.len();
+    let basis = base.basis().to_vec();
+    let params = system_parameters(d, &on, &base, &basis, &dual, errs);
+    let parts = magnetic_parts(d, &on, &basis, &params, errs, work);
+    let tensor = match base
+        .with_magnetic(params.clone(), parts.per_param, parts.constant)
+        .and_then(|t| t.with_magnetic_monomials(parts.monomials.into_iter().collect()))
+    {
+        Ok(t) => t,
+        Err(e) => {
+            errs.push(SpecError::new(
+                item.name.span(),
+                format!("in `{}`: {e}", item.name),
+            ));
+            return None;
+        }
+    };
+    let hamiltonian = hamiltonian(d, &tensor, errs, work)?;
+    if errs.len() > before {
+        return None;
+    }
+    if !magnetic_is_cocycle(item, d, &on, &tensor, algebra, &parts.origins, errs) {
         return None;
     }
     Some(SystemModel {

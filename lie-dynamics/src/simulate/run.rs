@@ -1,0 +1,482 @@
+//! The checked request, the watch on H and the Casimirs, and the integration loop every system
+//! shares.
+
+use std::ops::ControlFlow;
+
+use lie_core::{casimir_generators, Hamiltonian, Polynomial};
+
+use super::{
+    on_se2, Mass, Method, Sample, SimError, Simulation, Sink, StartCause, Trajectory, Warning,
+    MAX_DOPRI_STEPS, MAX_DRIFT, MAX_ROWS, WARN_DRIFT,
+};
+use crate::field::CompiledField;
+use crate::integrate::{dopri_until, midpoint_step, rk4_step, DopriOptions};
+use crate::VectorField;
+
+/// The steps the adaptive method takes between two judgements of its pace.
+const DOPRI_SLICE: usize = 20_000;
+
+/// The checked request: the compiled field, the initial state, the Casimirs and the layout.
+pub(super) struct Prepared<const N: usize> {
+    pub(super) field: CompiledField<N>,
+    pub(super) mu0: [f64; N],
+    pub(super) mass: Option<[[f64; N]; N]>,
+    pub(super) casimirs: Vec<Polynomial>,
+    pub(super) casimir_names: Vec<String>,
+    pub(super) params: Vec<f64>,
+    pub(super) steps: usize,
+}
+
+impl<const N: usize> Prepared<N> {
+    /// The layout of the run's trajectory, with no samples.
+    pub(super) fn layout(&self, o: &Simulation, has_pose: bool, has_pose3: bool) -> Trajectory {
+        Trajectory {
+            coordinates: o.tensor.coordinates().dual.clone(),
+            has_pose,
+            has_pose3,
+            casimir_count: self.casimirs.len(),
+            casimir_names: self.casimir_names.clone(),
+            samples: Vec::new(),
+        }
+    }
+
+    /// The values of the Casimirs at `mu`.
+    pub(super) fn casimir_values(&self, mu: &[f64; N]) -> Vec<f64> {
+        let x = self.field.layout_point(mu);
+        self.casimirs
+            .iter()
+            .map(|c| c.eval_f64(&x).unwrap_or(f64::NAN))
+            .collect()
+    }
+
+    /// The sample of the momentum `mu` at `t`, without a pose.
+    pub(super) fn sample(&self, t: f64, mu: &[f64; N]) -> Sample {
+        Sample {
+            t,
+            mu: mu.to_vec(),
+            pose: None,
+            energy: self.field.energy(mu),
+            casimirs: self.casimir_values(mu),
+            spatial_momentum: None,
+            pose3: None,
+        }
+    }
+}
+
+/// The time and size checks of a request; the number of steps.
+fn steps(o: &Simulation) -> Result<usize, SimError> {
+    if !(o.dt.is_finite() && o.dt > 0.0) {
+        return Err(SimError::Step { dt: o.dt });
+    }
+    if !(o.t_end.is_finite() && o.t_end >= 0.0) {
+        return Err(SimError::End { t_end: o.t_end });
+    }
+    let n = o.tensor.dim();
+    let coords = o.tensor.coordinates();
+    if o.mu0.len() != n {
+        return Err(SimError::InitialLength {
+            given: o.mu0.len(),
+            system: o.name.clone(),
+            coordinates: coords.dual.clone(),
+        });
+    }
+    if let Some(k) = o.mu0.iter().position(|x| !x.is_finite()) {
+        return Err(SimError::InitialNotFinite {
+            coordinate: coords.dual[k].clone(),
+        });
+    }
+    let steps = (o.t_end / o.dt).ceil();
+    if steps > 1e9 {
+        return Err(SimError::TooManySteps { steps });
+    }
+    let rows = (steps / o.every.max(1) as f64).ceil() + 1.0;
+    if rows > MAX_ROWS as f64 {
+        return Err(SimError::TooManyRows {
+            rows,
+            every: (steps / MAX_ROWS as f64).ceil() as u64 + 1,
+        });
+    }
+    Ok(steps as usize)
+}
+
+/// The parameters' values in the system's order, each given once.
+fn parameters(o: &Simulation) -> Result<Vec<f64>, SimError> {
+    let names = &o.tensor.coordinates().parameters;
+    for (k, (name, _)) in o.params.iter().enumerate() {
+        if !names.contains(name) {
+            return Err(SimError::UnknownParameter {
+                name: name.clone(),
+                system: o.name.clone(),
+                parameters: names.clone(),
+            });
+        }
+        if o.params[..k].iter().any(|(n, _)| n == name) {
+            return Err(SimError::ParameterTwice { name: name.clone() });
+        }
+    }
+    let params: Vec<f64> = names
+        .iter()
+        .map(|p| {
+            o.params
+                .iter()
+                .find(|(n, _)| n == p)
+                .map(|(_, v)| *v)
+                .ok_or_else(|| SimError::MissingParameter { name: p.clone() })
+        })
+        .collect::<Result<_, _>>()?;
+    if let Some(k) = params.iter().position(|x| !x.is_finite()) {
+        return Err(SimError::ParameterNotFinite {
+            name: names[k].clone(),
+        });
+    }
+    Ok(params)
+}
+
+/// The mass matrix of a kinetic Hamiltonian, `None` for a polynomial one.
+fn mass<const N: usize>(o: &Simulation) -> Result<Option<[[f64; N]; N]>, SimError> {
+    let kinetic = matches!(o.hamiltonian, Hamiltonian::Kinetic);
+    match (&o.mass, kinetic) {
+        (Mass::None, true) => Err(SimError::NeedsMass),
+        (Mass::None, false) => Ok(None),
+        (_, false) => Err(SimError::MassWithoutKinetic {
+            system: o.name.clone(),
+        }),
+        (Mass::Values(v), true) if v.len() == N => Ok(Some(std::array::from_fn(|i| {
+            std::array::from_fn(|k| if i == k { v[i] } else { 0.0 })
+        }))),
+        (Mass::Values(v), true) if v.len() == N * N => Ok(Some(std::array::from_fn(|i| {
+            std::array::from_fn(|k| v[i * N + k])
+        }))),
+        (Mass::Values(v), true) => Err(SimError::MassLength {
+            given: v.len(),
+            dimension: N,
+        }),
+        (Mass::Body(m), true) => {
+            if N != 3 || !on_se2(&o.tensor) || m.len() != 9 {
+                return Err(SimError::BodyNotPlanar);
+            }
+            if m.iter().any(|x| !x.is_finite()) {
+                return Err(SimError::BodyNotFinite);
+            }
+            Ok(Some(std::array::from_fn(|i| {
+                std::array::from_fn(|k| m[i * 3 + k])
+            })))
+        }
+    }
+}
+
+/// Checks the request and compiles its field.
+pub(super) fn prepare<const N: usize>(o: &Simulation) -> Result<Prepared<N>, SimError> {
+    let steps = steps(o)?;
+    let mu0: [f64; N] = std::array::from_fn(|i| o.mu0[i]);
+    let params = parameters(o)?;
+    let mass = mass::<N>(o)?;
+    let eq = lie_core::Equations::derive(&o.tensor, &o.hamiltonian);
+    let field = CompiledField::<N>::new(&eq, &params, mass.as_ref()).map_err(SimError::Field)?;
+    // The degree counts the parameters of Λ: a family's quadratic Casimirs (`eps*m1^2 + m2^2`)
+    // are of degree 2 plus their parameters'.
+    let extra = o.tensor.family().map_or(0, |f| f.parameters().len() as u32);
+    let all: Vec<Polynomial> = o.tensor.casimirs(2 + extra).unwrap_or_default();
+    // The generators only (no products of lower ones), named by their place in `lie casimirs`.
+    let casimirs = casimir_generators(&all, o.tensor.coordinates(), 2 + extra);
+    let casimir_names = casimirs
+        .iter()
+        .map(|g| {
+            all.iter()
+                .position(|c| c == g)
+                .map_or_else(|| "C?".to_string(), |i| format!("C{}", i + 1))
+        })
+        .collect();
+    Ok(Prepared {
+        field,
+        mu0,
+        mass,
+        casimirs,
+        casimir_names,
+        params,
+        steps,
+    })
+}
+
+/// The checks every kept sample passes: finite values, and the energy and Casimirs within
+/// [`MAX_DRIFT`] of their initial values (a warning past [`WARN_DRIFT`]).
+pub(super) struct Watch {
+    names: Vec<String>,
+    initial: Vec<f64>,
+    scale: Vec<f64>,
+    warned: Vec<bool>,
+    method: Method,
+    dt: f64,
+}
+
+impl Watch {
+    fn new(first: &Sample, casimir_names: &[String], o: &Simulation) -> Result<Watch, SimError> {
+        let mut names = vec!["the energy H".to_string()];
+        names.extend(casimir_names.iter().map(|k| format!("the Casimir {k}")));
+        let mut initial = vec![first.energy];
+        initial.extend_from_slice(&first.casimirs);
+        if let Some(k) = initial.iter().position(|x| !x.is_finite()) {
+            let big = first.mu.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            let tiny: Vec<(String, f64)> = o
+                .params
+                .iter()
+                .filter(|(_, v)| *v != 0.0 && v.abs() < 1e-100)
+                .cloned()
+                .collect();
+            let cause = if !tiny.is_empty() {
+                StartCause::TinyParameters(tiny)
+            } else if big > 1e100 {
+                StartCause::LargeMomentum(big)
+            } else {
+                StartCause::Range
+            };
+            return Err(SimError::NotFiniteAtStart {
+                quantity: names[k].clone(),
+                value: initial[k],
+                cause,
+            });
+        }
+        // A quantity that starts at 0 is measured against the size of the state.
+        let norm = first.mu.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let scale = initial
+            .iter()
+            .map(|x| x.abs().max(norm.max(norm * norm)).max(f64::MIN_POSITIVE))
+            .collect();
+        Ok(Watch {
+            warned: vec![false; initial.len()],
+            names,
+            initial,
+            scale,
+            method: o.method,
+            dt: o.dt,
+        })
+    }
+
+    /// Checks `s` (the first sample sets the initial values), warning `sink` once per quantity.
+    pub(super) fn check(
+        watch: &mut Option<Watch>,
+        s: &Sample,
+        casimir_names: &[String],
+        o: &Simulation,
+        sink: &mut dyn Sink,
+    ) -> Result<(), SimError> {
+        let w = match watch {
+            Some(w) => w,
+            None => watch.insert(Watch::new(s, casimir_names, o)?),
+        };
+        let values = std::iter::once(s.energy).chain(s.casimirs.iter().copied());
+        let pose = s.pose.map_or(Vec::new(), |g| vec![g.x[0], g.x[1], g.theta]);
+        if s.mu.iter().chain(&pose).any(|x| !x.is_finite()) {
+            return Err(SimError::NotFinite { t: s.t });
+        }
+        for (k, v) in values.enumerate() {
+            let drift = (v - w.initial[k]).abs() / w.scale[k];
+            if !drift.is_finite() || drift > MAX_DRIFT {
+                return Err(SimError::Drift {
+                    quantity: w.names[k].clone(),
+                    from: w.initial[k],
+                    to: v,
+                    t: s.t,
+                    drift,
+                    method: w.method,
+                    dt: w.dt,
+                });
+            }
+            if drift > WARN_DRIFT && !w.warned[k] {
+                w.warned[k] = true;
+                sink.warning(&Warning::Drifted {
+                    quantity: w.names[k].clone(),
+                    drift,
+                    t: s.t,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// One fixed step `(y, h) ↦ y₁`.
+pub(super) type Step<'a, const M: usize> =
+    dyn Fn(&[f64; M], f64) -> Result<[f64; M], SimError> + 'a;
+
+/// Keeps the state at a time; `Break` ends the run early.
+pub(super) type Record<'a, const M: usize> =
+    dyn FnMut(f64, &[f64; M]) -> Result<ControlFlow<()>, SimError> + 'a;
+
+/// The output times `dt, 2 dt, …, t_end`.
+fn output_time(o: &Simulation, k: usize, total: usize) -> f64 {
+    if k == total {
+        o.t_end
+    } else {
+        k as f64 * o.dt
+    }
+}
+
+/// For the implicit midpoint rule: a warning when the step does not resolve the motion at the
+/// start ([`Warning::Unresolved`]).
+pub(super) fn midpoint_resolution<const N: usize, F: VectorField<N>>(
+    o: &Simulation,
+    f: &F,
+    mu0: &[f64; N],
+) -> Option<Warning> {
+    if o.method != Method::Midpoint {
+        return None;
+    }
+    let j = f.jacobian(mu0);
+    if j.iter().flatten().any(|x| !x.is_finite()) {
+        return None;
+    }
+    // The eigenvalues in floating point (a bounded Schur iteration: this is a warning, not a
+    // verdict); where it does not converge, the row-sum norm, which bounds every modulus.
+    let m = nalgebra::DMatrix::from_fn(N, N, |a, b| j[a][b]);
+    let omega = match nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000) {
+        Some(schur) => schur
+            .complex_eigenvalues()
+            .iter()
+            .map(|z| z.norm())
+            .fold(0.0, f64::max),
+        None => j
+            .iter()
+            .map(|r| r.iter().map(|x| x.abs()).sum::<f64>())
+            .fold(0.0, f64::max),
+    };
+    (o.dt * omega > 2.0).then_some(Warning::Unresolved { dt: o.dt, omega })
+}
+
+/// The momentum's step by a fixed-step method (RK4 or the implicit midpoint rule).
+pub(super) fn fixed_step<const N: usize, F: VectorField<N>>(
+    method: Method,
+    f: &F,
+    y: &[f64; N],
+    h: f64,
+) -> Result<[f64; N], SimError> {
+    match method {
+        Method::Rk4 => Ok(rk4_step(f, y, h)),
+        _ => midpoint_step(f, y, h, 1e-15).map_err(|error| SimError::StepFailed { t: 0.0, error }),
+    }
+}
+
+/// Integrates `f` from `y0` with the chosen method (`step` for the fixed-step ones), calling
+/// `record` at every kept time; `Break` from `record` ends the run early.
+pub(super) fn drive<const M: usize, F: VectorField<M>>(
+    o: &Simulation,
+    f: &F,
+    y0: [f64; M],
+    total: usize,
+    step: &Step<'_, M>,
+    record: &mut Record<'_, M>,
+) -> Result<(), SimError> {
+    if record(0.0, &y0)?.is_break() {
+        return Ok(());
+    }
+    match o.method {
+        Method::Dopri => adaptive(o, f, y0, total, record),
+        Method::Splitting | Method::Rk4 | Method::Midpoint => {
+            let every = o.every.max(1);
+            let mut y = y0;
+            for k in 1..=total {
+                let h = if k == total {
+                    o.t_end - (total - 1) as f64 * o.dt
+                } else {
+                    o.dt
+                };
+                let t = (k - 1) as f64 * o.dt;
+                let next = step(&y, h).map_err(|e| match e {
+                    SimError::StepFailed { error, .. } => SimError::StepFailed { t, error },
+                    e => e,
+                })?;
+                if next.iter().any(|v| !v.is_finite()) {
+                    return Err(SimError::NotFinite { t: k as f64 * o.dt });
+                }
+                y = next;
+                if (k % every == 0 || k == total)
+                    && record(output_time(o, k, total), &y)?.is_break()
+                {
+                    return Ok(());
+                }
+                if let Some(p) = o.progress {
+                    if k % 10_000 == 0 {
+                        p(k as f64 / total as f64);
+                    }
+                }
+            }
+            Ok(())
+        }
+    }
+}
+
+/// The adaptive method: one step budget for the whole run, spent in slices; after each, a run
+/// whose pace would take it past the budget is refused at once, and the progress is shown.
+fn adaptive<const M: usize, F: VectorField<M>>(
+    o: &Simulation,
+    f: &F,
+    y0: [f64; M],
+    total: usize,
+    record: &mut Record<'_, M>,
+) -> Result<(), SimError> {
+    let every = o.every.max(1);
+    let times: Vec<f64> = (1..=total).map(|k| output_time(o, k, total)).collect();
+    let mut opts = DopriOptions {
+        atol: o.tol.0,
+        rtol: o.tol.1,
+        h_init: o.dt.min(1e-2),
+        ..DopriOptions::default()
+    };
+    let mut used = 0usize;
+    let (mut y, mut t, mut next) = (y0, 0.0, 0usize);
+    while next < times.len() {
+        opts.max_steps = DOPRI_SLICE.min(MAX_DOPRI_STEPS - used);
+        let piece = &times[next..(next + 64).min(times.len())];
+        let p = dopri_until(f, &y, t, piece, &opts).map_err(SimError::Adaptive)?;
+        used += p.result.accepted + p.result.rejected;
+        opts.h_init = p.result.h_next;
+        for state in &p.result.states {
+            next += 1;
+            if (next % every == 0 || next == total) && record(times[next - 1], state)?.is_break() {
+                return Ok(());
+            }
+        }
+        (y, t) = (p.y, p.t);
+        let projected = used as f64 * o.t_end / t.max(f64::MIN_POSITIVE);
+        if next < times.len() && (used >= MAX_DOPRI_STEPS || projected > MAX_DOPRI_STEPS as f64) {
+            return Err(SimError::Stiff {
+                projected,
+                t_end: o.t_end,
+                used,
+                t,
+                h: p.result.h_next,
+            });
+        }
+        if let Some(pr) = o.progress {
+            pr(t / o.t_end.max(f64::MIN_POSITIVE));
+        }
+    }
+    Ok(())
+}
+
+/// Any system: the momentum alone.
+pub(super) fn run<const N: usize>(
+    o: &Simulation,
+    sink: &mut dyn Sink,
+) -> Result<Trajectory, SimError> {
+    let p = prepare::<N>(o)?;
+    if o.method == Method::Splitting {
+        return Err(SimError::Splitting);
+    }
+    let layout = p.layout(o, false, false);
+    if sink.start(&layout).is_break() {
+        return Ok(layout);
+    }
+    let step = |y: &[f64; N], h: f64| fixed_step(o.method, &p.field, y, h);
+    let mut watch: Option<Watch> = None;
+    if let Some(w) = midpoint_resolution(o, &p.field, &p.mu0) {
+        sink.warning(&w);
+    }
+    let mut record = |t: f64, mu: &[f64; N]| -> Result<ControlFlow<()>, SimError> {
+        let s = p.sample(t, mu);
+        Watch::check(&mut watch, &s, &p.casimir_names, o, sink)?;
+        Ok(sink.sample(&layout, &s))
+    };
+    drive(o, &p.field, p.mu0, p.steps, &step, &mut record)?;
+    Ok(layout)
+}
