@@ -93,7 +93,7 @@ pub enum SimFormat {
 }
 
 /// The shapes `lie body` knows.
-#[derive(Subcommand, Debug)]
+#[derive(Subcommand, Clone, Debug)]
 pub enum BodyShape {
     /// A circle of radius r.
     Circle {
@@ -195,101 +195,23 @@ pub enum Command {
     /// Validate every item of a spec file: names, antisymmetry, the Jacobi identity, cocycle
     /// conditions, magnetic terms and Hamiltonians. Names the failing pair or triple and the
     /// residual.
-    Check {
-        /// The spec file (`-` reads standard input).
-        file: String,
-    },
+    Check(CheckArgs),
     /// Derive the equations of motion of every system in the file (an algebra alone means its
     /// plain Lie–Poisson system with the kinetic Hamiltonian).
-    Derive {
-        /// The spec file (`-` reads standard input).
-        file: String,
-        /// Only this system (or the plain system of this algebra).
-        #[arg(long)]
-        system: Option<String>,
-        /// The output format.
-        #[arg(long, value_enum, default_value = "text")]
-        format: OutFormat,
-        /// The mass matrix of a kinetic Hamiltonian, exactly: the diagonal or all entries row by
-        /// row, as decimals or fractions (1.5, 3/2, 1e-3). The equations are then expanded in the
-        /// coordinates, H = ½ μᵀ M⁻¹ μ; without it they are written in the velocities ∂H/∂μ.
-        #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
-        mass: Option<String>,
-        /// A body whose masses give M, as for `lie simulate` (its entries as `lie body` prints
-        /// them).
-        #[arg(long)]
-        body: Option<String>,
-        /// With --format latex: a whole document (article class, amsmath) instead of the display
-        /// math alone.
-        #[arg(long)]
-        standalone: bool,
-    },
+    Derive(DeriveArgs),
     /// A basis of the polynomial Casimirs of degree at most D with zero constant term.
-    Casimirs {
-        /// The spec file (`-` reads standard input).
-        file: String,
-        /// Only this system (or the plain system of this algebra).
-        #[arg(long)]
-        system: Option<String>,
-        /// The largest total degree (in the coordinates and the parameters).
-        #[arg(long)]
-        degree: u32,
-        /// The output format.
-        #[arg(long, value_enum, default_value = "text")]
-        format: OutFormat,
-    },
+    Casimirs(CasimirsArgs),
     /// The second cohomology H²(g, ℝ): its dimension and a basis of cocycle classes.
-    Cohomology {
-        /// The spec file (`-` reads standard input).
-        file: String,
-        /// Only this algebra.
-        #[arg(long)]
-        algebra: Option<String>,
-        /// The output format.
-        #[arg(long, value_enum, default_value = "text")]
-        format: CohomologyFormat,
-    },
+    Cohomology(CohomologyArgs),
     /// Integrate a system: the momentum equations, the body's path on SE(2) for systems on se(2),
     /// the energy and the Casimirs. CSV columns: t, <coordinates>, x, y, theta, H, <casimirs>.
-    Simulate {
-        /// What to simulate.
-        #[command(flatten)]
-        run: SimArgs,
-        /// The output format.
-        #[arg(long, value_enum, default_value = "csv")]
-        format: SimFormat,
-    },
+    Simulate(SimulateArgs),
     /// Simulate as `simulate` does and write the figures as SVG, PNG and PDF: the coordinates and the
     /// drift of H and the Casimirs for any system; the path and the leaves for systems on se(2).
-    Plot {
-        /// What to simulate.
-        #[command(flatten)]
-        run: SimArgs,
-        /// The folder to write the figures to.
-        #[arg(long, default_value = "out")]
-        out: String,
-        /// Also the phase portrait (three-dimensional systems with one Casimir): the leaf through
-        /// --mu0, motions on it to --t-end, and its equilibria marked by their verdict. Values are
-        /// read exactly (--mu0, --param, --mass).
-        #[arg(long)]
-        portrait: bool,
-    },
+    Plot(PlotArgs),
     /// The masses of a body from its shape: the fluid's added-mass tensor, the conformal centre,
     /// the area, the body's mass and inertia, and M = M_body + M_fluid, in (Ω, Vx, Vy).
-    Body {
-        /// The shape.
-        #[command(subcommand)]
-        shape: BodyShape,
-        /// The fluid density ρ.
-        #[arg(long, default_value_t = 1.0, global = true, value_parser = crate::input::f64_arg)]
-        rho: f64,
-        /// The body's density (default: the fluid's, a neutrally buoyant body).
-        #[arg(long, global = true, value_parser = crate::input::f64_arg)]
-        body_density: Option<f64>,
-        /// The output format.
-        #[arg(long, value_enum, default_value = "text", global = true)]
-        format: BodyFormat,
-    },
+    Body(BodyArgs),
     /// The stability of a point, decided exactly: whether it is an equilibrium (the residual),
     /// its symplectic leaf (dimension, and whether it is singular: smaller than the generic one),
     /// the characteristic polynomial of the linearization over ℚ (on the leaf; in all of g* at a
@@ -308,36 +230,7 @@ pub enum Command {
     /// `lambda` with exact coefficients), semisimple, eigenvalues ([re, im] pairs), growth (the
     /// largest real part), energy_casimir {multipliers, free_multipliers, space_dimension,
     /// second_variation}, higher_order {order, extremum} or null, verdict and reason.
-    Stability {
-        /// The spec file (`-` reads standard input).
-        file: String,
-        /// The system (or the plain system of an algebra).
-        #[arg(long)]
-        system: String,
-        /// The point, one exact value per coordinate (decimals or fractions: 0,1/3,2.5).
-        #[arg(long, allow_hyphen_values = true)]
-        at: String,
-        /// A parameter value, exact, like I1=1/3 (repeat for several).
-        #[arg(long = "param")]
-        params: Vec<String>,
-        /// A first integral that is not a Casimir, a polynomial in the coordinates and
-        /// parameters, like M3 (repeat for several); checked exactly to Poisson-commute with H,
-        /// then used in the energy–Casimir–momentum test.
-        #[arg(long = "conserved", allow_hyphen_values = true)]
-        conserved: Vec<String>,
-        /// The mass matrix of a kinetic Hamiltonian, exactly (the diagonal or all entries).
-        #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
-        mass: Option<String>,
-        /// A body whose masses give M (systems on se(2)).
-        #[arg(long)]
-        body: Option<String>,
-        /// The largest degree of the Casimirs the energy–Casimir test uses.
-        #[arg(long, default_value_t = 2)]
-        degree: u32,
-        /// The output format.
-        #[arg(long, value_enum, default_value = "text")]
-        format: CohomologyFormat,
-    },
+    Stability(StabilityArgs),
     /// The equilibria on a symplectic leaf — the leaf through a point (--at) or the level set of
     /// the Casimirs' generators (--casimir) — each with its stability as `lie stability` gives it.
     /// Found by Newton's method from 64 deterministic starts; each snapped to a rational point and
@@ -352,45 +245,192 @@ pub enum Command {
     /// --format json` writes ("method": "exact"), or, for a point judged in floating point,
     /// {point, exact: false, method: "numeric", equilibrium, residual, leaf_dimension,
     /// eigenvalues, energy_casimir {multipliers, second_variation}, verdict}.
-    Equilibria {
-        /// The spec file (`-` reads standard input).
-        file: String,
-        /// The system (or the plain system of an algebra).
-        #[arg(long)]
-        system: String,
-        /// A point of the leaf, one exact value per coordinate.
-        #[arg(
-            long,
-            allow_hyphen_values = true,
-            conflicts_with = "casimir",
-            required_unless_present = "casimir"
-        )]
-        at: Option<String>,
-        /// The values of the generating Casimirs (in the order `lie casimirs` lists them), exact.
-        #[arg(long, allow_hyphen_values = true)]
-        casimir: Option<String>,
-        /// A parameter value, exact, like I1=1/3 (repeat for several).
-        #[arg(long = "param")]
-        params: Vec<String>,
-        /// The mass matrix of a kinetic Hamiltonian, exactly (the diagonal or all entries).
-        #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
-        mass: Option<String>,
-        /// A body whose masses give M (systems on se(2)).
-        #[arg(long)]
-        body: Option<String>,
-        /// The largest degree of the Casimirs.
-        #[arg(long, default_value_t = 2)]
-        degree: u32,
-        /// The output format.
-        #[arg(long, value_enum, default_value = "text")]
-        format: CohomologyFormat,
-    },
+    Equilibria(EquilibriaArgs),
     /// Print an algebra (typically an extension) as spec text that parses again.
-    Extend {
-        /// The spec file (`-` reads standard input).
-        file: String,
-        /// The algebra to print.
-        #[arg(long)]
-        algebra: String,
-    },
+    Extend(ExtendArgs),
+}
+
+/// The arguments of `lie check`.
+#[derive(clap::Args, Debug)]
+pub struct CheckArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+}
+
+/// The arguments of `lie derive`.
+#[derive(clap::Args, Debug)]
+pub struct DeriveArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+    /// Only this system (or the plain system of this algebra).
+    #[arg(long)]
+    pub system: Option<String>,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: OutFormat,
+    /// The mass matrix of a kinetic Hamiltonian, exactly: the diagonal or all entries row by
+    /// row, as decimals or fractions (1.5, 3/2, 1e-3). The equations are then expanded in the
+    /// coordinates, H = ½ μᵀ M⁻¹ μ; without it they are written in the velocities ∂H/∂μ.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+    pub mass: Option<String>,
+    /// A body whose masses give M, as for `lie simulate` (its entries as `lie body` prints
+    /// them).
+    #[arg(long)]
+    pub body: Option<String>,
+    /// With --format latex: a whole document (article class, amsmath) instead of the display
+    /// math alone.
+    #[arg(long)]
+    pub standalone: bool,
+}
+
+/// The arguments of `lie casimirs`.
+#[derive(clap::Args, Debug)]
+pub struct CasimirsArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+    /// Only this system (or the plain system of this algebra).
+    #[arg(long)]
+    pub system: Option<String>,
+    /// The largest total degree (in the coordinates and the parameters).
+    #[arg(long)]
+    pub degree: u32,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: OutFormat,
+}
+
+/// The arguments of `lie cohomology`.
+#[derive(clap::Args, Debug)]
+pub struct CohomologyArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+    /// Only this algebra.
+    #[arg(long)]
+    pub algebra: Option<String>,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: CohomologyFormat,
+}
+
+/// The arguments of `lie simulate`.
+#[derive(clap::Args, Debug)]
+pub struct SimulateArgs {
+    /// What to simulate.
+    #[command(flatten)]
+    pub run: SimArgs,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "csv")]
+    pub format: SimFormat,
+}
+
+/// The arguments of `lie plot`.
+#[derive(clap::Args, Debug)]
+pub struct PlotArgs {
+    /// What to simulate.
+    #[command(flatten)]
+    pub run: SimArgs,
+    /// The folder to write the figures to.
+    #[arg(long, default_value = "out")]
+    pub out: String,
+    /// Also the phase portrait (three-dimensional systems with one Casimir): the leaf through
+    /// --mu0, motions on it to --t-end, and its equilibria marked by their verdict. Values are
+    /// read exactly (--mu0, --param, --mass).
+    #[arg(long)]
+    pub portrait: bool,
+}
+
+/// The arguments of `lie body`.
+#[derive(clap::Args, Debug)]
+pub struct BodyArgs {
+    /// The shape.
+    #[command(subcommand)]
+    pub shape: BodyShape,
+    /// The fluid density ρ.
+    #[arg(long, default_value_t = 1.0, global = true, value_parser = crate::input::f64_arg)]
+    pub rho: f64,
+    /// The body's density (default: the fluid's, a neutrally buoyant body).
+    #[arg(long, global = true, value_parser = crate::input::f64_arg)]
+    pub body_density: Option<f64>,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "text", global = true)]
+    pub format: BodyFormat,
+}
+
+/// The arguments of `lie stability`.
+#[derive(clap::Args, Debug)]
+pub struct StabilityArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+    /// The system (or the plain system of an algebra).
+    #[arg(long)]
+    pub system: String,
+    /// The point, one exact value per coordinate (decimals or fractions: 0,1/3,2.5).
+    #[arg(long, allow_hyphen_values = true)]
+    pub at: String,
+    /// A parameter value, exact, like I1=1/3 (repeat for several).
+    #[arg(long = "param")]
+    pub params: Vec<String>,
+    /// A first integral that is not a Casimir, a polynomial in the coordinates and
+    /// parameters, like M3 (repeat for several); checked exactly to Poisson-commute with H,
+    /// then used in the energy–Casimir–momentum test.
+    #[arg(long = "conserved", allow_hyphen_values = true)]
+    pub conserved: Vec<String>,
+    /// The mass matrix of a kinetic Hamiltonian, exactly (the diagonal or all entries).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+    pub mass: Option<String>,
+    /// A body whose masses give M (systems on se(2)).
+    #[arg(long)]
+    pub body: Option<String>,
+    /// The largest degree of the Casimirs the energy–Casimir test uses.
+    #[arg(long, default_value_t = 2)]
+    pub degree: u32,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: CohomologyFormat,
+}
+
+/// The arguments of `lie equilibria`.
+#[derive(clap::Args, Debug)]
+pub struct EquilibriaArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+    /// The system (or the plain system of an algebra).
+    #[arg(long)]
+    pub system: String,
+    /// A point of the leaf, one exact value per coordinate.
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        conflicts_with = "casimir",
+        required_unless_present = "casimir"
+    )]
+    pub at: Option<String>,
+    /// The values of the generating Casimirs (in the order `lie casimirs` lists them), exact.
+    #[arg(long, allow_hyphen_values = true)]
+    pub casimir: Option<String>,
+    /// A parameter value, exact, like I1=1/3 (repeat for several).
+    #[arg(long = "param")]
+    pub params: Vec<String>,
+    /// The mass matrix of a kinetic Hamiltonian, exactly (the diagonal or all entries).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+    pub mass: Option<String>,
+    /// A body whose masses give M (systems on se(2)).
+    #[arg(long)]
+    pub body: Option<String>,
+    /// The largest degree of the Casimirs.
+    #[arg(long, default_value_t = 2)]
+    pub degree: u32,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: CohomologyFormat,
+}
+
+/// The arguments of `lie extend`.
+#[derive(clap::Args, Debug)]
+pub struct ExtendArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+    /// The algebra to print.
+    #[arg(long)]
+    pub algebra: String,
 }

@@ -51,6 +51,14 @@ pub enum CliError {
     Invalid(String),
     /// A simulation was refused or stopped (exit 1), said in the command's flags.
     Simulation(lie::dynamics::simulate::SimError),
+    /// A body's masses could not be computed (exit 1).
+    Body(lie::body::BodyError),
+    /// The numeric field of a system could not be built (exit 1).
+    Field(lie::field::FieldError),
+    /// A point could not be analysed (exit 1).
+    Stability(lie::stability::StabilityError),
+    /// The equilibria could not be searched (exit 1).
+    Equilibria(lie::stability::EquilibriaError),
     /// The output could not be written (exit 2).
     Output(std::io::Error),
 }
@@ -68,7 +76,12 @@ impl CliError {
                 LoadError::Parse(_) => 2,
                 LoadError::Invalid(_) => 1,
             },
-            CliError::Invalid(_) | CliError::Simulation(_) => 1,
+            CliError::Invalid(_)
+            | CliError::Simulation(_)
+            | CliError::Body(_)
+            | CliError::Field(_)
+            | CliError::Stability(_)
+            | CliError::Equilibria(_) => 1,
         }
     }
 
@@ -98,6 +111,10 @@ impl fmt::Display for CliError {
             CliError::Simulation(e) => {
                 f.write_str(&e.message(lie::dynamics::simulate::Words::Flags))
             }
+            CliError::Body(e) => write!(f, "{e}"),
+            CliError::Field(e) => write!(f, "{e}"),
+            CliError::Stability(e) => write!(f, "{e}"),
+            CliError::Equilibria(e) => write!(f, "{e}"),
             CliError::Output(e) => write!(f, "could not write the output: {e}"),
         }
     }
@@ -109,16 +126,32 @@ impl std::error::Error for CliError {
             CliError::Spec { error, .. } => Some(error),
             CliError::Output(e) => Some(e),
             CliError::Simulation(e) => Some(e),
+            CliError::Body(e) => Some(e),
+            CliError::Field(e) => Some(e),
+            CliError::Stability(e) => Some(e),
+            CliError::Equilibria(e) => Some(e),
             _ => None,
         }
     }
 }
 
-impl From<lie::dynamics::simulate::SimError> for CliError {
-    fn from(e: lie::dynamics::simulate::SimError) -> Self {
-        CliError::Simulation(e)
-    }
+macro_rules! from_library {
+    ($($variant:ident($error:ty)),* $(,)?) => {
+        $(impl From<$error> for CliError {
+            fn from(e: $error) -> Self {
+                CliError::$variant(e)
+            }
+        })*
+    };
 }
+
+from_library!(
+    Simulation(lie::dynamics::simulate::SimError),
+    Body(lie::body::BodyError),
+    Field(lie::field::FieldError),
+    Stability(lie::stability::StabilityError),
+    Equilibria(lie::stability::EquilibriaError),
+);
 
 /// An invalid request (exit 1) with a message.
 pub fn invalid(message: impl Into<String>) -> CliError {

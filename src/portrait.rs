@@ -119,8 +119,7 @@ pub fn portrait_of(
         Some(std::slice::from_ref(&level)),
         params,
         scale,
-    )
-    .map_err(|e| invalid(e.to_string()))?;
+    )?;
     let equilibria: Vec<([f64; 3], String)> = found
         .iter()
         .map(|f| match f {
@@ -149,7 +148,7 @@ pub fn portrait_of(
         bounds,
     };
     let cloud = leaf.sample(CLOUD);
-    let field = CompiledField::<3>::new(&eq, &pf, None).map_err(|e| invalid(e.to_string()))?;
+    let field = CompiledField::<3>::new(&eq, &pf, None)?;
     if !(a_dt.is_finite() && a_dt > 0.0 && a_t_end.is_finite() && a_t_end > 0.0) {
         return Err(invalid("--dt and --t-end must be positive numbers"));
     }

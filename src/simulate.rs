@@ -8,7 +8,7 @@ pub use lie::dynamics::simulate::{
 };
 use lie::spec_file::SystemModel;
 
-use crate::error::{invalid, CliError};
+use crate::error::CliError;
 
 /// The request for a spec file's system, with the library's defaults.
 pub fn simulation(s: &SystemModel) -> Simulation {
@@ -17,10 +17,7 @@ pub fn simulation(s: &SystemModel) -> Simulation {
 
 /// The total masses of a neutrally buoyant body of this shape in a fluid of density 1.
 pub fn body_mass(shape: &lie::body::Shape) -> Result<Mass, CliError> {
-    let m = shape
-        .masses(1.0, 1.0)
-        .map_err(|e| invalid(e.to_string()))?
-        .total();
+    let m = shape.masses(1.0, 1.0)?.total();
     Ok(Mass::Body(m.iter().flatten().copied().collect()))
 }
 

@@ -303,8 +303,6 @@ mod numeric {
     use super::*;
     use clap::Parser;
     use lie_cli::cli::{Cli, Command};
-    use lie_cli::simulate::{Sample, Sink, Trajectory, Warning};
-    use std::ops::ControlFlow;
 
     const BASES: [&str; 12] = [
         "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,3,0,0,1 --param I1=1 --param I2=1 --param I3=2 --param m=1 --param g=1 --param l=1 --format json",
@@ -405,25 +403,6 @@ mod numeric {
         args
     }
 
-    /// Every sample handed out must be finite.
-    struct Finite(usize);
-
-    impl Sink for Finite {
-        fn start(&mut self, _: &Trajectory) -> ControlFlow<()> {
-            ControlFlow::Continue(())
-        }
-        fn sample(&mut self, layout: &Trajectory, s: &Sample) -> ControlFlow<()> {
-            let row = layout.row(s);
-            assert!(
-                row.iter().all(|x| x.is_finite()),
-                "a non-finite sample was accepted: {row:?}"
-            );
-            self.0 += 1;
-            ControlFlow::Continue(())
-        }
-        fn warning(&mut self, _: &Warning) {}
-    }
-
     fn steps(args: &[String]) -> f64 {
         let at = |flag: &str| {
             args.iter()
@@ -437,92 +416,49 @@ mod numeric {
         }
     }
 
+    /// Runs the command line through the command's own dispatcher; an accepted run must print
+    /// only finite numbers (a CSV or JSON trajectory, verdicts, masses).
     fn exercise(args: &[String]) {
         let argv = std::iter::once("lie".to_string()).chain(args.iter().cloned());
         let Ok(cli) = Cli::try_parse_from(argv) else {
             return;
         };
-        match cli.command {
-            Some(Command::Simulate { run, .. }) => {
-                if steps(args) > 1e5 {
-                    return;
-                }
-                if let Ok((opts, _)) = lie_cli::commands::simulate::sim_options(&run) {
-                    let _ = opts.run_into(&mut Finite(0));
-                }
-            }
-            Some(Command::Stability {
-                file,
-                system,
-                at,
-                params,
-                conserved,
-                mass,
-                body,
-                degree,
-                format,
-            }) => {
-                let extras = lie_cli::commands::derive::Extras {
-                    mass,
-                    body,
-                    standalone: false,
-                };
-                if let Ok(out) = lie_cli::commands::stability::stability(
-                    &file, &system, &at, &params, &conserved, &extras, degree, format,
-                ) {
-                    assert!(
-                        !out.contains("NaN") && !out.contains("inf"),
-                        "a non-finite verdict was accepted: {out}"
-                    );
+        match &cli.command {
+            Some(Command::Simulate(_)) if steps(args) > 1e5 => return,
+            Some(
+                Command::Simulate(_)
+                | Command::Stability(_)
+                | Command::Equilibria(_)
+                | Command::Body(_),
+            ) => {}
+            _ => return,
+        }
+        let simulate = matches!(cli.command, Some(Command::Simulate(_)));
+        let mut streamed = Vec::new();
+        let Ok(out) = lie_cli::commands::run_to(cli, &mut streamed) else {
+            return;
+        };
+        if simulate {
+            let text = String::from_utf8(streamed).expect("UTF-8 output");
+            if text.starts_with('{') {
+                assert!(
+                    !text.contains("null"),
+                    "a non-finite sample was accepted: lie {}",
+                    args.join(" ")
+                );
+            } else {
+                for line in text.lines().skip(1) {
+                    for cell in line.split(',') {
+                        let x: f64 = cell.parse().expect("a number");
+                        assert!(x.is_finite(), "a non-finite sample was accepted: {line}");
+                    }
                 }
             }
-            Some(Command::Equilibria {
-                file,
-                system,
-                at,
-                casimir,
-                params,
-                mass,
-                body,
-                degree,
-                format,
-            }) => {
-                let extras = lie_cli::commands::derive::Extras {
-                    mass,
-                    body,
-                    standalone: false,
-                };
-                if let Ok(out) = lie_cli::commands::stability::equilibria(
-                    &file,
-                    &system,
-                    at.as_deref(),
-                    casimir.as_deref(),
-                    &params,
-                    &extras,
-                    degree,
-                    format,
-                ) {
-                    assert!(
-                        !out.contains("NaN") && !out.contains("inf"),
-                        "a non-finite equilibrium was accepted: {out}"
-                    );
-                }
-            }
-            Some(Command::Body {
-                shape,
-                rho,
-                body_density,
-                format,
-            }) => {
-                if let Ok(out) = lie_cli::commands::body::body(shape, rho, body_density, format) {
-                    let lower = out.to_lowercase();
-                    assert!(
-                        !lower.contains("inf") && !lower.contains("nan"),
-                        "a non-finite mass was accepted: {out}"
-                    );
-                }
-            }
-            _ => {}
+        } else {
+            assert!(
+                !out.contains("NaN") && !out.contains("inf"),
+                "a non-finite answer was accepted: {out}"
+            );
         }
     }
 

@@ -2,18 +2,14 @@
 
 use lie::body::{BodyMasses, Mass, Shape};
 
-use crate::cli::{BodyFormat, BodyShape};
+use crate::cli::{BodyArgs, BodyFormat, BodyShape};
 use crate::error::{invalid, CliError};
 use crate::input::read_polygon;
 
-/// Runs the sub-command.
-pub fn body(
-    shape: BodyShape,
-    rho: f64,
-    body_density: Option<f64>,
-    format: BodyFormat,
-) -> Result<String, CliError> {
-    let (label, shape, panels) = match shape {
+/// Runs `lie body`.
+pub fn body(a: &BodyArgs) -> Result<String, CliError> {
+    let (rho, body_density, format) = (a.rho, a.body_density, a.format);
+    let (label, shape, panels) = match a.shape.clone() {
         BodyShape::Circle { r } => (format!("circle r = {r}"), Shape::Circle { r }, None),
         BodyShape::Ellipse { a, b } => (
             format!("ellipse a = {a}, b = {b}"),
@@ -52,8 +48,7 @@ pub fn body(
     let m = match (&shape, panels) {
         (Shape::Polygon(p), Some(n)) => lie::body::polygon_masses(p, n, rho, density),
         _ => shape.masses(rho, density),
-    }
-    .map_err(|e| invalid(e.to_string()))?;
+    }?;
     // A value past the range of floating point is no answer: refuse it rather than print `inf`.
     let values = [m.area, m.mass, m.inertia]
         .into_iter()

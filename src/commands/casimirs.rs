@@ -2,17 +2,13 @@
 
 use lie::render::render_casimirs;
 
-use crate::cli::OutFormat;
+use crate::cli::{CasimirsArgs, OutFormat};
 use crate::error::{invalid, CliError};
 use crate::input::{load, pick_systems};
 
-/// Runs the sub-command.
-pub fn casimirs(
-    file: &str,
-    system: Option<&str>,
-    degree: u32,
-    format: OutFormat,
-) -> Result<String, CliError> {
+/// Runs `lie casimirs`.
+pub fn casimirs(a: &CasimirsArgs) -> Result<String, CliError> {
+    let (file, system, degree, format) = (a.file.as_str(), a.system.as_deref(), a.degree, a.format);
     let model = load(file)?;
     let systems = pick_systems(&model, system)?;
     let mut parts = Vec::new();

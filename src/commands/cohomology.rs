@@ -2,16 +2,13 @@
 
 use lie::render::json_string;
 
-use crate::cli::CohomologyFormat;
+use crate::cli::{CohomologyArgs, CohomologyFormat};
 use crate::error::{invalid, CliError};
 use crate::input::load;
 
-/// Runs the sub-command.
-pub fn cohomology(
-    file: &str,
-    algebra: Option<&str>,
-    format: CohomologyFormat,
-) -> Result<String, CliError> {
+/// Runs `lie cohomology`.
+pub fn cohomology(a: &CohomologyArgs) -> Result<String, CliError> {
+    let (file, algebra, format) = (a.file.as_str(), a.algebra.as_deref(), a.format);
     let model = load(file)?;
     let algebras: Vec<&lie::spec_file::AlgebraModel> = match algebra {
         None => model.algebras.iter().collect(),

@@ -1,6 +1,6 @@
 //! `lie derive`: the equations of motion of every system of a file, in one of six formats.
 
-use crate::cli::OutFormat;
+use crate::cli::{DeriveArgs, OutFormat};
 use crate::error::{invalid, CliError};
 use crate::input::{exact_numbers, load, parse_body, pick_systems};
 use lie::{Hamiltonian, Matrix, Rational};
@@ -67,10 +67,7 @@ pub fn exact_mass(x: &Extras, n: usize) -> Result<Option<Matrix>, CliError> {
                     "--body describes a planar body; it needs a system on se(2)",
                 ));
             }
-            let m = parse_body(b)?
-                .masses(1.0, 1.0)
-                .map_err(|e| invalid(e.to_string()))?
-                .total();
+            let m = parse_body(b)?.masses(1.0, 1.0)?.total();
             let mut v = Vec::new();
             for x in m.iter().flatten() {
                 // The shortest decimal that reads back as the f64, exactly.
@@ -108,13 +105,14 @@ pub fn with_mass(s: &mut lie::spec_file::SystemModel, extras: &Extras) -> Result
     Ok(())
 }
 
-/// Runs the sub-command.
-pub fn derive(
-    file: &str,
-    system: Option<&str>,
-    format: OutFormat,
-    extras: &Extras,
-) -> Result<String, CliError> {
+/// Runs `lie derive`.
+pub fn derive(a: &DeriveArgs) -> Result<String, CliError> {
+    let (file, system, format) = (a.file.as_str(), a.system.as_deref(), a.format);
+    let extras = &Extras {
+        mass: a.mass.clone(),
+        body: a.body.clone(),
+        standalone: a.standalone,
+    };
     let model = load(file)?;
     let mut systems = pick_systems(&model, system)?;
     if extras.mass.is_some() || extras.body.is_some() {

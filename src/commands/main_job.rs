@@ -193,7 +193,7 @@ pub fn main_job() -> Result<String, CliError> {
         epsilon: 0.1,
         delta: 0.05,
     };
-    let fm = foil.masses(1.0, 1.0).map_err(|e| invalid(e.to_string()))?;
+    let fm = foil.masses(1.0, 1.0)?;
     out.push_str(&format!(
         "\nA Joukowski airfoil (ε = 0.1, δ = 0.05, lie body joukowski --epsilon 0.1 --delta 0.05), from its shape alone:\n  area {:.6}, conformal centre ({:.6}, {:.6}), masses by the {}; M = M_body + M_fluid:\n",
         fm.area, fm.conformal_centre[0], fm.conformal_centre[1], fm.method

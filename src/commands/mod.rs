@@ -16,14 +16,19 @@ use crate::input::load_with_tree;
 
 /// Runs a command line: its output on success, or the error whose variant gives the exit code.
 /// It runs as the `lie` process does, once before exiting: `check` leaves its syntax tree and
-/// model unfreed.
+/// model unfreed. `lie simulate` streams its rows to standard output as they are computed.
 pub fn run(cli: Cli) -> Result<String, CliError> {
+    run_to(cli, &mut std::io::stdout().lock())
+}
+
+/// [`run`], with what a command streams as it computes (`lie simulate`'s rows) written to `out`.
+pub fn run_to(cli: Cli, out: &mut dyn std::io::Write) -> Result<String, CliError> {
     let Some(command) = cli.command else {
         return main_job::main_job();
     };
     match command {
-        Command::Check { file } => {
-            let (tree, model) = load_with_tree(&file)?;
+        Command::Check(a) => {
+            let (tree, model) = load_with_tree(&a.file)?;
             let out = check::check(&model);
             // The process ends with this command: its syntax tree and model are left to the
             // system, not freed piece by piece (a large spec holds tens of thousands of
@@ -32,90 +37,14 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
             std::mem::forget(model);
             Ok(out)
         }
-        Command::Derive {
-            file,
-            system,
-            format,
-            mass,
-            body,
-            standalone,
-        } => derive::derive(
-            &file,
-            system.as_deref(),
-            format,
-            &derive::Extras {
-                mass,
-                body,
-                standalone,
-            },
-        ),
-        Command::Casimirs {
-            file,
-            system,
-            degree,
-            format,
-        } => casimirs::casimirs(&file, system.as_deref(), degree, format),
-        Command::Cohomology {
-            file,
-            algebra,
-            format,
-        } => cohomology::cohomology(&file, algebra.as_deref(), format),
-        Command::Simulate { run, format } => simulate::simulate(&run, format),
-        Command::Plot { run, out, portrait } => simulate::plot(&run, &out, portrait),
-        Command::Body {
-            shape,
-            rho,
-            body_density,
-            format,
-        } => body::body(shape, rho, body_density, format),
-        Command::Extend { file, algebra } => extend::extend(&file, &algebra),
-        Command::Equilibria {
-            file,
-            system,
-            at,
-            casimir,
-            params,
-            mass,
-            body,
-            degree,
-            format,
-        } => stability::equilibria(
-            &file,
-            &system,
-            at.as_deref(),
-            casimir.as_deref(),
-            &params,
-            &derive::Extras {
-                mass,
-                body,
-                standalone: false,
-            },
-            degree,
-            format,
-        ),
-        Command::Stability {
-            file,
-            system,
-            at,
-            params,
-            conserved,
-            mass,
-            body,
-            degree,
-            format,
-        } => stability::stability(
-            &file,
-            &system,
-            &at,
-            &params,
-            &conserved,
-            &derive::Extras {
-                mass,
-                body,
-                standalone: false,
-            },
-            degree,
-            format,
-        ),
+        Command::Derive(a) => derive::derive(&a),
+        Command::Casimirs(a) => casimirs::casimirs(&a),
+        Command::Cohomology(a) => cohomology::cohomology(&a),
+        Command::Simulate(a) => simulate::simulate(&a, out),
+        Command::Plot(a) => simulate::plot(&a),
+        Command::Body(a) => body::body(&a),
+        Command::Extend(a) => extend::extend(&a),
+        Command::Equilibria(a) => stability::equilibria(&a),
+        Command::Stability(a) => stability::stability(&a),
     }
 }

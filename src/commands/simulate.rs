@@ -1,7 +1,7 @@
 //! `lie simulate` and `lie plot`: integrate a system of a spec file, print the trajectory, or
 //! draw its figures.
 
-use crate::cli::{SimArgs, SimFormat, SimMethod};
+use crate::cli::{PlotArgs, SimArgs, SimFormat, SimMethod, SimulateArgs};
 use crate::commands::body::body_outline;
 use crate::error::{invalid, CliError};
 use crate::input::{load, numbers, parse_body, pick_systems};
@@ -123,9 +123,9 @@ fn clear_progress(opts: &Simulation) {
     }
 }
 
-/// Writes samples to standard output as they come, as CSV or JSON; a closed pipe stops the run.
-struct Stream {
-    out: std::io::BufWriter<std::io::StdoutLock<'static>>,
+/// Writes samples to the output as they come, as CSV or JSON; a closed pipe stops the run.
+struct Stream<'o> {
+    out: std::io::BufWriter<&'o mut dyn Write>,
     format: SimFormat,
     rows: usize,
     /// The reader closed the pipe: stop quietly.
@@ -133,7 +133,7 @@ struct Stream {
     error: Option<std::io::Error>,
 }
 
-impl Stream {
+impl Stream<'_> {
     fn write(&mut self, text: &str) -> ControlFlow<()> {
         match self.out.write_all(text.as_bytes()) {
             Ok(()) => ControlFlow::Continue(()),
@@ -149,7 +149,7 @@ impl Stream {
     }
 }
 
-impl Sink for Stream {
+impl Sink for Stream<'_> {
     fn start(&mut self, layout: &Trajectory) -> ControlFlow<()> {
         match self.format {
             SimFormat::Csv => self.write(&layout.csv_header()),
@@ -170,12 +170,13 @@ impl Sink for Stream {
     }
 }
 
-/// `lie simulate`: the trajectory as CSV or JSON, written as it is computed (so `| head` stops
-/// the run); the output is complete only when the exit code is 0.
-pub fn simulate(run: &SimArgs, format: SimFormat) -> Result<String, CliError> {
+/// `lie simulate`: the trajectory as CSV or JSON, written to `out` as it is computed (so `| head`
+/// stops the run); the output is complete only when the exit code is 0.
+pub fn simulate(a: &SimulateArgs, out: &mut dyn Write) -> Result<String, CliError> {
+    let (run, format) = (&a.run, a.format);
     let (opts, _) = sim_options(run)?;
     let mut sink = Stream {
-        out: std::io::BufWriter::new(std::io::stdout().lock()),
+        out: std::io::BufWriter::new(out),
         format,
         rows: 0,
         broken: false,
@@ -197,7 +198,8 @@ pub fn simulate(run: &SimArgs, format: SimFormat) -> Result<String, CliError> {
 }
 
 /// `lie plot`: the figures, written to `out`.
-pub fn plot(run: &SimArgs, out: &str, portrait: bool) -> Result<String, CliError> {
+pub fn plot(a: &PlotArgs) -> Result<String, CliError> {
+    let (run, out, portrait) = (&a.run, a.out.as_str(), a.portrait);
     let (opts, info) = sim_options(run)?;
     let traj = run_simulation(&opts)?;
     let mut written = crate::plot::write_figures(std::path::Path::new(out), &traj, &info)

@@ -4,7 +4,7 @@ use lie::render::json_string;
 use lie::stability::Stability;
 use lie::{Hamiltonian, Rational};
 
-use crate::cli::CohomologyFormat;
+use crate::cli::{CohomologyFormat, EquilibriaArgs, StabilityArgs};
 use crate::commands::derive::{with_mass, Extras};
 use crate::error::{invalid, CliError};
 use crate::input::{exact_numbers, load, parse_body, pick_systems};
@@ -13,9 +13,7 @@ use crate::input::{exact_numbers, load, parse_body, pick_systems};
 /// forms and conformal maps, computed in `f64`), plus the panel method's error estimate relative
 /// to the largest mass where it gives one.
 fn body_rounding(body: &str) -> Result<Rational, CliError> {
-    let masses = parse_body(body)?
-        .masses(1.0, 1.0)
-        .map_err(|e| invalid(e.to_string()))?;
+    let masses = parse_body(body)?.masses(1.0, 1.0)?;
     let total = masses.total();
     let largest = total.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
     let estimate = masses.error.map_or(0.0, |e| {
@@ -104,18 +102,24 @@ fn conserved_quantities(
         .collect()
 }
 
-/// Runs the sub-command.
-#[allow(clippy::too_many_arguments)]
-pub fn stability(
-    file: &str,
-    system: &str,
-    at: &str,
-    params: &[String],
-    conserved: &[String],
-    extras: &Extras,
-    degree: u32,
-    format: CohomologyFormat,
-) -> Result<String, CliError> {
+/// Runs `lie stability`.
+pub fn stability(a: &StabilityArgs) -> Result<String, CliError> {
+    let StabilityArgs {
+        file,
+        system,
+        at,
+        params,
+        conserved,
+        degree,
+        format,
+        ..
+    } = a;
+    let (degree, format) = (*degree, *format);
+    let extras = &Extras {
+        mass: a.mass.clone(),
+        body: a.body.clone(),
+        standalone: false,
+    };
     let model = load(file)?;
     let mut s = pick_systems(&model, Some(system))?.remove(0);
     if matches!(s.hamiltonian, Hamiltonian::Kinetic)
@@ -163,7 +167,7 @@ pub fn stability(
             s.name,
             lie::render::render_polynomial(&rate, lie::render::Style::Text, &vars)
         )),
-        e => invalid(e.to_string()),
+        e => CliError::Stability(e),
     })?;
     let integrals: Vec<lie::Polynomial> = casimirs.iter().chain(&js).cloned().collect();
     Ok(match format {
@@ -436,17 +440,22 @@ fn numeric_fields(mu: &[f64], r: &lie::stability::NumericStability) -> String {
 }
 
 /// Runs `lie equilibria`.
-#[allow(clippy::too_many_arguments)]
-pub fn equilibria(
-    file: &str,
-    system: &str,
-    at: Option<&str>,
-    casimir: Option<&str>,
-    params: &[String],
-    extras: &Extras,
-    degree: u32,
-    format: CohomologyFormat,
-) -> Result<String, CliError> {
+pub fn equilibria(a: &EquilibriaArgs) -> Result<String, CliError> {
+    let EquilibriaArgs {
+        file,
+        system,
+        params,
+        degree,
+        format,
+        ..
+    } = a;
+    let (at, casimir) = (a.at.as_deref(), a.casimir.as_deref());
+    let (degree, format) = (*degree, *format);
+    let extras = &Extras {
+        mass: a.mass.clone(),
+        body: a.body.clone(),
+        standalone: false,
+    };
     use lie::stability::Found;
     let model = load(file)?;
     let mut s = pick_systems(&model, Some(system))?.remove(0);
@@ -532,8 +541,7 @@ pub fn equilibria(
     let at_leaf = match at {
         Some(text) => {
             let mu = exact_numbers("--at", text)?;
-            let a = lie::stability::stability(&s.tensor, &eq, &all, &[], &mu, &p)
-                .map_err(|e| invalid(e.to_string()))?;
+            let a = lie::stability::stability(&s.tensor, &eq, &all, &[], &mu, &p)?;
             Some((mu, a))
         }
         None => None,
@@ -558,8 +566,7 @@ pub fn equilibria(
                 Some(&levels),
                 &p,
                 scale,
-            )
-            .map_err(|e| invalid(e.to_string()))?;
+            )?;
             let (mut found, mut families) = (e.points, e.families);
             if let Some((_, a)) = &at_leaf {
                 let r = a.analysis.leaf_dimension;
