@@ -469,30 +469,21 @@ fn algebra_item(krate: &TokenStream, item: &lie_spec::ast::Item, a: &AlgebraMode
     }
 }
 
-fn system_item(krate: &TokenStream, item: &lie_spec::ast::Item, s: &SystemModel) -> TokenStream {
-    let vis = &item.vis;
-    let name = item.name.to_proc();
-    let doc = docs(item);
-    let alg_ident = format_ident!("{}", s.on);
-    // The Lie–Poisson tensor of the algebra, or of the family (whose parameters come first).
-    let (constructor, structure) = if s.tensor.family().is_some() {
-        (quote!(lie_poisson_family), quote!(#alg_ident::family()))
-    } else {
-        (
-            quote!(lie_poisson),
-            quote!(<#alg_ident as #krate::__private::lie_core::DeclaredAlgebra>::algebra()),
-        )
-    };
+/// The straight-line numeric code of a system: the gradient's `let`s (kinetic: g = M⁻¹ μ), the
+/// right-hand side, the Jacobian's rows, the gradient and the energy.
+struct NumericCode {
+    grad_lets: Vec<TokenStream>,
+    rhs: Vec<TokenStream>,
+    jac_rows: Vec<TokenStream>,
+    grad_exprs: Vec<TokenStream>,
+    energy: TokenStream,
+}
+
+fn numeric_code(s: &SystemModel, eq: &Equations, params: &[proc_macro2::Ident]) -> NumericCode {
     let coords = s.tensor.coordinates();
     let n = coords.dual.len();
     let p = coords.parameters.len();
-    let params: Vec<proc_macro2::Ident> =
-        coords.parameters.iter().map(|x| param_ident(x)).collect();
-    let param_names = coords.parameters.iter().map(|x| str_lit(x));
-    let param_names2 = param_names.clone();
     let kinetic = matches!(s.hamiltonian, Hamiltonian::Kinetic);
-    let eq: Equations = s.equations();
-
     // Variable tokens in the layout: mu, then parameters, then gradient components g_j.
     let var = |v: usize| -> TokenStream {
         if v < n {
@@ -566,8 +557,30 @@ fn system_item(krate: &TokenStream, item: &lie_spec::ast::Item, s: &SystemModel)
         Hamiltonian::Polynomial(h) => poly_expr(h, &var),
     };
 
-    // Exact data for the runtime objects.
-    let dual = coords.dual.iter().map(|x| str_lit(x));
+    NumericCode {
+        grad_lets,
+        rhs,
+        jac_rows,
+        grad_exprs,
+        energy,
+    }
+}
+
+/// The exact data generated code rebuilds the runtime objects from: the dual names, the sign,
+/// the magnetic forms and the Hamiltonian.
+struct ExactData {
+    dual: Vec<proc_macro2::Literal>,
+    sign: TokenStream,
+    per_param: Vec<TokenStream>,
+    constant: TokenStream,
+    with_monomials: TokenStream,
+    ham: TokenStream,
+}
+
+fn exact_data(krate: &TokenStream, s: &SystemModel) -> ExactData {
+    let coords = s.tensor.coordinates();
+    let n = coords.dual.len();
+    let dual = coords.dual.iter().map(|x| str_lit(x)).collect();
     let sign = match s.tensor.sign() {
         lie_core::Sign::Minus => quote!(#krate::__private::lie_core::Sign::Minus),
         lie_core::Sign::Plus => quote!(#krate::__private::lie_core::Sign::Plus),
@@ -618,7 +631,28 @@ fn system_item(krate: &TokenStream, item: &lie_spec::ast::Item, s: &SystemModel)
         }
     };
 
-    let (fields, ctor, mass_api) = if kinetic {
+    ExactData {
+        dual,
+        sign,
+        per_param,
+        constant,
+        with_monomials,
+        ham,
+    }
+}
+
+/// The struct's fields, its constructor `new` (with the mass matrix for a kinetic Hamiltonian,
+/// refusing 0 for a parameter in a denominator) and the mass accessor.
+fn constructors(
+    krate: &TokenStream,
+    s: &SystemModel,
+    eq: &Equations,
+    params: &[proc_macro2::Ident],
+) -> (TokenStream, TokenStream, TokenStream) {
+    let coords = s.tensor.coordinates();
+    let n = coords.dual.len();
+    let kinetic = matches!(s.hamiltonian, Hamiltonian::Kinetic);
+    if kinetic {
         (
             quote! {
                 #(#[doc = "A parameter of the system."] pub #params: f64,)*
@@ -683,7 +717,48 @@ fn system_item(krate: &TokenStream, item: &lie_spec::ast::Item, s: &SystemModel)
             },
             TokenStream::new(),
         )
+    }
+}
+
+fn system_item(krate: &TokenStream, item: &lie_spec::ast::Item, s: &SystemModel) -> TokenStream {
+    let vis = &item.vis;
+    let name = item.name.to_proc();
+    let doc = docs(item);
+    let alg_ident = format_ident!("{}", s.on);
+    // The Lie–Poisson tensor of the algebra, or of the family (whose parameters come first).
+    let (constructor, structure) = if s.tensor.family().is_some() {
+        (quote!(lie_poisson_family), quote!(#alg_ident::family()))
+    } else {
+        (
+            quote!(lie_poisson),
+            quote!(<#alg_ident as #krate::__private::lie_core::DeclaredAlgebra>::algebra()),
+        )
     };
+    let coords = s.tensor.coordinates();
+    let n = coords.dual.len();
+    let p = coords.parameters.len();
+    let params: Vec<proc_macro2::Ident> =
+        coords.parameters.iter().map(|x| param_ident(x)).collect();
+    let param_names = coords.parameters.iter().map(|x| str_lit(x));
+    let param_names2 = param_names.clone();
+    let eq: Equations = s.equations();
+
+    let NumericCode {
+        grad_lets,
+        rhs,
+        jac_rows,
+        grad_exprs,
+        energy,
+    } = numeric_code(s, &eq, &params);
+    let ExactData {
+        dual,
+        sign,
+        per_param,
+        constant,
+        with_monomials,
+        ham,
+    } = exact_data(krate, s);
+    let (fields, ctor, mass_api) = constructors(krate, s, &eq, &params);
     let text = eq.render(&s.name, lie_core::render::Format::Text);
     let eq_doc = str_lit(&format!("```text\n{text}```"));
     let grad_lets2 = grad_lets.clone();

@@ -26,138 +26,13 @@ pub fn casimirs(a: &CasimirsArgs) -> Result<String, CliError> {
         let mut text = render_casimirs(&s.name, s.tensor.coordinates(), degree, &c, format.into());
         let gens = lie::casimir_generators(&c, s.tensor.coordinates(), degree);
         let count = s.tensor.invariant_count(&gens);
-        let missing = count.independent_invariants.saturating_sub(count.found);
         let special = s.tensor.special_values(degree, &c);
-        let coords = s.tensor.coordinates();
-        let sympy_vars = lie::render::styled_vars(coords, lie::render::Style::Sympy);
-        let sympy = |p: &lie::Polynomial| {
-            lie::render::json_string(&lie::render::render_polynomial(
-                p,
-                lie::render::Style::Sympy,
-                &sympy_vars,
-            ))
-        };
         if matches!(format, OutFormat::Json) {
-            let shown: Vec<String> = gens
-                .iter()
-                .map(|g| {
-                    let v =
-                        lie::render::styled_vars(s.tensor.coordinates(), lie::render::Style::Sympy);
-                    lie::render::json_string(&lie::render::render_polynomial(
-                        g,
-                        lie::render::Style::Sympy,
-                        &v,
-                    ))
-                })
-                .collect();
-            let body = text.trim_end().trim_end_matches('}').to_string();
-            let special: Vec<String> = special
-                .iter()
-                .map(|v| {
-                    format!(
-                        "{{\"parameter\": {}, \"value\": \"{}\", \"generic_rank\": {}, \"casimirs\": [{}]}}",
-                        lie::render::json_string(&coords.parameters[v.parameter]),
-                        v.value,
-                        v.generic_rank,
-                        v.casimirs.iter().map(sympy).collect::<Vec<_>>().join(", ")
-                    )
-                })
-                .collect();
-            text = format!(
-                "{body}, \"generators\": [{}], \"generic_rank\": {}, \"independent_invariants\": {}, \"special_values\": [{}]}}\n",
-                shown.join(", "),
-                count.generic_rank,
-                count.independent_invariants,
-                special.join(", ")
-            );
+            text = json_part(s, &gens, &count, &special, &text);
         }
         if matches!(format, OutFormat::Text) {
-            let labels: Vec<String> = gens
-                .iter()
-                .filter_map(|g| c.iter().position(|x| x == g).map(|k| format!("C{}", k + 1)))
-                .collect();
-            text.push_str(&format!(
-                "generators (no products of lower ones): {}\n",
-                if labels.is_empty() {
-                    "none".to_string()
-                } else {
-                    labels.join(", ")
-                }
-            ));
-            text.push_str(&format!(
-                "generic rank of Λ: {} of {}, so {} independent invariant{} near a generic point; the generators give {}\n",
-                count.generic_rank,
-                s.tensor.dim(),
-                count.independent_invariants,
-                if count.independent_invariants == 1 { "" } else { "s" },
-                count.found
-            ));
-            if missing > 0 {
-                // The degree counts the parameters that Λ holds (a family's, a magnetic term's),
-                // which a user may not expect: say so, with the names.
-                let n = coords.dual.len();
-                let mut in_lambda: Vec<usize> = (0..n)
-                    .flat_map(|i| (0..n).map(move |j| (i, j)))
-                    .flat_map(|(i, j)| s.tensor.entry(i, j).variables())
-                    .filter(|v| *v >= n && *v < n + coords.parameters.len())
-                    .collect();
-                in_lambda.sort_unstable();
-                in_lambda.dedup();
-                let counted = if in_lambda.is_empty() {
-                    String::new()
-                } else {
-                    let names: Vec<&str> = in_lambda
-                        .iter()
-                        .map(|v| coords.parameters[v - n].as_str())
-                        .collect();
-                    format!(
-                        " (the degree counts the parameters of Λ, {}, as coordinates: a Casimir with them may need a higher --degree)",
-                        names.join(", ")
-                    )
-                };
-                text.push_str(&format!(
-                    "{missing} more invariant{} exist{} near a generic point; none is polynomial up to degree {degree}{counted}\n",
-                    if missing == 1 { "" } else { "s" },
-                    if missing == 1 { "s" } else { "" }
-                ));
-            }
-            let text_vars = lie::render::styled_vars(coords, lie::render::Style::Text);
-            for v in &special {
-                let shown: Vec<String> = v
-                    .casimirs
-                    .iter()
-                    .map(|p| {
-                        lie::render::render_polynomial(p, lie::render::Style::Text, &text_vars)
-                    })
-                    .collect();
-                text.push_str(&format!(
-                    "at {} = {} the answer changes: generic rank {} of {}, {} polynomial Casimir{} of degree ≤ {degree}{}{}\n",
-                    text_vars[coords.param(v.parameter)],
-                    v.value,
-                    v.generic_rank,
-                    s.tensor.dim(),
-                    v.casimirs.len(),
-                    if v.casimirs.len() == 1 { "" } else { "s" },
-                    if shown.is_empty() { "" } else { ": " },
-                    shown.join(", ")
-                ));
-            }
-        }
-        if matches!(format, OutFormat::Text) && !c.is_empty() {
-            // Each Casimir is conserved by the system's Hamiltonian: dC/dt = {C, H} = 0.
-            let eq = s.equations();
-            let names = s.tensor.coordinates().symbols();
-            for (k, x) in c.iter().enumerate() {
-                let name = format!("C{}", k + 1);
-                let verdict = lie::render::conservation_verdict(
-                    &name,
-                    &eq.casimir_conservation(&s.tensor, x, lie::MAX_RATE_WORK),
-                    &format!("{{{name}, μ_j}} = 0 for every j"),
-                    |p| p.display(&names).to_string(),
-                );
-                text.push_str(&verdict);
-                text.push('\n');
-            }
+            text.push_str(&text_part(s, &c, &gens, &count, &special, degree));
+            text.push_str(&conservation(s, &c));
         }
         parts.push(text);
     }
@@ -166,4 +41,162 @@ pub fn casimirs(a: &CasimirsArgs) -> Result<String, CliError> {
     } else {
         parts.join("\n")
     })
+}
+
+/// The JSON document's fields after the Casimirs: the generators, the generic rank, the count of
+/// independent invariants and the special values, appended to the renderer's object `text`.
+fn json_part(
+    s: &lie::spec_file::SystemModel,
+    gens: &[lie::Polynomial],
+    count: &lie::InvariantCount,
+    special: &[lie::SpecialValue],
+    text: &str,
+) -> String {
+    let coords = s.tensor.coordinates();
+    let sympy_vars = lie::render::styled_vars(coords, lie::render::Style::Sympy);
+    let sympy = |p: &lie::Polynomial| {
+        lie::render::json_string(&lie::render::render_polynomial(
+            p,
+            lie::render::Style::Sympy,
+            &sympy_vars,
+        ))
+    };
+    let shown: Vec<String> = gens
+        .iter()
+        .map(|g| {
+            let v = lie::render::styled_vars(s.tensor.coordinates(), lie::render::Style::Sympy);
+            lie::render::json_string(&lie::render::render_polynomial(
+                g,
+                lie::render::Style::Sympy,
+                &v,
+            ))
+        })
+        .collect();
+    let body = text.trim_end().trim_end_matches('}').to_string();
+    let special: Vec<String> = special
+        .iter()
+        .map(|v| {
+            format!(
+                "{{\"parameter\": {}, \"value\": \"{}\", \"generic_rank\": {}, \"casimirs\": [{}]}}",
+                lie::render::json_string(&coords.parameters[v.parameter]),
+                v.value,
+                v.generic_rank,
+                v.casimirs.iter().map(sympy).collect::<Vec<_>>().join(", ")
+            )
+        })
+        .collect();
+    format!(
+        "{body}, \"generators\": [{}], \"generic_rank\": {}, \"independent_invariants\": {}, \"special_values\": [{}]}}\n",
+        shown.join(", "),
+        count.generic_rank,
+        count.independent_invariants,
+        special.join(", ")
+    )
+}
+
+/// The text's lines after the Casimirs: the generators, the generic rank and what the
+/// generators leave, and the parameter values where the answer changes.
+fn text_part(
+    s: &lie::spec_file::SystemModel,
+    c: &[lie::Polynomial],
+    gens: &[lie::Polynomial],
+    count: &lie::InvariantCount,
+    special: &[lie::SpecialValue],
+    degree: u32,
+) -> String {
+    let coords = s.tensor.coordinates();
+    let missing = count.independent_invariants.saturating_sub(count.found);
+    let mut out = String::new();
+    let labels: Vec<String> = gens
+        .iter()
+        .filter_map(|g| c.iter().position(|x| x == g).map(|k| format!("C{}", k + 1)))
+        .collect();
+    out.push_str(&format!(
+        "generators (no products of lower ones): {}\n",
+        if labels.is_empty() {
+            "none".to_string()
+        } else {
+            labels.join(", ")
+        }
+    ));
+    out.push_str(&format!(
+        "generic rank of Λ: {} of {}, so {} independent invariant{} near a generic point; the generators give {}\n",
+        count.generic_rank,
+        s.tensor.dim(),
+        count.independent_invariants,
+        if count.independent_invariants == 1 { "" } else { "s" },
+        count.found
+    ));
+    if missing > 0 {
+        // The degree counts the parameters that Λ holds (a family's, a magnetic term's),
+        // which a user may not expect: say so, with the names.
+        let n = coords.dual.len();
+        let mut in_lambda: Vec<usize> = (0..n)
+            .flat_map(|i| (0..n).map(move |j| (i, j)))
+            .flat_map(|(i, j)| s.tensor.entry(i, j).variables())
+            .filter(|v| *v >= n && *v < n + coords.parameters.len())
+            .collect();
+        in_lambda.sort_unstable();
+        in_lambda.dedup();
+        let counted = if in_lambda.is_empty() {
+            String::new()
+        } else {
+            let names: Vec<&str> = in_lambda
+                .iter()
+                .map(|v| coords.parameters[v - n].as_str())
+                .collect();
+            format!(
+                " (the degree counts the parameters of Λ, {}, as coordinates: a Casimir with them may need a higher --degree)",
+                names.join(", ")
+            )
+        };
+        out.push_str(&format!(
+            "{missing} more invariant{} exist{} near a generic point; none is polynomial up to degree {degree}{counted}\n",
+            if missing == 1 { "" } else { "s" },
+            if missing == 1 { "s" } else { "" }
+        ));
+    }
+    let text_vars = lie::render::styled_vars(coords, lie::render::Style::Text);
+    for v in special {
+        let shown: Vec<String> = v
+            .casimirs
+            .iter()
+            .map(|p| lie::render::render_polynomial(p, lie::render::Style::Text, &text_vars))
+            .collect();
+        out.push_str(&format!(
+            "at {} = {} the answer changes: generic rank {} of {}, {} polynomial Casimir{} of degree ≤ {degree}{}{}\n",
+            text_vars[coords.param(v.parameter)],
+            v.value,
+            v.generic_rank,
+            s.tensor.dim(),
+            v.casimirs.len(),
+            if v.casimirs.len() == 1 { "" } else { "s" },
+            if shown.is_empty() { "" } else { ": " },
+            shown.join(", ")
+        ));
+    }
+    out
+}
+
+/// Each Casimir conserved by the system's Hamiltonian, `dC/dt = {C, H} = 0`, checked.
+fn conservation(s: &lie::spec_file::SystemModel, c: &[lie::Polynomial]) -> String {
+    let mut out = String::new();
+    if c.is_empty() {
+        return out;
+    }
+    // Each Casimir is conserved by the system's Hamiltonian: dC/dt = {C, H} = 0.
+    let eq = s.equations();
+    let names = s.tensor.coordinates().symbols();
+    for (k, x) in c.iter().enumerate() {
+        let name = format!("C{}", k + 1);
+        let verdict = lie::render::conservation_verdict(
+            &name,
+            &eq.casimir_conservation(&s.tensor, x, lie::MAX_RATE_WORK),
+            &format!("{{{name}, μ_j}} = 0 for every j"),
+            |p| p.display(&names).to_string(),
+        );
+        out.push_str(&verdict);
+        out.push('\n');
+    }
+    out
 }

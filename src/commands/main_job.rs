@@ -145,8 +145,24 @@ pub fn main_job() -> Result<String, CliError> {
         gamma: Some(gamma),
     };
     simulate_and_draw(&opts, &info, "integrated", &mut out)?;
-    // The phase portrait on the leaf through μ₀: the paraboloid, the motions on it, and its
-    // relative equilibria with their verdicts (the masses exactly as `lie body` prints them).
+    portrait_section(&sys, &body, &mu0, gamma, &mut out)?;
+    joukowski_section(&sys, &xi0, gamma, &mut out)?;
+    out.push_str(
+        "\nThe machine check of the paper (cargo run --release --example paper_check):\n\n",
+    );
+    out.push_str(&crate::paper::report(&crate::paper::check()));
+    Ok(out)
+}
+
+/// The phase portrait on the leaf through μ₀: the paraboloid, the motions on it, and its
+/// relative equilibria with their verdicts (the masses exactly as `lie body` prints them).
+fn portrait_section(
+    sys: &lie::spec_file::SystemModel,
+    body: &lie::body::Ellipse,
+    mu0: &[f64; 3],
+    gamma: f64,
+    out: &mut String,
+) -> Result<(), CliError> {
     let mut exact_sys = sys.clone();
     crate::commands::derive::with_mass(
         &mut exact_sys,
@@ -188,7 +204,17 @@ pub fn main_job() -> Result<String, CliError> {
         }
         Err(e) => out.push_str(&format!("  portrait not written: {e}\n")),
     }
-    // A Joukowski airfoil with circulation, from its shape alone.
+    Ok(())
+}
+
+/// A Joukowski airfoil with circulation, from its shape alone, simulated from the same initial
+/// velocity `xi0`.
+fn joukowski_section(
+    sys: &lie::spec_file::SystemModel,
+    xi0: &[f64; 3],
+    gamma: f64,
+    out: &mut String,
+) -> Result<(), CliError> {
     let foil = lie::body::Shape::Joukowski {
         epsilon: 0.1,
         delta: 0.05,
@@ -216,7 +242,7 @@ pub fn main_job() -> Result<String, CliError> {
         params: vec![("Gamma".into(), gamma)],
         mass: body_mass(&foil)?,
         every: 5,
-        ..simulation(&sys)
+        ..simulation(sys)
     };
     let info = FigureInfo {
         title: "Joukowski airfoil ε = 0.1, δ = 0.05, Γ = 1".into(),
@@ -228,11 +254,7 @@ pub fn main_job() -> Result<String, CliError> {
         &opts,
         &info,
         "simulated from the same initial velocity with the implicit midpoint rule",
-        &mut out,
+        out,
     )?;
-    out.push_str(
-        "\nThe machine check of the paper (cargo run --release --example paper_check):\n\n",
-    );
-    out.push_str(&crate::paper::report(&crate::paper::check()));
-    Ok(out)
+    Ok(())
 }

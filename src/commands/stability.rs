@@ -439,6 +439,212 @@ fn numeric_fields(mu: &[f64], r: &lie::stability::NumericStability) -> String {
     )
 }
 
+/// What `lie equilibria` found on a leaf: the points, the lines, the leaf's Casimirs and
+/// values, and whether every point was verified exactly.
+struct FoundOnLeaf<'a> {
+    found: &'a [lie::stability::Found],
+    families: &'a [lie::stability::Family],
+    gens: &'a [lie::Polynomial],
+    levels: &'a [Rational],
+    exact: bool,
+}
+
+/// `lie equilibria`'s text.
+fn equilibria_text(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> String {
+    use lie::stability::Found;
+    let FoundOnLeaf {
+        found,
+        families,
+        gens,
+        levels,
+        exact,
+    } = *f;
+    let s_name = name;
+    let vars = lie::render::styled_vars(coords, lie::render::Style::Text);
+    let show =
+        |c: &lie::Polynomial| lie::render::render_polynomial(c, lie::render::Style::Text, &vars);
+    let leaf: Vec<String> = gens
+        .iter()
+        .zip(levels)
+        .map(|(c, l)| format!("{} = {l}", show(c)))
+        .collect();
+    let mut out = format!(
+        "system {}, on the leaf {}: {} equilibri{}{} found ({})\n",
+        s_name,
+        if leaf.is_empty() {
+            "(no Casimirs)".to_string()
+        } else {
+            leaf.join(", ")
+        },
+        found.len(),
+        if found.len() == 1 { "um" } else { "a" },
+        match families.len() {
+            0 => String::new(),
+            1 => " and 1 line of equilibria".to_string(),
+            k => format!(" and {k} lines of equilibria"),
+        },
+        if found.is_empty() && families.is_empty() {
+            "the search found none"
+        } else if exact {
+            "each verified exactly"
+        } else {
+            "some only numerically"
+        }
+    );
+    for f in found {
+        match f {
+            Found::Exact(mu, r) => out.push_str(&format!(
+                "  ({}) = ({}): {}; eigenvalues {} {}; second variation {}\n",
+                coords.dual.join(", "),
+                list(mu),
+                r.verdict.as_str(),
+                if r.analysis.is_singular() { "in g* (a singular point)" } else { "on the leaf" },
+                if r.eigenvalues.is_empty() { "none".to_string() } else { eigen_text(&r.eigenvalues) },
+                r.analysis
+                    .energy_casimir
+                    .as_ref()
+                    .map_or("—", |e| e.second_variation.as_str())
+            )),
+            Found::Numeric(mu, r) => out.push_str(&format!(
+                "  ({}) ≈ ({}) (numerically, residual {:.1e}): {}; eigenvalues on the leaf {}; second variation {}\n",
+                coords.dual.join(", "),
+                mu.iter().map(|x| number(*x)).collect::<Vec<_>>().join(", "),
+                r.residual,
+                r.verdict.as_str(),
+                eigen_text(&r.eigenvalues),
+                r.second_variation.as_str()
+            )),
+        }
+    }
+    for f in families {
+        out.push_str(&format!(
+            "  a line of equilibria, verified exactly: ({}) = ({}) + t·({}); at that point: {} ({})\n",
+            coords.dual.join(", "),
+            list(&f.point),
+            list(&f.tangent),
+            f.stability.verdict.as_str(),
+            f.stability.analysis.reason
+        ));
+    }
+    out.push_str("(Newton's method from 64 starts, and Gauss–Newton on the equations from 64 more: what they converged to, not a proof that there are no others)\n");
+    out
+}
+
+/// `lie equilibria`'s JSON document.
+fn equilibria_json(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> String {
+    use lie::stability::Found;
+    let FoundOnLeaf {
+        found,
+        families,
+        gens,
+        levels,
+        exact,
+    } = *f;
+    let objs: Vec<String> = found
+        .iter()
+        .map(|f| match f {
+            Found::Exact(mu, r) => format!("{{{}}}", json_fields(mu, r)),
+            Found::Numeric(mu, r) => format!("{{{}}}", numeric_fields(mu, r)),
+        })
+        .collect();
+    let cs: Vec<String> = gens
+        .iter()
+        .map(|c| {
+            let v = lie::render::styled_vars(coords, lie::render::Style::Sympy);
+            json_string(&lie::render::render_polynomial(
+                c,
+                lie::render::Style::Sympy,
+                &v,
+            ))
+        })
+        .collect();
+    let ls: Vec<String> = levels.iter().map(|l| json_string(&l.to_string())).collect();
+    let strings = |v: &[Rational]| {
+        let s: Vec<String> = v.iter().map(|x| json_string(&x.to_string())).collect();
+        format!("[{}]", s.join(", "))
+    };
+    let fams: Vec<String> = families
+        .iter()
+        .map(|f| {
+            format!(
+                "{{\"dimension\": 1, \"point\": {}, \"tangent\": {}, \"at_point\": {{{}}}}}",
+                strings(&f.point),
+                strings(&f.tangent),
+                json_fields(&f.point, &f.stability)
+            )
+        })
+        .collect();
+    format!(
+        "{{\"format_version\": {}, \"system\": {}, \"leaf\": {{\"casimirs\": [{}], \"values\": [{}]}}, \"method\": {}, \"equilibria\": [{}], \"families\": [{}]}}\n",
+        crate::commands::derive::JSON_FORMAT_VERSION,
+        json_string(name),
+        cs.join(", "),
+        ls.join(", "),
+        json_string(if exact { "exact" } else { "numeric" }),
+        objs.join(", "),
+        fams.join(", ")
+    )
+}
+
+/// The equilibria on the leaf: through `--at`, only those on leaves of its dimension (the level
+/// set of the Casimirs may hold other, smaller leaves, or, without Casimirs, be all of g*), and a
+/// point leaf is its own only equilibrium.
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+fn search(
+    s: &lie::spec_file::SystemModel,
+    eq: &lie::Equations,
+    all: &[lie::Polynomial],
+    gens: &[lie::Polynomial],
+    at: Option<&str>,
+    levels: &[Rational],
+    p: &[Rational],
+    scale: f64,
+) -> Result<(Vec<lie::stability::Found>, Vec<lie::stability::Family>), CliError> {
+    use lie::stability::Found;
+    let lf: Vec<f64> = levels.iter().map(Rational::to_f64).collect();
+    let at_leaf = match at {
+        Some(text) => {
+            let mu = exact_numbers("--at", text)?;
+            let a = lie::stability::stability(&s.tensor, eq, all, &[], &mu, p)?;
+            Some((mu, a))
+        }
+        None => None,
+    };
+    Ok(match &at_leaf {
+        Some((mu, a)) if a.analysis.leaf_dimension == 0 => {
+            if a.analysis.is_equilibrium() {
+                (
+                    vec![Found::Exact(mu.clone(), Box::new(a.clone()))],
+                    Vec::new(),
+                )
+            } else {
+                (Vec::new(), Vec::new())
+            }
+        }
+        _ => {
+            let e = lie::stability::equilibria_and_families(
+                &s.tensor,
+                eq,
+                gens,
+                &lf,
+                Some(levels),
+                p,
+                scale,
+            )?;
+            let (mut found, mut families) = (e.points, e.families);
+            if let Some((_, a)) = &at_leaf {
+                let r = a.analysis.leaf_dimension;
+                found.retain(|f| match f {
+                    Found::Exact(_, st) => st.analysis.leaf_dimension == r,
+                    Found::Numeric(_, st) => st.leaf_dimension == r,
+                });
+                families.retain(|f| f.stability.analysis.leaf_dimension == r);
+            }
+            (found, families)
+        }
+    })
+}
+
 /// Runs `lie equilibria`.
 pub fn equilibria(a: &EquilibriaArgs) -> Result<String, CliError> {
     let EquilibriaArgs {
@@ -523,7 +729,6 @@ pub fn equilibria(a: &EquilibriaArgs) -> Result<String, CliError> {
         }
         (None, None) => return Err(invalid("give the leaf with --at or --casimir")),
     };
-    let lf: Vec<f64> = levels.iter().map(Rational::to_f64).collect();
     let eq = s.equations();
     // A parameter in a denominator set to 0: the same refusal as `lie stability`'s.
     if eq
@@ -535,169 +740,19 @@ pub fn equilibria(a: &EquilibriaArgs) -> Result<String, CliError> {
             lie::stability::StabilityError::Undefined.to_string(),
         ));
     }
-    // The leaf through --at: its dimension. The level set of the Casimirs may hold other,
-    // smaller leaves (or, without Casimirs, be all of g*); only equilibria on leaves of this
-    // dimension are on the leaf asked for, and a point leaf is its own only equilibrium.
-    let at_leaf = match at {
-        Some(text) => {
-            let mu = exact_numbers("--at", text)?;
-            let a = lie::stability::stability(&s.tensor, &eq, &all, &[], &mu, &p)?;
-            Some((mu, a))
-        }
-        None => None,
-    };
-    let (found, families) = match &at_leaf {
-        Some((mu, a)) if a.analysis.leaf_dimension == 0 => {
-            if a.analysis.is_equilibrium() {
-                (
-                    vec![Found::Exact(mu.clone(), Box::new(a.clone()))],
-                    Vec::new(),
-                )
-            } else {
-                (Vec::new(), Vec::new())
-            }
-        }
-        _ => {
-            let e = lie::stability::equilibria_and_families(
-                &s.tensor,
-                &eq,
-                &gens,
-                &lf,
-                Some(&levels),
-                &p,
-                scale,
-            )?;
-            let (mut found, mut families) = (e.points, e.families);
-            if let Some((_, a)) = &at_leaf {
-                let r = a.analysis.leaf_dimension;
-                found.retain(|f| match f {
-                    Found::Exact(_, st) => st.analysis.leaf_dimension == r,
-                    Found::Numeric(_, st) => st.leaf_dimension == r,
-                });
-                families.retain(|f| f.stability.analysis.leaf_dimension == r);
-            }
-            (found, families)
-        }
-    };
+    let (found, families) = search(&s, &eq, &all, &gens, at, &levels, &p, scale)?;
     // Exact when every equilibrium found was verified exactly (and some was found).
     let exact = !(found.is_empty() && families.is_empty())
         && found.iter().all(|f| matches!(f, Found::Exact(..)));
-    let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
-    let show =
-        |c: &lie::Polynomial| lie::render::render_polynomial(c, lie::render::Style::Text, &vars);
+    let found = FoundOnLeaf {
+        found: &found,
+        families: &families,
+        gens: &gens,
+        levels: &levels,
+        exact,
+    };
     Ok(match format {
-        CohomologyFormat::Text => {
-            let leaf: Vec<String> = gens
-                .iter()
-                .zip(&levels)
-                .map(|(c, l)| format!("{} = {l}", show(c)))
-                .collect();
-            let mut out = format!(
-                "system {}, on the leaf {}: {} equilibri{}{} found ({})\n",
-                s.name,
-                if leaf.is_empty() {
-                    "(no Casimirs)".to_string()
-                } else {
-                    leaf.join(", ")
-                },
-                found.len(),
-                if found.len() == 1 { "um" } else { "a" },
-                match families.len() {
-                    0 => String::new(),
-                    1 => " and 1 line of equilibria".to_string(),
-                    k => format!(" and {k} lines of equilibria"),
-                },
-                if found.is_empty() && families.is_empty() {
-                    "the search found none"
-                } else if exact {
-                    "each verified exactly"
-                } else {
-                    "some only numerically"
-                }
-            );
-            for f in &found {
-                match f {
-                    Found::Exact(mu, r) => out.push_str(&format!(
-                        "  ({}) = ({}): {}; eigenvalues {} {}; second variation {}\n",
-                        coords.dual.join(", "),
-                        list(mu),
-                        r.verdict.as_str(),
-                        if r.analysis.is_singular() { "in g* (a singular point)" } else { "on the leaf" },
-                        if r.eigenvalues.is_empty() { "none".to_string() } else { eigen_text(&r.eigenvalues) },
-                        r.analysis
-                            .energy_casimir
-                            .as_ref()
-                            .map_or("—", |e| e.second_variation.as_str())
-                    )),
-                    Found::Numeric(mu, r) => out.push_str(&format!(
-                        "  ({}) ≈ ({}) (numerically, residual {:.1e}): {}; eigenvalues on the leaf {}; second variation {}\n",
-                        coords.dual.join(", "),
-                        mu.iter().map(|x| number(*x)).collect::<Vec<_>>().join(", "),
-                        r.residual,
-                        r.verdict.as_str(),
-                        eigen_text(&r.eigenvalues),
-                        r.second_variation.as_str()
-                    )),
-                }
-            }
-            for f in &families {
-                out.push_str(&format!(
-                    "  a line of equilibria, verified exactly: ({}) = ({}) + t·({}); at that point: {} ({})\n",
-                    coords.dual.join(", "),
-                    list(&f.point),
-                    list(&f.tangent),
-                    f.stability.verdict.as_str(),
-                    f.stability.analysis.reason
-                ));
-            }
-            out.push_str("(Newton's method from 64 starts, and Gauss–Newton on the equations from 64 more: what they converged to, not a proof that there are no others)\n");
-            out
-        }
-        CohomologyFormat::Json => {
-            let objs: Vec<String> = found
-                .iter()
-                .map(|f| match f {
-                    Found::Exact(mu, r) => format!("{{{}}}", json_fields(mu, r)),
-                    Found::Numeric(mu, r) => format!("{{{}}}", numeric_fields(mu, r)),
-                })
-                .collect();
-            let cs: Vec<String> = gens
-                .iter()
-                .map(|c| {
-                    let v = lie::render::styled_vars(&coords, lie::render::Style::Sympy);
-                    json_string(&lie::render::render_polynomial(
-                        c,
-                        lie::render::Style::Sympy,
-                        &v,
-                    ))
-                })
-                .collect();
-            let ls: Vec<String> = levels.iter().map(|l| json_string(&l.to_string())).collect();
-            let strings = |v: &[Rational]| {
-                let s: Vec<String> = v.iter().map(|x| json_string(&x.to_string())).collect();
-                format!("[{}]", s.join(", "))
-            };
-            let fams: Vec<String> = families
-                .iter()
-                .map(|f| {
-                    format!(
-                        "{{\"dimension\": 1, \"point\": {}, \"tangent\": {}, \"at_point\": {{{}}}}}",
-                        strings(&f.point),
-                        strings(&f.tangent),
-                        json_fields(&f.point, &f.stability)
-                    )
-                })
-                .collect();
-            format!(
-                "{{\"format_version\": {}, \"system\": {}, \"leaf\": {{\"casimirs\": [{}], \"values\": [{}]}}, \"method\": {}, \"equilibria\": [{}], \"families\": [{}]}}\n",
-                crate::commands::derive::JSON_FORMAT_VERSION,
-                json_string(&s.name),
-                cs.join(", "),
-                ls.join(", "),
-                json_string(if exact { "exact" } else { "numeric" }),
-                objs.join(", "),
-                fams.join(", ")
-            )
-        }
+        CohomologyFormat::Text => equilibria_text(&s.name, &coords, &found),
+        CohomologyFormat::Json => equilibria_json(&s.name, &coords, &found),
     })
 }

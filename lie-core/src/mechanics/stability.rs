@@ -734,35 +734,18 @@ fn compose(p: &Polynomial, subs: &[Polynomial], d: u32) -> Polynomial {
     out
 }
 
-/// The higher-order test on the leaf: `h` and `casimirs` with the parameters put in (in the
-/// dual coordinates), the leaf's tangent basis `tangent` at `mu`, and `q` the second variation
-/// on it (singular). `None` when the test does not apply (a kernel of dimension other than one,
-/// or Casimirs that do not cut out the leaf).
-fn higher_order(
+/// `H(μ(x)) − H(μ0)` on the leaf, as a polynomial in the tangent coordinates `x` to order
+/// [`HIGHER_ORDER`]: `μ(x) = μ0 + Σ x_a t_a + Σ w_b(x) ∇C_b` with `C_b(μ(x)) = c_b` solved order by
+/// order. `None` when the Casimirs do not cut out the leaf (not `n − r` independent gradients).
+fn on_leaf(
     h: &Polynomial,
     casimirs: &[Polynomial],
     mu: &[Rational],
     tangent: &[Vec<Rational>],
-    q: &Matrix,
-) -> Option<HigherOrder> {
+) -> Option<Polynomial> {
     let n = mu.len();
     let r = tangent.len();
     let d = HIGHER_ORDER;
-    // The kernel of q, and a complement (its image, which q is non-singular on).
-    let mut rows = Echelon::new(r);
-    for i in 0..r {
-        rows.insert(sparse_from_dense(q.row(i)));
-    }
-    let kernel = rows.kernel();
-    if kernel.len() != 1 {
-        return None;
-    }
-    let k = dense_from_sparse(&kernel[0], r);
-    let complement: Vec<Vec<Rational>> = rows
-        .rref()
-        .iter()
-        .map(|v| dense_from_sparse(v, r))
-        .collect();
     // Independent Casimirs that cut out the leaf: n − r of them, with independent gradients.
     let at = |p: &Polynomial| p.eval(mu);
     let mut normal = Echelon::new(n);
@@ -864,6 +847,38 @@ fn higher_order(
     let disp = displacement(&w);
     let mut g = shifted(h, &disp);
     g.add_scaled(&-at(h)?, &Polynomial::constant(Rational::ONE));
+    Some(g)
+}
+
+/// The higher-order test on the leaf: `h` and `casimirs` with the parameters put in (in the
+/// dual coordinates), the leaf's tangent basis `tangent` at `mu`, and `q` the second variation
+/// on it (singular). `None` when the test does not apply (a kernel of dimension other than one,
+/// or Casimirs that do not cut out the leaf).
+fn higher_order(
+    h: &Polynomial,
+    casimirs: &[Polynomial],
+    mu: &[Rational],
+    tangent: &[Vec<Rational>],
+    q: &Matrix,
+) -> Option<HigherOrder> {
+    let r = tangent.len();
+    let d = HIGHER_ORDER;
+    // The kernel of q, and a complement (its image, which q is non-singular on).
+    let mut rows = Echelon::new(r);
+    for i in 0..r {
+        rows.insert(sparse_from_dense(q.row(i)));
+    }
+    let kernel = rows.kernel();
+    if kernel.len() != 1 {
+        return None;
+    }
+    let k = dense_from_sparse(&kernel[0], r);
+    let complement: Vec<Vec<Rational>> = rows
+        .rref()
+        .iter()
+        .map(|v| dense_from_sparse(v, r))
+        .collect();
+    let g = on_leaf(h, casimirs, mu, tangent)?;
     // g(x) on the leaf; x = k y + Σ z_j p_j with z = φ(y) solving ∂g/∂z = 0 (y is variable 0).
     let y = Polynomial::var(0);
     let grads: Vec<Polynomial> = (0..r).map(|a| g.derivative(a)).collect();
