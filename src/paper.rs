@@ -43,15 +43,11 @@ impl std::fmt::Display for Claim {
 }
 
 /// A deterministic generator of sample points in [−1, 1).
-struct Lcg(u64);
+struct Lcg(lie::exact::random::Lcg);
 
 impl Lcg {
     fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        lie::numeric::symmetric(&mut self.0)
     }
     fn rational(&mut self) -> Rational {
         Rational::new((self.next() * 20.0).round() as i64, 4).expect("non-zero denominator")
@@ -492,7 +488,7 @@ fn orbits(st: &Setup) -> Option<String> {
     // Why the paper found it: the printed Φ is invariant under the printed affine action.
     let gamma_v = 0.8;
     let phi = |m: &[f64; 3]| m[0] + (m[1] * m[1] + m[2] * m[2]) / gamma_v;
-    let mut rng = Lcg(7);
+    let mut rng = Lcg(lie::exact::random::Lcg::new(7));
     let mut worst = 0.0f64;
     for _ in 0..20 {
         let g = rng.group();
@@ -652,7 +648,7 @@ fn eomosc(st: &Setup) -> Option<String> {
 /// Checks every claim; the verdicts in the paper's order.
 pub fn check() -> Vec<Claim> {
     let st = setup();
-    let mut rng = Lcg(20_260_101);
+    let mut rng = Lcg(lie::exact::random::Lcg::new(20_260_101));
     vec![
         Claim {
             label: "matse",

@@ -9,15 +9,11 @@ use instances::*;
 use lie::{DeclaredAlgebra, Equations, Rational, VectorField};
 
 /// A small deterministic generator of points in [-1, 1).
-struct Lcg(u64);
+struct Lcg(lie::exact::random::Lcg);
 
 impl Lcg {
     fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        lie::numeric::symmetric(&mut self.0)
     }
     fn point<const N: usize>(&mut self) -> [f64; N] {
         std::array::from_fn(|_| self.next())
@@ -101,7 +97,7 @@ fn check_field<const N: usize, F: VectorField<N>>(
 
 #[test]
 fn circulation() {
-    let mut rng = Lcg(1);
+    let mut rng = Lcg(lie::exact::random::Lcg::new(1));
     let m = spd::<3>(&mut rng);
     let body = Circulation::new(0.7, m).unwrap();
     check_field(
@@ -136,7 +132,7 @@ fn circulation() {
 
 #[test]
 fn oscillator_geodesics() {
-    let mut rng = Lcg(2);
+    let mut rng = Lcg(lie::exact::random::Lcg::new(2));
     let m = spd::<4>(&mut rng);
     let s = OscGeodesic::new(m).unwrap();
     check_field(
@@ -154,7 +150,7 @@ fn oscillator_geodesics() {
 
 #[test]
 fn free_rigid_body() {
-    let mut rng = Lcg(3);
+    let mut rng = Lcg(lie::exact::random::Lcg::new(3));
     let inertia = [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]];
     let b = RigidBody::new(inertia).unwrap();
     check_field(
@@ -175,7 +171,7 @@ fn free_rigid_body() {
 
 #[test]
 fn charged_particle_and_kaluza_klein() {
-    let mut rng = Lcg(4);
+    let mut rng = Lcg(lie::exact::random::Lcg::new(4));
     let p = Charged::new(1.5);
     check_field(&p, &Charged::equations(), &[1.5], None, &mut rng);
     let kk = ChargedKaluzaKlein::new();
@@ -198,7 +194,7 @@ fn charged_particle_and_kaluza_klein() {
 
 #[test]
 fn kirchhoff_in_three_dimensions() {
-    let mut rng = Lcg(5);
+    let mut rng = Lcg(lie::exact::random::Lcg::new(5));
     let m = spd::<6>(&mut rng);
     let k = Kirchhoff::new(m).unwrap();
     check_field(
@@ -264,7 +260,7 @@ fn brackets_and_algebras_agree_with_the_command() {
     );
     assert_eq!(<Se2 as DeclaredAlgebra>::DUAL, &["Pi", "Px", "Py"]);
     // The numeric bracket against the exact one at pseudo-random points.
-    let mut rng = Lcg(6);
+    let mut rng = Lcg(lie::exact::random::Lcg::new(6));
     let exact = Se3::algebra();
     for _ in 0..20 {
         let x: [f64; 6] = rng.point();
@@ -300,7 +296,7 @@ fn check_leaves(t: &lie::PoissonTensor, params: &[f64], seed: u64) {
     let aff = lie::AffineCoadjoint::for_tensor(t, params).expect("a cocycle");
     let n = t.dim();
     let casimirs = t.casimirs(2).unwrap();
-    let mut rng = Lcg(seed);
+    let mut rng = Lcg(lie::exact::random::Lcg::new(seed));
     for _ in 0..10 {
         let mu: Vec<f64> = (0..n).map(|_| rng.next()).collect();
         let xi: Vec<f64> = (0..n).map(|_| rng.next()).collect();

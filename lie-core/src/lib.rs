@@ -31,7 +31,7 @@ use extensions::{cocycle, cohomology, extension};
 pub use mechanics::stability;
 use mechanics::{casimirs, equations, poisson};
 use numbers::{float, poly, rational};
-pub use numbers::{linalg, upoly};
+pub use numbers::{linalg, random, upoly};
 
 pub use algebra::{
     is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,

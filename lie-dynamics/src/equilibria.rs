@@ -256,16 +256,11 @@ fn snap(x: f64, max_den: i64, tol: f64) -> Option<Rational> {
 
 /// Deterministic pseudo-random numbers in [−1, 1].
 fn starts(len: usize, count: usize) -> Vec<Vec<f64>> {
-    let mut s: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut rng = lie_core::random::Lcg::new(0x2545_f491_4f6c_dd1d);
     (0..count)
         .map(|_| {
             (0..len)
-                .map(|_| {
-                    s = s
-                        .wrapping_mul(6_364_136_223_846_793_005)
-                        .wrapping_add(1_442_695_040_888_963_407);
-                    ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-                })
+                .map(|_| crate::numeric::symmetric(&mut rng))
                 .collect()
         })
         .collect()

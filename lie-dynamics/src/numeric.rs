@@ -1,5 +1,6 @@
-//! Small numeric helpers for generated code: the inverse of a symmetric positive-definite mass
-//! matrix, by Cholesky factorisation (nalgebra).
+//! Small numeric helpers: the inverse of a symmetric positive-definite mass matrix, by Cholesky
+//! factorisation (nalgebra), for generated code; floats from the one pseudo-random generator
+//! ([`lie_core::random::Lcg`]).
 
 use std::fmt;
 
@@ -81,6 +82,16 @@ pub fn spd_inverse<const N: usize>(m: &[[f64; N]; N]) -> Result<[[f64; N]; N], M
         }
     }
     Ok(out)
+}
+
+/// A float in [0, 1) from the generator's top 53 bits.
+pub fn unit(r: &mut lie_core::random::Lcg) -> f64 {
+    r.bits53() as f64 / (1u64 << 53) as f64
+}
+
+/// A float in [−1, 1) from the generator's top 53 bits.
+pub fn symmetric(r: &mut lie_core::random::Lcg) -> f64 {
+    unit(r) * 2.0 - 1.0
 }
 
 #[cfg(test)]

@@ -8,15 +8,11 @@ use lie_dynamics::groups::{
 };
 
 /// A deterministic pseudo-random sequence in [−1, 1).
-struct Lcg(u64);
+struct Lcg(lie_core::random::Lcg);
 
 impl Lcg {
     fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        lie_dynamics::numeric::symmetric(&mut self.0)
     }
     fn tangent<T: Tangent>(&mut self, scale: f64) -> T {
         T::from_fn(|_| scale * self.next())
@@ -36,7 +32,7 @@ fn assert_close<T: Tangent>(what: &str, a: &T, b: &T, tol: f64) {
 /// The laws every group passes, at `samples` random algebra elements of size at most `scale`
 /// (small enough that log is the inverse of exp), to tolerance `tol`.
 fn group_laws<G: LieGroup>(name: &str, seed: u64, scale: f64, tol: f64) {
-    let mut rng = Lcg(seed);
+    let mut rng = Lcg(lie_core::random::Lcg::new(seed));
     let n = G::Tangent::DIM;
     for _ in 0..20 {
         let (xi, eta, zeta): (G::Tangent, G::Tangent, G::Tangent) =
@@ -191,7 +187,7 @@ fn a_central_extension_of_the_plane_is_the_heisenberg_group() {
     group_laws::<Ext>("R2 ×_B R", 7, 2.0, 1e-8);
     bracket_is::<Ext>("R2 ×_B R", &families::h3(), 1e-7);
     // The same products as the Heisenberg group's own, in the same coordinates.
-    let mut rng = Lcg(8);
+    let mut rng = Lcg(lie_core::random::Lcg::new(8));
     for _ in 0..20 {
         let [a, b]: [[f64; 3]; 2] = [rng.tangent(2.0), rng.tangent(2.0)];
         let h = Heisenberg(a).compose(&Heisenberg(b));

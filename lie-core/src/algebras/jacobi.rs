@@ -1107,14 +1107,10 @@ mod tests {
     use crate::table::Upper;
 
     /// A deterministic stream of small numbers.
-    struct Lcg(u64);
+    struct Lcg(crate::random::Lcg);
     impl Lcg {
         fn next(&mut self, below: u64) -> u64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (self.0 >> 33) % below
+            self.0.below(below)
         }
     }
 
@@ -1156,7 +1152,7 @@ mod tests {
 
     #[test]
     fn every_path_finds_the_same_failures() {
-        let mut rng = Lcg(7);
+        let mut rng = Lcg(crate::random::Lcg::new(7));
         let small = |r: &mut Lcg| Rational::integer(r.next(5) as i64 - 2);
         let fractions =
             |r: &mut Lcg| Rational::new(r.next(7) as i64 - 3, 1 + r.next(4) as i64).unwrap();
@@ -1262,7 +1258,7 @@ mod tests {
     /// expanding every triple; with the grading broken, no element is left out.
     #[test]
     fn diagonal_elements_are_checked_as_derivations() {
-        let mut rng = Lcg(5);
+        let mut rng = Lcg(crate::random::Lcg::new(5));
         let mut used = 0;
         for (n, d) in [(4, 1), (6, 2), (9, 2), (12, 3), (THREADS_FROM + 4, 4)] {
             for break_grading in [false, true] {
@@ -1314,7 +1310,7 @@ mod tests {
             simple(CartanType::F(4)).unwrap(),
             families::so(15),
         ];
-        let mut rng = Lcg(11);
+        let mut rng = Lcg(crate::random::Lcg::new(11));
         for a in algs.clone() {
             let n = a.dim();
             let mut rows = Vec::new();
@@ -1355,7 +1351,7 @@ mod tests {
 
     #[test]
     fn a_generating_set_generates() {
-        let mut rng = Lcg(7);
+        let mut rng = Lcg(crate::random::Lcg::new(7));
         let mut algs: Vec<crate::Algebra> = lie_algebras()
             .into_iter()
             .filter(|a| a.dim() <= 60)
@@ -1391,7 +1387,7 @@ mod tests {
 
     #[test]
     fn generators_decide_as_the_pair_loop_does() {
-        let mut rng = Lcg(3);
+        let mut rng = Lcg(crate::random::Lcg::new(3));
         let mut by_generators = 0;
         for a in lie_algebras() {
             let (n, table) = (a.dim(), a.table());
@@ -1458,7 +1454,7 @@ mod tests {
 
     #[test]
     fn the_threads_find_the_same_failures() {
-        let mut rng = Lcg(11);
+        let mut rng = Lcg(crate::random::Lcg::new(11));
         let n = THREADS_FROM + 8;
         let small = |r: &mut Lcg| Rational::integer(r.next(5) as i64 - 2);
         let fractions =
@@ -1491,7 +1487,7 @@ mod tests {
 
     #[test]
     fn the_budget_stops_the_check() {
-        let mut rng = Lcg(3);
+        let mut rng = Lcg(crate::random::Lcg::new(3));
         let table = random_table(&mut rng, 8, 100, &|r: &mut Lcg| {
             Rational::integer(r.next(5) as i64 - 2)
         });

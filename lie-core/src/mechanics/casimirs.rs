@@ -526,14 +526,12 @@ fn neutral_monomials(n: usize, d: u32, diag: &[Vec<i64>]) -> Vec<Monomial> {
 /// a rank reached at some point is a lower bound of the generic rank, and by the Schwartz–Zippel
 /// lemma equal to it at all but a thin set of points; the largest over several points is taken).
 fn sample_points(len: usize, count: usize) -> Vec<Vec<Rational>> {
-    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut rng = crate::random::Lcg::new(0x9e37_79b9_7f4a_7c15);
     (0..count)
         .map(|_| {
             (0..len)
                 .map(|_| {
-                    state = state
-                        .wrapping_mul(6_364_136_223_846_793_005)
-                        .wrapping_add(1_442_695_040_888_963_407);
+                    let state = rng.next();
                     let a = ((state >> 33) % 29) as i64 - 14;
                     let b = ((state >> 13) % 7) as i64 + 2;
                     Rational::new(if a == 0 { 15 } else { a } * b + 1, b)

@@ -389,14 +389,12 @@ pub fn check_conserved(
 fn generic_rank_at(tensor: &PoissonTensor, params: &[Rational]) -> Result<usize, StabilityError> {
     let c = tensor.coordinates();
     let n = tensor.dim();
-    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut rng = crate::random::Lcg::new(0x2545_f491_4f6c_dd1d);
     let mut best = 0;
     for _ in 0..4 {
         let mut pt: Vec<Rational> = (0..n)
             .map(|_| {
-                state = state
-                    .wrapping_mul(6_364_136_223_846_793_005)
-                    .wrapping_add(1_442_695_040_888_963_407);
+                let state = rng.next();
                 let a = ((state >> 33) % 61) as i64 - 30;
                 let b = ((state >> 13) % 11) as i64 + 1;
                 Rational::new(if a == 0 { 31 } else { a }, b).expect("non-zero")

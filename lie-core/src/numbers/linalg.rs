@@ -1008,11 +1008,9 @@ mod tests {
     /// rational factors of chosen inner dimension), and a denominator the prime divides is seen.
     #[test]
     fn rank_modulo_the_prime_is_the_exact_rank() {
-        let mut state: u64 = 7;
+        let mut rng = crate::random::Lcg::with_increment(7, 1);
         let mut next = || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1);
+            let state = rng.next();
             let a = ((state >> 33) % 11) as i64 - 5;
             let b = ((state >> 17) % 4) as i64 + 1;
             Rational::new(a, b).unwrap()

@@ -4,5 +4,6 @@
 pub(crate) mod float;
 pub mod linalg;
 pub(crate) mod poly;
+pub mod random;
 pub(crate) mod rational;
 pub mod upoly;

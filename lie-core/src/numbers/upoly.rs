@@ -765,13 +765,8 @@ mod tests {
 
     #[test]
     fn right_half_plane_of_random_root_sets() {
-        let mut s: u64 = 0x9e37_79b9_7f4a_7c15;
-        let mut next = |m: i64| {
-            s = s
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            ((s >> 33) % m as u64) as i64
-        };
+        let mut rng = crate::random::Lcg::new(0x9e37_79b9_7f4a_7c15);
+        let mut next = |m: i64| rng.below(m as u64) as i64;
         for _ in 0..300 {
             let k = 1 + next(5);
             let roots: Vec<(Rational, Rational)> = (0..k)

@@ -64,13 +64,8 @@ impl Leaf<'_> {
     /// Up to `n` points of the leaf inside the box, from at most `4 n` pseudo-random points of
     /// the box (the same every run).
     pub fn sample(&self, n: usize) -> Vec<[f64; 3]> {
-        let mut state: u64 = 0x853c_49e6_748f_ea9b;
-        let mut uniform = || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = lie_core::random::Lcg::new(0x853c_49e6_748f_ea9b);
+        let mut uniform = || crate::numeric::unit(&mut rng);
         let b = self.bounds;
         let mut cloud = Vec::new();
         for _ in 0..n * 4 {

@@ -519,15 +519,13 @@ mod tests {
             "////\n",
             "/**/",
         ];
-        let mut state = 0x853c_49e6_748f_ea9bu64;
+        let mut rng = lie_core::random::Lcg::new(0x853c_49e6_748f_ea9b);
         let mut taken = 0;
         for _ in 0..3000 {
             let mut part = || {
                 let mut t = String::new();
                 for _ in 0..8 {
-                    state = state
-                        .wrapping_mul(6364136223846793005)
-                        .wrapping_add(1442695040888963407);
+                    let state = rng.next();
                     t.push_str(pieces[(state >> 33) as usize % pieces.len()]);
                     if state >> 62 != 0 {
                         t.push(' ');

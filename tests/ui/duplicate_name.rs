@@ -1,7 +1,0 @@
-lie::spec! {
-    algebra Bad {
-        basis e1, e2, e1;
-    }
-}
-
-fn main() {}

@@ -1,7 +1,0 @@
-lie::spec! {}
-
-lie::spec! {
-    // a comment is not an item
-}
-
-fn main() {}

@@ -1,8 +1,0 @@
-lie::spec! {
-    algebra Bad {
-        basis a, b;
-        [a, b] = 0.5*a;
-    }
-}
-
-fn main() {}

@@ -1,8 +1,0 @@
-lie::spec! {
-    algebra type {
-        basis a, b;
-        [a, b] = b;
-    }
-}
-
-fn main() {}

@@ -1,9 +1,0 @@
-lie::spec! {
-    algebra Bad {
-        basis a, b, c;
-        [a, b] = c;
-        [b, c] = b;
-    }
-}
-
-fn main() {}

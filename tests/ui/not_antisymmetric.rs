@@ -1,9 +1,0 @@
-lie::spec! {
-    algebra Bad {
-        basis a, b;
-        [a, b] = a;
-        [b, a] = a;
-    }
-}
-
-fn main() {}

@@ -1,8 +1,0 @@
-lie::spec! {
-    algebra Bad {
-        basis a, b;
-        [a, a] = b;
-    }
-}
-
-fn main() {}

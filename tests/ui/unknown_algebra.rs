@@ -1,7 +1,0 @@
-lie::spec! {
-    system Bad on Se2 {
-        hamiltonian kinetic;
-    }
-}
-
-fn main() {}

@@ -1,8 +1,0 @@
-lie::spec! {
-    algebra Bad {
-        basis Omega, Vx, Vy;
-        [Omega, Vx] = Vz;
-    }
-}
-
-fn main() {}
