@@ -8,6 +8,7 @@ pub mod cli;
 pub mod commands;
 pub mod error;
 pub mod input;
+pub mod json;
 pub mod paper;
 pub mod pdf;
 pub mod plot;

@@ -64,27 +64,14 @@ impl Table for Trajectory {
     }
 
     fn json_head(&self) -> String {
-        let cols: Vec<String> = self
-            .columns()
-            .iter()
-            .map(|c| lie::exact::render::json_string(c))
-            .collect();
-        format!("{{\"columns\": [{}], \"rows\": [", cols.join(", "))
+        format!(
+            "{{\"columns\": {}, \"rows\": [",
+            crate::json::to_string(&self.columns())
+        )
     }
 
     fn json_row(&self, s: &Sample) -> String {
-        let cells: Vec<String> = self
-            .row(s)
-            .iter()
-            .map(|x| {
-                if x.is_finite() {
-                    crate::input::format_f64(*x)
-                } else {
-                    "null".into()
-                }
-            })
-            .collect();
-        format!("[{}]", cells.join(", "))
+        crate::json::to_string(&self.row(s))
     }
 
     fn to_json(&self) -> String {

@@ -73,27 +73,37 @@ pub fn body(a: &BodyArgs) -> Result<String, CliError> {
 pub fn render_body(label: &str, rho: f64, density: f64, m: &BodyMasses, json: bool) -> String {
     let total = m.total();
     if json {
-        let mat = |a: &Mass| {
-            let rows: Vec<String> = a
-                .iter()
-                .map(|r| format!("[{}, {}, {}]", r[0], r[1], r[2]))
-                .collect();
-            format!("[{}]", rows.join(", "))
+        /// `lie body --format json`.
+        #[derive(serde::Serialize)]
+        struct Document<'a> {
+            shape: &'a str,
+            method: &'a str,
+            fluid_density: f64,
+            body_density: f64,
+            area: f64,
+            conformal_centre: [f64; 2],
+            mass: f64,
+            inertia: f64,
+            added_mass: &'a Mass,
+            body_mass_matrix: &'a Mass,
+            mass_matrix: &'a Mass,
+            added_mass_error: Option<&'a Mass>,
+        }
+        let doc = Document {
+            shape: label,
+            method: &m.method,
+            fluid_density: rho,
+            body_density: density,
+            area: m.area,
+            conformal_centre: m.conformal_centre,
+            mass: m.mass,
+            inertia: m.inertia,
+            added_mass: &m.added,
+            body_mass_matrix: &m.body,
+            mass_matrix: &total,
+            added_mass_error: m.error.as_ref(),
         };
-        return format!(
-            "{{\"shape\": {}, \"method\": {}, \"fluid_density\": {rho}, \"body_density\": {density}, \"area\": {}, \"conformal_centre\": [{}, {}], \"mass\": {}, \"inertia\": {}, \"added_mass\": {}, \"body_mass_matrix\": {}, \"mass_matrix\": {}, \"added_mass_error\": {}}}\n",
-            lie::render::json_string(label),
-            lie::render::json_string(&m.method),
-            m.area,
-            m.conformal_centre[0],
-            m.conformal_centre[1],
-            m.mass,
-            m.inertia,
-            mat(&m.added),
-            mat(&m.body),
-            mat(&total),
-            m.error.as_ref().map_or("null".to_string(), mat)
-        );
+        return format!("{}\n", crate::json::to_string(&doc));
     }
     let mut out = String::new();
     out.push_str(&format!("body: {label} ({})\n", m.method));

@@ -44,7 +44,7 @@ pub fn casimirs(a: &CasimirsArgs) -> Result<String, CliError> {
 }
 
 /// The JSON document's fields after the Casimirs: the generators, the generic rank, the count of
-/// independent invariants and the special values, appended to the renderer's object `text`.
+/// independent invariants and the special values, after the renderer's fields of `text`.
 fn json_part(
     s: &lie::spec_file::SystemModel,
     gens: &[lie::Polynomial],
@@ -52,46 +52,52 @@ fn json_part(
     special: &[lie::SpecialValue],
     text: &str,
 ) -> String {
+    #[derive(serde::Serialize)]
+    struct Special<'a> {
+        parameter: &'a str,
+        value: String,
+        generic_rank: usize,
+        casimirs: Vec<String>,
+    }
     let coords = s.tensor.coordinates();
-    let sympy_vars = lie::render::styled_vars(coords, lie::render::Style::Sympy);
-    let sympy = |p: &lie::Polynomial| {
-        lie::render::json_string(&lie::render::render_polynomial(
-            p,
-            lie::render::Style::Sympy,
-            &sympy_vars,
-        ))
-    };
-    let shown: Vec<String> = gens
-        .iter()
-        .map(|g| {
-            let v = lie::render::styled_vars(s.tensor.coordinates(), lie::render::Style::Sympy);
-            lie::render::json_string(&lie::render::render_polynomial(
-                g,
-                lie::render::Style::Sympy,
-                &v,
-            ))
-        })
-        .collect();
-    let body = text.trim_end().trim_end_matches('}').to_string();
-    let special: Vec<String> = special
-        .iter()
-        .map(|v| {
-            format!(
-                "{{\"parameter\": {}, \"value\": \"{}\", \"generic_rank\": {}, \"casimirs\": [{}]}}",
-                lie::render::json_string(&coords.parameters[v.parameter]),
-                v.value,
-                v.generic_rank,
-                v.casimirs.iter().map(sympy).collect::<Vec<_>>().join(", ")
-            )
-        })
-        .collect();
-    format!(
-        "{body}, \"generators\": [{}], \"generic_rank\": {}, \"independent_invariants\": {}, \"special_values\": [{}]}}\n",
-        shown.join(", "),
-        count.generic_rank,
-        count.independent_invariants,
-        special.join(", ")
-    )
+    let v = lie::render::styled_vars(coords, lie::render::Style::Sympy);
+    let sympy =
+        |p: &lie::Polynomial| lie::render::render_polynomial(p, lie::render::Style::Sympy, &v);
+    let value = |json: String| crate::json::raw(&json);
+    let mut doc = crate::json::fields(text);
+    let extra: [(&str, Box<serde_json::value::RawValue>); 4] = [
+        (
+            "generators",
+            value(crate::json::to_string(
+                &gens.iter().map(sympy).collect::<Vec<_>>(),
+            )),
+        ),
+        (
+            "generic_rank",
+            value(crate::json::to_string(&count.generic_rank)),
+        ),
+        (
+            "independent_invariants",
+            value(crate::json::to_string(&count.independent_invariants)),
+        ),
+        (
+            "special_values",
+            value(crate::json::to_string(
+                &special
+                    .iter()
+                    .map(|sv| Special {
+                        parameter: &coords.parameters[sv.parameter],
+                        value: sv.value.to_string(),
+                        generic_rank: sv.generic_rank,
+                        casimirs: sv.casimirs.iter().map(sympy).collect(),
+                    })
+                    .collect::<Vec<_>>(),
+            )),
+        ),
+    ];
+    doc.0
+        .extend(extra.into_iter().map(|(k, v)| (k.to_string(), v)));
+    format!("{}\n", crate::json::to_string(&doc))
 }
 
 /// The text's lines after the Casimirs: the generators, the generic rank and what the

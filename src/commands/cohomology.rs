@@ -1,10 +1,26 @@
 //! `lie cohomology`: the second cohomology H²(g, ℝ) of the algebras of a file.
 
-use lie::render::json_string;
-
 use crate::cli::{CohomologyArgs, CohomologyFormat};
 use crate::error::{invalid, CliError};
 use crate::input::load;
+use crate::json::Ordered;
+use serde::Serialize;
+
+/// One algebra of `lie cohomology --format json`: H² and a basis of classes, or why it was not
+/// computed.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum AlgebraH2 {
+    Computed {
+        algebra: String,
+        dim_h2: usize,
+        basis: Vec<Ordered<String>>,
+    },
+    NotComputed {
+        algebra: String,
+        not_computed: String,
+    },
+}
 
 /// Runs `lie cohomology`.
 pub fn cohomology(a: &CohomologyArgs) -> Result<String, CliError> {
@@ -30,7 +46,7 @@ pub fn cohomology(a: &CohomologyArgs) -> Result<String, CliError> {
         })?],
     };
     let mut out = String::new();
-    let mut objects: Vec<String> = Vec::new();
+    let mut objects: Vec<AlgebraH2> = Vec::new();
     for a in algebras {
         let h = a
             .algebra
@@ -57,29 +73,25 @@ pub fn cohomology(a: &CohomologyArgs) -> Result<String, CliError> {
                 }
             }
             CohomologyFormat::Json => {
-                let basis: Vec<String> = h
+                // Each class by its values on the pairs, in the pairs' order.
+                let basis: Vec<Ordered<String>> = h
                     .basis
                     .iter()
                     .map(|c| {
-                        let entries: Vec<String> = c
-                            .values()
-                            .map(|(i, j, v)| {
-                                format!(
-                                    "{}: {}",
-                                    json_string(&format!("{},{}", names[i], names[j])),
-                                    json_string(&v.to_string())
-                                )
-                            })
-                            .collect();
-                        format!("{{{}}}", entries.join(", "))
+                        Ordered(
+                            c.values()
+                                .map(|(i, j, v)| {
+                                    (format!("{},{}", names[i], names[j]), v.to_string())
+                                })
+                                .collect(),
+                        )
                     })
                     .collect();
-                objects.push(format!(
-                    "{{\"algebra\": {}, \"dim_h2\": {}, \"basis\": [{}]}}",
-                    json_string(&a.name),
-                    h.dim(),
-                    basis.join(", ")
-                ));
+                objects.push(AlgebraH2::Computed {
+                    algebra: a.name.clone(),
+                    dim_h2: h.dim(),
+                    basis,
+                });
             }
         }
     }
@@ -92,20 +104,24 @@ pub fn cohomology(a: &CohomologyArgs) -> Result<String, CliError> {
             );
             match format {
                 CohomologyFormat::Text => out.push_str(&format!("{}: H² {why}\n", f.name)),
-                CohomologyFormat::Json => objects.push(format!(
-                    "{{\"algebra\": {}, \"not_computed\": {}}}",
-                    json_string(&f.name),
-                    json_string(&why)
-                )),
+                CohomologyFormat::Json => objects.push(AlgebraH2::NotComputed {
+                    algebra: f.name.clone(),
+                    not_computed: why,
+                }),
             }
         }
     }
     if matches!(format, CohomologyFormat::Json) {
-        out = format!(
-            "{{\"format_version\": {}, \"algebras\": [{}]}}\n",
-            crate::commands::derive::JSON_FORMAT_VERSION,
-            objects.join(", ")
-        );
+        #[derive(Serialize)]
+        struct Document {
+            format_version: u32,
+            algebras: Vec<AlgebraH2>,
+        }
+        let doc = Document {
+            format_version: crate::commands::derive::JSON_FORMAT_VERSION,
+            algebras: objects,
+        };
+        out = format!("{}\n", crate::json::to_string(&doc));
     }
     Ok(out)
 }

@@ -21,11 +21,16 @@ pub const JSON_FORMAT_VERSION: u32 = 1;
 
 /// One JSON document holding one object per system: `{"format_version": 1, "systems": [...]}`.
 pub fn json_document(objects: &[String]) -> String {
-    let v: Vec<&str> = objects.iter().map(|o| o.trim_end()).collect();
-    format!(
-        "{{\"format_version\": {JSON_FORMAT_VERSION}, \"systems\": [{}]}}\n",
-        v.join(", ")
-    )
+    #[derive(serde::Serialize)]
+    struct Document {
+        format_version: u32,
+        systems: Vec<Box<serde_json::value::RawValue>>,
+    }
+    let doc = Document {
+        format_version: JSON_FORMAT_VERSION,
+        systems: objects.iter().map(|o| crate::json::raw(o)).collect(),
+    };
+    format!("{}\n", crate::json::to_string(&doc))
 }
 
 /// A LaTeX document around display math.

@@ -1,6 +1,5 @@
 //! `lie stability`: the verdict on a point of a system, exactly where it can be.
 
-use lie::render::json_string;
 use lie::stability::Stability;
 use lie::{Hamiltonian, Rational};
 
@@ -8,6 +7,7 @@ use crate::cli::{CohomologyFormat, EquilibriaArgs, StabilityArgs};
 use crate::commands::derive::{with_mass, Extras};
 use crate::error::{invalid, CliError};
 use crate::input::{exact_numbers, load, parse_body, pick_systems};
+use serde::Serialize;
 
 /// The relative rounding of a body's masses: 2⁻⁵⁰ (a few units in the last place of the closed
 /// forms and conformal maps, computed in `f64`), plus the panel method's error estimate relative
@@ -333,110 +333,151 @@ fn text(
     out
 }
 
+/// `lie stability --format json`.
 fn json(name: &str, mu: &[Rational], r: &Stability) -> String {
-    format!(
-        "{{\"format_version\": {}, \"system\": {}, {}}}\n",
-        crate::commands::derive::JSON_FORMAT_VERSION,
-        json_string(name),
-        json_fields(mu, r)
-    )
-}
-
-/// A float as JSON (finite by construction: the eigenvalues are checked).
-fn json_number(x: f64) -> String {
-    crate::input::format_f64(x)
-}
-
-/// The fields of one stability object (without braces).
-fn json_fields(mu: &[Rational], r: &Stability) -> String {
-    let a = &r.analysis;
-    let strings = |v: &[Rational]| {
-        let s: Vec<String> = v.iter().map(|x| json_string(&x.to_string())).collect();
-        format!("[{}]", s.join(", "))
+    #[derive(Serialize)]
+    struct Document<'a> {
+        format_version: u32,
+        system: &'a str,
+        #[serde(flatten)]
+        point: StabilityFields<'a>,
+    }
+    let doc = Document {
+        format_version: crate::commands::derive::JSON_FORMAT_VERSION,
+        system: name,
+        point: StabilityFields::of(mu, r),
     };
-    let ev: Vec<String> = r
-        .eigenvalues
-        .iter()
-        .map(|(re, im)| format!("[{}, {}]", json_number(*re), json_number(*im)))
-        .collect();
-    let ec = match &a.energy_casimir {
-        None => "null".to_string(),
-        Some(e) => format!(
-            "{{\"multipliers\": {}, \"free_multipliers\": {}, \"space_dimension\": {}, \"energy_squared\": {}, \"second_variation\": {}}}",
-            e.multipliers
+    format!("{}\n", crate::json::to_string(&doc))
+}
+
+/// Exact numbers as JSON strings (`"1/2"`).
+fn strings(v: &[Rational]) -> Vec<String> {
+    v.iter().map(Rational::to_string).collect()
+}
+
+/// The energy–Casimir test of a point, as JSON.
+#[derive(Serialize)]
+struct EnergyCasimirFields {
+    multipliers: Option<Vec<String>>,
+    free_multipliers: usize,
+    space_dimension: usize,
+    energy_squared: bool,
+    second_variation: &'static str,
+}
+
+/// The higher-order test of a point, as JSON.
+#[derive(Serialize)]
+struct HigherOrderFields {
+    order: u32,
+    extremum: &'static str,
+}
+
+/// One point judged exactly, as JSON (the fields of `lie stability`'s document after the system,
+/// and of each exact point of `lie equilibria`).
+#[derive(Serialize)]
+struct StabilityFields<'a> {
+    point: Vec<String>,
+    exact: bool,
+    method: &'static str,
+    equilibrium: bool,
+    residual: Vec<String>,
+    data_rounding: Option<String>,
+    residual_tolerance: Option<Vec<String>>,
+    leaf_dimension: usize,
+    generic_rank: usize,
+    singular: bool,
+    characteristic_polynomial: Option<String>,
+    semisimple: Option<bool>,
+    eigenvalues: Option<Vec<[f64; 2]>>,
+    growth: Option<f64>,
+    energy_casimir: Option<EnergyCasimirFields>,
+    higher_order: Option<HigherOrderFields>,
+    verdict: &'static str,
+    reason: &'a str,
+}
+
+impl<'a> StabilityFields<'a> {
+    fn of(mu: &[Rational], r: &'a Stability) -> Self {
+        let a = &r.analysis;
+        StabilityFields {
+            point: strings(mu),
+            exact: true,
+            method: "exact",
+            equilibrium: a.is_equilibrium(),
+            residual: strings(&a.residual),
+            data_rounding: a.rounding.as_ref().map(Rational::to_string),
+            residual_tolerance: a.rounding.as_ref().map(|_| strings(&a.residual_tolerance)),
+            leaf_dimension: a.leaf_dimension,
+            generic_rank: a.generic_rank,
+            singular: a.is_singular(),
+            characteristic_polynomial: a
+                .spectrum
                 .as_ref()
-                .map_or("null".to_string(), |m| strings(m)),
-            e.free,
-            e.space_dimension,
-            e.energy_squared,
-            json_string(e.second_variation.as_str())
-        ),
-    };
-    let (poly, semisimple) = match &a.spectrum {
-        Some(s) => (
-            json_string(&s.characteristic.display_in("lambda")),
-            s.semisimple.to_string(),
-        ),
-        None => ("null".to_string(), "null".to_string()),
-    };
-    let higher = match &a.higher_order {
-        None => "null".to_string(),
-        Some(h) => format!(
-            "{{\"order\": {}, \"extremum\": {}}}",
-            h.order,
-            json_string(match h.extremum {
-                lie::stability::Extremum::Minimum => "minimum",
-                lie::stability::Extremum::Maximum => "maximum",
-                lie::stability::Extremum::Saddle => "saddle",
-                lie::stability::Extremum::Undecided => "undecided",
-            })
-        ),
-    };
-    format!(
-        "\"point\": {}, \"exact\": true, \"method\": \"exact\", \"equilibrium\": {}, \"residual\": {}, \"data_rounding\": {}, \"residual_tolerance\": {}, \"leaf_dimension\": {}, \"generic_rank\": {}, \"singular\": {}, \"characteristic_polynomial\": {poly}, \"semisimple\": {semisimple}, \"eigenvalues\": {}, \"growth\": {}, \"energy_casimir\": {ec}, \"higher_order\": {higher}, \"verdict\": {}, \"reason\": {}",
-        strings(mu),
-        a.is_equilibrium(),
-        strings(&a.residual),
-        a.rounding
-            .as_ref()
-            .map_or("null".to_string(), |e| json_string(&e.to_string())),
-        if a.rounding.is_some() {
-            strings(&a.residual_tolerance)
-        } else {
-            "null".to_string()
-        },
-        a.leaf_dimension,
-        a.generic_rank,
-        a.is_singular(),
-        if r.beyond_f64 { "null".to_string() } else { format!("[{}]", ev.join(", ")) },
-        if r.beyond_f64 { "null".to_string() } else { json_number(r.growth()) },
-        json_string(r.verdict.as_str()),
-        json_string(&a.reason)
-    )
+                .map(|s| s.characteristic.display_in("lambda")),
+            semisimple: a.spectrum.as_ref().map(|s| s.semisimple),
+            eigenvalues: (!r.beyond_f64)
+                .then(|| r.eigenvalues.iter().map(|&(re, im)| [re, im]).collect()),
+            growth: (!r.beyond_f64).then(|| r.growth()),
+            energy_casimir: a.energy_casimir.as_ref().map(|e| EnergyCasimirFields {
+                multipliers: e.multipliers.as_ref().map(|m| strings(m)),
+                free_multipliers: e.free,
+                space_dimension: e.space_dimension,
+                energy_squared: e.energy_squared,
+                second_variation: e.second_variation.as_str(),
+            }),
+            higher_order: a.higher_order.as_ref().map(|h| HigherOrderFields {
+                order: h.order,
+                extremum: match h.extremum {
+                    lie::stability::Extremum::Minimum => "minimum",
+                    lie::stability::Extremum::Maximum => "maximum",
+                    lie::stability::Extremum::Saddle => "saddle",
+                    lie::stability::Extremum::Undecided => "undecided",
+                },
+            }),
+            verdict: r.verdict.as_str(),
+            reason: &a.reason,
+        }
+    }
 }
 
-fn numeric_fields(mu: &[f64], r: &lie::stability::NumericStability) -> String {
-    let nums = |v: &[f64]| {
-        v.iter()
-            .map(|x| json_number(*x))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    let ev: Vec<String> = r
-        .eigenvalues
-        .iter()
-        .map(|(a, b)| format!("[{}, {}]", json_number(*a), json_number(*b)))
-        .collect();
-    format!(
-        "\"point\": [{}], \"exact\": false, \"method\": \"numeric\", \"equilibrium\": true, \"residual\": {}, \"leaf_dimension\": {}, \"eigenvalues\": [{}], \"energy_casimir\": {{\"multipliers\": [{}], \"second_variation\": {}}}, \"verdict\": {}",
-        nums(mu),
-        json_number(r.residual),
-        r.leaf_dimension,
-        ev.join(", "),
-        nums(&r.multipliers),
-        json_string(r.second_variation.as_str()),
-        json_string(r.verdict.as_str())
-    )
+/// The numeric test of a point found only in floating point, as JSON.
+#[derive(Serialize)]
+struct NumericSecondVariation {
+    multipliers: Vec<f64>,
+    second_variation: &'static str,
+}
+
+/// One point found only numerically, as JSON.
+#[derive(Serialize)]
+struct NumericFields {
+    point: Vec<f64>,
+    exact: bool,
+    method: &'static str,
+    equilibrium: bool,
+    residual: f64,
+    leaf_dimension: usize,
+    eigenvalues: Vec<[f64; 2]>,
+    energy_casimir: NumericSecondVariation,
+    verdict: &'static str,
+}
+
+impl NumericFields {
+    fn of(mu: &[f64], r: &lie::stability::NumericStability) -> Self {
+        NumericFields {
+            point: mu.to_vec(),
+            exact: false,
+            method: "numeric",
+            equilibrium: true,
+            residual: r.residual,
+            leaf_dimension: r.leaf_dimension,
+            eigenvalues: r.eigenvalues.iter().map(|&(a, b)| [a, b]).collect(),
+            energy_casimir: NumericSecondVariation {
+                multipliers: r.multipliers.clone(),
+                second_variation: r.second_variation.as_str(),
+            },
+            verdict: r.verdict.as_str(),
+        }
+    }
 }
 
 /// What `lie equilibria` found on a leaf: the points, the lines, the leaf's Casimirs and
@@ -533,57 +574,66 @@ fn equilibria_text(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> St
 /// `lie equilibria`'s JSON document.
 fn equilibria_json(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> String {
     use lie::stability::Found;
-    let FoundOnLeaf {
-        found,
-        families,
-        gens,
-        levels,
-        exact,
-    } = *f;
-    let objs: Vec<String> = found
-        .iter()
-        .map(|f| match f {
-            Found::Exact(mu, r) => format!("{{{}}}", json_fields(mu, r)),
-            Found::Numeric(mu, r) => format!("{{{}}}", numeric_fields(mu, r)),
-        })
-        .collect();
-    let cs: Vec<String> = gens
-        .iter()
-        .map(|c| {
-            let v = lie::render::styled_vars(coords, lie::render::Style::Sympy);
-            json_string(&lie::render::render_polynomial(
-                c,
-                lie::render::Style::Sympy,
-                &v,
-            ))
-        })
-        .collect();
-    let ls: Vec<String> = levels.iter().map(|l| json_string(&l.to_string())).collect();
-    let strings = |v: &[Rational]| {
-        let s: Vec<String> = v.iter().map(|x| json_string(&x.to_string())).collect();
-        format!("[{}]", s.join(", "))
+    #[derive(Serialize)]
+    #[serde(untagged)]
+    enum Point<'a> {
+        Exact(StabilityFields<'a>),
+        Numeric(NumericFields),
+    }
+    #[derive(Serialize)]
+    struct Line<'a> {
+        dimension: usize,
+        point: Vec<String>,
+        tangent: Vec<String>,
+        at_point: StabilityFields<'a>,
+    }
+    #[derive(Serialize)]
+    struct Leaf {
+        casimirs: Vec<String>,
+        values: Vec<String>,
+    }
+    #[derive(Serialize)]
+    struct Document<'a> {
+        format_version: u32,
+        system: &'a str,
+        leaf: Leaf,
+        method: &'static str,
+        equilibria: Vec<Point<'a>>,
+        families: Vec<Line<'a>>,
+    }
+    let v = lie::render::styled_vars(coords, lie::render::Style::Sympy);
+    let doc = Document {
+        format_version: crate::commands::derive::JSON_FORMAT_VERSION,
+        system: name,
+        leaf: Leaf {
+            casimirs: f
+                .gens
+                .iter()
+                .map(|c| lie::render::render_polynomial(c, lie::render::Style::Sympy, &v))
+                .collect(),
+            values: strings(f.levels),
+        },
+        method: if f.exact { "exact" } else { "numeric" },
+        equilibria: f
+            .found
+            .iter()
+            .map(|p| match p {
+                Found::Exact(mu, r) => Point::Exact(StabilityFields::of(mu, r)),
+                Found::Numeric(mu, r) => Point::Numeric(NumericFields::of(mu, r)),
+            })
+            .collect(),
+        families: f
+            .families
+            .iter()
+            .map(|l| Line {
+                dimension: 1,
+                point: strings(&l.point),
+                tangent: strings(&l.tangent),
+                at_point: StabilityFields::of(&l.point, &l.stability),
+            })
+            .collect(),
     };
-    let fams: Vec<String> = families
-        .iter()
-        .map(|f| {
-            format!(
-                "{{\"dimension\": 1, \"point\": {}, \"tangent\": {}, \"at_point\": {{{}}}}}",
-                strings(&f.point),
-                strings(&f.tangent),
-                json_fields(&f.point, &f.stability)
-            )
-        })
-        .collect();
-    format!(
-        "{{\"format_version\": {}, \"system\": {}, \"leaf\": {{\"casimirs\": [{}], \"values\": [{}]}}, \"method\": {}, \"equilibria\": [{}], \"families\": [{}]}}\n",
-        crate::commands::derive::JSON_FORMAT_VERSION,
-        json_string(name),
-        cs.join(", "),
-        ls.join(", "),
-        json_string(if exact { "exact" } else { "numeric" }),
-        objs.join(", "),
-        fams.join(", ")
-    )
+    format!("{}\n", crate::json::to_string(&doc))
 }
 
 /// The equilibria on the leaf: through `--at`, only those on leaves of its dimension (the level
