@@ -1,0 +1,151 @@
+//! The equations of a system as text, LaTeX, JSON and Rust (and the dispatch to the SymPy and
+//! Julia modules).
+
+use super::*;
+
+impl Equations {
+    /// Renders the equations of the system `name` in a format.
+    pub fn render(&self, name: &str, format: Format) -> String {
+        let c = self.coordinates();
+        let n = self.len();
+        let expr =
+            |p: &Polynomial, style: Style| render_polynomial(p, style, &styled_vars(c, style));
+        let mut out = String::new();
+        match format {
+            Format::Text => {
+                let dual: Vec<String> = c
+                    .dual
+                    .iter()
+                    .map(|d| display_name(d, Style::Text))
+                    .collect();
+                let _ = writeln!(out, "system {name}");
+                let _ = writeln!(out, "  coordinates: {}", dual.join(", "));
+                match self.hamiltonian() {
+                    crate::Hamiltonian::Kinetic => {
+                        let _ = writeln!(out, "  hamiltonian: kinetic, H = ½ μᵀ M⁻¹ μ");
+                    }
+                    crate::Hamiltonian::Polynomial(h) => {
+                        let _ = writeln!(out, "  hamiltonian: H = {}", expr(h, Style::Text));
+                    }
+                }
+                if self.in_gradient() {
+                    let grad: Vec<String> = c
+                        .gradient
+                        .iter()
+                        .map(|d| display_name(d, Style::Text))
+                        .collect();
+                    let _ = writeln!(
+                        out,
+                        "  gradient: {} (= ∂H/∂{})",
+                        grad.join(", "),
+                        dual.join(", ∂H/∂")
+                    );
+                }
+                if !c.parameters.is_empty() {
+                    let ps: Vec<String> = c
+                        .parameters
+                        .iter()
+                        .map(|d| display_name(d, Style::Text))
+                        .collect();
+                    let _ = writeln!(out, "  parameters: {}", ps.join(", "));
+                }
+                for (i, d) in dual.iter().enumerate() {
+                    let _ = writeln!(out, "d{d}/dt = {}", expr(&self.rhs(i), Style::Text));
+                }
+                let verdict = conservation_verdict(
+                    "H",
+                    &self.energy_conservation(crate::MAX_RATE_WORK),
+                    "Λ is antisymmetric",
+                    |p| expr(p, Style::Text),
+                );
+                let _ = writeln!(out, "energy: {verdict}");
+                if (0..n).any(|i| !self.magnetic_part(i).is_zero()) {
+                    let _ = writeln!(out, "magnetic part:");
+                    for (i, d) in dual.iter().enumerate() {
+                        let m = self.magnetic_part(i);
+                        if !m.is_zero() {
+                            let _ = writeln!(out, "  d{d}/dt ⊃ {}", expr(m, Style::Text));
+                        }
+                    }
+                }
+            }
+            Format::Latex => {
+                let _ = writeln!(out, "% {name}");
+                // Display math, ready to paste into a document that loads amsmath.
+                let _ = writeln!(out, "\\[");
+                let _ = writeln!(out, "\\begin{{aligned}}");
+                for i in 0..n {
+                    let end = if i + 1 < n { " \\\\" } else { "" };
+                    let _ = writeln!(
+                        out,
+                        "  {} &= {}{end}",
+                        latex_dot(&styled_vars(c, Style::Latex)[i]),
+                        expr(&self.rhs(i), Style::Latex)
+                    );
+                }
+                let _ = writeln!(out, "\\end{{aligned}}");
+                let _ = writeln!(out, "\\]");
+            }
+            Format::Sympy => out.push_str(&self.sympy_module(name)),
+            Format::Julia => out.push_str(&self.julia_module(name)),
+            Format::Json => {
+                let _ = write!(out, "{{\"system\": {}", json_string(name));
+                let _ = write!(out, ", \"coordinates\": {}", json_list(&c.dual));
+                let _ = write!(out, ", \"gradient\": {}", json_list(&c.gradient));
+                let _ = write!(out, ", \"parameters\": {}", json_list(&c.parameters));
+                let eqs: Vec<String> = (0..n)
+                    .map(|i| {
+                        format!(
+                            "{}: {}",
+                            json_string(&c.dual[i]),
+                            json_string(&expr(&self.rhs(i), Style::Sympy))
+                        )
+                    })
+                    .collect();
+                let _ = write!(out, ", \"equations\": {{{}}}", eqs.join(", "));
+                let mag: Vec<String> = (0..n)
+                    .map(|i| {
+                        format!(
+                            "{}: {}",
+                            json_string(&c.dual[i]),
+                            json_string(&expr(self.magnetic_part(i), Style::Sympy))
+                        )
+                    })
+                    .collect();
+                let _ = write!(out, ", \"magnetic\": {{{}}}", mag.join(", "));
+                let _ = writeln!(out, "}}");
+            }
+            Format::Rust => {
+                let f = snake_case(name);
+                let p = c.parameters.len();
+                let _ = writeln!(
+                    out,
+                    "/// The right-hand side of the equations of motion of `{name}`."
+                );
+                let _ = writeln!(out, "///");
+                let _ = writeln!(out, "/// `mu` = [{}]", c.dual.join(", "));
+                if p > 0 {
+                    let _ = writeln!(out, "/// `params` = [{}]", c.parameters.join(", "));
+                }
+                if self.in_gradient() {
+                    let _ = writeln!(out, "/// `grad` = [{}] = ∂H/∂mu", c.gradient.join(", "));
+                }
+                let _ = write!(
+                    out,
+                    "#[allow(unused_variables, clippy::all)]\npub fn {f}_rhs(mu: &[f64; {n}]"
+                );
+                if self.in_gradient() {
+                    let _ = write!(out, ", grad: &[f64; {n}]");
+                }
+                let _ = writeln!(out, ", params: &[f64; {p}]) -> [f64; {n}] {{");
+                let _ = writeln!(out, "    [");
+                for i in 0..n {
+                    let _ = writeln!(out, "        {},", expr(&self.rhs(i), Style::Rust));
+                }
+                let _ = writeln!(out, "    ]");
+                let _ = writeln!(out, "}}");
+            }
+        }
+        out
+    }
+}

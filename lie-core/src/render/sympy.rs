@@ -1,0 +1,183 @@
+//! The SymPy module of a system: a closed ODE in the coordinates and parameters, exact rationals.
+
+use super::*;
+
+impl Equations {
+    /// The SymPy module of the equations: `coordinates` and `parameters` (lists of symbols), `H`,
+    /// and `rhs`, a closed ODE `d/dt coordinates = rhs` in the coordinates and parameters that
+    /// `lambdify(coordinates + parameters, rhs)` takes (and `equations`, the same as a dict).
+    ///
+    /// For a kinetic Hamiltonian, whose equations are in the velocities `∂H/∂μ`, the entries of
+    /// the symmetric mass matrix are symbols `mass_ij` (i ≤ j) listed in `parameters`, and the
+    /// velocities are bound to `M⁻¹ μ`, which SymPy inverts when the module is imported. With a
+    /// numeric mass matrix, make the Hamiltonian a polynomial first
+    /// ([`crate::Hamiltonian::kinetic_polynomial`]), as `lie derive --mass` does.
+    pub(super) fn sympy_module(&self, name: &str) -> String {
+        let c = self.coordinates();
+        let n = self.len();
+        let kinetic = self.in_gradient();
+        let mut names: Vec<String> = c.symbols().names().to_vec();
+        let user = names.len();
+        let mut mass: Vec<(usize, usize)> = Vec::new();
+        if kinetic {
+            for i in 0..n {
+                for j in i..n {
+                    mass.push((i, j));
+                    // A symbol of its own: never the name of a coordinate or parameter.
+                    let mut m = if n < 10 {
+                        format!("mass_{}{}", i + 1, j + 1)
+                    } else {
+                        format!("mass_{}_{}", i + 1, j + 1)
+                    };
+                    while names[..user].contains(&m) {
+                        m.push('_');
+                    }
+                    names.push(m);
+                }
+            }
+        }
+        let reserved: Vec<&str> = PYTHON_RESERVED
+            .iter()
+            .chain(SYMPY_MODULE_NAMES)
+            .copied()
+            .collect();
+        let py = safe_identifiers(&names, &reserved);
+        let dual = &py[..n];
+        let params = &py[n..n + c.parameters.len()];
+        let grad = &py[n + c.parameters.len()..n + c.parameters.len() + c.gradient.len()];
+        let masses = &py[n + c.parameters.len() + c.gradient.len()..];
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "# {name}: the equations of motion, exact, for SymPy: d/dt coordinates = rhs."
+        );
+        let _ = writeln!(out, "from sympy import Matrix, Rational, symbols");
+        let _ = writeln!(out);
+        let declare = |out: &mut String, vars: &[String], syms: &[String]| {
+            if vars.is_empty() {
+                return;
+            }
+            // `symbols("x,")` is a tuple of one, as `x, = …` unpacks.
+            let comma = if vars.len() == 1 { "," } else { "" };
+            let _ = writeln!(
+                out,
+                "{}{comma} = symbols(\"{}{comma}\")",
+                vars.join(", "),
+                syms.join(" ")
+            );
+        };
+        declare(&mut out, dual, &c.dual);
+        declare(&mut out, params, &c.parameters);
+        let mass_syms: Vec<String> = names[names.len() - mass.len()..].to_vec();
+        declare(&mut out, masses, &mass_syms);
+        let _ = writeln!(out);
+        let _ = writeln!(out, "coordinates = [{}]", dual.join(", "));
+        let all_params: Vec<String> = params.iter().chain(masses).cloned().collect();
+        let _ = writeln!(out, "parameters = [{}]", all_params.join(", "));
+        let symbols = c.symbols();
+        let exact = |p: &Polynomial| sympy_exact_in(p, &py[..symbols.len()]);
+        if kinetic {
+            let at = |i: usize, j: usize| {
+                let k = mass
+                    .iter()
+                    .position(|&(a, b)| (a, b) == (i.min(j), i.max(j)))
+                    .expect("every pair");
+                masses[k].clone()
+            };
+            let rows: Vec<String> = (0..n)
+                .map(|i| {
+                    let r: Vec<String> = (0..n).map(|j| at(i, j)).collect();
+                    format!("[{}]", r.join(", "))
+                })
+                .collect();
+            let _ = writeln!(out);
+            let _ = writeln!(out, "# The mass matrix M (symmetric) and H = ½ μᵀ M⁻¹ μ.");
+            let _ = writeln!(out, "mass = Matrix([{}])", rows.join(", "));
+            let _ = writeln!(out, "_velocity = mass.inv() * Matrix(coordinates)");
+            let _ = writeln!(out, "H = (Matrix(coordinates).T * _velocity)[0, 0] / 2");
+            let _ = writeln!(
+                out,
+                "# The velocities ∂H/∂μ = M⁻¹ μ, in which the equations are written."
+            );
+            let comma = if grad.len() == 1 { "," } else { "" };
+            let _ = writeln!(out, "{}{comma} = list(_velocity)", grad.join(", "));
+        } else if let crate::Hamiltonian::Polynomial(h) = self.hamiltonian() {
+            let _ = writeln!(out, "H = {}", exact(h));
+        }
+        let _ = writeln!(out);
+        let _ = writeln!(out, "rhs = [");
+        for i in 0..n {
+            let _ = writeln!(out, "    {},  # d{}/dt", exact(&self.rhs(i)), c.dual[i]);
+        }
+        let _ = writeln!(out, "]");
+        let _ = writeln!(out, "equations = dict(zip(coordinates, rhs))");
+        out
+    }
+}
+
+/// A SymPy expression with exact rationals (`Rational(p, q)`); `vars[i]` is the Python name of
+/// variable `i`.
+pub(super) fn sympy_exact_in(p: &Polynomial, vars: &[String]) -> String {
+    code_expr(p, vars, "**", &|a| {
+        if a.is_integer() {
+            a.to_string()
+        } else {
+            format!("Rational({}, {})", a.numer_string(), a.denom_string())
+        }
+    })
+}
+
+/// A polynomial as source code: `*` between factors, `pow` for powers, `number` for each
+/// coefficient's absolute value, the parameters in a denominator after a `/` (in parentheses
+/// when there are several, or the one is a power written with `*`).
+pub(super) fn code_expr(
+    p: &Polynomial,
+    vars: &[String],
+    pow: &str,
+    number: &dyn Fn(&Rational) -> String,
+) -> String {
+    if p.is_zero() {
+        return "0".to_string();
+    }
+    let power = |v: usize, e: u32| {
+        if e == 1 {
+            vars[v].clone()
+        } else {
+            format!("{}{pow}{e}", vars[v])
+        }
+    };
+    let mut out = String::new();
+    for (k, (m, c)) in p.terms().enumerate() {
+        out.push_str(match (k, c.is_negative()) {
+            (0, true) => "-",
+            (0, false) => "",
+            (_, true) => " - ",
+            (_, false) => " + ",
+        });
+        let a = c.abs();
+        let mut factors: Vec<String> = Vec::new();
+        let num: Vec<String> = m.numerator().map(|(v, e)| power(v, e)).collect();
+        if !a.is_one() || num.is_empty() {
+            factors.push(number(&a));
+        }
+        factors.extend(num);
+        out.push_str(&factors.join("*"));
+        let den: Vec<String> = m.denominator().map(|(v, e)| power(v, e)).collect();
+        match den.as_slice() {
+            [] => {}
+            [one] if !one.contains('*') => {
+                out.push('/');
+                out.push_str(one);
+            }
+            _ => {
+                let _ = write!(out, "/({})", den.join("*"));
+            }
+        }
+    }
+    out
+}
+
+/// A SymPy expression with exact rationals (`Rational(p, q)`) for use in a Python module.
+pub(super) fn sympy_exact(p: &Polynomial, c: &Coordinates) -> String {
+    sympy_exact_in(p, &python_names(c.symbols().names()))
+}
