@@ -20,14 +20,8 @@ pub(super) fn resolve_algebra(
     }
     let first = errs.len();
     let mut tags = Vec::new();
-    let brackets = resolve_pairs_to_vectors(
-        &d.brackets,
-        &basis,
-        &basis,
-        "a basis element",
-        errs,
-        &mut tags,
-    );
+    let scope = Scope::basis(&basis, item.name.as_str());
+    let brackets = resolve_pairs_to_vectors(&d.brackets, &scope, &scope, errs, &mut tags);
     // Self brackets, contradicting repeats and the Jacobi identity are lie-core's checks; each
     // error comes back with the index of the declaration it is about.
     let result =

@@ -47,18 +47,16 @@ pub(super) fn rep_matrices(
         ));
         return None;
     };
+    let scope = Scope::new(
+        names,
+        "a basis element of the algebra acting",
+        format!("its basis is {}", names.join(", ")),
+    );
     let before = errs.len();
     let mut out: Vec<Option<Matrix>> = vec![None; names.len()];
     for m in &d.matrices {
-        let s = m.name.to_string();
-        let Some(i) = names.iter().position(|n| *n == s) else {
-            errs.push(SpecError::new(
-                m.name.span(),
-                format!(
-                    "`{s}` is not a basis element of the algebra acting; its basis is {}",
-                    names.join(", ")
-                ),
-            ));
+        let s = m.name.as_str();
+        let Some(i) = scope.find(&m.name, errs) else {
             continue;
         };
         if out[i].is_some() {

@@ -8,20 +8,10 @@ pub(super) fn extension_base<'k>(
     known: &'k [AlgebraModel],
     errs: &mut Vec<SpecError>,
 ) -> Option<&'k AlgebraModel> {
-    let base_name = d.base.to_string();
-    let found = known.iter().find(|a| a.name == base_name);
-    if found.is_none() {
-        let names: Vec<&str> = known.iter().map(|a| a.name.as_str()).collect();
-        errs.push(SpecError::new(
-            d.base.span(),
-            if names.is_empty() {
-                format!("`{base_name}` is not an algebra declared before this item; declare it first")
-            } else {
-                format!("`{base_name}` is not an algebra declared before this item; the algebras are {}", names.join(", "))
-            },
-        ));
-    }
-    found
+    let names: Vec<String> = known.iter().map(|a| a.name.clone()).collect();
+    Scope::algebras(&names, "item")
+        .find(&d.base, errs)
+        .map(|i| &known[i])
 }
 
 /// An extension's `central` list; `None` (reported) without one.
@@ -54,25 +44,16 @@ fn numeric_values(
     cnames: &[String],
     errs: &mut Vec<SpecError>,
 ) -> Vec<NumericValue> {
-    let base_name = d.base.to_string();
-    let basis = base.algebra.names().to_vec();
+    let basis = Scope::basis(base.algebra.names(), d.base.as_str());
+    let central = Scope::new(
+        cnames,
+        "a central element",
+        format!("the central elements are {}", cnames.join(", ")),
+    );
     let m = cnames.len();
     let mut declared = Vec::new();
     for decl in &d.cocycles {
-        let (a, b) = (decl.a.to_string(), decl.b.to_string());
-        let ia = base.algebra.index(&a);
-        let ib = base.algebra.index(&b);
-        for (id, i) in [(&decl.a, ia), (&decl.b, ib)] {
-            if i.is_none() {
-                errs.push(SpecError::new(
-                    id.span(),
-                    format!(
-                        "`{id}` is not a basis element of `{base_name}`; the basis is {}",
-                        basis.join(", ")
-                    ),
-                ));
-            }
-        }
+        let (ia, ib) = (basis.find(&decl.a, errs), basis.find(&decl.b, errs));
         let mut vals = vec![Rational::ZERO; m];
         let mut ok = true;
         for t in &decl.rhs.terms {
@@ -85,18 +66,9 @@ fn numeric_values(
                         format!("with several central elements, give the value as a combination of them, like `2*{}`", cnames[0]),
                     ));
                 }
-                Some(n) => match cnames.iter().position(|c| n == c) {
+                Some(n) => match central.find(n, errs) {
                     Some(r) => vals[r] += &t.coef,
-                    None => {
-                        ok = false;
-                        errs.push(SpecError::new(
-                            n.span(),
-                            format!(
-                                "`{n}` is not a central element; the central elements are {}",
-                                cnames.join(", ")
-                            ),
-                        ));
-                    }
+                    None => ok = false,
                 },
             }
         }

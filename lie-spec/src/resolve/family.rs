@@ -40,23 +40,11 @@ pub(super) fn resolve_family(
         params.join(", ")
     );
     let mut brackets: Vec<(usize, usize, ParametricVec, usize)> = Vec::new();
+    let scope = Scope::basis(&basis, item.name.as_str());
     for (k, decl) in d.brackets.iter().enumerate() {
         let mut ok = true;
-        let mut idx = |id: &Ident| {
-            let i = basis.iter().position(|b| id == b);
-            if i.is_none() {
-                ok = false;
-                errs.push(SpecError::new(
-                    id.span(),
-                    format!(
-                        "`{id}` is not a basis element; the basis is {}",
-                        basis.join(", ")
-                    ),
-                ));
-            }
-            i
-        };
-        let (i, j) = (idx(&decl.a), idx(&decl.b));
+        let (i, j) = (scope.find(&decl.a, errs), scope.find(&decl.b, errs));
+        ok &= i.is_some() && j.is_some();
         // The right-hand side as a polynomial in the basis (variables 0..n) and the parameters.
         let value = match &decl.expr {
             Some(e) => {
@@ -323,20 +311,9 @@ pub(super) fn resolve_family_extend(
     );
     let shown: Vec<String> = cnames.iter().chain(&params).cloned().collect();
     let mut values: BTreeMap<(usize, usize), (ParametricVec, usize)> = BTreeMap::new();
+    let scope = Scope::basis(&basis, &base_name);
     for (k, decl) in d.cocycles.iter().enumerate() {
-        let ia = base.algebra.index(&decl.a.to_string());
-        let ib = base.algebra.index(&decl.b.to_string());
-        for (id, i) in [(&decl.a, ia), (&decl.b, ib)] {
-            if i.is_none() {
-                errs.push(SpecError::new(
-                    id.span(),
-                    format!(
-                        "`{id}` is not a basis element of `{base_name}`; the basis is {}",
-                        basis.join(", ")
-                    ),
-                ));
-            }
-        }
+        let (ia, ib) = (scope.find(&decl.a, errs), scope.find(&decl.b, errs));
         let Some(value) = cocycle_value(item, decl, &vars, m, &cnames, &listing, errs, work) else {
             continue;
         };

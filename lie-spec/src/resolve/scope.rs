@@ -54,6 +54,80 @@ pub(super) fn dual_names(
     }
 }
 
+/// The names of one kind a declaration may use, and the one lookup of every name: its index,
+/// or the error "`x` is not {what}; {listing}" at the name. The names are hashed (E8 has 7 757
+/// brackets to resolve); a repeated name finds its first place, as a scan would.
+pub(super) struct Scope<'a> {
+    names: &'a [String],
+    index: crate::token::NameMap<'a, usize>,
+    what: String,
+    listing: String,
+}
+
+impl<'a> Scope<'a> {
+    /// A scope of `names`, each "`x` is not {what}; {listing}" when missing.
+    pub(super) fn new(
+        names: &'a [String],
+        what: impl Into<String>,
+        listing: impl Into<String>,
+    ) -> Self {
+        let mut index = crate::token::NameMap::default();
+        for (i, n) in names.iter().enumerate() {
+            index.entry(n.as_str()).or_insert(i);
+        }
+        Scope {
+            names,
+            index,
+            what: what.into(),
+            listing: listing.into(),
+        }
+    }
+
+    /// The basis of the algebra `of`.
+    pub(super) fn basis(names: &'a [String], of: &str) -> Self {
+        Scope::new(
+            names,
+            format!("a basis element of `{of}`"),
+            format!("the basis is {}", names.join(", ")),
+        )
+    }
+
+    /// The algebras declared before this `item` (an item, a system).
+    pub(super) fn algebras(names: &'a [String], item: &str) -> Self {
+        Scope::new(
+            names,
+            format!("an algebra declared before this {item}"),
+            if names.is_empty() {
+                "declare it first".to_string()
+            } else {
+                format!("the algebras are {}", names.join(", "))
+            },
+        )
+    }
+
+    /// The names.
+    pub(super) fn names(&self) -> &'a [String] {
+        self.names
+    }
+
+    /// The index of `name`, if it is in scope.
+    pub(super) fn index(&self, name: &str) -> Option<usize> {
+        self.index.get(name).copied()
+    }
+
+    /// The index of `id`, or `None` with the error at its span.
+    pub(super) fn find(&self, id: &Ident, errs: &mut Vec<SpecError>) -> Option<usize> {
+        let i = self.index(id.as_str());
+        if i.is_none() {
+            errs.push(SpecError::new(
+                id.span(),
+                format!("`{id}` is not {}; {}", self.what, self.listing),
+            ));
+        }
+        i
+    }
+}
+
 /// A resolved pair declaration: the two indices, the right-hand side, and the declaration's index.
 pub(super) type ResolvedPair = (usize, usize, SparseVec, usize);
 
@@ -62,59 +136,23 @@ pub(super) type ResolvedPair = (usize, usize, SparseVec, usize);
 /// `tags` given the index of the declaration each error is about.
 pub(super) fn resolve_pairs_to_vectors<'a>(
     decls: &'a [PairDecl],
-    basis: &'a [String],
-    rhs_names: &'a [String],
-    rhs_what: &'a str,
+    basis: &'a Scope<'a>,
+    rhs: &'a Scope<'a>,
     errs: &'a mut Vec<SpecError>,
     tags: &'a mut Vec<usize>,
 ) -> impl Iterator<Item = ResolvedPair> + 'a {
     let base = errs.len();
-    // Hashed indices (the first of repeated names, as a scan would find): E8 has 7 757 brackets.
-    fn index_of(names: &[String]) -> crate::token::NameMap<'_, usize> {
-        let mut m = crate::token::NameMap::default();
-        for (i, n) in names.iter().enumerate() {
-            m.entry(n.as_str()).or_insert(i);
-        }
-        m
-    }
-    let (basis_index, rhs_index) = (index_of(basis), index_of(rhs_names));
+    let rhs_names = rhs.names();
     decls.iter().enumerate().filter_map(move |(k, d)| {
-        let mut ok = true;
-        let mut idx = |id: &Ident| {
-            let s = id.as_str();
-            let i = basis_index.get(s).copied();
-            if i.is_none() {
-                ok = false;
-                errs.push(SpecError::new(
-                    id.span(),
-                    format!(
-                        "`{s}` is not a basis element; the basis is {}",
-                        basis.join(", ")
-                    ),
-                ));
-            }
-            i
-        };
-        let (i, j) = (idx(&d.a), idx(&d.b));
+        let (i, j) = (basis.find(&d.a, errs), basis.find(&d.b, errs));
+        let mut ok = i.is_some() && j.is_some();
         let mut terms = Vec::with_capacity(d.rhs.terms.len());
         for t in &d.rhs.terms {
             match &t.name {
-                Some(n) => {
-                    let s = n.as_str();
-                    match rhs_index.get(s).copied() {
-                        Some(p) => terms.push((p, t.coef.clone())),
-                        None => {
-                            ok = false;
-                            errs.push(SpecError::new(
-                                n.span(),
-                                format!(
-                                    "`{s}` is not {rhs_what}; the basis is {}",
-                                    rhs_names.join(", ")
-                                ),
-                            ))
-                        }
-                    }
-                }
+                Some(n) => match rhs.find(n, errs) {
+                    Some(p) => terms.push((p, t.coef.clone())),
+                    None => ok = false,
+                },
                 None if t.coef.is_zero() => {}
                 None => {
                     ok = false;

@@ -28,23 +28,13 @@ fn system_base<'m>(
         })
     };
     let Some((base, dual, algebra)) = found else {
-        let names: Vec<&str> = model
+        let names: Vec<String> = model
             .algebras
             .iter()
-            .map(|a| a.name.as_str())
-            .chain(model.families.iter().map(|a| a.name.as_str()))
+            .map(|a| a.name.clone())
+            .chain(model.families.iter().map(|a| a.name.clone()))
             .collect();
-        errs.push(SpecError::new(
-            d.on.span(),
-            if names.is_empty() {
-                format!("`{on}` is not an algebra declared before this system; declare it first")
-            } else {
-                format!(
-                    "`{on}` is not an algebra declared before this system; the algebras are {}",
-                    names.join(", ")
-                )
-            },
-        ));
+        Scope::algebras(&names, "system").find(&d.on, errs);
         return None;
     };
     let base = base.expect("an algebra model has one dual name per basis element");
@@ -137,25 +127,14 @@ fn magnetic_parts(
     work: &mut u64,
 ) -> MagneticParts {
     let n = basis.len();
+    let scope = Scope::basis(basis, on);
     let mut per_param = vec![TwoForm::zero(n); params.len()];
     let mut constant = TwoForm::zero(n);
     let mut monomials: BTreeMap<Monomial, TwoForm> = BTreeMap::new();
     let mut seen: BTreeMap<(usize, usize), usize> = BTreeMap::new();
     let mut origins = lie_core::PairOrigins::new();
     for (k, decl) in d.magnetic.iter().enumerate() {
-        let ia = basis.iter().position(|b| decl.a == b);
-        let ib = basis.iter().position(|b| decl.b == b);
-        for (id, i) in [(&decl.a, ia), (&decl.b, ib)] {
-            if i.is_none() {
-                errs.push(SpecError::new(
-                    id.span(),
-                    format!(
-                        "`{id}` is not a basis element of `{on}`; the basis is {}",
-                        basis.join(", ")
-                    ),
-                ));
-            }
-        }
+        let (ia, ib) = (scope.find(&decl.a, errs), scope.find(&decl.b, errs));
         let (Some(i), Some(j)) = (ia, ib) else {
             continue;
         };

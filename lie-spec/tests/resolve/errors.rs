@@ -44,7 +44,7 @@ fn the_grammar_names_the_items_it_expects() {
 fn an_unknown_name_is_listed_beside_the_names_there_are() {
     let (_, column, m) = error("algebra X { basis a, b, c; [a, q] = b; }");
     assert_eq!(column, 31);
-    assert_eq!(m, "`q` is not a basis element; the basis is a, b, c");
+    assert_eq!(m, "`q` is not a basis element of `X`; the basis is a, b, c");
     let (line, column, m) =
         error("algebra X = so(3) { dual m1, m2, m3; }\nsystem S on Y { hamiltonian m1^2; }");
     assert_eq!((line, column), (2, 12));
