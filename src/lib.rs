@@ -18,5 +18,5 @@ pub mod simulate;
 pub use cli::Cli;
 pub use commands::run;
 pub use error::CliError;
-/// The checked model of a spec file that the commands and [`simulate::SimOptions`] work on.
+/// The checked model of a spec file that the commands and [`simulate::simulation`] work on.
 pub use lie::spec_file::{AlgebraModel, Model, SystemModel};

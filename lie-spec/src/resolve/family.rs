@@ -2,6 +2,30 @@
 
 use super::*;
 
+/// The variables of a family's expressions: `first` (the basis, or the central elements)
+/// numbered from 0, then the parameters (a parameter named like one of `first` keeps the first's
+/// number: that clash is reported where the names are checked), with their listing for messages
+/// ("{first_is} …; the parameters are …").
+fn numbered(
+    first: &[String],
+    first_is: &str,
+    params: &[String],
+) -> (BTreeMap<String, usize>, String) {
+    let mut vars = BTreeMap::new();
+    for (i, b) in first.iter().enumerate() {
+        vars.insert(b.clone(), i);
+    }
+    for (r, p) in params.iter().enumerate() {
+        vars.entry(p.clone()).or_insert(first.len() + r);
+    }
+    let listing = format!(
+        "{first_is} {}; the parameters are {}",
+        first.join(", "),
+        params.join(", ")
+    );
+    (vars, listing)
+}
+
 /// An algebra with `param`: its brackets are polynomials in the basis and the parameters, each
 /// term a basis element times a coefficient in the parameters (Laurent: parameters may stand in
 /// denominators).
@@ -27,18 +51,7 @@ pub(super) fn resolve_family(
         }
     }
     let n = basis.len();
-    let mut vars = BTreeMap::new();
-    for (i, b) in basis.iter().enumerate() {
-        vars.insert(b.clone(), i);
-    }
-    for (r, p) in params.iter().enumerate() {
-        vars.entry(p.clone()).or_insert(n + r);
-    }
-    let listing = format!(
-        "the basis is {}; the parameters are {}",
-        basis.join(", "),
-        params.join(", ")
-    );
+    let (vars, listing) = numbered(&basis, "the basis is", &params);
     let mut brackets: Vec<(usize, usize, ParametricVec, usize)> = Vec::new();
     let scope = Scope::basis(&basis, item.name.as_str());
     for (k, decl) in d.brackets.iter().enumerate() {
@@ -297,18 +310,7 @@ pub(super) fn resolve_family_extend(
         }
     }
     // Variables: the central elements 0..m, then the parameters.
-    let mut vars = BTreeMap::new();
-    for (r, c) in cnames.iter().enumerate() {
-        vars.insert(c.clone(), r);
-    }
-    for (r, p) in params.iter().enumerate() {
-        vars.entry(p.clone()).or_insert(m + r);
-    }
-    let listing = format!(
-        "the central elements are {}; the parameters are {}",
-        cnames.join(", "),
-        params.join(", ")
-    );
+    let (vars, listing) = numbered(&cnames, "the central elements are", &params);
     let shown: Vec<String> = cnames.iter().chain(&params).cloned().collect();
     let mut values: BTreeMap<(usize, usize), (ParametricVec, usize)> = BTreeMap::new();
     let scope = Scope::basis(&basis, &base_name);
