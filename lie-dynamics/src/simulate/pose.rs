@@ -144,7 +144,12 @@ fn dexpinv(u: &[f64; 6], xi: &[f64; 6]) -> [f64; 6] {
 
 /// One step of RKMK4 for `μ̇ = f(μ)`, `ġ = g ∇H(μ)` on SE(3): RK4's stages for μ (the momentum
 /// is RK4's own), the pose `g₀ exp(u)` with `u` from the same stages in the algebra.
-pub fn rkmk4_step(field: &CompiledField<6>, mu: &[f64; 6], g: &Se3, h: f64) -> ([f64; 6], Se3) {
+pub(super) fn rkmk4_step(
+    field: &CompiledField<6>,
+    mu: &[f64; 6],
+    g: &Se3,
+    h: f64,
+) -> ([f64; 6], Se3) {
     let add = |a: &[f64; 6], s: f64, b: &[f64; 6]| -> [f64; 6] {
         std::array::from_fn(|i| a[i] + s * b[i])
     };
@@ -170,7 +175,7 @@ pub fn rkmk4_step(field: &CompiledField<6>, mu: &[f64; 6], g: &Se3, h: f64) -> (
 /// The implicit midpoint rule for `μ̇ = f(μ)`, `ġ = g ∇H(μ)` on SE(3), written on the group: μ by
 /// the rule (Newton on the exact Jacobian of f), then `g₁ = g₀ cay(h ∇H(μ_mid))`, which is what
 /// the rule does to the matrix `g`.
-pub fn midpoint_se3_step(
+pub(super) fn midpoint_se3_step(
     field: &CompiledField<6>,
     mu: &[f64; 6],
     g: &Se3,

@@ -265,7 +265,10 @@ impl Watch {
             None => watch.insert(Watch::new(s, casimir_names, o)?),
         };
         let values = std::iter::once(s.energy).chain(s.casimirs.iter().copied());
-        let pose = s.pose.map_or(Vec::new(), |g| vec![g.x[0], g.x[1], g.theta]);
+        let mut pose = s.pose.map_or(Vec::new(), |g| vec![g.x[0], g.x[1], g.theta]);
+        if let Some(g) = &s.pose3 {
+            pose.extend(g.r.iter().flatten().chain(&g.x));
+        }
         if s.mu.iter().chain(&pose).any(|x| !x.is_finite()) {
             return Err(SimError::NotFinite { t: s.t });
         }
