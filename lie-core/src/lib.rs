@@ -25,7 +25,7 @@ mod numbers;
 pub mod render;
 
 // The layers' modules, at the paths they have always had.
-use algebras::{algebra, declared, jacobi, origin, parametric, table};
+use algebras::{algebra, declare, declared, jacobi, origin, parametric, table};
 pub use algebras::{chevalley, families, grading};
 use extensions::{cocycle, cohomology, extension};
 pub use mechanics::stability;

@@ -6,8 +6,9 @@
 
 use std::fmt;
 
-use crate::linalg::{axpy, canonicalize, scale, sparse_from_dense, Echelon, Matrix, SparseVec};
-use crate::origin::{indices_of, Located, PairOrigins};
+use crate::declare::{declare, indices_found, Declared, Rules};
+use crate::linalg::{axpy, canonicalize, sparse_from_dense, Echelon, Matrix, SparseVec};
+use crate::origin::{indices_of, Located};
 use crate::table::{Table, Upper};
 use crate::Rational;
 
@@ -370,7 +371,7 @@ impl Algebra {
     /// line): every error comes back with the origin of the declaration it is about. A self
     /// bracket, a conflicting repeat or an index out of range is located at its own declaration;
     /// a Jacobi failure on `(a, b, c)` at the first declared of `[a, b]`, `[b, c]`, `[a, c]`
-    /// (see [`PairOrigins::of_triple`]); a bad basis name at none.
+    /// (see [`crate::PairOrigins::of_triple`]); a bad basis name at none.
     pub fn from_brackets_at<O: Clone>(
         names: Vec<String>,
         brackets: impl IntoIterator<Item = (usize, usize, SparseVec, O)>,
@@ -386,71 +387,21 @@ impl Algebra {
         limit: u64,
     ) -> Result<Algebra, Vec<Located<AlgebraError, O>>> {
         let n = names.len();
-        let mut errs: Vec<Located<AlgebraError, O>> = check_names(&names)
-            .into_iter()
-            .map(|error| Located {
-                error,
-                origin: None,
+        let shape = |i: usize, j: usize, v: &[(usize, Rational)]| {
+            (i >= n || j >= n || v.iter().any(|(k, _)| *k >= n)).then(|| AlgebraError::Shape {
+                what: "a bracket index".to_string(),
+                expected: n,
+                found: indices_found(i, j, v),
             })
-            .collect();
-        let brackets = brackets.into_iter();
-        let mut upper = Upper::new(n, brackets.size_hint().0);
-        // The origin of each pair's first non-zero declaration, in the order given; indexed
-        // only when a Jacobi failure needs locating.
-        let mut firsts: Vec<(usize, usize, O)> = Vec::new();
-        for (i, j, v, origin) in brackets {
-            let mut fail = |error| {
-                errs.push(Located {
-                    error,
-                    origin: Some(origin.clone()),
-                })
-            };
-            if i >= n || j >= n || v.iter().any(|(k, _)| *k >= n) {
-                fail(AlgebraError::Shape {
-                    what: "a bracket index".to_string(),
-                    expected: n,
-                    found: [i, j]
-                        .into_iter()
-                        .chain(v.iter().map(|e| e.0))
-                        .max()
-                        .unwrap_or(0)
-                        + 1,
-                });
-                continue;
-            }
-            let v = canonicalize(v);
-            if i == j {
-                if !v.is_empty() {
-                    fail(AlgebraError::SelfBracket {
-                        name: names[i].clone(),
-                        value: format_sparse(&v, &names),
-                    });
-                }
-                continue;
-            }
-            // The pair is kept as `i < j`: `[e_j, e_i] = -v`; `as_given` turns it back.
-            let minus = |w: &[(usize, Rational)]| scale(w, &-Rational::ONE);
-            let (lo, hi, v) = if i < j { (i, j, v) } else { (j, i, minus(&v)) };
-            let as_given = |w: &SparseVec| if i < j { w.clone() } else { minus(w) };
-            match upper.get(lo, hi) {
-                Some(old) if *old != v => fail(AlgebraError::ConflictingBracket {
-                    a: names[i].clone(),
-                    b: names[j].clone(),
-                    first: format_sparse(&as_given(old), &names),
-                    second: format_sparse(&as_given(&v), &names),
-                }),
-                Some(_) => {}
-                None => {
-                    if !v.is_empty() {
-                        firsts.push((i, j, origin.clone()));
-                    }
-                    upper.set(lo, hi, v);
-                }
-            }
-        }
-        if !errs.is_empty() {
-            return Err(errs);
-        }
+        };
+        let format = |v: &[(usize, Rational)]| format_sparse(v, &names);
+        let rules = Rules {
+            basis: &names,
+            names: &names,
+            shape: &shape,
+            format: &format,
+        };
+        let Declared { upper, firsts } = declare(&rules, brackets)?;
         let alg = Algebra {
             names,
             table: std::sync::Arc::new(upper.into_table()),
@@ -464,17 +415,11 @@ impl Algebra {
         if fails.is_empty() {
             return Ok(alg);
         }
-        let mut origins = PairOrigins::new();
-        for (i, j, origin) in firsts {
-            origins.insert(i, j, origin);
-        }
-        Err(fails
-            .into_iter()
-            .map(|j| Located {
-                origin: indices_of(&alg.names, &j.triple).and_then(|t| origins.of_triple(t)),
-                error: AlgebraError::Jacobi(j),
-            })
-            .collect())
+        Err(firsts.locate(
+            fails
+                .into_iter()
+                .map(|j| (indices_of(&alg.names, &j.triple), AlgebraError::Jacobi(j))),
+        ))
     }
 
     /// An algebra from a dense array `c[i][j][k] = c_ij^k`, checked for antisymmetry and Jacobi.

@@ -5,6 +5,7 @@
 #[allow(clippy::module_inception)]
 pub(crate) mod algebra;
 pub mod chevalley;
+pub(crate) mod declare;
 pub(crate) mod declared;
 pub mod families;
 pub mod grading;

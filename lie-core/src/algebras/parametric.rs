@@ -11,8 +11,10 @@
 
 use std::fmt;
 
-use crate::algebra::{check_names, JacobiFailure};
-use crate::origin::{Located, PairOrigins};
+use crate::algebra::JacobiFailure;
+use crate::declare::{declare, indices_found, Declared, Rules};
+use crate::linalg::{canonical_terms, negated_terms};
+use crate::origin::Located;
 use crate::poly::{Monomial, Symbols};
 use crate::{Algebra, AlgebraError, Polynomial, Rational, TwoForm};
 
@@ -45,21 +47,6 @@ pub struct ParametricAlgebra {
     table: Vec<ParametricVec>,
 }
 
-/// Drops zero coefficients, merges repeated indices and sorts.
-fn canonical(v: ParametricVec) -> ParametricVec {
-    let mut v = v;
-    v.sort_by_key(|(k, _)| *k);
-    let mut out: ParametricVec = Vec::new();
-    for (k, c) in v {
-        match out.last_mut() {
-            Some((l, d)) if *l == k => *d = &*d + &c,
-            _ => out.push((k, c)),
-        }
-    }
-    out.retain(|(_, c)| !c.is_zero());
-    out
-}
-
 impl ParametricAlgebra {
     /// A family from brackets `(i, j, [e_i, e_j])` by index (pairs not given bracket to zero),
     /// checked as [`Algebra::from_brackets`] checks, the Jacobi identity identically in the
@@ -90,76 +77,39 @@ impl ParametricAlgebra {
     ) -> Result<ParametricAlgebra, Vec<Located<AlgebraError, O>>> {
         let n = names.len();
         let all: Vec<String> = names.iter().chain(&parameters).cloned().collect();
-        let mut errs: Vec<Located<AlgebraError, O>> = check_names(&all)
-            .into_iter()
-            .map(|error| Located {
-                error,
-                origin: None,
-            })
-            .collect();
-        let mut table: Vec<Option<ParametricVec>> = vec![None; n * n];
-        let mut origins = PairOrigins::new();
         let r = parameters.len();
         let symbols = Symbols::new(parameters.iter().cloned());
-        for (i, j, v, origin) in brackets {
-            let mut fail = |error| {
-                errs.push(Located {
-                    error,
-                    origin: Some(origin.clone()),
-                })
-            };
+        let shape = |i: usize, j: usize, v: &[(usize, Polynomial)]| {
             let bad_var = v.iter().any(|(_, c)| c.variables().iter().any(|x| *x >= r));
-            if i >= n || j >= n || v.iter().any(|(k, _)| *k >= n) || bad_var {
-                fail(AlgebraError::Shape {
-                    what: if bad_var {
-                        "a parameter index".to_string()
-                    } else {
-                        "a bracket index".to_string()
-                    },
-                    expected: if bad_var { r } else { n },
-                    found: [i, j]
-                        .into_iter()
-                        .chain(v.iter().map(|e| e.0))
-                        .max()
-                        .unwrap_or(0)
-                        + 1,
-                });
-                continue;
-            }
-            let v = canonical(v);
-            if i == j {
-                if !v.is_empty() {
-                    fail(AlgebraError::SelfBracket {
-                        name: names[i].clone(),
-                        value: format_element(&v, &names, &symbols),
-                    });
+            let bad_index = i >= n || j >= n || v.iter().any(|(k, _)| *k >= n);
+            (bad_index || bad_var).then(|| AlgebraError::Shape {
+                what: if bad_var {
+                    "a parameter index"
+                } else {
+                    "a bracket index"
                 }
-                continue;
-            }
-            let neg: ParametricVec = v.iter().map(|(k, c)| (*k, -c)).collect();
-            match &table[i * n + j] {
-                Some(old) if *old != v => fail(AlgebraError::ConflictingBracket {
-                    a: names[i].clone(),
-                    b: names[j].clone(),
-                    first: format_element(old, &names, &symbols),
-                    second: format_element(&v, &names, &symbols),
-                }),
-                _ => {
-                    if !v.is_empty() {
-                        origins.insert(i, j, origin.clone());
-                    }
-                    table[i * n + j] = Some(v);
-                    table[j * n + i] = Some(neg);
-                }
-            }
-        }
-        if !errs.is_empty() {
-            return Err(errs);
+                .to_string(),
+                expected: if bad_var { r } else { n },
+                found: indices_found(i, j, v),
+            })
+        };
+        let format = |v: &[(usize, Polynomial)]| format_element(v, &names, &symbols);
+        let rules = Rules {
+            basis: &names,
+            names: &all,
+            shape: &shape,
+            format: &format,
+        };
+        let Declared { upper, firsts } = declare(&rules, brackets)?;
+        let mut table: Vec<ParametricVec> = vec![Vec::new(); n * n];
+        for (i, j, v) in upper.into_pairs() {
+            table[j * n + i] = negated_terms(&v);
+            table[i * n + j] = v;
         }
         let alg = ParametricAlgebra {
             names,
             parameters,
-            table: table.into_iter().map(Option::unwrap_or_default).collect(),
+            table,
         };
         let fails = crate::jacobi::polynomial_failures(n, &alg.table, limit).map_err(|_| {
             vec![Located {
@@ -170,16 +120,13 @@ impl ParametricAlgebra {
         if fails.is_empty() {
             return Ok(alg);
         }
-        Err(fails
-            .into_iter()
-            .map(|(t, res)| Located {
-                origin: origins.of_triple(t),
-                error: AlgebraError::Jacobi(JacobiFailure {
-                    triple: t.map(|i| alg.names[i].clone()),
-                    residual: format_element(&res, &alg.names, &symbols),
-                }),
-            })
-            .collect())
+        Err(firsts.locate(fails.into_iter().map(|(t, res)| {
+            let error = AlgebraError::Jacobi(JacobiFailure {
+                triple: t.map(|i| alg.names[i].clone()),
+                residual: format_element(&res, &alg.names, &symbols),
+            });
+            (Some(t), error)
+        })))
     }
 
     /// The dimension.
@@ -256,7 +203,7 @@ impl ParametricAlgebra {
             .table
             .iter()
             .map(|v| {
-                canonical(
+                canonical_terms(
                     v.iter()
                         .map(|(k, c)| (*k, c.substitute(r, value)))
                         .collect(),

@@ -52,15 +52,15 @@ impl Table {
 /// of the pairs beside the list of the values given. The index is the table's offsets to be:
 /// the place of pair `at` in the list, plus one, is kept at `at + 1` (zero until the pair is
 /// given, so untouched pages of it cost nothing), where the table later counts its entries.
-pub(crate) struct Upper {
+pub(crate) struct Upper<V = SparseVec> {
     n: usize,
     slot: Vec<u32>,
-    cells: Vec<(u32, u32, SparseVec)>,
+    cells: Vec<(u32, u32, V)>,
 }
 
-impl Upper {
+impl<V> Upper<V> {
     /// No pair given yet; room for `pairs` of them.
-    pub(crate) fn new(n: usize, pairs: usize) -> Upper {
+    pub(crate) fn new(n: usize, pairs: usize) -> Upper<V> {
         Upper {
             n,
             slot: vec![0; n * n + 1],
@@ -69,7 +69,7 @@ impl Upper {
     }
 
     /// The value given for `[e_i, e_j]`, `i < j`.
-    pub(crate) fn get(&self, i: usize, j: usize) -> Option<&SparseVec> {
+    pub(crate) fn get(&self, i: usize, j: usize) -> Option<&V> {
         match self.slot[i * self.n + j + 1] {
             0 => None,
             s => Some(&self.cells[s as usize - 1].2),
@@ -78,7 +78,7 @@ impl Upper {
 
     /// Gives `[e_i, e_j] = v`, `i < j`, `v` canonical (sorted, no zeros); a value given before
     /// for the pair is replaced.
-    pub(crate) fn set(&mut self, i: usize, j: usize, v: SparseVec) {
+    pub(crate) fn set(&mut self, i: usize, j: usize, v: V) {
         debug_assert!(i < j && j < self.n);
         let at = i * self.n + j + 1;
         match self.slot[at] {
@@ -91,6 +91,15 @@ impl Upper {
         }
     }
 
+    /// The pairs given, `(i, j, [e_i, e_j])` with `i < j`, in the order first given.
+    pub(crate) fn into_pairs(self) -> impl Iterator<Item = (usize, usize, V)> {
+        self.cells
+            .into_iter()
+            .map(|(i, j, v)| (i as usize, j as usize, v))
+    }
+}
+
+impl Upper<SparseVec> {
     /// The table: each value at its pair and, negated, at the transposed pair.
     pub(crate) fn into_table(self) -> Table {
         let n = self.n;

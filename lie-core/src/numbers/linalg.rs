@@ -62,17 +62,46 @@ pub fn dense_from_sparse(v: &[(usize, Rational)], n: usize) -> Vec<Rational> {
     out
 }
 
+/// The coefficients a sparse vector may carry: rationals, and polynomials in parameters
+/// ([`crate::Polynomial`]).
+pub trait Coefficient: Clone + PartialEq {
+    /// Whether this is zero.
+    fn is_zero(&self) -> bool;
+    /// `self += other`.
+    fn add_assign_ref(&mut self, other: &Self);
+    /// `-self`.
+    fn negated(&self) -> Self;
+}
+
+impl Coefficient for Rational {
+    fn is_zero(&self) -> bool {
+        Rational::is_zero(self)
+    }
+    fn add_assign_ref(&mut self, other: &Self) {
+        *self += other;
+    }
+    fn negated(&self) -> Self {
+        -self
+    }
+}
+
 /// Sums duplicate indices of an unsorted list of entries and drops zeros.
-pub fn canonicalize(mut v: Vec<(usize, Rational)>) -> SparseVec {
+pub fn canonicalize(v: Vec<(usize, Rational)>) -> SparseVec {
+    canonical_terms(v)
+}
+
+/// [`canonicalize`] for any [`Coefficient`]: the entries sorted by index, duplicate indices
+/// summed, zeros dropped.
+pub fn canonical_terms<C: Coefficient>(mut v: Vec<(usize, C)>) -> Vec<(usize, C)> {
     // Already canonical, as most given vectors are: kept as it is.
     if v.windows(2).all(|w| w[0].0 < w[1].0) && v.iter().all(|e| !e.1.is_zero()) {
         return v;
     }
     v.sort_by_key(|e| e.0);
-    let mut out: SparseVec = Vec::with_capacity(v.len());
+    let mut out: Vec<(usize, C)> = Vec::with_capacity(v.len());
     for (i, x) in v {
         match out.last_mut() {
-            Some((j, y)) if *j == i => *y += &x,
+            Some((j, y)) if *j == i => y.add_assign_ref(&x),
             _ => out.push((i, x)),
         }
         if out.last().is_some_and(|e| e.1.is_zero()) {
@@ -80,6 +109,11 @@ pub fn canonicalize(mut v: Vec<(usize, Rational)>) -> SparseVec {
         }
     }
     out
+}
+
+/// `-v`, entry by entry.
+pub fn negated_terms<C: Coefficient>(v: &[(usize, C)]) -> Vec<(usize, C)> {
+    v.iter().map(|(k, c)| (*k, c.negated())).collect()
 }
 
 /// An incremental row-echelon form over ℚ.

@@ -593,6 +593,18 @@ poly_binop!(Add, add, add_impl);
 poly_binop!(Sub, sub, sub_impl);
 poly_binop!(Mul, mul, mul_impl);
 
+impl crate::linalg::Coefficient for Polynomial {
+    fn is_zero(&self) -> bool {
+        Polynomial::is_zero(self)
+    }
+    fn add_assign_ref(&mut self, other: &Self) {
+        *self = &*self + other;
+    }
+    fn negated(&self) -> Self {
+        -self
+    }
+}
+
 impl Neg for &Polynomial {
     type Output = Polynomial;
     fn neg(self) -> Polynomial {
