@@ -2,7 +2,7 @@
 //! code. Returns a `proc_macro2::TokenStream`, so it can be tested without a compiler.
 
 use lie_core::{Equations, Hamiltonian, Polynomial, Rational};
-use lie_spec::ast::{ItemKind, Spec};
+use lie_spec::ast::{ItemKind, Spec, Visibility};
 use lie_spec::{AlgebraModel, FamilyModel, Model, SystemModel};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -79,7 +79,7 @@ fn with_stubs(spec: &Spec, errs: impl IntoIterator<Item = syn::Error>) -> TokenS
         out.extend(e.to_compile_error());
     }
     for item in &spec.items {
-        let (name, vis) = (item.name.to_proc(), &item.vis);
+        let (name, vis) = (item.name.to_proc(), visibility(&item.vis));
         let text = name.to_string();
         if KEYWORDS.contains(&text.as_str()) || NOT_RAW.contains(&text.as_str()) {
             // No stub can carry this name; the error above says so.
@@ -252,6 +252,29 @@ fn str_lit(s: &str) -> Literal {
     Literal::string(s)
 }
 
+/// The tokens of an item's visibility, spanned at its `pub`.
+fn visibility(vis: &Visibility) -> TokenStream {
+    let (span, path) = match vis {
+        Visibility::Inherited => return TokenStream::new(),
+        Visibility::Public(span) => (span.unwrap(), None),
+        Visibility::Restricted(span, path) => (span.unwrap(), Some(path)),
+    };
+    let public = proc_macro2::Ident::new("pub", span);
+    let Some(path) = path else {
+        return quote! { #public };
+    };
+    let mut inner = TokenStream::new();
+    for (k, word) in path.iter().enumerate() {
+        if k > 1 {
+            inner.extend(quote! { :: });
+        }
+        inner.extend(std::iter::once(proc_macro2::TokenTree::Ident(
+            proc_macro2::Ident::new(word, span),
+        )));
+    }
+    quote! { #public(#inner) }
+}
+
 fn docs(item: &lie_spec::ast::Item) -> TokenStream {
     let d = item.docs.iter().map(|s| str_lit(s));
     quote!(#(#[doc = #d])*)
@@ -324,7 +347,7 @@ fn poly_expr(p: &Polynomial, var: &dyn Fn(usize) -> TokenStream) -> TokenStream 
 /// An algebra with parameters in its brackets: a unit struct with its names and its exact
 /// family (the numeric code lives in the systems on it, whose parameters include the family's).
 fn family_item(krate: &TokenStream, item: &lie_spec::ast::Item, f: &FamilyModel) -> TokenStream {
-    let vis = &item.vis;
+    let vis = visibility(&item.vis);
     let name = item.name.to_proc();
     let doc = docs(item);
     let fam = &f.family;
@@ -382,7 +405,7 @@ fn family_item(krate: &TokenStream, item: &lie_spec::ast::Item, f: &FamilyModel)
 }
 
 fn algebra_item(krate: &TokenStream, item: &lie_spec::ast::Item, a: &AlgebraModel) -> TokenStream {
-    let vis = &item.vis;
+    let vis = visibility(&item.vis);
     let name = item.name.to_proc();
     let doc = docs(item);
     let alg = &a.algebra;
@@ -721,7 +744,7 @@ fn constructors(
 }
 
 fn system_item(krate: &TokenStream, item: &lie_spec::ast::Item, s: &SystemModel) -> TokenStream {
-    let vis = &item.vis;
+    let vis = visibility(&item.vis);
     let name = item.name.to_proc();
     let doc = docs(item);
     let alg_ident = format_ident!("{}", s.on);

@@ -6,7 +6,7 @@ use super::*;
 /// says what to write instead.
 pub(super) fn parse_int(input: &mut Cursor) -> Result<(Rational, Span)> {
     let expected = "expected a number (an integer like `3` or a fraction like `3/2`)";
-    // `-2` is one negative literal, as syn reads it (the macro's input can hold one, and a sign
+    // `-2` is one negative literal, as a macro's tokens may hold it (and a sign
     // written before a number reads the same).
     let negative: String;
     let (text, string, span, tokens) = match (input.peek_lit(), input.peek2_lit()) {
@@ -23,8 +23,7 @@ pub(super) fn parse_int(input: &mut Cursor) -> Result<(Rational, Span)> {
         }
         _ => return Err(err(input.span(), expected)),
     };
-    // Measured on the raw token first: reading a long integer literal through syn takes time
-    // quadratic in its length (a second for 100 000 digits).
+    // Measured on the raw token first, before any arithmetic on its digits.
     let digits = text
         .trim_start_matches(['0', '_'])
         .bytes()
@@ -48,45 +47,40 @@ pub(super) fn parse_int(input: &mut Cursor) -> Result<(Rational, Span)> {
     if string.is_some() {
         return Err(err(span, expected));
     }
-    let lit = text
-        .parse::<proc_macro2::Literal>()
-        .map(syn::Lit::new)
-        .map_err(|_| err(span, expected))?;
-    let lit = match lit {
-        syn::Lit::Float(f) => {
+    let (digits, suffix) = match number(text) {
+        Number::Float => {
             return Err(err(
                 span,
                 format!(
-                "`{f}` is not an exact number; write an integer like `3` or a fraction like `3/2`",
-                f = f.token()
-            ),
+                    "`{text}` is not an exact number; write an integer like `3` or a fraction like `3/2`"
+                ),
             ))
         }
-        syn::Lit::Int(i) => i,
-        _ => return Err(err(span, expected)),
+        Number::Int { suffix, .. } if !suffix.is_empty() => (number(text).decimal(), suffix),
+        Number::Int { .. } => (None, ""),
+        Number::Other => return Err(err(span, expected)),
     };
-    if !lit.suffix().is_empty() {
-        let tok = lit.token().to_string();
-        let digits = lit.base10_digits();
-        let hint = if lit.suffix().starts_with(|c: char| c.is_alphabetic()) {
-            format!("; to multiply, write `{digits}*{}`", lit.suffix())
-        } else {
-            String::new()
+    if !suffix.is_empty() {
+        let hint = match digits {
+            Some(d) if suffix.starts_with(|c: char| c.is_alphabetic()) => {
+                let sign = if text.starts_with('-') { "-" } else { "" };
+                format!("; to multiply, write `{sign}{d}*{suffix}`")
+            }
+            _ => String::new(),
         };
-        return Err(err(span, format!("`{tok}` is not a number{hint}")));
+        return Err(err(span, format!("`{text}` is not a number{hint}")));
     }
-    let text = lit.token().to_string();
     // A macro's input can hold `-2` as one negative literal (`a + -2*b`): the sign is the
     // literal's, as it would be a separate `-`.
-    let unsigned = text.strip_prefix('-').unwrap_or(&text);
+    let unsigned = text.strip_prefix('-').unwrap_or(text);
     if unsigned.is_empty() || !unsigned.bytes().all(|b| b.is_ascii_digit() || b == b'_') {
         return Err(err(
             span,
             format!("`{text}` is not a decimal integer; write the number in decimal digits"),
         ));
     }
-    let r: Rational = lit
-        .base10_digits()
+    let r: Rational = text
+        .replace('_', "")
         .parse()
         .map_err(|e| err(span, format!("{e}")))?;
     for _ in 0..tokens {

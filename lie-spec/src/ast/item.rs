@@ -32,11 +32,11 @@ pub(super) fn parse_docs(input: &mut Cursor) -> Result<Vec<String>> {
 }
 
 /// `pub`, `pub(crate)`, `pub(self)`, `pub(super)`, `pub(in path)` or nothing.
-pub(super) fn parse_vis(input: &mut Cursor) -> Result<syn::Visibility> {
+pub(super) fn parse_vis(input: &mut Cursor) -> Result<Visibility> {
     if !input.peek_keyword("pub") {
-        return Ok(syn::Visibility::Inherited);
+        return Ok(Visibility::Inherited);
     }
-    let span = input.keyword("pub")?.unwrap();
+    let span = input.keyword("pub")?;
     let restricted = input.peek_group(Delim::Paren) && {
         let mut ahead = *input;
         let (inner, _) = ahead.group(Delim::Paren)?;
@@ -45,23 +45,28 @@ pub(super) fn parse_vis(input: &mut Cursor) -> Result<syn::Visibility> {
             .any(|k| inner.peek_keyword(k))
     };
     if !restricted {
-        return Ok(syn::Visibility::Public(syn::token::Pub(span)));
+        return Ok(Visibility::Public(span));
     }
     let (mut inner, _) = input.group(Delim::Paren)?;
-    let mut text = String::from("pub(");
-    while !inner.is_empty() {
-        if inner.peek_ident() {
-            text.push_str(inner.name()?.as_str());
-            text.push(' ');
-        } else if inner.peek_punct(':') {
+    let expected = "expected `crate`, `self`, `super` or `in` and a path, as in `pub(crate)` or `pub(in crate::a)`";
+    let first = inner.name()?;
+    let mut path = vec![first.as_str().to_string()];
+    if first.as_str() == "in" {
+        loop {
+            path.push(inner.name()?.as_str().to_string());
+            if inner.is_empty() {
+                break;
+            }
+            if !(inner.peek_punct(':') && inner.peek2_punct(':')) {
+                return Err(inner.error(expected));
+            }
             inner.punct(':')?;
-            text.push(':');
-        } else {
-            return Err(inner.error("expected a path, as in `pub(crate)` or `pub(in crate::a)`"));
+            inner.punct(':')?;
         }
+    } else if !inner.is_empty() {
+        return Err(inner.error(expected));
     }
-    text.push(')');
-    syn::parse_str::<syn::Visibility>(&text).map_err(|e| err(Span::call_site(), e.to_string()))
+    Ok(Visibility::Restricted(span, path))
 }
 
 /// After `algebra NAME =`, the building blocks: an algebra expression, then `;` or a block of

@@ -5,6 +5,7 @@
 
 use lie_core::Rational;
 
+use crate::token::literal::{number, Number};
 use crate::token::{Cursor, Delim};
 pub use crate::token::{Ident, Span};
 use crate::SpecError;
@@ -30,13 +31,25 @@ pub struct Spec {
     pub items: Vec<Item>,
 }
 
+/// An item's visibility, as the macro writes it back on what it generates.
+#[derive(Clone, Debug)]
+pub enum Visibility {
+    /// No visibility written: private.
+    Inherited,
+    /// `pub`, at the place of the keyword.
+    Public(Span),
+    /// `pub(…)`: the words inside, `["crate"]`, `["super"]` or `["in", "crate", "a"]` for
+    /// `pub(in crate::a)`.
+    Restricted(Span, Vec<String>),
+}
+
 /// One item, with its doc comments and visibility (the visibility matters to the macro only).
 #[derive(Clone, Debug)]
 pub struct Item {
     /// The text of each `///` doc comment line.
     pub docs: Vec<String>,
     /// `pub`, `pub(crate)` or nothing.
-    pub vis: syn::Visibility,
+    pub vis: Visibility,
     /// The item's name.
     pub name: Ident,
     /// What the item declares.

@@ -17,6 +17,7 @@ use proc_macro2::{Delimiter, TokenStream, TokenTree};
 use crate::{Location, SpecError};
 mod cursor;
 mod fast;
+pub(crate) mod literal;
 
 pub(crate) use cursor::Cursor;
 use fast::*;
@@ -410,16 +411,8 @@ fn convert(ts: TokenStream, text: bool, out: &mut Lexed) {
             TokenTree::Literal(l) => {
                 let s = span(l.span());
                 let text = l.to_string();
-                // Only a string (`"…"`, `r"…"`, `r#"…"#`) has a value to read; syn reads long
-                // numbers in time quadratic in their length, so nothing else goes to it here.
-                let string = if text.starts_with('"') || text.starts_with('r') {
-                    match syn::Lit::new(l) {
-                        syn::Lit::Str(v) => Some(v.value().into_boxed_str()),
-                        _ => None,
-                    }
-                } else {
-                    None
-                };
+                // Only a string (`"…"`, `r"…"`, `r#"…"#`) has a value to read.
+                let string = literal::string_value(&text).map(String::into_boxed_str);
                 let lit = out.lit(text, string);
                 out.push_full(Tok::Lit(lit), s, s);
             }
