@@ -936,6 +936,27 @@ mod tests {
     }
 
     #[test]
+    fn visibilities_are_written_back_as_declared() {
+        let out = pretty(expand(
+            quote!(::lie),
+            quote! {
+                pub(in crate::models) algebra A { basis x, y; [x, y] = y; }
+                pub(super) algebra B { basis u; }
+                algebra C { basis v; }
+            },
+        ));
+        assert!(out.contains("pub(in crate::models) struct A;"), "{out}");
+        assert!(out.contains("pub(super) struct B;"), "{out}");
+        assert!(out.contains("\nstruct C;") || out.contains(" struct C;"), "{out}");
+        assert!(!out.contains("pub struct C;"), "{out}");
+        let bad = expand(quote!(::lie), quote! { pub(crate x) algebra D { basis v; } });
+        assert!(
+            bad.to_string().contains("expected `crate`, `self`, `super` or `in` and a path"),
+            "{bad}"
+        );
+    }
+
+    #[test]
     fn errors_expand_to_compile_errors_and_stubs() {
         let out = expand(
             quote!(::lie),
