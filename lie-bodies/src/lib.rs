@@ -705,7 +705,7 @@ pub fn panel_solution(p: &[[f64; 2]], rho: f64) -> PanelSolution {
         }
     }
     // Right-hand sides: Σ_j S_ij (∂φ/∂n)_j. The second-kind system is well conditioned: GMRES
-    // converges in a few dozen iterations, O(N²) each.
+    // converges in a few iterations on smooth outlines, O(N²) each, and in about 200 at a cusp.
     let dn: [Vec<f64>; 3] = [
         (0..n)
             .map(|j| mid[j][0] * nor[j][1] - mid[j][1] * nor[j][0])
@@ -726,22 +726,25 @@ pub fn panel_solution(p: &[[f64; 2]], rho: f64) -> PanelSolution {
     // Symmetrise: the discrete tensor is symmetric up to the discretisation error.
     let added: Mass =
         std::array::from_fn(|k| std::array::from_fn(|l| 0.5 * (added[k][l] + added[l][k])));
-    // Equilibrium density: [S −1; Lᵀ 0] [σ; V] = [0; 1].
+    // Equilibrium density: [S −1; Lᵀ 0] [σ; V] = [0; 1], solved for the panels' charges
+    // q_j = σ_j l_j (the columns of S divided by the lengths: on a mesh graded toward a corner
+    // the density's columns differ in scale by the ratio of the panels' lengths, the charges'
+    // do not, and GMRES converges in a few hundred iterations instead of stalling).
     let mut e = DMatrix::<f64>::zeros(n + 1, n + 1);
     for i in 0..n {
         for j in 0..n {
-            e[(i, j)] = s[(i, j)];
+            e[(i, j)] = s[(i, j)] / len[j];
         }
         e[(i, n)] = -1.0;
-        e[(n, i)] = len[i];
+        e[(n, i)] = 1.0;
     }
     let mut rhs = DVector::<f64>::zeros(n + 1);
     rhs[n] = 1.0;
-    let sigma = gmres(&e, &rhs, 1e-13, 2000);
+    let charge = gmres(&e, &rhs, 1e-13, 2000);
     let mut c = [0.0, 0.0];
     for j in 0..n {
-        c[0] += sigma[j] * len[j] * mid[j][0];
-        c[1] += sigma[j] * len[j] * mid[j][1];
+        c[0] += charge[j] * mid[j][0];
+        c[1] += charge[j] * mid[j][1];
     }
     PanelSolution {
         added,
@@ -775,15 +778,16 @@ pub fn rotate_mass(m: &Mass, alpha: f64) -> Mass {
     })
 }
 
-/// Solves `a x = b` by restarted GMRES (restart 80) to a relative residual `tol`, falling back to
-/// a dense LU when it has not converged after `max_iter` iterations.
+/// Solves `a x = b` by restarted GMRES (restart 300: at a cusp the Kirchhoff problems take about
+/// 200 iterations, which a shorter restart turns into 500 or more) to a relative residual `tol`,
+/// falling back to a dense LU when it has not converged after `max_iter` iterations.
 fn gmres(a: &DMatrix<f64>, b: &DVector<f64>, tol: f64, max_iter: usize) -> DVector<f64> {
     let n = b.len();
     let bnorm = b.norm();
     if bnorm == 0.0 {
         return DVector::zeros(n);
     }
-    let restart = 80.min(n);
+    let restart = 300.min(n);
     let mut x = DVector::<f64>::zeros(n);
     let mut iters = 0;
     while iters < max_iter {
