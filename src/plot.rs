@@ -130,6 +130,45 @@ fn with_legend<DB: DrawingBackend>(
     area.split_horizontally(w.saturating_sub(width * k))
 }
 
+/// The intervals of time a run is thinned to for its figures
+/// ([`lie::dynamics::simulate::Simulation::run_decimated`]):
+/// more than the pixel columns of the widest plot (1100 px at twice the scale, less the legend).
+pub const COLUMNS: usize = 2000;
+
+/// A time series thinned for a plot of [`COLUMNS`] columns: in each interval of time the points
+/// of its least and greatest value, in time order, and the series' first and last points; every
+/// point where an interval holds two or fewer.
+fn thin(time: &[f64], v: &[f64]) -> Vec<(f64, f64)> {
+    let (Some(&t0), Some(&t1)) = (time.first(), time.last()) else {
+        return Vec::new();
+    };
+    let span = t1 - t0;
+    let column = |t: f64| {
+        let f = if span > 0.0 { (t - t0) / span } else { 0.0 };
+        ((f * COLUMNS as f64) as usize).min(COLUMNS - 1)
+    };
+    let mut keep: Vec<usize> = vec![0];
+    let mut i = 0;
+    while i < time.len() {
+        let c = column(time[i]);
+        let (mut lo, mut hi, mut j) = (i, i, i);
+        while j < time.len() && column(time[j]) == c {
+            if v[j] < v[lo] {
+                lo = j;
+            }
+            if v[j] > v[hi] {
+                hi = j;
+            }
+            j += 1;
+        }
+        keep.extend([lo.min(hi), lo.max(hi)]);
+        i = j;
+    }
+    keep.push(time.len() - 1);
+    keep.dedup();
+    keep.into_iter().map(|k| (time[k], v[k])).collect()
+}
+
 /// The poses' `x`, `y` and `θ`.
 fn path(t: &Trajectory) -> Result<[Vec<f64>; 3], String> {
     let poses = t
@@ -336,10 +375,7 @@ where
     for (i, s) in series.iter().enumerate() {
         let c = COLORS[i % COLORS.len()];
         chart
-            .draw_series(LineSeries::new(
-                time.iter().copied().zip(s.iter().copied()),
-                c.stroke_width(2 * k),
-            ))
+            .draw_series(LineSeries::new(thin(&time, s), c.stroke_width(2 * k)))
             .map_err(err)?;
         entries.push((t.coordinates[i].clone(), c, Mark::Line));
     }
@@ -403,10 +439,7 @@ where
             COLORS[(i - 1) % COLORS.len()]
         };
         chart
-            .draw_series(LineSeries::new(
-                time.iter().copied().zip(v.iter().copied()),
-                c.stroke_width(2 * k),
-            ))
+            .draw_series(LineSeries::new(thin(&time, v), c.stroke_width(2 * k)))
             .map_err(err)?;
         entries.push((label.clone(), c, Mark::Line));
     }
@@ -770,6 +803,38 @@ mod tests {
                 style.as_str()
             );
         }
+    }
+
+    #[test]
+    fn a_thinned_series_keeps_each_columns_extremes_in_time_order() {
+        let n = 100_000;
+        let time: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
+        let v: Vec<f64> = time
+            .iter()
+            .map(|t| (300.0 * t).sin() + 0.01 * (9000.0 * t).cos())
+            .collect();
+        let thin = super::thin(&time, &v);
+        assert!(thin.len() <= 2 * super::COLUMNS + 2, "{}", thin.len());
+        assert!(thin.windows(2).all(|w| w[0].0 < w[1].0));
+        assert_eq!((thin[0], *thin.last().unwrap()), ((0.0, v[0]), (1.0, v[n])));
+        let column = |t: f64| ((t * super::COLUMNS as f64) as usize).min(super::COLUMNS - 1);
+        for c in 0..super::COLUMNS {
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for (t, x) in time.iter().zip(&v).filter(|(t, _)| column(**t) == c) {
+                let _ = t;
+                lo = lo.min(*x);
+                hi = hi.max(*x);
+            }
+            let kept: Vec<f64> = thin
+                .iter()
+                .filter(|p| column(p.0) == c)
+                .map(|p| p.1)
+                .collect();
+            assert!(kept.contains(&lo) && kept.contains(&hi), "column {c}");
+        }
+        // A short series is kept whole.
+        let short = super::thin(&time[..500], &v[..500]);
+        assert_eq!(short.len(), 500);
     }
 
     #[test]

@@ -415,6 +415,39 @@ fn help_texts_describe_their_own_options() {
 }
 
 #[test]
+fn a_long_run_is_drawn_from_a_bounded_number_of_points() {
+    let dir = std::env::temp_dir().join(format!("lie-long-plot-{}", std::process::id()));
+    let (code, _, err) = lie(&[
+        "plot",
+        "examples/specs/so3.lie",
+        "--system",
+        "RigidBody",
+        "--mu0",
+        "0.3,1,0.2",
+        "--t-end",
+        "200",
+        "--dt",
+        "0.001",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    // 200 001 samples; each series is drawn from the least and greatest of each of 2000
+    // intervals of time (and its first and last point): the SVG's longest line has at most
+    // 4002 points, where it had every sample.
+    let svg = std::fs::read_to_string(dir.join("coordinates.svg")).unwrap();
+    let longest = svg
+        .split("points=\"")
+        .skip(1)
+        .map(|p| p.split('"').next().unwrap().split_whitespace().count())
+        .max()
+        .unwrap();
+    assert!((2000..=4002).contains(&longest), "{longest}");
+    assert!(svg.len() < 1_000_000, "{}", svg.len());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn plot_reads_the_trajectory_by_meaning_not_by_column_name() {
     let dir = std::env::temp_dir().join(format!("lie-plot-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

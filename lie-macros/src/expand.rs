@@ -947,11 +947,18 @@ mod tests {
         ));
         assert!(out.contains("pub(in crate::models) struct A;"), "{out}");
         assert!(out.contains("pub(super) struct B;"), "{out}");
-        assert!(out.contains("\nstruct C;") || out.contains(" struct C;"), "{out}");
-        assert!(!out.contains("pub struct C;"), "{out}");
-        let bad = expand(quote!(::lie), quote! { pub(crate x) algebra D { basis v; } });
         assert!(
-            bad.to_string().contains("expected `crate`, `self`, `super` or `in` and a path"),
+            out.contains("\nstruct C;") || out.contains(" struct C;"),
+            "{out}"
+        );
+        assert!(!out.contains("pub struct C;"), "{out}");
+        let bad = expand(
+            quote!(::lie),
+            quote! { pub(crate x) algebra D { basis v; } },
+        );
+        assert!(
+            bad.to_string()
+                .contains("expected `crate`, `self`, `super` or `in` and a path"),
             "{bad}"
         );
     }

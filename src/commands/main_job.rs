@@ -15,7 +15,7 @@ fn simulate_and_draw(
     what: &str,
     out: &mut String,
 ) -> Result<(), CliError> {
-    let (traj, warnings) = opts.run()?;
+    let (traj, warnings) = opts.run_decimated(crate::plot::COLUMNS)?;
     for w in warnings {
         out.push_str(&format!("  warning: {}\n", w.message(Words::Flags)));
     }

@@ -105,10 +105,11 @@ pub fn sim_options(a: &SimArgs) -> Result<(Simulation, FigureInfo), CliError> {
     ))
 }
 
-/// Runs a simulation and keeps every sample, with a progress bar on a terminal; warnings go to
-/// standard error.
+/// Runs a simulation and keeps the samples its figures draw (every extreme of every quantity
+/// in each of [`crate::plot::COLUMNS`] intervals of time: memory bounded whatever the run's
+/// length), with a progress bar on a terminal; warnings go to standard error.
 pub fn run_simulation(opts: &Simulation) -> Result<Trajectory, CliError> {
-    let result = opts.run();
+    let result = opts.run_decimated(crate::plot::COLUMNS);
     clear_progress(opts);
     let (traj, warnings) = result?;
     for w in warnings {

@@ -28,11 +28,13 @@ use lie_core::{families, Hamiltonian, PoissonTensor};
 
 use crate::groups::{LieGroup, Se2Element, So3};
 
+mod decimate;
 mod error;
 pub mod leaf;
 mod pose;
 mod run;
 
+pub use decimate::Decimate;
 pub use error::{SimError, StartCause, Warning, Words};
 
 /// The integration method.
@@ -131,6 +133,17 @@ impl Simulation {
         let mut t = self.run_into(&mut c)?;
         t.samples = c.samples;
         Ok((t, c.warnings))
+    }
+
+    /// Runs the simulation and keeps the samples a figure of `intervals` pixel columns needs
+    /// ([`Decimate`]): every sample of a short run, at most `2 + 2 m` per interval of a long one
+    /// (`m` the quantities drawn), whatever its length.
+    pub fn run_decimated(&self, intervals: usize) -> Result<(Trajectory, Vec<Warning>), SimError> {
+        let mut d = Decimate::new(intervals, self.t_end);
+        let mut t = self.run_into(&mut d)?;
+        let (samples, warnings) = d.finish();
+        t.samples = samples;
+        Ok((t, warnings))
     }
 
     /// Runs the simulation, handing each kept sample to `sink` as it is made; returns the layout
