@@ -44,20 +44,31 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     if !lo.is_finite() {
         return (-1.0, 1.0);
     }
+    let size = lo.abs().max(hi.abs());
+    if size > 0.0 && hi - lo <= 1e-12 * size {
+        // A non-zero constant (to round-off): a window of ±5 % about it, whose ticks read as
+        // distinct numbers.
+        return (lo - 0.05 * size, hi + 0.05 * size);
+    }
+    // A drift within 10⁻¹² (relative to the values' size) is drawn flat in a window that wide.
     let pad = ((hi - lo) * 0.05).max(1e-12 * (1.0 + hi.abs()));
     (lo - pad, hi + pad)
 }
 
 /// A tick label: `0` for a value that is zero to the axis' resolution (never `-2.0e-28`), else
-/// three significant digits, in scientific notation when small or large.
+/// three significant digits, more where the ticks (about a tenth of `span` apart) need them to
+/// differ, in scientific notation when small or large.
 fn tick(v: f64, span: f64) -> String {
     if v.abs() <= span * 1e-9 {
         return "0".into();
     }
+    let magnitude = v.abs().log10().floor() as i32;
+    let step = (span / 10.0).log10().floor() as i32;
     if v.abs() < 1e-3 || v.abs() >= 1e4 {
-        format!("{v:.2e}")
+        let digits = (magnitude - step).clamp(2, 15) as usize;
+        format!("{v:.digits$e}")
     } else {
-        let digits = (2 - v.abs().log10().floor() as i32).clamp(0, 6) as usize;
+        let digits = (2 - magnitude).max(-step).clamp(0, 15) as usize;
         format!("{v:.digits$}")
     }
 }
@@ -835,6 +846,30 @@ mod tests {
         // A short series is kept whole.
         let short = super::thin(&time[..500], &v[..500]);
         assert_eq!(short.len(), 500);
+    }
+
+    #[test]
+    fn ticks_of_a_constant_or_a_narrow_axis_read_as_distinct_numbers() {
+        // A constant series: a window about it, not ±10⁻¹² in which every tick reads "1.00".
+        let (lo, hi) = super::range([1.0, 1.0].into_iter());
+        assert!(
+            (lo - 0.95).abs() < 1e-12 && (hi - 1.05).abs() < 1e-12,
+            "{lo} {hi}"
+        );
+        assert_eq!(super::range([0.0; 3].into_iter()), (-1e-12, 1e-12));
+        // A series that varies by 10⁻⁸ about 1: ticks 10⁻⁹ apart get the digits to differ.
+        let span = 1e-8;
+        let labels: Vec<String> = (0..5)
+            .map(|k| super::tick(1.0 + k as f64 * 2e-9, span))
+            .collect();
+        let mut distinct = labels.clone();
+        distinct.dedup();
+        assert_eq!(distinct.len(), 5, "{labels:?}");
+        // Ordinary axes keep their three significant digits.
+        assert_eq!(super::tick(0.4, 2.0), "0.400");
+        assert_eq!(super::tick(250.0, 1000.0), "250");
+        assert_eq!(super::tick(2e-5, 1e-4), "2.00e-5");
+        assert_eq!(super::tick(-3.0e-13, 1.0), "0");
     }
 
     #[test]
