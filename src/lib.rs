@@ -7,6 +7,7 @@
 pub mod cli;
 pub mod commands;
 pub mod error;
+pub mod glyphs;
 pub mod input;
 pub mod json;
 pub mod paper;

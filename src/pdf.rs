@@ -179,9 +179,62 @@ fn glyph(c: char) -> Vec<(u8, u8, u16)> {
         '√' => vec![(2, 0xD6, 549)],
         '±' => vec![(1, 0xB1, 584)],
         '°' => vec![(1, 0xB0, 400)],
-        _ => vec![(1, b'?', 556)],
+        _ => {
+            if let Some(g) = WIN_ANSI.iter().find(|g| g.0 == c) {
+                return vec![(1, g.1, g.2)];
+            }
+            if let Ok(b @ 0xA0..=0xFF) = u8::try_from(u32::from(c)) {
+                return vec![(1, b, LATIN1[usize::from(b - 0xA0)])];
+            }
+            // No glyph in the two fonts: the plain letter of a mathematical one, else `U+XXXX`.
+            let plain = crate::glyphs::plain(c)
+                .map_or_else(|| format!("U+{:04X}", u32::from(c)), String::from);
+            plain.chars().flat_map(glyph).collect()
+        }
     }
 }
+
+/// The characters of WinAnsi's 0x80–0x9F that the figures' texts may hold (`…` in particular),
+/// with Helvetica's widths.
+const WIN_ANSI: [(char, u8, u16); 27] = [
+    ('€', 0x80, 556),
+    ('‚', 0x82, 222),
+    ('ƒ', 0x83, 556),
+    ('„', 0x84, 333),
+    ('…', 0x85, 1000),
+    ('†', 0x86, 556),
+    ('‡', 0x87, 556),
+    ('ˆ', 0x88, 333),
+    ('‰', 0x89, 1000),
+    ('Š', 0x8A, 667),
+    ('‹', 0x8B, 333),
+    ('Œ', 0x8C, 1000),
+    ('Ž', 0x8E, 611),
+    ('‘', 0x91, 222),
+    ('’', 0x92, 222),
+    ('“', 0x93, 333),
+    ('”', 0x94, 333),
+    ('•', 0x95, 350),
+    ('–', 0x96, 556),
+    ('—', 0x97, 1000),
+    ('˜', 0x98, 333),
+    ('™', 0x99, 1000),
+    ('š', 0x9A, 500),
+    ('›', 0x9B, 333),
+    ('œ', 0x9C, 944),
+    ('ž', 0x9E, 500),
+    ('Ÿ', 0x9F, 667),
+];
+
+/// Helvetica's widths for Latin-1's 0xA0–0xFF, which WinAnsi encodes as themselves.
+const LATIN1: [u16; 96] = [
+    278, 333, 556, 556, 556, 556, 260, 556, 333, 737, 370, 556, 584, 333, 737, 333, 400, 584, 333,
+    333, 333, 556, 537, 278, 333, 333, 365, 556, 834, 834, 834, 611, 667, 667, 667, 667, 667, 667,
+    1000, 722, 667, 667, 667, 667, 278, 278, 278, 278, 722, 722, 778, 778, 778, 778, 778, 584, 778,
+    722, 722, 722, 722, 667, 667, 611, 556, 556, 556, 556, 556, 556, 889, 500, 556, 556, 556, 556,
+    278, 278, 278, 278, 556, 556, 556, 556, 556, 556, 556, 584, 611, 556, 556, 556, 556, 500, 556,
+    500,
+];
 
 /// The runs of one font in a text, and its width in ems.
 fn runs(text: &str) -> (Vec<(u8, Vec<u8>)>, f64) {
@@ -481,5 +534,21 @@ mod tests {
         assert!(text.contains("\\(x\\)"));
         assert!(text.contains("/CA 0.5"));
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn every_character_is_drawn_or_spelled_never_a_question_mark() {
+        let bytes =
+            |s: &str| -> Vec<u8> { super::runs(s).0.into_iter().flat_map(|(_, b)| b).collect() };
+        // The ellipsis and Latin-1 letters in WinAnsi, a mathematical bold x as x, Cyrillic
+        // spelled; no question mark unless one was written.
+        assert_eq!(bytes("…"), vec![0x85]);
+        assert_eq!(bytes("é"), vec![0xE9]);
+        assert_eq!(bytes("𝐱"), b"x".to_vec());
+        assert_eq!(bytes("ж"), b"U+0436".to_vec());
+        assert!(!bytes("a … b — ℏ 𝐱 ж ü ’").contains(&b'?'));
+        // Widths follow: an ellipsis is one em, `U+0436` six Helvetica characters.
+        assert_eq!(super::runs("…").1, 1.0);
+        assert!((super::runs("ж").1 - super::runs("U+0436").1).abs() < 1e-12);
     }
 }

@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters_backend::{BackendColor, BackendCoord, DrawingErrorKind};
 
 use crate::pdf::PdfBackend;
 use crate::simulate::Trajectory;
@@ -572,14 +573,109 @@ where
 }
 
 /// Draws a figure as an antialiased PNG: at twice the size into memory, averaged down 2 × 2.
-fn png(
-    path: &Path,
-    (w, h): (u32, u32),
-    draw: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Res,
-) -> Res {
+/// Whether the figures' built-in font (DejaVu Sans) has a glyph for `c`.
+fn font_has(c: char) -> bool {
+    static FONT: std::sync::OnceLock<Option<ab_glyph::FontRef<'static>>> =
+        std::sync::OnceLock::new();
+    FONT.get_or_init(|| ab_glyph::FontRef::try_from_slice(dejavu::sans::regular()).ok())
+        .as_ref()
+        .is_some_and(|f| ab_glyph::Font::glyph_id(f, c).0 != 0)
+}
+
+/// A bitmap whose text is what its font can draw ([`crate::glyphs::shown`]): a name the font has
+/// no glyph for is written in plain letters or `U+XXXX`, not as boxes. Everything else is the
+/// bitmap's own drawing.
+struct Shown<'a>(BitMapBackend<'a>);
+
+impl DrawingBackend for Shown<'_> {
+    type ErrorType = <BitMapBackend<'static> as DrawingBackend>::ErrorType;
+    fn get_size(&self) -> (u32, u32) {
+        self.0.get_size()
+    }
+    fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.ensure_prepared()
+    }
+    fn present(&mut self) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.present()
+    }
+    fn draw_pixel(
+        &mut self,
+        point: BackendCoord,
+        color: BackendColor,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.draw_pixel(point, color)
+    }
+    fn draw_line<S: plotters_backend::BackendStyle>(
+        &mut self,
+        from: BackendCoord,
+        to: BackendCoord,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.draw_line(from, to, style)
+    }
+    fn draw_rect<S: plotters_backend::BackendStyle>(
+        &mut self,
+        upper_left: BackendCoord,
+        bottom_right: BackendCoord,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.draw_rect(upper_left, bottom_right, style, fill)
+    }
+    fn draw_path<S: plotters_backend::BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.draw_path(path, style)
+    }
+    fn draw_circle<S: plotters_backend::BackendStyle>(
+        &mut self,
+        center: BackendCoord,
+        radius: u32,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.draw_circle(center, radius, style, fill)
+    }
+    fn fill_polygon<S: plotters_backend::BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        vert: I,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.fill_polygon(vert, style)
+    }
+    fn draw_text<TStyle: plotters_backend::BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &TStyle,
+        pos: BackendCoord,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0
+            .draw_text(&crate::glyphs::shown(text, font_has), style, pos)
+    }
+    fn estimate_text_size<TStyle: plotters_backend::BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &TStyle,
+    ) -> Result<(u32, u32), DrawingErrorKind<Self::ErrorType>> {
+        self.0
+            .estimate_text_size(&crate::glyphs::shown(text, font_has), style)
+    }
+    fn blit_bitmap(
+        &mut self,
+        pos: BackendCoord,
+        size: (u32, u32),
+        src: &[u8],
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.blit_bitmap(pos, size, src)
+    }
+}
+
+fn png(path: &Path, (w, h): (u32, u32), draw: impl Fn(&DrawingArea<Shown, Shift>) -> Res) -> Res {
     let mut big = vec![0u8; (4 * w * h * 3) as usize];
     {
-        let area = BitMapBackend::with_buffer(&mut big, (2 * w, 2 * h)).into_drawing_area();
+        let area = Shown(BitMapBackend::with_buffer(&mut big, (2 * w, 2 * h))).into_drawing_area();
         draw(&area)?;
     }
     let mut small = vec![0u8; (w * h * 3) as usize];
@@ -814,6 +910,17 @@ mod tests {
                 style.as_str()
             );
         }
+    }
+
+    #[test]
+    fn the_png_text_is_what_the_font_draws() {
+        // DejaVu Sans has Latin, Greek and Cyrillic, ℏ and the figures' signs, and no
+        // mathematical alphanumerics: `𝐱` is drawn as `x`.
+        for c in ['x', 'Γ', 'ж', 'ℏ', '‖', '…', '²'] {
+            assert!(super::font_has(c), "{c}");
+        }
+        assert!(!super::font_has('𝐱'));
+        assert_eq!(crate::glyphs::shown("𝐱 and ℏ", super::font_has), "x and ℏ");
     }
 
     #[test]
