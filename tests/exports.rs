@@ -394,3 +394,56 @@ fn latex_with_names_beyond_ascii_compiles() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_json_of_a_kinetic_system_maps_back_to_the_momenta() {
+    // A parameter named `I` (SymPy's imaginary unit if a consumer sympifies blindly) on a kinetic
+    // system, whose equations are in the velocities.
+    let dir = std::env::temp_dir().join(format!("lie-json-symbols-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = dir.join("s.lie");
+    std::fs::write(
+        &spec,
+        "algebra Se2 { basis Omega, Vx, Vy; dual Pi, Px, Py; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }\n\
+         system S on Se2 { magnetic (Vx, Vy) = I; hamiltonian kinetic; }\n",
+    )
+    .unwrap();
+    let spec = spec.to_str().unwrap();
+    let (code, json, err) = lie(&["derive", spec, "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let s = &v["systems"][0];
+    assert_eq!(s["symbols"]["I"], "parameter");
+    assert_eq!(s["symbols"]["Vx"], "velocity");
+    assert_eq!(s["symbols"]["mass_12"], "mass entry");
+    assert_eq!(s["hamiltonian"], "1/2*(Pi*Omega + Px*Vx + Py*Vy)");
+    let (code, module, err) = lie(&["derive", spec, "--format", "sympy"]);
+    assert_eq!(code, 0, "{err}");
+    // The second way: the JSON's equations in V, with V solved from its momenta μ = M V, equal
+    // the SymPy module's closed equations in μ (whose velocities are M⁻¹ μ), and so does H.
+    let script = format!(
+        r#"
+import json
+import sympy
+from sympy import Symbol, sympify, simplify
+s = json.loads({json:?})["systems"][0]
+loc = {{k: Symbol(k) for k in s["symbols"]}}
+S = lambda e: sympify(e, locals=loc)
+assert not any(S(e).has(sympy.I) for e in s["equations"].values())
+V = [loc[g] for g in s["gradient"]]
+sol = sympy.solve([S(s["momenta"][c]) - loc[c] for c in s["coordinates"]], V, dict=True)[0]
+eqs = [S(s["equations"][c]).subs(sol) for c in s["coordinates"]]
+H = S(s["hamiltonian"]).subs(sol)
+ns = {{}}
+exec({module:?}, ns)
+byname = {{str(x): x for x in ns["coordinates"] + ns["parameters"]}}
+to_mod = {{loc[k]: byname[k] for k in loc if k in byname}}
+diff = [simplify(e.subs(to_mod, simultaneous=True) - r) for e, r in zip(eqs, ns["rhs"])]
+print(diff, simplify(H.subs(to_mod, simultaneous=True) - ns["H"]))
+"#
+    );
+    if let Some(out) = python(&script) {
+        assert_eq!(out.trim(), "[0, 0, 0] 0");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -113,6 +113,7 @@ impl Equations {
                     })
                     .collect();
                 let _ = write!(out, ", \"magnetic\": {{{}}}", mag.join(", "));
+                out.push_str(&self.json_energy());
                 let _ = writeln!(out, "}}");
             }
             Format::Rust => {
@@ -146,6 +147,72 @@ impl Equations {
                 let _ = writeln!(out, "}}");
             }
         }
+        out
+    }
+}
+
+impl Equations {
+    /// The JSON keys that say what the equations' strings mean: `"hamiltonian"` (H in the
+    /// coordinates, or for a kinetic H `1/2*(μ·V)` in the velocities), for a kinetic H `"mass"`
+    /// (the symmetric mass matrix's symbols, row by row) and `"momenta"` (μ = M V, which defines
+    /// the velocities), and `"symbols"`: every name the strings use and what it is
+    /// (`coordinate`, `parameter`, `velocity`, `mass entry`), so a consumer can parse them
+    /// without guessing (`I` is a parameter, not SymPy's imaginary unit).
+    fn json_energy(&self) -> String {
+        let c = self.coordinates();
+        let n = self.len();
+        let p = c.parameters.len();
+        // The names as the equations' strings write them: coordinates, parameters, velocities.
+        let vars = styled_vars(c, Style::Sympy);
+        let (dual, params, grad) = (&vars[..n], &vars[n..n + p], &vars[n + p..]);
+        let mut out = String::new();
+        let h = match self.hamiltonian() {
+            crate::Hamiltonian::Polynomial(h) => render_polynomial(h, Style::Sympy, &vars),
+            crate::Hamiltonian::Kinetic => {
+                let terms: Vec<String> =
+                    (0..n).map(|i| format!("{}*{}", dual[i], grad[i])).collect();
+                format!("1/2*({})", terms.join(" + "))
+            }
+        };
+        let _ = write!(out, ", \"hamiltonian\": {}", json_string(&h));
+        let mut kinds: Vec<(String, &str)> = dual
+            .iter()
+            .map(|d| (d.clone(), "coordinate"))
+            .chain(params.iter().map(|q| (q.clone(), "parameter")))
+            .collect();
+        let mass = self.mass_symbols();
+        if !mass.is_empty() {
+            let at = |i: usize, j: usize| {
+                mass.iter()
+                    .find(|e| e.0 == (i.min(j), i.max(j)))
+                    .map(|e| e.1.clone())
+                    .unwrap_or_default()
+            };
+            let rows: Vec<String> = (0..n)
+                .map(|i| json_list(&(0..n).map(|j| at(i, j)).collect::<Vec<_>>()))
+                .collect();
+            let _ = write!(out, ", \"mass\": [{}]", rows.join(", "));
+            let momenta: Vec<String> = (0..n)
+                .map(|i| {
+                    let terms: Vec<String> = (0..n)
+                        .map(|j| format!("{}*{}", at(i, j), grad[j]))
+                        .collect();
+                    format!(
+                        "{}: {}",
+                        json_string(&dual[i]),
+                        json_string(&terms.join(" + "))
+                    )
+                })
+                .collect();
+            let _ = write!(out, ", \"momenta\": {{{}}}", momenta.join(", "));
+            kinds.extend(grad.iter().map(|g| (g.clone(), "velocity")));
+            kinds.extend(mass.into_iter().map(|e| (e.1, "mass entry")));
+        }
+        let symbols: Vec<String> = kinds
+            .iter()
+            .map(|(name, kind)| format!("{}: {}", json_string(name), json_string(kind)))
+            .collect();
+        let _ = write!(out, ", \"symbols\": {{{}}}", symbols.join(", "));
         out
     }
 }

@@ -3,6 +3,33 @@
 use super::*;
 
 impl Equations {
+    /// For a kinetic Hamiltonian, the symbols of the symmetric mass matrix's entries `(i, j)`,
+    /// `i ≤ j`: `mass_ij` (`mass_i_j` from dimension 10), each never the name of a coordinate,
+    /// parameter or velocity (underscores are appended until it is not). Empty for a
+    /// polynomial Hamiltonian.
+    pub(super) fn mass_symbols(&self) -> Vec<((usize, usize), String)> {
+        if !self.in_gradient() {
+            return Vec::new();
+        }
+        let n = self.len();
+        let user = self.coordinates().symbols().names().to_vec();
+        let mut out = Vec::new();
+        for i in 0..n {
+            for j in i..n {
+                let mut m = if n < 10 {
+                    format!("mass_{}{}", i + 1, j + 1)
+                } else {
+                    format!("mass_{}_{}", i + 1, j + 1)
+                };
+                while user.contains(&m) {
+                    m.push('_');
+                }
+                out.push(((i, j), m));
+            }
+        }
+        out
+    }
+
     /// The SymPy module of the equations: `coordinates` and `parameters` (lists of symbols), `H`,
     /// and `rhs`, a closed ODE `d/dt coordinates = rhs` in the coordinates and parameters that
     /// `lambdify(coordinates + parameters, rhs)` takes (and `equations`, the same as a dict).
@@ -17,25 +44,9 @@ impl Equations {
         let n = self.len();
         let kinetic = self.in_gradient();
         let mut names: Vec<String> = c.symbols().names().to_vec();
-        let user = names.len();
-        let mut mass: Vec<(usize, usize)> = Vec::new();
-        if kinetic {
-            for i in 0..n {
-                for j in i..n {
-                    mass.push((i, j));
-                    // A symbol of its own: never the name of a coordinate or parameter.
-                    let mut m = if n < 10 {
-                        format!("mass_{}{}", i + 1, j + 1)
-                    } else {
-                        format!("mass_{}_{}", i + 1, j + 1)
-                    };
-                    while names[..user].contains(&m) {
-                        m.push('_');
-                    }
-                    names.push(m);
-                }
-            }
-        }
+        let entries = self.mass_symbols();
+        let mass: Vec<(usize, usize)> = entries.iter().map(|e| e.0).collect();
+        names.extend(entries.into_iter().map(|e| e.1));
         let reserved: Vec<&str> = PYTHON_RESERVED
             .iter()
             .chain(SYMPY_MODULE_NAMES)
