@@ -250,6 +250,12 @@ fn the_latex_document_compiles_where_a_tex_engine_is_installed() {
     assert_eq!(code, 0, "{err}");
     assert!(doc.starts_with("\\documentclass{article}\n\\usepackage{amsmath}\n\\begin{document}\n"));
     assert!(doc.ends_with("\\end{document}\n"));
+    // Each system titled, with its Hamiltonian (the heavy top's, in the document's own names).
+    assert!(
+        doc.contains("\\section*{$\\mathrm{HeavyTop}$}\n\\[ H = "),
+        "{doc}"
+    );
+    assert!(doc.contains("G_{3} m g l"), "{doc}");
     let engine = ["pdflatex", "lualatex", "xelatex"].into_iter().find(|e| {
         Command::new(e)
             .arg("--version")

@@ -139,7 +139,13 @@ pub fn derive(a: &DeriveArgs) -> Result<String, CliError> {
     }
     let parts: Vec<String> = systems
         .iter()
-        .map(|s| s.equations().render(&s.name, format.into()))
+        .map(|s| {
+            if extras.standalone {
+                s.equations().latex_section(&s.name)
+            } else {
+                s.equations().render(&s.name, format.into())
+            }
+        })
         .collect();
     Ok(match format {
         OutFormat::Json => json_document(&parts),

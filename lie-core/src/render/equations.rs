@@ -216,3 +216,37 @@ impl Equations {
         out
     }
 }
+
+impl Equations {
+    /// The system `name` as a section of a LaTeX document: a title, its Hamiltonian (for a
+    /// kinetic one `H = ½ μᵀ M⁻¹ μ` and the velocities it defines) and the equations as
+    /// [`Format::Latex`] writes them. Every name goes through the same LaTeX forms as in the
+    /// equations, so the section compiles with pdflatex whatever the names.
+    pub fn latex_section(&self, name: &str) -> String {
+        let c = self.coordinates();
+        let vars = styled_vars(c, Style::Latex);
+        let n = self.len();
+        let title = display_name(name, Style::Latex);
+        let mut out = format!("\\section*{{${title}$}}\n");
+        match self.hamiltonian() {
+            crate::Hamiltonian::Polynomial(h) => {
+                let _ = writeln!(
+                    out,
+                    "\\[ H = {} \\]",
+                    render_polynomial(h, Style::Latex, &vars)
+                );
+            }
+            crate::Hamiltonian::Kinetic => {
+                let p = c.parameters.len();
+                let mu = vars[..n].join(", ");
+                let v = vars[n + p..].join(", ");
+                let _ = writeln!(
+                    out,
+                    "\\[ H = \\tfrac{{1}}{{2}}\\, \\mu^{{\\mathsf{{T}}}} M^{{-1}} \\mu, \\quad \\mu = ({mu}), \\quad ({v}) = M^{{-1}} \\mu \\]"
+                );
+            }
+        }
+        out.push_str(&self.render(name, Format::Latex));
+        out
+    }
+}
