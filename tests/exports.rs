@@ -453,3 +453,51 @@ print(diff, simplify(H.subs(to_mod, simultaneous=True) - ns["H"]))
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_sympy_module_of_several_systems_keeps_each_in_its_namespace() {
+    // Two systems on one algebra (the same coordinates), one named like a Python builtin.
+    let dir = std::env::temp_dir().join(format!("lie-sympy-systems-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = dir.join("two.lie");
+    std::fs::write(
+        &spec,
+        "algebra So3 { basis e1, e2, e3; dual m1, m2, m3; [e1, e2] = e3; [e2, e3] = e1; [e3, e1] = e2; }\n\
+         system RigidBody on So3 { hamiltonian 1/2*m1^2/a + 1/4*m2^2 + 1/6*m3^2; }\n\
+         system list on So3 { hamiltonian kinetic; }\n",
+    )
+    .unwrap();
+    let spec = spec.to_str().unwrap();
+    let (code, both, err) = lie(&["derive", spec, "--format", "sympy"]);
+    assert_eq!(code, 0, "{err}");
+    let one = |name: &str| {
+        let (code, m, err) = lie(&["derive", spec, "--system", name, "--format", "sympy"]);
+        assert_eq!(code, 0, "{err}");
+        m
+    };
+    // The second way: each namespace's H and right-hand side equal those of the module of that
+    // system alone.
+    let script = format!(
+        r#"
+from sympy import simplify
+ns = {{}}
+exec({both:?}, ns)
+out = [sorted(ns["systems"])]
+for name, text in [("RigidBody", {rb:?}), ("list", {ls:?})]:
+    alone = {{}}
+    exec(text, alone)
+    s = ns["systems"][name]
+    out.append([simplify(x - y) for x, y in zip(s.rhs, alone["rhs"])] + [simplify(s.H - alone["H"])])
+print(out)
+"#,
+        rb = one("RigidBody"),
+        ls = one("list")
+    );
+    if let Some(out) = python(&script) {
+        assert_eq!(
+            out.trim(),
+            "[['RigidBody', 'list'], [0, 0, 0, 0], [0, 0, 0, 0]]"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

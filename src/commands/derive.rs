@@ -149,6 +149,15 @@ pub fn derive(a: &DeriveArgs) -> Result<String, CliError> {
         .collect();
     Ok(match format {
         OutFormat::Json => json_document(&parts),
+        OutFormat::Sympy if systems.len() > 1 => {
+            let eqs: Vec<_> = systems.iter().map(|s| s.equations()).collect();
+            let named: Vec<(&str, &lie::Equations)> = systems
+                .iter()
+                .zip(&eqs)
+                .map(|(s, e)| (s.name.as_str(), e))
+                .collect();
+            lie::render::sympy_systems(&named)
+        }
         OutFormat::Latex if extras.standalone => latex_document(&parts.join("\n")),
         _ => parts.join("\n"),
     })

@@ -27,6 +27,7 @@ pub use terms::{conservation_verdict, json_string, render_polynomial, snake_case
 pub use casimirs::render_casimirs;
 pub use julia::julia_names;
 use julia::*;
+pub use sympy::sympy_systems;
 use sympy::*;
 
 /// An output style for expressions.

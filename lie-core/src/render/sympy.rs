@@ -192,3 +192,60 @@ pub(super) fn code_expr(
 pub(super) fn sympy_exact(p: &Polynomial, c: &Coordinates) -> String {
     sympy_exact_in(p, &python_names(c.symbols().names()))
 }
+
+/// One SymPy module of several systems, each in a namespace of its own: the system's module
+/// (as [`Equations::render`] writes it for [`Format::Sympy`]) inside a function whose names it
+/// returns as a `SimpleNamespace`, bound to the system's name (made a Python identifier that is
+/// no builtin, `systems` or a helper's); `systems` maps each system's name to its namespace, so
+/// `systems["Circulation"].rhs` is that system's right-hand side and no system's names replace
+/// another's.
+pub fn sympy_systems(systems: &[(&str, &Equations)]) -> String {
+    let names: Vec<String> = systems.iter().map(|(n, _)| n.to_string()).collect();
+    let reserved: Vec<&str> = PYTHON_RESERVED
+        .iter()
+        .chain(SYMPY_MODULE_NAMES)
+        .chain(&["systems", "SimpleNamespace"])
+        .copied()
+        .collect();
+    let py = safe_identifiers(&names, &reserved);
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "# {}: each system's equations in a namespace of its own; `systems` maps each name to it.",
+        names.join(", ")
+    );
+    let _ = writeln!(out, "from types import SimpleNamespace");
+    for (k, (name, eq)) in systems.iter().enumerate() {
+        let _ = writeln!(out);
+        let _ = writeln!(out);
+        let _ = writeln!(out, "def _system_{k}():");
+        for line in eq.sympy_module(name).lines() {
+            if line.is_empty() {
+                let _ = writeln!(out);
+            } else {
+                let _ = writeln!(out, "    {line}");
+            }
+        }
+        let _ = writeln!(out, "    _names = dict(locals())");
+        let _ = writeln!(
+            out,
+            "    helpers = (\"_names\", \"_velocity\", \"Matrix\", \"Rational\", \"symbols\")"
+        );
+        let _ = writeln!(
+            out,
+            "    return SimpleNamespace(**{{k: v for k, v in _names.items() if k not in helpers}})"
+        );
+    }
+    let _ = writeln!(out);
+    let _ = writeln!(out);
+    for (k, p) in py.iter().enumerate() {
+        let _ = writeln!(out, "{p} = _system_{k}()");
+    }
+    let entries: Vec<String> = names
+        .iter()
+        .zip(&py)
+        .map(|(n, p)| format!("{}: {p}", json_string(n)))
+        .collect();
+    let _ = writeln!(out, "systems = {{{}}}", entries.join(", "));
+    out
+}
