@@ -137,27 +137,29 @@ pub fn derive(a: &DeriveArgs) -> Result<String, CliError> {
     if matches!(format, OutFormat::Julia) {
         rust_names(&systems, "rhs!")?;
     }
+    // Each system's equations are derived once, whatever the format.
+    let eqs: Vec<lie::Equations> = systems.iter().map(|s| s.equations()).collect();
+    if matches!(format, OutFormat::Sympy) && systems.len() > 1 {
+        let named: Vec<(&str, &lie::Equations)> = systems
+            .iter()
+            .zip(&eqs)
+            .map(|(s, e)| (s.name.as_str(), e))
+            .collect();
+        return Ok(lie::render::sympy_systems(&named));
+    }
     let parts: Vec<String> = systems
         .iter()
-        .map(|s| {
+        .zip(&eqs)
+        .map(|(s, e)| {
             if extras.standalone {
-                s.equations().latex_section(&s.name)
+                e.latex_section(&s.name)
             } else {
-                s.equations().render(&s.name, format.into())
+                e.render(&s.name, format.into())
             }
         })
         .collect();
     Ok(match format {
         OutFormat::Json => json_document(&parts),
-        OutFormat::Sympy if systems.len() > 1 => {
-            let eqs: Vec<_> = systems.iter().map(|s| s.equations()).collect();
-            let named: Vec<(&str, &lie::Equations)> = systems
-                .iter()
-                .zip(&eqs)
-                .map(|(s, e)| (s.name.as_str(), e))
-                .collect();
-            lie::render::sympy_systems(&named)
-        }
         OutFormat::Latex if extras.standalone => latex_document(&parts.join("\n")),
         _ => parts.join("\n"),
     })
