@@ -267,3 +267,51 @@ fn tensors_with_mismatched_sizes_are_refused_when_built() {
         "{e:?}"
     );
 }
+
+/// A tensor at parameter values: a family with a parameter in a denominator and a magnetic term
+/// with monomials (`Gamma/m`, `rho*Gamma`, `Gamma`), set at several values. Second way: each entry
+/// of the tensor at the values is the original entry with the values substituted, and its
+/// Casimirs bracket to zero with every coordinate.
+#[test]
+fn a_tensor_at_parameter_values_is_its_entries_at_those_values() {
+    let model = lie::spec_file::load(
+        "algebra B { param I; basis e1, e2, e3; dual m1, m2, m3; \
+         [e3, e1] = e1/I; [e3, e2] = e2; [e1, e2] = 0; }\n\
+         system S on B { magnetic (e1, e3) = Gamma/m + rho*Gamma + Gamma; \
+         hamiltonian 1/2*m1^2 + 1/2*m2^2 + 1/2*m3^2; }",
+    )
+    .unwrap();
+    let t = &model.systems.iter().find(|s| s.name == "S").unwrap().tensor;
+    let c = t.coordinates().clone();
+    assert_eq!(c.parameters.len(), 4, "{:?}", c.parameters);
+    let q = |n, d| Rational::new(n, d).unwrap();
+    for values in [
+        vec![q(1, 1), q(1, 1), q(2, 1), q(3, 1)],
+        vec![q(-2, 3), q(5, 1), q(-1, 2), q(0, 1)],
+        vec![q(7, 1), q(0, 1), q(1, 3), q(1, 1)],
+    ] {
+        let at = t.at_parameters(&values).unwrap();
+        assert!(at.algebra().is_some());
+        for i in 0..t.dim() {
+            for j in 0..t.dim() {
+                let want = lie::stability::with_parameters(&t.entry(i, j), &c, &values).unwrap();
+                assert_eq!(at.entry(i, j), want, "Λ_{i}{j} at {values:?}");
+            }
+        }
+        for cas in at.casimirs(2).unwrap() {
+            assert!(cas.variables().iter().all(|v| *v < c.dual.len()), "{cas:?}");
+            assert_casimir(&at, &cas);
+        }
+    }
+    // 0 is no value for a parameter in a denominator (I of the brackets, m of the magnetic term).
+    let index = |name: &str| c.parameters.iter().position(|p| p == name).unwrap();
+    for zero in ["I", "m"] {
+        let mut values = vec![Rational::ONE; 4];
+        values[index(zero)] = Rational::ZERO;
+        assert!(t.at_parameters(&values).is_none(), "{zero} = 0");
+    }
+    assert!(
+        t.at_parameters(&[Rational::ONE]).is_none(),
+        "one value for four parameters"
+    );
+}

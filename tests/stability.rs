@@ -581,6 +581,82 @@ fn the_portrait_draws_the_leaf_its_level_curves_and_its_equilibria() {
     assert!(e.to_string().contains("three-dimensional"), "{e}");
 }
 
+/// A family at a parameter value is analysed as the algebra at that value: the contraction at
+/// eps = 1 with moments 1, 2, 3 is the rigid body of `so3.lie`, and the portrait and
+/// `lie stability` find its Casimir m1² + m2² + m3² (the family's own, m1² + eps m2² + m3², is of
+/// degree 3 when eps counts). Second way: the same answers from the algebra declared as so(3).
+#[test]
+fn a_family_at_a_value_is_analysed_as_the_algebra_there() {
+    let so3 = load("examples/specs/so3.lie").system("RigidBody").unwrap();
+    let family = load("examples/specs/contraction.lie")
+        .system("Euler")
+        .unwrap();
+    let params: Vec<Rational> = family
+        .tensor
+        .coordinates()
+        .parameters
+        .iter()
+        .map(|n| match n.as_str() {
+            "eps" | "I1" => q(1, 1),
+            "I2" => q(2, 1),
+            "I3" => q(3, 1),
+            other => panic!("parameter {other}"),
+        })
+        .collect();
+    let mu0 = [Rational::ONE, Rational::ONE, q(1, 2)];
+    let a = lie_cli::portrait::portrait_of(&so3, &[], &mu0, 20.0, 0.01).unwrap();
+    let b = lie_cli::portrait::portrait_of(&family, &params, &mu0, 20.0, 0.01).unwrap();
+    assert!(b.title.contains("m1² + m2² + m3² = 9/4"), "{}", b.title);
+    let sorted = |p: &lie_cli::portrait::Portrait| {
+        let mut e = p.equilibria.clone();
+        e.sort_by(|x, y| x.0.partial_cmp(&y.0).unwrap());
+        e
+    };
+    let (ea, eb) = (sorted(&a), sorted(&b));
+    assert_eq!(ea.len(), 6);
+    assert_eq!(ea.len(), eb.len());
+    for ((xa, va), (xb, vb)) in ea.iter().zip(&eb) {
+        assert_eq!(va, vb);
+        assert!(
+            (0..3).all(|k| (xa[k] - xb[k]).abs() < 1e-12),
+            "{xa:?} {xb:?}"
+        );
+    }
+    // The rotation about the axis of least inertia: stable by energy–Casimir, both ways.
+    let verdict = |args: &[&str]| {
+        let (code, out, err) = lie(args);
+        assert_eq!(code, 0, "{err}");
+        assert!(out.contains("m1² + m2² + m3²"), "{out}");
+        out.lines().last().unwrap().to_string()
+    };
+    let declared = verdict(&[
+        "stability",
+        "examples/specs/so3.lie",
+        "--system",
+        "RigidBody",
+        "--at",
+        "1,0,0",
+    ]);
+    let at_value = verdict(&[
+        "stability",
+        "examples/specs/contraction.lie",
+        "--system",
+        "Euler",
+        "--at",
+        "1,0,0",
+        "--param",
+        "eps=1",
+        "--param",
+        "I1=1",
+        "--param",
+        "I2=2",
+        "--param",
+        "I3=3",
+    ]);
+    assert_eq!(declared, "verdict: nonlinearly stable");
+    assert_eq!(at_value, declared);
+}
+
 /// The relative equilibria of the circulation case (the main job's ellipse, Γ = 1) on the leaf of
 /// its motion: translating broadside (±Py) and rotating in place are stable, end-on (±Px)
 /// unstable; each checked by a perturbed simulation.

@@ -26,6 +26,21 @@ fn body_rounding(body: &str) -> Result<Rational, CliError> {
     })
 }
 
+/// The Casimirs up to `degree` of `s` at the parameter values `p`: the tensor is taken at those
+/// values first, so the degree counts the coordinates alone (a family's `m1^2 + eps*m2^2 + m3^2`
+/// is quadratic) and a value where more Casimirs exist finds them.
+pub fn casimirs_at(
+    s: &lie::spec_file::SystemModel,
+    p: &[Rational],
+    degree: u32,
+) -> Result<Vec<lie::Polynomial>, CliError> {
+    s.tensor
+        .at_parameters(p)
+        .ok_or_else(|| invalid("a parameter in a denominator is 0"))?
+        .casimirs(degree)
+        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))
+}
+
 /// Reads `NAME=VALUE` pairs exactly, in the order of `names`; every parameter must be given once.
 pub fn exact_params(given: &[String], names: &[String]) -> Result<Vec<Rational>, CliError> {
     let mut pairs: Vec<(String, Rational)> = Vec::new();
@@ -140,10 +155,7 @@ pub fn stability(a: &StabilityArgs) -> Result<String, CliError> {
         )));
     }
     let p = exact_params(params, &coords.parameters)?;
-    let casimirs = s
-        .tensor
-        .casimirs(degree)
-        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
+    let casimirs = casimirs_at(&s, &p, degree)?;
     let js = conserved_quantities(conserved, &coords)?;
     let eq = s.equations();
     let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
@@ -723,10 +735,7 @@ pub fn equilibria(a: &EquilibriaArgs) -> Result<String, CliError> {
     }
     let coords = s.tensor.coordinates().clone();
     let p = exact_params(params, &coords.parameters)?;
-    let all = s
-        .tensor
-        .casimirs(degree)
-        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
+    let all = casimirs_at(&s, &p, degree)?;
     let gens = lie::casimir_generators(&all, &coords, degree);
     let n = coords.dual.len();
     let layout = |mu: &[Rational]| {

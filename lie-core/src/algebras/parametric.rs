@@ -217,6 +217,30 @@ impl ParametricAlgebra {
         })
     }
 
+    /// The same family with the parameter `r` set to the number `value` (it stays in the list of
+    /// parameters, unused); `None` when `r` is out of range, or `value` is 0 and `r` stands in a
+    /// denominator. A family is a Lie algebra at every value, so this one is too.
+    pub fn with_value(&self, r: usize, value: &Rational) -> Option<ParametricAlgebra> {
+        if r >= self.parameters.len() {
+            return None;
+        }
+        let table = self
+            .table
+            .iter()
+            .map(|v| {
+                v.iter()
+                    .map(|(k, c)| Some((*k, c.with_value(r, value)?)))
+                    .collect::<Option<Vec<_>>>()
+                    .map(canonical_terms)
+            })
+            .collect::<Option<Vec<_>>>()?;
+        Some(ParametricAlgebra {
+            names: self.names.clone(),
+            parameters: self.parameters.clone(),
+            table,
+        })
+    }
+
     /// The triples `i < j < k` on which a two-form `B`, with values polynomials in the
     /// parameters (`b(i, j)`, antisymmetric), fails the cocycle condition
     /// `B([e_i, e_j], e_k) + B([e_j, e_k], e_i) + B([e_k, e_i], e_j) = 0` identically in the

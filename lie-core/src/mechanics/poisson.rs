@@ -285,17 +285,87 @@ impl PoissonTensor {
     /// Lie algebra at every value. `None` when `r` stands in a denominator of the structure
     /// constants (0 is not a value there) or is out of range.
     pub fn with_parameter_zero(&self, r: usize) -> Option<PoissonTensor> {
+        self.with_parameter(r, &Rational::ZERO)
+    }
+
+    /// The tensor with parameter `r` set to `value`: the magnetic term's part in `p_r` joins the
+    /// others with the value in its coefficient, and a family's structure constants are taken at
+    /// `p_r = value` (the parameter stays in the layout, unused). It is Poisson when `self` is.
+    /// `None` when `r` is out of range, or `value` is 0 and `r` stands in a denominator.
+    pub fn with_parameter(&self, r: usize, value: &Rational) -> Option<PoissonTensor> {
+        let n = self.dim();
         let mut t = self.clone();
-        *t.magnetic.per_parameter.get_mut(r)? = TwoForm::zero(self.dim());
-        // A monomial with p_r in it vanishes at 0; with p_r in a denominator, 0 is no value.
-        if t.magnetic.monomials.iter().any(|(m, _)| m.exponent(r) < 0) {
-            return None;
+        let own = std::mem::replace(t.magnetic.per_parameter.get_mut(r)?, TwoForm::zero(n));
+        t.magnetic.constant = t.magnetic.constant.add_scaled(value, &own);
+        let mut rest = Vec::new();
+        for (m, f) in std::mem::take(&mut t.magnetic.monomials) {
+            let e = m.exponent(r);
+            if e == 0 {
+                rest.push((m, f));
+                continue;
+            }
+            let x = if e < 0 { value.recip()? } else { value.clone() };
+            let c = x.pow(e.unsigned_abs());
+            let m = Monomial::from_pairs(m.factors().iter().copied().filter(|(v, _)| *v != r));
+            match *m.factors() {
+                [] => t.magnetic.constant = t.magnetic.constant.add_scaled(&c, &f),
+                [(q, 1)] => {
+                    let p = &mut t.magnetic.per_parameter[q];
+                    *p = p.add_scaled(&c, &f);
+                }
+                _ => rest.push((m, TwoForm::zero(n).add_scaled(&c, &f))),
+            }
         }
-        t.magnetic.monomials.retain(|(m, _)| m.exponent(r) == 0);
+        let mut t = t.with_magnetic_monomials(rest).ok()?;
         if let Structure::Family(f) = &self.structure {
             if r < f.parameters().len() {
-                t.structure = Structure::Family(f.substitute(r, &Polynomial::zero())?);
+                t.structure = Structure::Family(f.with_value(r, value)?);
             }
+        }
+        Some(t)
+    }
+
+    /// The tensor at the parameter values `values` (`values[r]` for parameter `r`, as many as
+    /// the tensor has): every parameter set ([`PoissonTensor::with_parameter`]), a family's
+    /// structure constants become those of the algebra at these values, and the layout of
+    /// [`Coordinates`] is kept, so polynomials of the tensor's and of `self`'s read alike; a
+    /// Casimir search on it counts the degree in the coordinates alone. `None` when the number
+    /// of values is not the number of parameters or a parameter in a denominator is 0.
+    ///
+    /// ```
+    /// use lie_core::{ParametricAlgebra, Polynomial, PoissonTensor, Rational, Sign};
+    /// // [e1, e2] = e3, [e2, e3] = e1, [e3, e1] = eps e2: so(3) at eps = 1.
+    /// let one = |k| vec![(k, Polynomial::constant(Rational::ONE))];
+    /// let g = ParametricAlgebra::from_brackets(
+    ///     ["e1", "e2", "e3"].map(String::from).to_vec(),
+    ///     vec!["eps".to_string()],
+    ///     vec![(0, 1, one(2)), (1, 2, one(0)), (2, 0, vec![(1, Polynomial::var(0))])],
+    /// )
+    /// .unwrap();
+    /// let names = vec!["m1".to_string(), "m2".into(), "m3".into()];
+    /// let t = PoissonTensor::lie_poisson_family(&g, Sign::Minus, names).unwrap();
+    /// // Its Casimir m1² + eps m2² + m3² has degree 3 in the family's layout …
+    /// assert!(t.casimirs(2).unwrap().is_empty());
+    /// let generic = t.casimirs(3).unwrap();
+    /// let symbols = t.coordinates().symbols();
+    /// assert_eq!(generic[0].display(&symbols).to_string(), "m2^2*eps + m1^2 + m3^2");
+    /// // … and is m1² + m2² + m3² at eps = 1.
+    /// let so3 = t.at_parameters(&[Rational::ONE]).unwrap();
+    /// let c = so3.casimirs(2).unwrap();
+    /// assert_eq!(c.len(), 1);
+    /// assert_eq!(c[0].display(&symbols).to_string(), "m1^2 + m2^2 + m3^2");
+    /// assert!(so3.algebra().is_some());
+    /// ```
+    pub fn at_parameters(&self, values: &[Rational]) -> Option<PoissonTensor> {
+        if values.len() != self.coords.parameters.len() {
+            return None;
+        }
+        let mut t = self.clone();
+        for (r, v) in values.iter().enumerate() {
+            t = t.with_parameter(r, v)?;
+        }
+        if let Structure::Family(f) = &self.structure {
+            t.structure = Structure::Constant(f.at(&values[..f.parameters().len()])?);
         }
         Some(t)
     }

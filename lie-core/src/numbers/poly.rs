@@ -407,6 +407,32 @@ impl Polynomial {
         out
     }
 
+    /// `self` with `x_var` set to the number `value`; a negative exponent of `x_var` takes the
+    /// reciprocal. `None` when `value` is 0 and `x_var` stands in a denominator.
+    ///
+    /// ```
+    /// use lie_core::{Monomial, Polynomial, Rational};
+    /// // x0 x1 + x0² / x1 at x1 = 2: 2 x0 + x0² / 2.
+    /// let p = Polynomial::from_terms([
+    ///     (Monomial::from_pairs([(0, 1), (1, 1)]), Rational::ONE),
+    ///     (Monomial::from_pairs([(0, 2), (1, -1)]), Rational::ONE),
+    /// ]);
+    /// let q = p.with_value(1, &Rational::integer(2)).unwrap();
+    /// assert_eq!(q.coefficient(&Monomial::var(0)), Rational::integer(2));
+    /// assert_eq!(q.coefficient(&Monomial::from_pairs([(0, 2)])), Rational::new(1, 2).unwrap());
+    /// assert!(p.with_value(1, &Rational::ZERO).is_none());
+    /// ```
+    pub fn with_value(&self, var: usize, value: &Rational) -> Option<Polynomial> {
+        let mut out = Polynomial::zero();
+        for (m, c) in &self.terms {
+            let e = m.exponent(var);
+            let x = if e < 0 { value.recip()? } else { value.clone() };
+            let rest = Monomial(m.0.iter().copied().filter(|(v, _)| *v != var).collect());
+            out.add_term(rest, &(c * &x.pow(e.unsigned_abs())));
+        }
+        Some(out)
+    }
+
     /// Renames variables: `x_i` becomes `x_{map(i)}`.
     pub fn map_vars(&self, map: impl Fn(usize) -> usize) -> Polynomial {
         Polynomial::from_terms(self.terms.iter().map(|(m, c)| {
