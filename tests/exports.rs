@@ -501,3 +501,87 @@ print(out)
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Every name in the strings of `lie casimirs` and `lie equilibria` JSON is a key of its
+/// `"symbols"`, with its kind, for names that are Python keywords or SymPy's constants
+/// (`lambda`, `I`, `E`): a consumer sympifies with those symbols and meets no other name.
+#[test]
+fn the_casimir_and_equilibrium_documents_name_their_symbols() {
+    let dir = std::env::temp_dir().join(format!("lie-json-kinds-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = dir.join("s.lie");
+    std::fs::write(
+        &spec,
+        "algebra So3 { basis e1, e2, e3; dual lambda, I, E; [e1, e2] = e3; [e2, e3] = e1; [e3, e1] = e2; }\n\
+         system S on So3 { magnetic (e1, e2) = 0; hamiltonian 1/2*lambda^2/pi + 1/4*I^2 + 1/6*E^2; }\n",
+    )
+    .unwrap();
+    let spec = spec.to_str().unwrap();
+    let identifiers = |s: &str| -> Vec<String> {
+        s.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+            .filter(|w| w.chars().next().is_some_and(|c| c.is_alphabetic()))
+            .map(String::from)
+            .collect()
+    };
+    let (code, json, err) = lie(&[
+        "casimirs", spec, "--system", "S", "--degree", "2", "--format", "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let s = &v["systems"][0];
+    let symbols = s["symbols"].as_object().unwrap();
+    assert_eq!(symbols.len(), 4, "{symbols:?}");
+    assert_eq!(symbols.values().filter(|k| *k == "coordinate").count(), 3);
+    assert_eq!(symbols.values().filter(|k| *k == "parameter").count(), 1);
+    let casimirs = s["casimirs"].as_array().unwrap();
+    assert_eq!(casimirs.len(), 1);
+    for c in casimirs {
+        for w in identifiers(c.as_str().unwrap()) {
+            assert!(
+                symbols.contains_key(&w),
+                "`{w}` of {c} is not in {symbols:?}"
+            );
+        }
+    }
+    let (code, json, err) = lie(&[
+        "equilibria",
+        spec,
+        "--system",
+        "S",
+        "--at",
+        "1,1,1",
+        "--param",
+        "pi=1",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let symbols = v["symbols"].as_object().unwrap();
+    assert_eq!(symbols.len(), 3, "{symbols:?}");
+    let leaf = v["leaf"]["casimirs"].as_array().unwrap();
+    assert_eq!(leaf.len(), 1);
+    for w in identifiers(leaf[0].as_str().unwrap()) {
+        assert!(
+            symbols.contains_key(&w),
+            "`{w}` of {leaf:?} is not in {symbols:?}"
+        );
+    }
+    // Second way: SymPy reads the Casimir with the document's symbols as its names, as the
+    // sphere of the three coordinates (none read as SymPy's I or E, no keyword in the way).
+    let script = format!(
+        r#"
+import json
+from sympy import Symbol, sympify, expand
+d = json.loads({json:?})
+loc = {{k: Symbol(k) for k in d["symbols"]}}
+c = sympify(d["leaf"]["casimirs"][0], locals=loc)
+x, y, z = (loc[k] for k in list(d["symbols"])[:3])
+print(expand(c - (x**2 + y**2 + z**2)), sorted(str(s) for s in c.free_symbols))
+"#
+    );
+    if let Some(out) = python(&script) {
+        assert_eq!(out.trim(), "0 ['E', 'I', 'lambda_']");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

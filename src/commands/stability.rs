@@ -609,6 +609,7 @@ fn equilibria_json(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> St
         format_version: u32,
         system: &'a str,
         leaf: Leaf,
+        symbols: crate::json::Ordered<&'static str>,
         method: &'static str,
         equilibria: Vec<Point<'a>>,
         families: Vec<Line<'a>>,
@@ -625,6 +626,12 @@ fn equilibria_json(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> St
                 .collect(),
             values: strings(f.levels),
         },
+        symbols: crate::json::Ordered(
+            lie::render::symbol_kinds(coords)
+                .into_iter()
+                .take(coords.dual.len())
+                .collect(),
+        ),
         method: if f.exact { "exact" } else { "numeric" },
         equilibria: f
             .found

@@ -66,10 +66,11 @@ pub fn render_casimirs(
             let v: Vec<String> = casimirs.iter().map(|p| expr(p, Style::Sympy)).collect();
             let _ = writeln!(
                 out,
-                "{{\"system\": {}, \"degree\": {degree}, \"coordinates\": {}, \"parameters\": {}, \"casimirs\": {}}}",
+                "{{\"system\": {}, \"degree\": {degree}, \"coordinates\": {}, \"parameters\": {}, \"symbols\": {}, \"casimirs\": {}}}",
                 json_string(name),
                 json_list(&coords.dual),
                 json_list(&coords.parameters),
+                json_symbols(&symbol_kinds(coords)),
                 json_list(&v)
             );
         }

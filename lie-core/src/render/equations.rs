@@ -164,7 +164,7 @@ impl Equations {
         let p = c.parameters.len();
         // The names as the equations' strings write them: coordinates, parameters, velocities.
         let vars = styled_vars(c, Style::Sympy);
-        let (dual, params, grad) = (&vars[..n], &vars[n..n + p], &vars[n + p..]);
+        let (dual, grad) = (&vars[..n], &vars[n + p..]);
         let mut out = String::new();
         let h = match self.hamiltonian() {
             crate::Hamiltonian::Polynomial(h) => render_polynomial(h, Style::Sympy, &vars),
@@ -175,11 +175,7 @@ impl Equations {
             }
         };
         let _ = write!(out, ", \"hamiltonian\": {}", json_string(&h));
-        let mut kinds: Vec<(String, &str)> = dual
-            .iter()
-            .map(|d| (d.clone(), "coordinate"))
-            .chain(params.iter().map(|q| (q.clone(), "parameter")))
-            .collect();
+        let mut kinds = symbol_kinds(c);
         let mass = self.mass_symbols();
         if !mass.is_empty() {
             let at = |i: usize, j: usize| {
@@ -208,11 +204,7 @@ impl Equations {
             kinds.extend(grad.iter().map(|g| (g.clone(), "velocity")));
             kinds.extend(mass.into_iter().map(|e| (e.1, "mass entry")));
         }
-        let symbols: Vec<String> = kinds
-            .iter()
-            .map(|(name, kind)| format!("{}: {}", json_string(name), json_string(kind)))
-            .collect();
-        let _ = write!(out, ", \"symbols\": {{{}}}", symbols.join(", "));
+        let _ = write!(out, ", \"symbols\": {}", json_symbols(&kinds));
         out
     }
 }

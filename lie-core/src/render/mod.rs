@@ -22,7 +22,9 @@ mod terms;
 use names::*;
 pub use names::{display_name, latex_names, python_names};
 use terms::*;
-pub use terms::{conservation_verdict, json_string, render_polynomial, snake_case, styled_vars};
+pub use terms::{
+    conservation_verdict, json_string, render_polynomial, snake_case, styled_vars, symbol_kinds,
+};
 
 pub use casimirs::render_casimirs;
 pub use julia::julia_names;
@@ -37,7 +39,8 @@ pub enum Style {
     Text,
     /// LaTeX math.
     Latex,
-    /// SymPy-parsable: `*`, `**`, rationals as `p/q`.
+    /// SymPy-parsable: `*`, `**`, rationals as `p/q`, a name that is a Python keyword spelled
+    /// `lambda_` (the strings of the JSON documents).
     Sympy,
     /// Rust `f64` expressions.
     Rust,
@@ -97,7 +100,7 @@ mod tests {
                 v.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'),
                 "{v}"
             );
-            assert!(!PYTHON_RESERVED.contains(&v.as_str()), "{v}");
+            assert!(!python_reserved().any(|r| r == v), "{v}");
             assert!(!py[..k].contains(v), "{v} twice");
         }
     }

@@ -199,44 +199,18 @@ pub fn latex_names(names: &[String]) -> Vec<String> {
         .collect()
 }
 
-/// Python's keywords and the names a SymPy module of this crate imports: a variable so named would
-/// break the module or shadow the import.
-pub(super) const PYTHON_RESERVED: &[&str] = &[
-    "False",
-    "None",
-    "True",
-    "and",
-    "as",
-    "assert",
-    "async",
-    "await",
-    "break",
-    "class",
-    "continue",
-    "def",
-    "del",
-    "elif",
-    "else",
-    "except",
-    "finally",
-    "for",
-    "from",
-    "global",
-    "if",
-    "import",
-    "in",
-    "is",
-    "lambda",
-    "nonlocal",
-    "not",
-    "or",
-    "pass",
-    "raise",
-    "return",
-    "try",
-    "while",
-    "with",
-    "yield",
+/// Python's keywords: a variable so named is a syntax error, and SymPy's parser reads `lambda` as
+/// one.
+const PYTHON_KEYWORDS: &[&str] = &[
+    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue",
+    "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if", "import",
+    "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try", "while",
+    "with", "yield",
+];
+
+/// The names a SymPy module of this crate imports or defines, besides Python's keywords: a
+/// variable so named would shadow the import or the module's own name.
+const PYTHON_IMPORTS: &[&str] = &[
     "Rational",
     "symbols",
     "Symbol",
@@ -258,7 +232,32 @@ pub(super) const PYTHON_RESERVED: &[&str] = &[
 /// (`lambda_`; `_u1d431` for `𝐱`, since Python folds `𝐱` into `x` by NFKC), made distinct from
 /// every other. The SymPy symbols keep the names as declared.
 pub fn python_names(names: &[String]) -> Vec<String> {
-    safe_identifiers(names, PYTHON_RESERVED)
+    let reserved: Vec<&str> = python_reserved().collect();
+    safe_identifiers(names, &reserved)
+}
+
+/// Python's keywords and the names a SymPy module of this crate imports: a variable so named would
+/// break the module or shadow the import.
+pub(super) fn python_reserved() -> impl Iterator<Item = &'static str> {
+    PYTHON_KEYWORDS.iter().chain(PYTHON_IMPORTS).copied()
+}
+
+/// The names as the JSON documents' strings write them, so that SymPy's parser reads each string
+/// with the document's `"symbols"` as its names: a name itself, or `lambda_` for a Python
+/// keyword, made distinct from every other name.
+pub(super) fn json_names(names: &[String]) -> Vec<String> {
+    let mut out: Vec<String> = Vec::with_capacity(names.len());
+    for n in names {
+        let mut v = n.clone();
+        if PYTHON_KEYWORDS.contains(&n.as_str()) {
+            v.push('_');
+            while out.contains(&v) || names.contains(&v) {
+                v.push('_');
+            }
+        }
+        out.push(v);
+    }
+    out
 }
 
 /// The names a SymPy module binds or calls besides the user's: a coordinate or parameter named

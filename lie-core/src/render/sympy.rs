@@ -47,10 +47,8 @@ impl Equations {
         let entries = self.mass_symbols();
         let mass: Vec<(usize, usize)> = entries.iter().map(|e| e.0).collect();
         names.extend(entries.into_iter().map(|e| e.1));
-        let reserved: Vec<&str> = PYTHON_RESERVED
-            .iter()
-            .chain(SYMPY_MODULE_NAMES)
-            .copied()
+        let reserved: Vec<&str> = python_reserved()
+            .chain(SYMPY_MODULE_NAMES.iter().copied())
             .collect();
         let py = safe_identifiers(&names, &reserved);
         let dual = &py[..n];
@@ -201,11 +199,9 @@ pub(super) fn sympy_exact(p: &Polynomial, c: &Coordinates) -> String {
 /// another's.
 pub fn sympy_systems(systems: &[(&str, &Equations)]) -> String {
     let names: Vec<String> = systems.iter().map(|(n, _)| n.to_string()).collect();
-    let reserved: Vec<&str> = PYTHON_RESERVED
-        .iter()
-        .chain(SYMPY_MODULE_NAMES)
-        .chain(&["systems", "SimpleNamespace"])
-        .copied()
+    let reserved: Vec<&str> = python_reserved()
+        .chain(SYMPY_MODULE_NAMES.iter().copied())
+        .chain(["systems", "SimpleNamespace"])
         .collect();
     let py = safe_identifiers(&names, &reserved);
     let mut out = String::new();

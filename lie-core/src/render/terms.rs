@@ -109,13 +109,36 @@ pub fn styled_vars(coords: &Coordinates, style: Style) -> Vec<String> {
             .chain((0..coords.gradient.len()).map(|j| format!("grad[{j}]")))
             .collect(),
         Style::Latex => latex_names(coords.symbols().names()),
-        Style::Sympy | Style::Text => coords
+        Style::Sympy => json_names(coords.symbols().names()),
+        Style::Text => coords
             .symbols()
             .names()
             .iter()
             .map(|n| display_name(n, style))
             .collect(),
     }
+}
+
+/// What each name of the JSON documents' strings is: the coordinates and then the parameters,
+/// as those strings write them (SymPy's style), each with its kind (`"coordinate"`,
+/// `"parameter"`); the `"symbols"` object of `lie derive`, `lie casimirs` and `lie equilibria`.
+pub fn symbol_kinds(coords: &Coordinates) -> Vec<(String, &'static str)> {
+    let (n, p) = (coords.dual.len(), coords.parameters.len());
+    let vars = styled_vars(coords, Style::Sympy);
+    vars.into_iter()
+        .take(n + p)
+        .enumerate()
+        .map(|(i, v)| (v, if i < n { "coordinate" } else { "parameter" }))
+        .collect()
+}
+
+/// `{"name": "kind", …}` for [`symbol_kinds`].
+pub(crate) fn json_symbols(kinds: &[(String, &str)]) -> String {
+    let v: Vec<String> = kinds
+        .iter()
+        .map(|(name, kind)| format!("{}: {}", json_string(name), json_string(kind)))
+        .collect();
+    format!("{{{}}}", v.join(", "))
 }
 
 /// A JSON string literal.
