@@ -7,6 +7,10 @@
 //! the run before the input can be saved; the run is deterministic for its seed, so run it again
 //! with `LIE_FUZZ_TRACE=FILE` to keep each input in FILE before it runs.
 //!
+//! A uniform sample of the accepted inputs goes through the export oracle at the end (`exports`
+//! below): each one's JSON parses, its SymPy module runs and lambdifies, its standalone LaTeX
+//! compiles, where Python and pdflatex are installed. The numeric mode checks every PDF figure.
+//!
 //! `cargo test --test fuzz` fuzzes for 10 seconds; `LIE_FUZZ_SECONDS=N` sets the budget and
 //! `LIE_FUZZ_SEED=N` the seed.
 
@@ -141,10 +145,11 @@ fn mutate(rng: &mut Rng, text: &str) -> String {
     s.into_iter().collect()
 }
 
-/// Everything the command does with an input; returns normally unless something panics.
-fn exercise(text: &str) {
+/// Everything the command does with an input; returns normally unless something panics, with
+/// whether the input was accepted with a system whose exports the run's sample may take.
+fn exercise(text: &str) -> bool {
     let Ok(model) = lie::spec_file::load(text) else {
-        return;
+        return false;
     };
     for a in &model.algebras {
         let printed = lie::spec_file::print_algebra(&a.name, &a.algebra, &a.dual, &a.docs);
@@ -171,16 +176,23 @@ fn exercise(text: &str) {
             Format::Json,
             Format::Rust,
         ] {
-            let _ = eq.render(&s.name, f);
+            let out = eq.render(&s.name, f);
+            if matches!(f, Format::Json) {
+                if let Err(e) = serde_json::from_str::<serde_json::Value>(&out) {
+                    panic!("the JSON of `{}` does not parse: {e}", s.name);
+                }
+            }
         }
         if let Ok(c) = s.tensor.casimirs(2) {
             let _ = s.tensor.special_values(2, &c);
         }
     }
+    !model.default_systems().is_empty()
 }
 
 /// What a fuzzing run saw: how many inputs, and the slowest one.
 struct Run {
+    exports: String,
     inputs: usize,
     slowest: Duration,
     slowest_len: usize,
@@ -209,6 +221,9 @@ fn fuzz_for(budget: Duration, seed: u64) -> Run {
     let mut slowest_len = 0;
     let mut slowest_input = String::new();
     let trace = std::env::var_os("LIE_FUZZ_TRACE");
+    let cap = exports::sample_size(budget);
+    let mut pick = Rng(seed.rotate_left(32) | 1);
+    let (mut sample, mut accepted_count) = (Vec::new(), 0usize);
     while start.elapsed() < budget {
         let base = &seeds[rng.below(seeds.len())];
         let mut input = mutate(&mut rng, base);
@@ -223,9 +238,21 @@ fn fuzz_for(budget: Duration, seed: u64) -> Run {
         let began = Instant::now();
         let outcome = catch_unwind(AssertUnwindSafe(|| exercise(&input)));
         let took = began.elapsed();
-        if outcome.is_err() {
+        let Ok(accepted) = outcome else {
             let name = save("crash", seed, runs, &input);
             panic!("input panicked; saved as {name}");
+        };
+        if accepted {
+            // A uniform sample of the accepted inputs (reservoir), for the export oracle.
+            if sample.len() < cap {
+                sample.push((runs, input.clone()));
+            } else {
+                let r = pick.below(accepted_count + 1);
+                if r < cap {
+                    sample[r] = (runs, input.clone());
+                }
+            }
+            accepted_count += 1;
         }
         if took > SLOW {
             let name = save("slow", seed, runs, &input);
@@ -240,7 +267,14 @@ fn fuzz_for(budget: Duration, seed: u64) -> Run {
     }
     let keep = std::env::temp_dir().join(format!("lie-fuzz-slowest-{seed}.lie"));
     let _ = std::fs::write(&keep, slowest_input);
+    let texts: Vec<String> = sample.iter().map(|(_, t)| t.clone()).collect();
+    let checked = exports::check(&texts, &format!("fuzz-{seed}"));
+    if let Err((k, why)) = &checked.failure {
+        let name = save("export", seed, sample[*k].0, &sample[*k].1);
+        panic!("an export of an accepted input does not run: {why}; saved as {name}");
+    }
     Run {
+        exports: checked.summary,
         inputs: runs,
         slowest,
         slowest_len,
@@ -270,8 +304,8 @@ fn fuzz_the_parser_and_the_command_path() {
     let run = fuzz_for(Duration::from_secs(secs), seed);
     let memory = peak_memory_kib().map_or("unknown".to_string(), |k| format!("{} MiB", k / 1024));
     eprintln!(
-        "fuzz: seed {seed}, {} inputs in {secs} s, no panic; slowest input {:?} ({} bytes, kept in {}); peak memory {memory}",
-        run.inputs, run.slowest, run.slowest_len, run.slowest_path
+        "fuzz: seed {seed}, {} inputs in {secs} s, no panic; slowest input {:?} ({} bytes, kept in {}); peak memory {memory}; exports of a sample: {}",
+        run.inputs, run.slowest, run.slowest_len, run.slowest_path, run.exports
     );
     assert!(run.inputs > 0);
 }
@@ -279,18 +313,35 @@ fn fuzz_the_parser_and_the_command_path() {
 #[test]
 fn the_crash_corpus_stays_fixed() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fuzz/crashes");
-    for e in std::fs::read_dir(dir).unwrap() {
-        let p = e.unwrap().path();
+    let mut corpus = Vec::new();
+    let mut paths: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap())
+        .collect();
+    paths.sort_by_key(|e| e.path());
+    for e in paths {
+        let p = e.path();
         if p.extension().is_some_and(|x| x == "lie") {
             let text = std::fs::read_to_string(&p).unwrap();
             let began = Instant::now();
-            exercise(&text);
+            if exercise(&text) {
+                corpus.push(text);
+            }
             let took = began.elapsed();
             // A saved slow input stays fast: `slow-2-93762.lie` (a 63 000-digit number in a name
             // list) took 23 s when every literal was read through syn.
             assert!(took < SLOW, "{} took {took:?}", p.display());
         }
     }
+    // The saved inputs' exports run too (an `export-…` input was one whose export did not).
+    let checked = exports::check(&corpus, "corpus");
+    if let Err((k, why)) = checked.failure {
+        panic!(
+            "an export of a saved input does not run: {why}\n{}",
+            corpus[k]
+        );
+    }
+    eprintln!("exports of the corpus: {}", checked.summary);
 }
 
 /// The numeric mode: the arguments of `lie simulate` and `lie body`, mutated (numbers replaced by
@@ -304,7 +355,9 @@ mod numeric {
     use clap::Parser;
     use lie_cli::cli::{Cli, Command};
 
-    const BASES: [&str; 12] = [
+    const BASES: [&str; 14] = [
+        "plot examples/specs/circulation.lie --system Circulation --param Gamma=1 --body ellipse:1,0.5 --mu0 0.142353,2.356194,0 --t-end 2 --dt 0.01 --portrait",
+        "plot examples/specs/heavy_top.lie --system HeavyTop --param I1=1 --param I2=1 --param I3=2 --param m=1 --param g=1 --param l=1 --mu0 0.1,0.2,3,0,0.6,0.8 --t-end 2 --dt 0.01",
         "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,3,0,0,1 --param I1=1 --param I2=1 --param I3=2 --param m=1 --param g=1 --param l=1 --format json",
         "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,2.1,0,0,1 --param I1=1 --param I2=1 --param I3=1/2 --param m=1 --param g=1 --param l=1 --conserved M3 --format json",
         "stability examples/specs/so3.lie --system RigidBody --at 0,0,0 --conserved m1^2+m2^2+m3^2",
@@ -419,19 +472,35 @@ mod numeric {
     /// Runs the command line through the command's own dispatcher; an accepted run must print
     /// only finite numbers (a CSV or JSON trajectory, verdicts, masses).
     fn exercise(args: &[String]) {
-        let argv = std::iter::once("lie".to_string()).chain(args.iter().cloned());
+        // A figure goes to a scratch folder, named after the mutation (which cannot drop it).
+        let figures = std::env::temp_dir().join(format!("lie-fuzz-plot-{}", std::process::id()));
+        let mut argv: Vec<String> = std::iter::once("lie".to_string())
+            .chain(args.iter().cloned())
+            .collect();
+        if args[0] == "plot" {
+            let _ = std::fs::remove_dir_all(&figures);
+            argv.extend(["--out".to_string(), figures.display().to_string()]);
+        }
         let Ok(cli) = Cli::try_parse_from(argv) else {
             return;
         };
         match &cli.command {
             Some(Command::Simulate(_)) if steps(args) > 1e5 => return,
+            Some(Command::Plot(_)) if steps(args) > 1e4 => return,
             Some(
                 Command::Simulate(_)
+                | Command::Plot(_)
                 | Command::Stability(_)
                 | Command::Equilibria(_)
                 | Command::Body(_),
             ) => {}
             _ => return,
+        }
+        if matches!(cli.command, Some(Command::Plot(_))) {
+            if lie_cli::commands::run_to(cli, &mut std::io::sink()).is_ok() {
+                check_figures(&figures, &args.join(" "));
+            }
+            return;
         }
         let simulate = matches!(cli.command, Some(Command::Simulate(_)));
         let mut streamed = Vec::new();
@@ -462,6 +531,132 @@ mod numeric {
         }
     }
 
+    /// Every PDF `lie plot` wrote parses: its header, its cross-reference table (each object at
+    /// the offset the table gives), its trailer; and where MuPDF's `mutool` is installed, it
+    /// renders the first page without a complaint.
+    fn check_figures(dir: &std::path::Path, line: &str) {
+        let mut pdfs = 0;
+        for e in std::fs::read_dir(dir).expect("the figures' folder") {
+            let path = e.unwrap().path();
+            if path.extension().is_none_or(|x| x != "pdf") {
+                continue;
+            }
+            let bytes = std::fs::read(&path).unwrap();
+            if let Err(why) = pdf_structure(&bytes) {
+                panic!("{} does not parse ({why}): lie {line}", path.display());
+            }
+            if let Ok(r) = std::process::Command::new("mutool")
+                .args(["draw", "-F", "png", "-o"])
+                .arg(dir.join("page.png"))
+                .arg(&path)
+                .arg("1")
+                .output()
+            {
+                let complaints = String::from_utf8_lossy(&r.stderr);
+                let complaints: Vec<&str> = complaints
+                    .lines()
+                    .filter(|l| {
+                        !l.contains("ICC support is not available") && !l.starts_with("page ")
+                    })
+                    .collect();
+                assert!(
+                    r.status.success() && complaints.is_empty(),
+                    "mutool on {}: {complaints:?}: lie {line}",
+                    path.display()
+                );
+            }
+            pdfs += 1;
+        }
+        assert!(pdfs >= 2, "lie plot wrote {pdfs} PDF files: lie {line}");
+    }
+
+    /// The PDF's structure, read from its end: `startxref` gives the table, whose every object in
+    /// use begins `k 0 obj` at its byte offset; the trailer names the catalogue.
+    fn pdf_structure(b: &[u8]) -> Result<(), String> {
+        let find = |hay: &[u8], needle: &[u8]| hay.windows(needle.len()).position(|w| w == needle);
+        let rfind =
+            |hay: &[u8], needle: &[u8]| hay.windows(needle.len()).rposition(|w| w == needle);
+        let end = b.trim_ascii_end();
+        if !b.starts_with(b"%PDF-1.") || !end.ends_with(b"%%EOF") {
+            return Err("no %PDF- header or %%EOF end".into());
+        }
+        let at = rfind(b, b"startxref").ok_or("no startxref")?;
+        let tail = String::from_utf8_lossy(&b[at + 9..]);
+        let offset: usize = tail
+            .split_whitespace()
+            .next()
+            .and_then(|v| v.parse().ok())
+            .ok_or("no offset after startxref")?;
+        let table = b.get(offset..at).ok_or("startxref past the end")?;
+        let table = std::str::from_utf8(table).map_err(|_| "a table that is not ASCII")?;
+        let mut lines = table.lines();
+        if lines.next() != Some("xref") {
+            return Err(format!("no xref at offset {offset}"));
+        }
+        let head: Vec<usize> = lines
+            .next()
+            .ok_or("no xref section")?
+            .split_whitespace()
+            .filter_map(|v| v.parse().ok())
+            .collect();
+        let [first, count] = head[..] else {
+            return Err("a malformed xref section header".into());
+        };
+        for k in first..first + count {
+            let entry = lines.next().ok_or("the xref table ends early")?;
+            let parts: Vec<&str> = entry.split_whitespace().collect();
+            if parts.len() != 3 {
+                return Err(format!("xref entry {k} malformed: {entry:?}"));
+            }
+            if parts[2] == "n" {
+                let at: usize = parts[0].parse().map_err(|_| format!("entry {k}"))?;
+                let obj = format!("{k} 0 obj");
+                if !b.get(at..).is_some_and(|t| t.starts_with(obj.as_bytes())) {
+                    return Err(format!("object {k} is not at offset {at}"));
+                }
+            }
+        }
+        let trailer = find(table.as_bytes(), b"trailer").ok_or("no trailer")?;
+        if find(&table.as_bytes()[trailer..], b"/Root").is_none() {
+            return Err("the trailer names no /Root".into());
+        }
+        Ok(())
+    }
+
+    /// The PDF check can fail: a figure of `lie plot` passes it, and fails it once a byte is
+    /// inserted before its objects (every offset moves) or its trailer is cut off.
+    #[test]
+    fn the_pdf_check_sees_a_moved_object() {
+        std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).unwrap();
+        let dir = std::env::temp_dir().join(format!("lie-fuzz-pdf-{}", std::process::id()));
+        let argv = [
+            "lie",
+            "plot",
+            "examples/specs/so3.lie",
+            "--system",
+            "RigidBody",
+            "--mu0",
+            "1,0.5,0.2",
+            "--t-end",
+            "1",
+            "--dt",
+            "0.1",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        let cli = Cli::try_parse_from(argv).unwrap();
+        lie_cli::commands::run_to(cli, &mut std::io::sink()).unwrap();
+        let pdf = std::fs::read(dir.join("coordinates.pdf")).unwrap();
+        assert_eq!(pdf_structure(&pdf), Ok(()));
+        let mut moved = pdf.clone();
+        moved.insert(12, b' ');
+        let why = pdf_structure(&moved).unwrap_err();
+        assert!(why.contains("at offset"), "{why}");
+        let cut = &pdf[..pdf.len() - 40];
+        assert!(pdf_structure(cut).is_err());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
     #[test]
     fn fuzz_the_numeric_arguments() {
         let secs = env_u64("LIE_FUZZ_NUMERIC_SECONDS", 10);
@@ -470,13 +665,22 @@ mod numeric {
         let mut rng = Rng(seed | 1);
         let start = Instant::now();
         let (mut runs, mut slowest) = (0usize, (Duration::ZERO, String::new()));
+        // A figure takes a second where a run takes milliseconds: `lie plot` gets at most a
+        // third of the budget.
+        let mut plotting = Duration::ZERO;
         while start.elapsed() < Duration::from_secs(secs) {
-            let base = BASES[rng.below(BASES.len())];
+            let mut base = BASES[rng.below(BASES.len())];
+            while base.starts_with("plot") && plotting * 3 > start.elapsed() {
+                base = BASES[rng.below(BASES.len())];
+            }
             let args = mutate(&mut rng, base);
             let line = args.join(" ");
             let began = Instant::now();
             let outcome = catch_unwind(AssertUnwindSafe(|| exercise(&args)));
             let took = began.elapsed();
+            if base.starts_with("plot") {
+                plotting += took;
+            }
             if outcome.is_err() {
                 panic!("numeric input panicked or was accepted wrong: lie {line}");
             }
@@ -491,5 +695,213 @@ mod numeric {
             slowest.0, slowest.1
         );
         assert!(runs > 0);
+    }
+}
+
+/// The export oracle: for a sample of the accepted inputs, `lie derive`'s exports run by their
+/// consumers. Every JSON document parses; every SymPy module executes and its right-hand side
+/// lambdifies and evaluates at a point (where python3 with SymPy is installed; a module that takes
+/// over 10 s is counted, not failed: a kinetic system's general mass matrix is inverted
+/// symbolically, 13 s in dimension 6); every standalone LaTeX document compiles (where pdflatex is).
+mod exports {
+    use std::path::Path;
+    use std::process::{Command, Output, Stdio};
+    use std::time::{Duration, Instant};
+
+    use clap::Parser;
+    use lie_cli::cli::Cli;
+
+    /// How many accepted inputs a run of this budget sends to the oracle: 3 for the default 10 s,
+    /// 16 for CI's 150 s (a LaTeX compilation takes half a second, a module up to 10).
+    pub fn sample_size(budget: Duration) -> usize {
+        (budget.as_secs() as usize / 10 + 2).min(16)
+    }
+
+    /// What the oracle found: the first failure (the input's place in the sample and why), and a
+    /// line on what it checked.
+    pub struct Checked {
+        pub failure: Result<(), (usize, String)>,
+        pub summary: String,
+    }
+
+    /// `lie derive FILE --format F [--standalone]` through the command's dispatcher.
+    fn derive(file: &Path, format: &str) -> Option<String> {
+        let file = file.to_str().expect("a UTF-8 temporary path");
+        let mut argv = vec!["lie", "derive", file, "--format", format];
+        if format == "latex" {
+            argv.push("--standalone");
+        }
+        let cli = Cli::try_parse_from(argv).expect("the derive command line parses");
+        let mut streamed = Vec::new();
+        lie_cli::commands::run_to(cli, &mut streamed).ok()
+    }
+
+    /// `command` run to its end, or killed after `limit` (then `None`).
+    fn run_within(command: &mut Command, limit: Duration) -> Option<Output> {
+        let mut child = command
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .ok()?;
+        let start = Instant::now();
+        while child.try_wait().ok()?.is_none() {
+            if start.elapsed() > limit {
+                let _ = child.kill();
+                let _ = child.wait();
+                return None;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        child.wait_with_output().ok()
+    }
+
+    fn has(program: &str, args: &[&str]) -> bool {
+        Command::new(program)
+            .args(args)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success())
+    }
+
+    /// Each module executes, and each system's `rhs` lambdifies in its coordinates and
+    /// parameters and evaluates at a point (a division by zero there is the point's, not the
+    /// module's, fault). Prints `{"ok": n, "slow": n, "bad": [[k, why], …]}`.
+    const SYMPY_ORACLE: &str = r#"
+import json, signal, sys, types
+import sympy
+
+def over(*_):
+    raise TimeoutError
+
+signal.signal(signal.SIGALRM, over)
+ok, slow, bad = 0, 0, []
+for k, path in json.load(open(sys.argv[1])):
+    signal.alarm(10)
+    try:
+        ns = {}
+        exec(compile(open(path).read(), path, "exec"), ns)
+        systems = ns.get("systems")
+        systems = list(systems.values()) if isinstance(systems, dict) else [types.SimpleNamespace(**ns)]
+        for s in systems:
+            args = list(s.coordinates) + list(s.parameters)
+            f = sympy.lambdify(args, list(s.rhs))
+            point = [1 + (0.6180339887 * (i + 1)) % 1 for i in range(len(args))]
+            try:
+                v = f(*point)
+            except ZeroDivisionError:
+                continue
+            if len(v) != len(s.coordinates):
+                raise ValueError(f"{len(v)} right-hand sides for {len(s.coordinates)} coordinates")
+        ok += 1
+    except TimeoutError:
+        slow += 1
+    except Exception as e:
+        bad.append([k, f"{type(e).__name__}: {str(e)[:300]}"])
+    finally:
+        signal.alarm(0)
+print(json.dumps({"ok": ok, "slow": slow, "bad": bad}))
+"#;
+
+    /// Runs the oracle on `texts` (accepted inputs), in a scratch folder named after `tag`.
+    pub fn check(texts: &[String], tag: &str) -> Checked {
+        let dir =
+            std::env::temp_dir().join(format!("lie-fuzz-exports-{tag}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut modules = Vec::new();
+        let mut documents = Vec::new();
+        let mut failure = Ok(());
+        let mut json = 0;
+        for (k, text) in texts.iter().enumerate() {
+            let spec = dir.join(format!("in{k}.lie"));
+            std::fs::write(&spec, text).unwrap();
+            if let Some(doc) = derive(&spec, "json") {
+                if let Err(e) = serde_json::from_str::<serde_json::Value>(&doc) {
+                    failure = failure.and(Err((k, format!("its JSON does not parse: {e}"))));
+                }
+                json += 1;
+            }
+            if let Some(module) = derive(&spec, "sympy") {
+                let path = dir.join(format!("m{k}.py"));
+                std::fs::write(&path, module).unwrap();
+                modules.push((k, path.display().to_string()));
+            }
+            if let Some(doc) = derive(&spec, "latex") {
+                documents.push((k, doc));
+            }
+        }
+        let mut summary = vec![format!("{json} JSON documents parse")];
+        if modules.is_empty() {
+        } else if has("python3", &["-c", "import sympy"]) {
+            let list = dir.join("modules.json");
+            std::fs::write(&list, serde_json::to_string(&modules).unwrap()).unwrap();
+            let out = run_within(
+                Command::new("python3")
+                    .arg("-c")
+                    .arg(SYMPY_ORACLE)
+                    .arg(&list),
+                Duration::from_secs(30 * modules.len() as u64),
+            )
+            .expect("the SymPy oracle ends");
+            let stdout = String::from_utf8_lossy(&out.stdout);
+            let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap_or_else(|_| {
+                panic!(
+                    "the SymPy oracle failed: {}",
+                    String::from_utf8_lossy(&out.stderr)
+                )
+            });
+            if let Some(b) = v["bad"].as_array().and_then(|b| b.first()) {
+                let k = b[0].as_u64().unwrap() as usize;
+                failure = failure.and(Err((k, format!("its SymPy module fails: {}", b[1]))));
+            }
+            summary.push(format!(
+                "{} SymPy modules run and lambdify ({} took over 10 s)",
+                v["ok"], v["slow"]
+            ));
+        } else {
+            summary.push("SymPy modules skipped (no python3 with sympy)".to_string());
+        }
+        if documents.is_empty() {
+        } else if has("pdflatex", &["--version"]) {
+            let mut compiled = 0;
+            for (k, doc) in &documents {
+                let name = format!("d{k}");
+                std::fs::write(dir.join(format!("{name}.tex")), doc).unwrap();
+                let out = run_within(
+                    Command::new("pdflatex")
+                        .args(["-interaction=nonstopmode", "-halt-on-error"])
+                        .arg(format!("{name}.tex"))
+                        .current_dir(&dir),
+                    Duration::from_secs(60),
+                );
+                match out {
+                    Some(o) if o.status.success() => compiled += 1,
+                    Some(o) => {
+                        let log = String::from_utf8_lossy(&o.stdout);
+                        let error = log
+                            .lines()
+                            .skip_while(|l| !l.starts_with('!'))
+                            .take(4)
+                            .collect::<Vec<_>>()
+                            .join(" / ");
+                        failure =
+                            failure.and(Err((*k, format!("its LaTeX does not compile: {error}"))));
+                    }
+                    None => {
+                        failure = failure.and(Err((*k, "its LaTeX took over 60 s".to_string())));
+                    }
+                }
+            }
+            summary.push(format!("{compiled} LaTeX documents compile"));
+        } else {
+            summary.push("LaTeX skipped (no pdflatex)".to_string());
+        }
+        if failure.is_ok() {
+            let _ = std::fs::remove_dir_all(&dir);
+        }
+        Checked {
+            failure,
+            summary: summary.join(", "),
+        }
     }
 }

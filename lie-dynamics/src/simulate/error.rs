@@ -410,6 +410,12 @@ impl Warning {
                 "{quantity} has drifted by {drift:.1e} (relative) by t = {t}; the results are not \
                  accurate at this {dt}"
             ),
+            Warning::Unresolved { dt: step, omega } if !omega.is_finite() => format!(
+                "{} with {dt} {step} does not resolve the motion: ω, the largest modulus of an \
+                 eigenvalue of the linearization at the start, is beyond the range of f64 \
+                 (1.8e308), so no {dt} resolves it in floating point; rescale the data",
+                w.midpoint(),
+            ),
             Warning::Unresolved { dt: step, omega } => format!(
                 "{} with {dt} {step} does not resolve the motion: dt·ω = {:.3e} at the start (ω = \
                  {omega:.3e}, the largest modulus of an eigenvalue of the linearization there), \

@@ -330,9 +330,14 @@ pub(super) fn midpoint_resolution<const N: usize, F: VectorField<N>>(
         return None;
     }
     // The eigenvalues in floating point (a bounded Schur iteration: this is a warning, not a
-    // verdict); where it does not converge, the row-sum norm, which bounds every modulus.
-    let m = nalgebra::DMatrix::from_fn(N, N, |a, b| j[a][b]);
-    let omega = match nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000) {
+    // verdict); where it does not converge, the row-sum norm, which bounds every modulus. The
+    // matrix is scaled by its largest entry first, so that only ω itself can overflow.
+    let scale = j.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+    if scale == 0.0 {
+        return None;
+    }
+    let m = nalgebra::DMatrix::from_fn(N, N, |a, b| j[a][b] / scale);
+    let unit = match nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000) {
         Some(schur) => schur
             .complex_eigenvalues()
             .iter()
@@ -340,9 +345,10 @@ pub(super) fn midpoint_resolution<const N: usize, F: VectorField<N>>(
             .fold(0.0, f64::max),
         None => j
             .iter()
-            .map(|r| r.iter().map(|x| x.abs()).sum::<f64>())
+            .map(|r| r.iter().map(|x| (x / scale).abs()).sum::<f64>())
             .fold(0.0, f64::max),
     };
+    let omega = unit * scale;
     (o.dt * omega > 2.0).then_some(Warning::Unresolved { dt: o.dt, omega })
 }
 
