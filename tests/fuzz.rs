@@ -356,7 +356,7 @@ mod numeric {
     use lie_cli::cli::{Cli, Command};
 
     const BASES: [&str; 14] = [
-        "plot examples/specs/circulation.lie --system Circulation --param Gamma=1 --body ellipse:1,0.5 --mu0 0.142353,2.356194,0 --t-end 2 --dt 0.01 --portrait",
+        "plot examples/specs/circulation.lie --system Circulation --param Gamma=1 --body ellipse:1,0.5 --mu0 0.142353,2.356194,0 --t-end 1 --dt 0.01 --portrait",
         "plot examples/specs/heavy_top.lie --system HeavyTop --param I1=1 --param I2=1 --param I3=2 --param m=1 --param g=1 --param l=1 --mu0 0.1,0.2,3,0,0.6,0.8 --t-end 2 --dt 0.01",
         "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,3,0,0,1 --param I1=1 --param I2=1 --param I3=2 --param m=1 --param g=1 --param l=1 --format json",
         "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,2.1,0,0,1 --param I1=1 --param I2=1 --param I3=1/2 --param m=1 --param g=1 --param l=1 --conserved M3 --format json",

@@ -243,3 +243,58 @@ proptest! {
         let _ = lie::spec_file::load(&text);
     }
 }
+
+/// The compiled field of a system with every kind of term (constants and linear terms from a
+/// magnetic value and the Hamiltonian, cubic terms, parameters in denominators), and of a kinetic
+/// one with a mass matrix: its right-hand side and Jacobian equal the exact equations and their
+/// derivatives evaluated at the point (μ, parameters, ∂H/∂μ).
+const TERMS: &str = "algebra Se2 { basis Omega, Vx, Vy; dual Pi, Px, Py; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }
+system S on Se2 { magnetic (Vx, Vy) = Gamma/m; hamiltonian 1/2*Pi^2/a + Px^3/3 + Px*Py*Pi + 1/2*Py^2 + b*Pi + Px^5/m; }
+system K on Se2 { magnetic (Vx, Vy) = Gamma; hamiltonian kinetic; }";
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn compiled_fields_of_every_kind_of_term_equal_the_exact_equations(
+        params in proptest::collection::vec(0.5f64..2.0, 4),
+        mu in proptest::collection::vec(-2.0f64..2.0, 3),
+        off in -0.3f64..0.3,
+    ) {
+        let model = lie::spec_file::load(TERMS).unwrap();
+        let mu = [mu[0], mu[1], mu[2]];
+        for s in &model.systems {
+            let eq = s.equations();
+            let c = eq.coordinates().clone();
+            let p = &params[..c.parameters.len()];
+            let mass = [[1.0, off, 0.0], [off, 2.0, 0.1], [0.0, 0.1, 3.0]];
+            let kinetic = s.name == "K";
+            let f = CompiledField::<3>::new(&eq, p, kinetic.then_some(&mass)).unwrap();
+            let x = f.layout_point(&mu);
+            let (rhs, jac) = (f.rhs(&mu), f.jacobian(&mu));
+            let close = |got: f64, want: f64| (got - want).abs() <= 1e-12 * (1.0 + want.abs());
+            for i in 0..3 {
+                let want = eq.rhs(i).eval_f64(&x).unwrap();
+                prop_assert!(close(rhs[i], want), "{}: f_{i} = {} ≠ {want}", s.name, rhs[i]);
+                for k in 0..3 {
+                    // ∂f_i/∂μ_k, through ∂H/∂μ = M⁻¹ μ in the kinetic case.
+                    let mut want = eq.rhs(i).derivative(c.mu(k)).eval_f64(&x).unwrap();
+                    if kinetic {
+                        let minv = lie::numeric::spd_inverse(&mass).unwrap();
+                        for (j, row) in minv.iter().enumerate() {
+                            want += eq.rhs(i).derivative(c.grad(j)).eval_f64(&x).unwrap() * row[k];
+                        }
+                    }
+                    prop_assert!(close(jac[i][k], want), "{}: J_{i}{k} = {} ≠ {want}", s.name, jac[i][k]);
+                }
+            }
+            if !kinetic {
+                let h = match eq.hamiltonian() {
+                    Hamiltonian::Polynomial(h) => h.eval_f64(&x).unwrap(),
+                    Hamiltonian::Kinetic => unreachable!(),
+                };
+                prop_assert!(close(f.energy(&mu), h));
+            }
+        }
+    }
+}

@@ -1,35 +1,158 @@
 //! A vector field compiled at run time from exact [`Equations`], for systems that were not declared
-//! with the macro (the `lie simulate` command): flat term lists evaluated in floating point.
+//! with the macro (the `lie simulate` command): one flat program per quantity, evaluated in
+//! floating point with no allocation.
 
 use std::fmt;
 
 use crate::VectorField;
 use lie_core::{Equations, Hamiltonian, Polynomial};
 
-#[derive(Clone, Debug)]
-struct Terms(Vec<(f64, Vec<(usize, i32)>)>);
+/// Polynomials in the point `x = (μ, ∂H/∂μ)` lowered to one flat program: for each output its
+/// constant, its terms `c·x_k·x_l` of degree 2 as triples, its terms `c·x_k` as pairs (every term of
+/// a quadratic Hamiltonian's equations, and of a kinetic one's in μ and ∂H/∂μ, is one of these),
+/// and any other term (degree 3 or more, or a negative exponent) as a coefficient and a run of
+/// factors. The parameters' values are in the coefficients, each rounded once from its exact
+/// value. Nothing is allocated to evaluate it.
+#[derive(Clone, Debug, Default)]
+struct Flat {
+    /// Each output's constant and the ranges of its terms, read together.
+    spans: Vec<Span>,
+    quadratic: Vec<(f64, u32, u32)>,
+    linear: Vec<(f64, u32)>,
+    coefficients: Vec<f64>,
+    /// The first factor of each other term, then the end.
+    terms: Vec<u32>,
+    /// `(variable, exponent)`, the variable an index of `x`.
+    factors: Vec<(u32, i32)>,
+}
 
-impl Terms {
-    fn of(p: &Polynomial) -> Terms {
-        Terms(
-            p.terms()
-                .map(|(m, c)| (c.to_f64(), m.factors().to_vec()))
-                .collect(),
-        )
+/// One output of a [`Flat`] program: its constant, and where its quadratic, linear and other
+/// terms are.
+#[derive(Clone, Copy, Debug, Default)]
+struct Span {
+    constant: f64,
+    quadratic: (u32, u32),
+    linear: (u32, u32),
+    other: (u32, u32),
+}
+
+impl Flat {
+    /// The program of `polys`, polynomials in the point (see [`at_point`]).
+    fn of(polys: &[Polynomial]) -> Flat {
+        let mut f = Flat {
+            terms: vec![0],
+            ..Flat::default()
+        };
+        for p in polys {
+            let start = (f.quadratic.len(), f.linear.len(), f.coefficients.len());
+            let mut constant = 0.0;
+            for (m, c) in p.terms() {
+                let c = c.to_f64();
+                match *m.factors() {
+                    [] => constant = c,
+                    [(k, 1)] => f.linear.push((c, k as u32)),
+                    [(k, 2)] => f.quadratic.push((c, k as u32, k as u32)),
+                    [(k, 1), (l, 1)] => f.quadratic.push((c, k as u32, l as u32)),
+                    _ => {
+                        f.coefficients.push(c);
+                        for &(v, e) in m.factors() {
+                            let var = v as u32;
+                            if (1..=4).contains(&e) {
+                                f.factors.extend(std::iter::repeat_n((var, 1), e as usize));
+                            } else {
+                                f.factors.push((var, e));
+                            }
+                        }
+                        f.terms.push(f.factors.len() as u32);
+                    }
+                }
+            }
+            f.spans.push(Span {
+                constant,
+                quadratic: (start.0 as u32, f.quadratic.len() as u32),
+                linear: (start.1 as u32, f.linear.len() as u32),
+                other: (start.2 as u32, f.coefficients.len() as u32),
+            });
+        }
+        f
     }
 
+    /// Every output at the point `x`, into `out` (one per output). A program of quadratic terms
+    /// alone (a quadratic Hamiltonian's equations with no magnetic term) takes a loop of its own.
     #[inline]
-    fn eval(&self, x: &[f64]) -> f64 {
-        let mut s = 0.0;
-        for (c, f) in &self.0 {
-            let mut t = *c;
-            for (v, e) in f {
-                t *= if *e == 1 { x[*v] } else { x[*v].powi(*e) };
+    fn eval_into(&self, x: &[f64], out: &mut [f64]) {
+        if self.linear.is_empty() && self.coefficients.is_empty() {
+            for (w, span) in out.iter_mut().zip(&self.spans) {
+                let (a, b) = span.quadratic;
+                let mut s = span.constant;
+                for &(c, k, l) in &self.quadratic[a as usize..b as usize] {
+                    s += c * x[k as usize] * x[l as usize];
+                }
+                *w = s;
             }
-            s += t;
+        } else {
+            for (o, w) in out.iter_mut().enumerate() {
+                *w = self.eval(o, x);
+            }
+        }
+    }
+
+    /// Output `i` at the point `x`.
+    #[inline]
+    fn eval(&self, i: usize, x: &[f64]) -> f64 {
+        let span = &self.spans[i];
+        let mut s = span.constant;
+        let (a, b) = span.quadratic;
+        for &(c, k, l) in &self.quadratic[a as usize..b as usize] {
+            s += c * x[k as usize] * x[l as usize];
+        }
+        let (a, b) = span.linear;
+        for &(c, k) in &self.linear[a as usize..b as usize] {
+            s += c * x[k as usize];
+        }
+        if span.other.0 != span.other.1 {
+            s += self.other_terms(span.other, x);
         }
         s
     }
+
+    /// The terms of degree 3 or more or with a negative exponent in `range`, at `x`.
+    fn other_terms(&self, range: (u32, u32), x: &[f64]) -> f64 {
+        let mut s = 0.0;
+        for t in range.0 as usize..range.1 as usize {
+            let mut p = self.coefficients[t];
+            let factors = &self.factors[self.terms[t] as usize..self.terms[t + 1] as usize];
+            for &(v, e) in factors {
+                let x = x[v as usize];
+                p *= if e == 1 { x } else { x.powi(e) };
+            }
+            s += p;
+        }
+        s
+    }
+
+    /// Whether output `i` is the zero polynomial.
+    fn is_zero(&self, i: usize) -> bool {
+        let span = &self.spans[i];
+        span.constant == 0.0
+            && span.quadratic.0 == span.quadratic.1
+            && span.linear.0 == span.linear.1
+            && span.other.0 == span.other.1
+    }
+}
+
+/// `p` (in the layout of the equations' coordinates: μ, parameters, gradient) at the exact
+/// parameter values `params`, in the point's variables: μ_i is `i`, ∂H/∂μ_j is `n + j`. `None`
+/// when a parameter in a denominator is 0.
+fn at_point(p: &Polynomial, n: usize, params: &[lie_core::Rational]) -> Option<Polynomial> {
+    let mut q = p.clone();
+    for (r, v) in params.iter().enumerate() {
+        if q.variables().contains(&(n + r)) {
+            q = q.with_value(n + r, v)?;
+        }
+    }
+    let k = params.len();
+    Some(q.map_vars(|v| if v < n { v } else { v - k }))
 }
 
 /// Why a run-time field could not be built.
@@ -55,6 +178,11 @@ pub enum FieldError {
     Mass(crate::numeric::MassMatrixError),
     /// A coefficient of the equations or the Hamiltonian is beyond the range of `f64`.
     BeyondF64,
+    /// A parameter was given a value that is not a finite number.
+    NotFinite {
+        /// The parameter's name.
+        parameter: String,
+    },
     /// A parameter that stands in a denominator of the equations (of the Hamiltonian, a
     /// family's brackets or the magnetic term) was given the value 0.
     ZeroDenominator {
@@ -81,6 +209,10 @@ impl fmt::Display for FieldError {
                 "a kinetic Hamiltonian needs a mass matrix (H = ½ μᵀ M⁻¹ μ)"
             ),
             FieldError::Mass(e) => write!(f, "{e}"),
+            FieldError::NotFinite { parameter } => write!(
+                f,
+                "the parameter {parameter} must be a finite number"
+            ),
             FieldError::ZeroDenominator { parameter } => write!(
                 f,
                 "the parameter {parameter} stands in a denominator of the equations, so it must not be 0"
@@ -96,17 +228,18 @@ impl fmt::Display for FieldError {
 impl std::error::Error for FieldError {}
 
 /// The vector field of exact equations with numeric parameters (and a mass matrix for a kinetic
-/// Hamiltonian), with its exact Jacobian.
+/// Hamiltonian), with its exact Jacobian, each lowered once to a flat program with the parameters'
+/// values in its coefficients (rounded once each, from the exact coefficient at the values).
 #[derive(Clone, Debug)]
 pub struct CompiledField<const N: usize> {
     params: Vec<f64>,
     minv: Option<[[f64; N]; N]>,
-    rhs: Vec<Terms>,
-    /// `∂f_i/∂μ_k` directly, and `∂f_i/∂g_j` (kinetic case).
-    d_mu: Vec<Vec<Terms>>,
-    d_grad: Vec<Vec<Terms>>,
-    energy: Terms,
-    grad_poly: Vec<Terms>,
+    rhs: Flat,
+    /// `∂f_i/∂μ_k` directly (output `i·N + k`), and `∂f_i/∂g_j` (kinetic case).
+    d_mu: Flat,
+    d_grad: Flat,
+    energy: Flat,
+    grad_poly: Flat,
     kinetic: bool,
 }
 
@@ -133,13 +266,23 @@ impl<const N: usize> CompiledField<N> {
         if !eq.fits_f64() {
             return Err(FieldError::BeyondF64);
         }
+        let zero = |r: usize| FieldError::ZeroDenominator {
+            parameter: c.parameters[r].clone(),
+        };
         for r in eq.denominator_parameters() {
             if params[r] == 0.0 {
-                return Err(FieldError::ZeroDenominator {
-                    parameter: c.parameters[r].clone(),
-                });
+                return Err(zero(r));
             }
         }
+        let exact: Vec<lie_core::Rational> = params
+            .iter()
+            .enumerate()
+            .map(|(r, v)| {
+                lie_core::Rational::from_f64(*v).ok_or_else(|| FieldError::NotFinite {
+                    parameter: c.parameters[r].clone(),
+                })
+            })
+            .collect::<Result<_, _>>()?;
         let kinetic = matches!(eq.hamiltonian(), Hamiltonian::Kinetic);
         let minv = if kinetic {
             let m = mass.ok_or(FieldError::MissingMass)?;
@@ -147,31 +290,32 @@ impl<const N: usize> CompiledField<N> {
         } else {
             None
         };
-        let rhs: Vec<Polynomial> = (0..N).map(|i| eq.rhs(i)).collect();
-        let d_mu = rhs
-            .iter()
-            .map(|f| (0..N).map(|k| Terms::of(&f.derivative(c.mu(k)))).collect())
-            .collect();
-        let d_grad = rhs
-            .iter()
-            .map(|f| {
-                (0..N)
-                    .map(|j| Terms::of(&f.derivative(c.grad(j))))
-                    .collect()
-            })
-            .collect();
-        let energy = match eq.hamiltonian() {
-            Hamiltonian::Kinetic => Terms(Vec::new()),
-            Hamiltonian::Polynomial(h) => Terms::of(h),
+        let fixed = |p: &Polynomial| at_point(p, N, &exact).ok_or(FieldError::BeyondF64);
+        let rhs: Vec<Polynomial> = (0..N)
+            .map(|i| fixed(&eq.rhs(i)))
+            .collect::<Result<_, _>>()?;
+        let derivatives = |var: &dyn Fn(usize) -> usize| -> Flat {
+            let d: Vec<Polynomial> = rhs
+                .iter()
+                .flat_map(|f| (0..N).map(|k| f.derivative(var(k))))
+                .collect();
+            Flat::of(&d)
         };
+        let energy = match eq.hamiltonian() {
+            Hamiltonian::Kinetic => Flat::of(&[Polynomial::zero()]),
+            Hamiltonian::Polynomial(h) => Flat::of(&[fixed(h)?]),
+        };
+        let grad: Vec<Polynomial> = (0..N)
+            .map(|j| fixed(eq.gradient(j)))
+            .collect::<Result<_, _>>()?;
         Ok(CompiledField {
             params: params.to_vec(),
             minv,
-            rhs: rhs.iter().map(Terms::of).collect(),
-            d_mu,
-            d_grad,
+            d_mu: derivatives(&|k| k),
+            d_grad: derivatives(&|j| N + j),
+            rhs: Flat::of(&rhs),
             energy,
-            grad_poly: (0..N).map(|j| Terms::of(eq.gradient(j))).collect(),
+            grad_poly: Flat::of(&grad),
             kinetic,
         })
     }
@@ -181,8 +325,9 @@ impl<const N: usize> CompiledField<N> {
         match &self.minv {
             Some(mi) => std::array::from_fn(|j| (0..N).map(|k| mi[j][k] * mu[k]).sum()),
             None => {
-                let x = self.point(mu, &[0.0; N]);
-                std::array::from_fn(|j| self.grad_poly[j].eval(&x))
+                let x = [*mu, [0.0; N]];
+                let x = x.as_flattened();
+                std::array::from_fn(|j| self.grad_poly.eval(j, x))
             }
         }
     }
@@ -193,7 +338,7 @@ impl<const N: usize> CompiledField<N> {
             let g = self.gradient(mu);
             0.5 * (0..N).map(|i| mu[i] * g[i]).sum::<f64>()
         } else {
-            self.energy.eval(&self.point(mu, &[0.0; N]))
+            self.energy.eval(0, mu)
         }
     }
 
@@ -202,40 +347,56 @@ impl<const N: usize> CompiledField<N> {
         &self.params
     }
 
-    fn point(&self, mu: &[f64; N], grad: &[f64; N]) -> Vec<f64> {
-        let mut x = Vec::with_capacity(2 * N + self.params.len());
-        x.extend_from_slice(mu);
-        x.extend_from_slice(&self.params);
-        x.extend_from_slice(grad);
-        x
+    /// The point of the programs in the kinetic case: μ, then the gradient `M⁻¹ μ`. (Otherwise
+    /// no program reads a gradient component, and the point is μ itself.)
+    #[inline]
+    fn point(&self, mu: &[f64; N], minv: &[[f64; N]; N]) -> [[f64; N]; 2] {
+        [
+            *mu,
+            std::array::from_fn(|j| (0..N).map(|k| minv[j][k] * mu[k]).sum()),
+        ]
     }
 
     /// The point in the layout of the equations' coordinates: μ, parameters, gradient.
     pub fn layout_point(&self, mu: &[f64; N]) -> Vec<f64> {
-        let g = if self.kinetic {
-            self.gradient(mu)
-        } else {
-            [0.0; N]
+        let [mu, g] = match &self.minv {
+            Some(mi) => self.point(mu, mi),
+            None => [*mu, [0.0; N]],
         };
-        self.point(mu, &g)
+        let mut x = Vec::with_capacity(2 * N + self.params.len());
+        x.extend_from_slice(&mu);
+        x.extend_from_slice(&self.params);
+        x.extend_from_slice(&g);
+        x
     }
 }
 
 impl<const N: usize> VectorField<N> for CompiledField<N> {
+    #[inline]
     fn rhs(&self, mu: &[f64; N]) -> [f64; N] {
-        let x = self.layout_point(mu);
-        std::array::from_fn(|i| self.rhs[i].eval(&x))
+        let mut out = [0.0; N];
+        match &self.minv {
+            Some(mi) => self
+                .rhs
+                .eval_into(self.point(mu, mi).as_flattened(), &mut out),
+            None => self.rhs.eval_into(mu, &mut out),
+        }
+        out
     }
 
     fn jacobian(&self, mu: &[f64; N]) -> [[f64; N]; N] {
-        let x = self.layout_point(mu);
+        let x = match &self.minv {
+            Some(mi) => self.point(mu, mi),
+            None => [*mu, [0.0; N]],
+        };
+        let x = x.as_flattened();
         std::array::from_fn(|i| {
             std::array::from_fn(|k| {
-                let mut s = self.d_mu[i][k].eval(&x);
+                let mut s = self.d_mu.eval(i * N + k, x);
                 if let Some(mi) = &self.minv {
-                    for (dg, row) in self.d_grad[i].iter().zip(mi) {
-                        if !dg.0.is_empty() {
-                            s += dg.eval(&x) * row[k];
+                    for (j, row) in mi.iter().enumerate() {
+                        if !self.d_grad.is_zero(i * N + j) {
+                            s += self.d_grad.eval(i * N + j, x) * row[k];
                         }
                     }
                 }

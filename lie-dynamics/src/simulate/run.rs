@@ -298,10 +298,6 @@ impl Watch {
     }
 }
 
-/// One fixed step `(y, h) ↦ y₁`.
-pub(super) type Step<'a, const M: usize> =
-    dyn Fn(&[f64; M], f64) -> Result<[f64; M], SimError> + 'a;
-
 /// Keeps the state at a time; `Break` ends the run early.
 pub(super) type Record<'a, const M: usize> =
     dyn FnMut(f64, &[f64; M]) -> Result<ControlFlow<()>, SimError> + 'a;
@@ -366,13 +362,14 @@ pub(super) fn fixed_step<const N: usize, F: VectorField<N>>(
 }
 
 /// Integrates `f` from `y0` with the chosen method (`step` for the fixed-step ones), calling
-/// `record` at every kept time; `Break` from `record` ends the run early.
+/// `record` at every kept time; `Break` from `record` ends the run early. `step` is one fixed
+/// step `(y, h) ↦ y₁`.
 pub(super) fn drive<const M: usize, F: VectorField<M>>(
     o: &Simulation,
     f: &F,
     y0: [f64; M],
     total: usize,
-    step: &Step<'_, M>,
+    step: &impl Fn(&[f64; M], f64) -> Result<[f64; M], SimError>,
     record: &mut Record<'_, M>,
 ) -> Result<(), SimError> {
     if record(0.0, &y0)?.is_break() {
@@ -383,6 +380,9 @@ pub(super) fn drive<const M: usize, F: VectorField<M>>(
         Method::Splitting | Method::Rk4 | Method::Midpoint => {
             let every = o.every.max(1);
             let mut y = y0;
+            // Countdowns to the next kept sample and the next progress report: no division a
+            // step.
+            let (mut to_keep, mut to_report) = (every, 10_000u32);
             for k in 1..=total {
                 let h = if k == total {
                     o.t_end - (total - 1) as f64 * o.dt
@@ -398,13 +398,17 @@ pub(super) fn drive<const M: usize, F: VectorField<M>>(
                     return Err(SimError::NotFinite { t: k as f64 * o.dt });
                 }
                 y = next;
-                if (k % every == 0 || k == total)
-                    && record(output_time(o, k, total), &y)?.is_break()
-                {
-                    return Ok(());
+                to_keep -= 1;
+                if to_keep == 0 || k == total {
+                    to_keep = every;
+                    if record(output_time(o, k, total), &y)?.is_break() {
+                        return Ok(());
+                    }
                 }
-                if let Some(p) = o.progress {
-                    if k % 10_000 == 0 {
+                to_report -= 1;
+                if to_report == 0 {
+                    to_report = 10_000;
+                    if let Some(p) = o.progress {
                         p(k as f64 / total as f64);
                     }
                 }
