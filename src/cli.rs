@@ -187,6 +187,9 @@ pub struct SimArgs {
     /// Relative tolerance of dopri [default: 1e-10]
     #[arg(long, value_parser = crate::input::f64_arg)]
     pub rtol: Option<f64>,
+    /// On se(2) and se(3), integrate the momentum alone: no pose columns and no path figure.
+    #[arg(long)]
+    pub no_pose: bool,
 }
 
 /// The sub-commands.

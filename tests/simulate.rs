@@ -353,3 +353,59 @@ fn a_failed_midpoint_step_is_reported_at_its_time() {
     assert_eq!((t / h).fract(), 0.0, "t = {t} is a step's start");
     assert_eq!(e.to_string().matches("t = ").count(), 1, "{e}");
 }
+
+/// `--no-pose` integrates the momentum alone on se(3): no pose columns, and the same momentum as
+/// the run with its pose (RK4 advances μ by itself either way).
+#[test]
+fn no_pose_integrates_the_momentum_alone() {
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "examples/specs/heavy_top.lie",
+            "--system",
+            "HeavyTop",
+            "--param",
+            "I1=1",
+            "--param",
+            "I2=1",
+            "--param",
+            "I3=1/2",
+            "--param",
+            "m=1",
+            "--param",
+            "g=1",
+            "--param",
+            "l=1",
+            "--mu0",
+            "0.1,0.2,3,0,0.6,0.8",
+            "--t-end",
+            "2",
+            "--dt",
+            "0.01",
+        ];
+        args.extend(extra);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_lie"))
+            .args(&args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let (with, without) = (run(&[]), run(&["--no-pose"]));
+    let header = |s: &str| s.lines().next().unwrap().to_string();
+    assert!(header(&with).contains(",x,y,z,"), "{}", header(&with));
+    assert_eq!(header(&without), "t,M1,M2,M3,G1,G2,G3,H,C1,C2");
+    assert_eq!(with.lines().count(), without.lines().count());
+    for (a, b) in with.lines().zip(without.lines()).skip(1) {
+        let a: Vec<f64> = a.split(',').map(|v| v.parse().unwrap()).collect();
+        let b: Vec<f64> = b.split(',').map(|v| v.parse().unwrap()).collect();
+        for i in 0..7 {
+            assert!((a[i] - b[i]).abs() <= 1e-12, "{a:?} vs {b:?}");
+        }
+    }
+}

@@ -247,8 +247,21 @@ pub fn dopri_step<const N: usize, F: VectorField<N>>(
     y: &[f64; N],
     h: f64,
 ) -> ([f64; N], [f64; N]) {
+    let (y5, err, _) = dopri_stages(f, y, h, f.rhs(y));
+    (y5, err)
+}
+
+/// [`dopri_step`] from the first stage `k1 = f(y)`, returning also the last, `f(y5)` (the last
+/// stage is taken at the fifth-order solution itself: the first stage of the next step, "first
+/// same as last").
+fn dopri_stages<const N: usize, F: VectorField<N>>(
+    f: &F,
+    y: &[f64; N],
+    h: f64,
+    k1: [f64; N],
+) -> ([f64; N], [f64; N], [f64; N]) {
     let mut k = [[0.0; N]; 7];
-    k[0] = f.rhs(y);
+    k[0] = k1;
     for s in 1..7 {
         let ys: [f64; N] =
             std::array::from_fn(|i| y[i] + h * (0..s).map(|r| A[s][r] * k[r][i]).sum::<f64>());
@@ -258,7 +271,7 @@ pub fn dopri_step<const N: usize, F: VectorField<N>>(
         std::array::from_fn(|i| y[i] + h * (0..7).map(|s| B5[s] * k[s][i]).sum::<f64>());
     let err: [f64; N] =
         std::array::from_fn(|i| h * (0..7).map(|s| (B5[s] - B4[s]) * k[s][i]).sum::<f64>());
-    (y5, err)
+    (y5, err, k[6])
 }
 
 /// Options of the adaptive Dormand–Prince method.
@@ -359,6 +372,7 @@ pub fn dopri_until<const N: usize, F: VectorField<N>>(
     let mut h = opts.h_init;
     let mut out = Vec::with_capacity(t_out.len());
     let (mut accepted, mut rejected) = (0usize, 0usize);
+    let mut k1 = f.rhs(&y);
     'outputs: for &target in t_out {
         while t < target {
             if accepted + rejected >= opts.max_steps {
@@ -367,7 +381,7 @@ pub fn dopri_until<const N: usize, F: VectorField<N>>(
             let remaining = target - t;
             let step = h.min(opts.h_max).min(remaining);
             let hits = step >= remaining;
-            let (y5, err) = dopri_step(f, &y, step);
+            let (y5, err, k7) = dopri_stages(f, &y, step, k1);
             let mut e = 0.0f64;
             for i in 0..N {
                 let sc = opts.atol + opts.rtol * y[i].abs().max(y5[i].abs());
@@ -377,6 +391,7 @@ pub fn dopri_until<const N: usize, F: VectorField<N>>(
             if ok {
                 t = if hits { target } else { t + step };
                 y = y5;
+                k1 = k7;
                 accepted += 1;
             } else {
                 rejected += 1;

@@ -99,6 +99,7 @@ pub fn sim_options(a: &SimArgs) -> Result<(Simulation, FigureInfo), CliError> {
             every: a.every as usize,
             tol: (a.atol.unwrap_or(1e-10), a.rtol.unwrap_or(1e-10)),
             progress,
+            pose: !a.no_pose,
             ..simulation(&sys)
         },
         info,

@@ -104,6 +104,9 @@ pub struct Simulation {
     pub tol: (f64, f64),
     /// Called with the fraction done, now and then.
     pub progress: Option<fn(f64)>,
+    /// On se(2) and se(3), the body's pose too (the default); `false` integrates the momentum
+    /// alone.
+    pub pose: bool,
 }
 
 impl Simulation {
@@ -124,6 +127,7 @@ impl Simulation {
             every: 1,
             tol: (1e-10, 1e-10),
             progress: None,
+            pose: true,
         }
     }
 
@@ -150,10 +154,10 @@ impl Simulation {
     /// (a trajectory with no samples).
     pub fn run_into(&self, sink: &mut dyn Sink) -> Result<Trajectory, SimError> {
         let n = self.tensor.dim();
-        if n == 3 && on_se2(&self.tensor) {
+        if self.pose && n == 3 && on_se2(&self.tensor) {
             return pose::run_se2(self, sink);
         }
-        if n == 6 && on_se3(&self.tensor) {
+        if self.pose && n == 6 && on_se3(&self.tensor) {
             return pose::run_se3(self, sink);
         }
         macro_rules! dispatch {
