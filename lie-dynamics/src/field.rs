@@ -7,10 +7,11 @@ use std::fmt;
 use crate::VectorField;
 use lie_core::{Equations, Hamiltonian, Polynomial};
 
-/// Polynomials in the point `x = (μ, ∂H/∂μ)` lowered to one flat program: for each output its
-/// constant, its terms `c·x_k·x_l` of degree 2 as triples, its terms `c·x_k` as pairs (every term of
-/// a quadratic Hamiltonian's equations, and of a kinetic one's in μ and ∂H/∂μ, is one of these),
-/// and any other term (degree 3 or more, or a negative exponent) as a coefficient and a run of
+/// Polynomials in the point `x` (μ, then for a kinetic Hamiltonian ∂H/∂μ, then ones) lowered to
+/// one flat program: for each output its constant, its terms `c·x_k·x_l` of degree at most 2 as
+/// triples (a linear term's second factor is the slot `one`, which holds 1; every term of a
+/// quadratic Hamiltonian's equations, and of a kinetic one's in μ and ∂H/∂μ, is one of these), and
+/// any other term (degree 3 or more, or a negative exponent) as a coefficient and a run of
 /// factors. The parameters' values are in the coefficients, each rounded once from its exact
 /// value. Nothing is allocated to evaluate it.
 #[derive(Clone, Debug, Default)]
@@ -18,7 +19,8 @@ struct Flat {
     /// Each output's constant and the ranges of its terms, read together.
     spans: Vec<Span>,
     quadratic: Vec<(f64, u32, u32)>,
-    linear: Vec<(f64, u32)>,
+    /// Whether a term reads the slot of ones.
+    uses_one: bool,
     coefficients: Vec<f64>,
     /// The first factor of each other term, then the end.
     terms: Vec<u32>,
@@ -26,31 +28,34 @@ struct Flat {
     factors: Vec<(u32, i32)>,
 }
 
-/// One output of a [`Flat`] program: its constant, and where its quadratic, linear and other
-/// terms are.
+/// One output of a [`Flat`] program: its constant, and where its quadratic and other terms are.
 #[derive(Clone, Copy, Debug, Default)]
 struct Span {
     constant: f64,
     quadratic: (u32, u32),
-    linear: (u32, u32),
     other: (u32, u32),
 }
 
 impl Flat {
-    /// The program of `polys`, polynomials in the point (see [`at_point`]).
-    fn of(polys: &[Polynomial]) -> Flat {
+    /// The program of `polys`, polynomials in the point (see [`at_point`]) whose slot `one`
+    /// holds 1.
+    fn of(polys: &[Polynomial], one: usize) -> Flat {
+        let one = one as u32;
         let mut f = Flat {
             terms: vec![0],
             ..Flat::default()
         };
         for p in polys {
-            let start = (f.quadratic.len(), f.linear.len(), f.coefficients.len());
+            let start = (f.quadratic.len(), f.coefficients.len());
             let mut constant = 0.0;
             for (m, c) in p.terms() {
                 let c = c.to_f64();
                 match *m.factors() {
                     [] => constant = c,
-                    [(k, 1)] => f.linear.push((c, k as u32)),
+                    [(k, 1)] => {
+                        f.quadratic.push((c, k as u32, one));
+                        f.uses_one = true;
+                    }
                     [(k, 2)] => f.quadratic.push((c, k as u32, k as u32)),
                     [(k, 1), (l, 1)] => f.quadratic.push((c, k as u32, l as u32)),
                     _ => {
@@ -70,18 +75,17 @@ impl Flat {
             f.spans.push(Span {
                 constant,
                 quadratic: (start.0 as u32, f.quadratic.len() as u32),
-                linear: (start.1 as u32, f.linear.len() as u32),
-                other: (start.2 as u32, f.coefficients.len() as u32),
+                other: (start.1 as u32, f.coefficients.len() as u32),
             });
         }
         f
     }
 
     /// Every output at the point `x`, into `out` (one per output). A program of quadratic terms
-    /// alone (a quadratic Hamiltonian's equations with no magnetic term) takes a loop of its own.
+    /// alone takes a loop of its own.
     #[inline]
     fn eval_into(&self, x: &[f64], out: &mut [f64]) {
-        if self.linear.is_empty() && self.coefficients.is_empty() {
+        if self.coefficients.is_empty() {
             for (w, span) in out.iter_mut().zip(&self.spans) {
                 let (a, b) = span.quadratic;
                 let mut s = span.constant;
@@ -105,10 +109,6 @@ impl Flat {
         let (a, b) = span.quadratic;
         for &(c, k, l) in &self.quadratic[a as usize..b as usize] {
             s += c * x[k as usize] * x[l as usize];
-        }
-        let (a, b) = span.linear;
-        for &(c, k) in &self.linear[a as usize..b as usize] {
-            s += c * x[k as usize];
         }
         if span.other.0 != span.other.1 {
             s += self.other_terms(span.other, x);
@@ -134,10 +134,7 @@ impl Flat {
     /// Whether output `i` is the zero polynomial.
     fn is_zero(&self, i: usize) -> bool {
         let span = &self.spans[i];
-        span.constant == 0.0
-            && span.quadratic.0 == span.quadratic.1
-            && span.linear.0 == span.linear.1
-            && span.other.0 == span.other.1
+        span.constant == 0.0 && span.quadratic.0 == span.quadratic.1 && span.other.0 == span.other.1
     }
 }
 
@@ -294,16 +291,18 @@ impl<const N: usize> CompiledField<N> {
         let rhs: Vec<Polynomial> = (0..N)
             .map(|i| fixed(&eq.rhs(i)))
             .collect::<Result<_, _>>()?;
+        // The slot of ones: after μ, or after μ and the gradient in the kinetic case.
+        let one = if kinetic { 2 * N } else { N };
         let derivatives = |var: &dyn Fn(usize) -> usize| -> Flat {
             let d: Vec<Polynomial> = rhs
                 .iter()
                 .flat_map(|f| (0..N).map(|k| f.derivative(var(k))))
                 .collect();
-            Flat::of(&d)
+            Flat::of(&d, one)
         };
         let energy = match eq.hamiltonian() {
-            Hamiltonian::Kinetic => Flat::of(&[Polynomial::zero()]),
-            Hamiltonian::Polynomial(h) => Flat::of(&[fixed(h)?]),
+            Hamiltonian::Kinetic => Flat::of(&[Polynomial::zero()], one),
+            Hamiltonian::Polynomial(h) => Flat::of(&[fixed(h)?], one),
         };
         let grad: Vec<Polynomial> = (0..N)
             .map(|j| fixed(eq.gradient(j)))
@@ -313,9 +312,9 @@ impl<const N: usize> CompiledField<N> {
             minv,
             d_mu: derivatives(&|k| k),
             d_grad: derivatives(&|j| N + j),
-            rhs: Flat::of(&rhs),
+            rhs: Flat::of(&rhs, one),
             energy,
-            grad_poly: Flat::of(&grad),
+            grad_poly: Flat::of(&grad, one),
             kinetic,
         })
     }
@@ -325,7 +324,7 @@ impl<const N: usize> CompiledField<N> {
         match &self.minv {
             Some(mi) => std::array::from_fn(|j| (0..N).map(|k| mi[j][k] * mu[k]).sum()),
             None => {
-                let x = [*mu, [0.0; N]];
+                let x = [*mu, [1.0; N]];
                 let x = x.as_flattened();
                 std::array::from_fn(|j| self.grad_poly.eval(j, x))
             }
@@ -338,7 +337,7 @@ impl<const N: usize> CompiledField<N> {
             let g = self.gradient(mu);
             0.5 * (0..N).map(|i| mu[i] * g[i]).sum::<f64>()
         } else {
-            self.energy.eval(0, mu)
+            self.energy.eval(0, [*mu, [1.0; N]].as_flattened())
         }
     }
 
@@ -347,24 +346,24 @@ impl<const N: usize> CompiledField<N> {
         &self.params
     }
 
-    /// The point of the programs in the kinetic case: μ, then the gradient `M⁻¹ μ`. (Otherwise
-    /// no program reads a gradient component, and the point is μ itself.)
+    /// The point of the programs in the kinetic case: μ, the gradient `M⁻¹ μ`, ones.
     #[inline]
-    fn point(&self, mu: &[f64; N], minv: &[[f64; N]; N]) -> [[f64; N]; 2] {
+    fn kinetic_point(mu: &[f64; N], minv: &[[f64; N]; N]) -> [[f64; N]; 3] {
         [
             *mu,
             std::array::from_fn(|j| (0..N).map(|k| minv[j][k] * mu[k]).sum()),
+            [1.0; N],
         ]
     }
 
     /// The point in the layout of the equations' coordinates: μ, parameters, gradient.
     pub fn layout_point(&self, mu: &[f64; N]) -> Vec<f64> {
-        let [mu, g] = match &self.minv {
-            Some(mi) => self.point(mu, mi),
-            None => [*mu, [0.0; N]],
+        let g = match &self.minv {
+            Some(mi) => Self::kinetic_point(mu, mi)[1],
+            None => [0.0; N],
         };
         let mut x = Vec::with_capacity(2 * N + self.params.len());
-        x.extend_from_slice(&mu);
+        x.extend_from_slice(mu);
         x.extend_from_slice(&self.params);
         x.extend_from_slice(&g);
         x
@@ -378,18 +377,28 @@ impl<const N: usize> VectorField<N> for CompiledField<N> {
         match &self.minv {
             Some(mi) => self
                 .rhs
-                .eval_into(self.point(mu, mi).as_flattened(), &mut out),
+                .eval_into(Self::kinetic_point(mu, mi).as_flattened(), &mut out),
+            None if self.rhs.uses_one => {
+                self.rhs.eval_into([*mu, [1.0; N]].as_flattened(), &mut out)
+            }
             None => self.rhs.eval_into(mu, &mut out),
         }
         out
     }
 
     fn jacobian(&self, mu: &[f64; N]) -> [[f64; N]; N] {
-        let x = match &self.minv {
-            Some(mi) => self.point(mu, mi),
-            None => [*mu, [0.0; N]],
+        let kinetic;
+        let plain;
+        let x: &[f64] = match &self.minv {
+            Some(mi) => {
+                kinetic = Self::kinetic_point(mu, mi);
+                kinetic.as_flattened()
+            }
+            None => {
+                plain = [*mu, [1.0; N]];
+                plain.as_flattened()
+            }
         };
-        let x = x.as_flattened();
         std::array::from_fn(|i| {
             std::array::from_fn(|k| {
                 let mut s = self.d_mu.eval(i * N + k, x);
