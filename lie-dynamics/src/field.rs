@@ -373,16 +373,20 @@ impl<const N: usize> CompiledField<N> {
 impl<const N: usize> VectorField<N> for CompiledField<N> {
     #[inline]
     fn rhs(&self, mu: &[f64; N]) -> [f64; N] {
-        let mut out = [0.0; N];
-        match &self.minv {
-            Some(mi) => self
-                .rhs
-                .eval_into(Self::kinetic_point(mu, mi).as_flattened(), &mut out),
-            None if self.rhs.uses_one => {
-                self.rhs.eval_into([*mu, [1.0; N]].as_flattened(), &mut out)
+        let (kinetic, plain);
+        let x: &[f64] = match &self.minv {
+            Some(mi) => {
+                kinetic = Self::kinetic_point(mu, mi);
+                kinetic.as_flattened()
             }
-            None => self.rhs.eval_into(mu, &mut out),
-        }
+            None if self.rhs.uses_one => {
+                plain = [*mu, [1.0; N]];
+                plain.as_flattened()
+            }
+            None => mu,
+        };
+        let mut out = [0.0; N];
+        self.rhs.eval_into(x, &mut out);
         out
     }
 
