@@ -83,13 +83,18 @@ def main():
     # The rigid body with its moments in denominators, 10⁶ RK4 steps, against the macro's code.
     with open("target/body.lie", "w") as f:
         f.write(BODY)
-    t_lie, end = lie(["simulate", "target/body.lie", "--system", "Body",
+    # Alternating the two, three rounds (the machine's speed drifts), the best of each.
+    t_lie, generated = float("inf"), {"seconds": float("inf")}
+    for _ in range(3):
+        t, end = lie(["simulate", "target/body.lie", "--system", "Body",
                       *params({"a": 1, "b": 2, "c": 3}), "--mu0", "0.3,1,0.2",
-                      "--t-end", "1000", "--dt", "0.001", "--every", "1000000"])
-    ways = [json.loads(line) for line in subprocess.run(
-        ["target/release/examples/field_speed", "1000000"],
-        capture_output=True, text=True, check=True).stdout.splitlines()]
-    generated = next(w for w in ways if w["way"] == "generated")
+                      "--t-end", "1000", "--dt", "0.001", "--every", "1000000"], 3)
+        t_lie = min(t_lie, t)
+        ways = [json.loads(line) for line in subprocess.run(
+            ["target/release/examples/field_speed", "1000000"],
+            capture_output=True, text=True, check=True).stdout.splitlines()]
+        g = next(w for w in ways if w["way"] == "generated")
+        generated = min(generated, g, key=lambda w: w["seconds"])
     diff = float(np.max(np.abs(np.array(end[1:4]) - np.array(generated["final"]))))
     assert diff < 1e-8, diff
     row("rigid body, 10⁶ RK4 steps", ms(t_lie), "`spec!` generated code", ms(generated["seconds"]),
