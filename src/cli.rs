@@ -157,8 +157,13 @@ pub struct SimArgs {
     #[arg(long)]
     pub system: String,
     /// The initial momentum, comma-separated (one value per coordinate).
-    #[arg(long, allow_hyphen_values = true)]
-    pub mu0: String,
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "ensemble")]
+    pub mu0: Option<String>,
+    /// `lie simulate` from each row of a CSV file instead of --mu0: a header naming the
+    /// coordinates, then one initial momentum per row. The system is derived and compiled once
+    /// and the runs share every core; the CSV output gains a first column, `run` (the row, from 1).
+    #[arg(long, conflicts_with = "mu0")]
+    pub ensemble: Option<String>,
     /// The final time.
     #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
     pub t_end: f64,

@@ -50,7 +50,7 @@ pub fn portrait(a: &SimArgs) -> Result<Portrait, CliError> {
         )?;
     }
     let params = exact_params(&a.params, &s.tensor.coordinates().parameters)?;
-    let mu0 = exact_numbers("--mu0", &a.mu0)?;
+    let mu0 = exact_numbers("--mu0", a.mu0.as_deref().unwrap_or_default())?;
     portrait_of(&s, &params, &mu0, a.t_end, a.dt)
 }
 

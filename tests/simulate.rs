@@ -409,3 +409,91 @@ fn no_pose_integrates_the_momentum_alone() {
         }
     }
 }
+
+/// `--ensemble FILE`: one CSV with a column `run`, each run's rows those of the same run with its
+/// start as `--mu0` (second way), on se(3) with the pose; a file that does not fit is refused with
+/// what it must hold.
+#[test]
+fn an_ensemble_is_its_runs_one_by_one() {
+    let dir = std::env::temp_dir().join(format!("lie-ensemble-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let starts = [
+        "0.1,0.2,3,0,0.6,0.8",
+        "0.2,0.1,2,0.6,0,0.8",
+        "-1,0.5,1,0.8,0.6,0",
+    ];
+    let file = dir.join("starts.csv");
+    std::fs::write(&file, format!("M1,M2,M3,G1,G2,G3\n{}\n", starts.join("\n"))).unwrap();
+    let lie = |extra: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "examples/specs/heavy_top.lie",
+            "--system",
+            "HeavyTop",
+            "--param",
+            "I1=1",
+            "--param",
+            "I2=1",
+            "--param",
+            "I3=1/2",
+            "--param",
+            "m=1",
+            "--param",
+            "g=1",
+            "--param",
+            "l=1",
+            "--t-end",
+            "1",
+            "--dt",
+            "0.01",
+            "--every",
+            "10",
+        ];
+        args.extend(extra);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_lie"))
+            .args(&args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        (
+            out.status.code().unwrap_or(-1),
+            String::from_utf8(out.stdout).unwrap(),
+            String::from_utf8(out.stderr).unwrap(),
+        )
+    };
+    let (code, all, err) = lie(&["--ensemble", file.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let mut lines = all.lines();
+    let header = lines.next().unwrap();
+    for (k, start) in starts.iter().enumerate() {
+        let (code, one, err) = lie(&["--mu0", start]);
+        assert_eq!(code, 0, "{err}");
+        let mut one = one.lines();
+        assert_eq!(header, format!("run,{}", one.next().unwrap()));
+        for row in one {
+            assert_eq!(lines.next().unwrap(), format!("{},{row}", k + 1));
+        }
+    }
+    assert_eq!(lines.next(), None);
+    // Refused: a header that is not the coordinates, a short row, JSON.
+    for (text, says) in [
+        (
+            "M1,M2\n1,2\n",
+            "must name the coordinates of `HeavyTop` in order: M1,M2,M3,G1,G2,G3",
+        ),
+        (
+            "M1,M2,M3,G1,G2,G3\n1,2,3\n",
+            "line 2: 3 values for the 6 coordinates",
+        ),
+        ("M1,M2,M3,G1,G2,G3\n", "has a header and no run"),
+    ] {
+        std::fs::write(&file, text).unwrap();
+        let (code, _, err) = lie(&["--ensemble", file.to_str().unwrap()]);
+        assert_eq!(code, 1, "{text}");
+        assert!(err.contains(says), "{err}");
+    }
+    let (code, _, err) = lie(&["--ensemble", file.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("drop --format json"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}

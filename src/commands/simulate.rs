@@ -18,7 +18,10 @@ use crate::simulate::{
 pub fn sim_options(a: &SimArgs) -> Result<(Simulation, FigureInfo), CliError> {
     let model = load(&a.file)?;
     let sys = pick_systems(&model, Some(&a.system))?.remove(0);
-    let mu0 = numbers("--mu0", &a.mu0)?;
+    let mu0 = match &a.mu0 {
+        Some(m) => numbers("--mu0", m)?,
+        None => Vec::new(),
+    };
     let params = a
         .params
         .iter()
@@ -177,6 +180,9 @@ impl Sink for Stream<'_> {
 pub fn simulate(a: &SimulateArgs, out: &mut dyn Write) -> Result<String, CliError> {
     let (run, format) = (&a.run, a.format);
     let (opts, _) = sim_options(run)?;
+    if let Some(file) = &run.ensemble {
+        return ensemble(&opts, file, format, out);
+    }
     let mut sink = Stream {
         out: std::io::BufWriter::new(out),
         format,
@@ -217,4 +223,108 @@ pub fn plot(a: &PlotArgs) -> Result<String, CliError> {
         .iter()
         .map(|p| format!("wrote {}\n", p.display()))
         .collect())
+}
+
+/// The most runs an ensemble file may hold.
+const MAX_RUNS: usize = 100_000;
+
+/// `lie simulate --ensemble FILE`: the runs from each row of `file`, one CSV with a first column
+/// `run` (the row, from 1), the runs in the file's order.
+fn ensemble(
+    opts: &Simulation,
+    file: &str,
+    format: SimFormat,
+    out: &mut dyn Write,
+) -> Result<String, CliError> {
+    if matches!(format, SimFormat::Json) {
+        return Err(invalid(
+            "--ensemble writes one CSV with a column `run`; drop --format json",
+        ));
+    }
+    let coords = &opts.tensor.coordinates().dual;
+    let text =
+        std::fs::read_to_string(file).map_err(|e| invalid(format!("--ensemble {file}: {e}")))?;
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let (_, header) = lines.next().ok_or_else(|| {
+        invalid(format!(
+            "--ensemble {file} is empty; its first line names the coordinates ({})",
+            coords.join(",")
+        ))
+    })?;
+    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    if names != coords.iter().map(String::as_str).collect::<Vec<_>>() {
+        return Err(invalid(format!(
+            "--ensemble {file}: the header is `{header}`; it must name the coordinates of `{}` in order: {}",
+            opts.name,
+            coords.join(",")
+        )));
+    }
+    let (mut starts, mut at) = (Vec::new(), Vec::new());
+    for (k, line) in lines {
+        if starts.len() == MAX_RUNS {
+            return Err(invalid(format!(
+                "--ensemble {file} holds more than {MAX_RUNS} runs; split it"
+            )));
+        }
+        let mu = numbers(&format!("--ensemble {file}, line {}", k + 1), line)?;
+        if mu.len() != coords.len() {
+            return Err(invalid(format!(
+                "--ensemble {file}, line {}: {} values for the {} coordinates {}",
+                k + 1,
+                mu.len(),
+                coords.len(),
+                coords.join(",")
+            )));
+        }
+        starts.push(mu);
+        at.push(k + 1);
+    }
+    if starts.is_empty() {
+        return Err(invalid(format!(
+            "--ensemble {file} has a header and no run"
+        )));
+    }
+    // The rows of every run together stay within the one run's limit.
+    let per_run = ((opts.t_end / opts.dt).ceil() / opts.every.max(1) as f64).ceil() + 1.0;
+    let total = per_run * starts.len() as f64;
+    if total > crate::simulate::MAX_ROWS as f64 {
+        return Err(invalid(format!(
+            "{} runs of {per_run} rows each make {total} rows, over the limit of {}; keep every K-th step with --every",
+            starts.len(),
+            crate::simulate::MAX_ROWS
+        )));
+    }
+    let runs = opts.run_ensemble(&starts);
+    let mut w = std::io::BufWriter::new(out);
+    let mut header_written = false;
+    for (k, r) in runs.iter().enumerate() {
+        let (t, warnings) = r
+            .as_ref()
+            .map_err(|e| invalid(format!("run {} (line {} of {file}): {e}", k + 1, at[k])))?;
+        for warning in warnings {
+            eprintln!("warning: run {}: {}", k + 1, warning.message(Words::Flags));
+        }
+        let mut text = String::new();
+        if !header_written {
+            text.push_str("run,");
+            text.push_str(&t.csv_header());
+            header_written = true;
+        }
+        for s in &t.samples {
+            text.push_str(&format!("{},{}", k + 1, t.csv_line(s)));
+        }
+        if let Err(e) = w.write_all(text.as_bytes()) {
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                return Ok(String::new());
+            }
+            return Err(CliError::Output(e));
+        }
+    }
+    match w.flush() {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Output(e)),
+        _ => Ok(String::new()),
+    }
 }

@@ -36,6 +36,7 @@ mod run;
 
 pub use decimate::Decimate;
 pub use error::{SimError, StartCause, Warning, Words};
+pub use run::EnsembleRun;
 
 /// The integration method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -148,6 +149,32 @@ impl Simulation {
         let (samples, warnings) = d.finish();
         t.samples = samples;
         Ok((t, warnings))
+    }
+
+    /// Runs the simulation from each of `starts` (one initial momentum each, in place of
+    /// [`Simulation::mu0`]), the system derived, its Casimirs found and its field compiled once;
+    /// with the crate's `parallel` feature, the runs share every core. The runs come back in the
+    /// order of `starts`, each with its samples and warnings or the reason it was refused.
+    pub fn run_ensemble(&self, starts: &[Vec<f64>]) -> Vec<EnsembleRun> {
+        let n = self.tensor.dim();
+        if self.pose && n == 3 && on_se2(&self.tensor) {
+            return run::ensemble::<3>(self, starts, pose::run_se2_prepared);
+        }
+        if self.pose && n == 6 && on_se3(&self.tensor) {
+            return run::ensemble::<6>(self, starts, pose::run_se3_prepared);
+        }
+        macro_rules! dispatch {
+            ($($k:literal),*) => {
+                match n {
+                    $($k => run::ensemble::<$k>(self, starts, run::run_prepared::<$k>),)*
+                    _ => starts
+                        .iter()
+                        .map(|_| Err(SimError::Dimension { system: self.name.clone(), dimension: n }))
+                        .collect(),
+                }
+            };
+        }
+        dispatch!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
     }
 
     /// Runs the simulation, handing each kept sample to `sink` as it is made; returns the layout

@@ -6,7 +6,7 @@
 
 use std::ops::ControlFlow;
 
-use super::run::{drive, fixed_step, midpoint_resolution, prepare, Watch};
+use super::run::{drive, fixed_step, midpoint_resolution, prepare, Prepared, Watch};
 use super::{circulation_of, Method, Pose3, SimError, Simulation, Sink, Trajectory};
 use crate::field::CompiledField;
 use crate::groups::{spatial_momentum, LieGroup, Se2Element, Se3, So3};
@@ -90,7 +90,15 @@ fn splitting(
 
 /// A system on se(2): the momentum and the body's pose, integrated together.
 pub(super) fn run_se2(o: &Simulation, sink: &mut dyn Sink) -> Result<Trajectory, SimError> {
-    let p = prepare::<3>(o)?;
+    run_se2_prepared(o, prepare::<3>(o)?, sink)
+}
+
+/// [`run_se2`] of a prepared request.
+pub(super) fn run_se2_prepared(
+    o: &Simulation,
+    p: Prepared<3>,
+    sink: &mut dyn Sink,
+) -> Result<Trajectory, SimError> {
     let gamma = circulation_of(&o.tensor, &p.params);
     let layout = p.layout(o, true, false);
     let split = splitting(o, p.mass, gamma)?;
@@ -280,7 +288,15 @@ impl VectorField<18> for Padded<'_> {
 
 /// A system on se(3): the momentum and the body's pose in space.
 pub(super) fn run_se3(o: &Simulation, sink: &mut dyn Sink) -> Result<Trajectory, SimError> {
-    let p = prepare::<6>(o)?;
+    run_se3_prepared(o, prepare::<6>(o)?, sink)
+}
+
+/// [`run_se3`] of a prepared request.
+pub(super) fn run_se3_prepared(
+    o: &Simulation,
+    p: Prepared<6>,
+    sink: &mut dyn Sink,
+) -> Result<Trajectory, SimError> {
     if o.method == Method::Splitting {
         return Err(SimError::Splitting);
     }

@@ -17,6 +17,7 @@ use crate::VectorField;
 const DOPRI_SLICE: usize = 20_000;
 
 /// The checked request: the compiled field, the initial state, the Casimirs and the layout.
+#[derive(Clone)]
 pub(super) struct Prepared<const N: usize> {
     pub(super) field: CompiledField<N>,
     pub(super) mu0: [f64; N],
@@ -472,7 +473,15 @@ pub(super) fn run<const N: usize>(
     o: &Simulation,
     sink: &mut dyn Sink,
 ) -> Result<Trajectory, SimError> {
-    let p = prepare::<N>(o)?;
+    run_prepared(o, prepare::<N>(o)?, sink)
+}
+
+/// [`run`] of a prepared request.
+pub(super) fn run_prepared<const N: usize>(
+    o: &Simulation,
+    p: Prepared<N>,
+    sink: &mut dyn Sink,
+) -> Result<Trajectory, SimError> {
     if o.method == Method::Splitting {
         return Err(SimError::Splitting);
     }
@@ -492,4 +501,45 @@ pub(super) fn run<const N: usize>(
     };
     drive(o, &p.field, p.mu0, p.steps, &step, &mut record)?;
     Ok(layout)
+}
+
+/// One run of an ensemble: its trajectory with every sample, and its warnings.
+pub type EnsembleRun = Result<(Trajectory, Vec<Warning>), SimError>;
+
+/// The runs of `o` from each of `starts`, the system derived, its Casimirs found and its field
+/// compiled once; with the `parallel` feature, on every core. In the order of `starts`.
+pub(super) fn ensemble<const N: usize>(
+    o: &Simulation,
+    starts: &[Vec<f64>],
+    run: impl Fn(&Simulation, Prepared<N>, &mut dyn Sink) -> Result<Trajectory, SimError> + Sync,
+) -> Vec<EnsembleRun> {
+    let shared = prepare::<N>(&Simulation {
+        mu0: vec![0.0; N],
+        ..o.clone()
+    });
+    let one = |start: &Vec<f64>| -> EnsembleRun {
+        let o = Simulation {
+            mu0: start.clone(),
+            ..o.clone()
+        };
+        // The start's own checks (its length, finite values), then the shared preparation.
+        steps(&o)?;
+        let p = Prepared {
+            mu0: std::array::from_fn(|i| start[i]),
+            ..shared.clone()?
+        };
+        let mut c = super::Collect::default();
+        let mut t = run(&o, p, &mut c)?;
+        t.samples = c.samples;
+        Ok((t, c.warnings))
+    };
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        starts.par_iter().map(one).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        starts.iter().map(one).collect()
+    }
 }
