@@ -214,6 +214,11 @@ pub enum Command {
     /// Integrate a system: the momentum equations, the body's path on SE(2) for systems on se(2),
     /// the energy and the Casimirs. CSV columns: t, <coordinates>, x, y, theta, H, <casimirs>.
     Simulate(SimulateArgs),
+    /// A Poincaré section: the times and points where a run crosses a level set `EXPR = VALUE`
+    /// of the coordinates, each located to the integrator's tolerance by a root finder on its
+    /// own steps (adaptive Dormand–Prince; the momentum alone). CSV `t,<coordinates>`, or JSON
+    /// {"system", "where", "crossings": [{"t", "point"}]}.
+    Section(SectionArgs),
     /// Simulate as `simulate` does and write the figures as SVG, PNG and PDF: the coordinates and the
     /// drift of H and the Casimirs for any system; the path and the leaves for systems on se(2).
     Plot(PlotArgs),
@@ -326,6 +331,60 @@ pub struct SimulateArgs {
     /// What to simulate.
     #[command(flatten)]
     pub run: SimArgs,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "csv")]
+    pub format: SimFormat,
+}
+
+/// Which crossings `lie section` keeps.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum SectionDirection {
+    /// The expression increasing through the value.
+    Up,
+    /// The expression decreasing through the value.
+    Down,
+    /// Both.
+    Both,
+}
+
+/// The arguments of `lie section`.
+#[derive(clap::Args, Debug)]
+pub struct SectionArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+    /// The system (or the plain system of an algebra).
+    #[arg(long)]
+    pub system: String,
+    /// The initial momentum, comma-separated (one value per coordinate).
+    #[arg(long, allow_hyphen_values = true)]
+    pub mu0: String,
+    /// The level set, `EXPR=VALUE`: a polynomial in the coordinates and parameters, like m2=0.
+    #[arg(long = "where", allow_hyphen_values = true)]
+    pub level: String,
+    /// Which crossings: up (the expression increasing through the value), down, or both.
+    #[arg(long, value_enum, default_value = "both")]
+    pub direction: SectionDirection,
+    /// The final time.
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
+    pub t_end: f64,
+    /// The largest step [default: t_end / 100].
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
+    pub dt: Option<f64>,
+    /// A parameter value, like Gamma=1 (repeat for several).
+    #[arg(long = "param")]
+    pub params: Vec<String>,
+    /// The mass matrix of a kinetic Hamiltonian: the diagonal, or all entries row by row.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+    pub mass: Option<String>,
+    /// A body whose masses give M (as for `lie simulate`).
+    #[arg(long)]
+    pub body: Option<String>,
+    /// Absolute tolerance [default: 1e-12]
+    #[arg(long, value_parser = crate::input::f64_arg)]
+    pub atol: Option<f64>,
+    /// Relative tolerance [default: 1e-12]
+    #[arg(long, value_parser = crate::input::f64_arg)]
+    pub rtol: Option<f64>,
     /// The output format.
     #[arg(long, value_enum, default_value = "csv")]
     pub format: SimFormat,

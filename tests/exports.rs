@@ -585,3 +585,89 @@ print(expand(c - (x**2 + y**2 + z**2)), sorted(str(s) for s in c.free_symbols))
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `lie section`: the free rigid body's upward crossings of m2 = 0 (moments 1, 2, 3, from
+/// (0.3, 1, 0.2), t ≤ 100) at the event times of SciPy's DOP853 at 10⁻¹³ to 10⁻⁷ (where SciPy is
+/// installed), each crossing on the level set, on the body's Casimir sphere; JSON carries the same.
+#[test]
+fn the_section_of_the_rigid_body_is_at_scipys_event_times() {
+    let dir = std::env::temp_dir().join(format!("lie-section-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = dir.join("body.lie");
+    std::fs::write(
+        &spec,
+        "algebra So3 { basis e1, e2, e3; dual m1, m2, m3; [e1, e2] = e3; [e2, e3] = e1; [e3, e1] = e2; }\n\
+         system Body on So3 { hamiltonian 1/2*m1^2/a + 1/2*m2^2/b + 1/2*m3^2/c; }\n",
+    )
+    .unwrap();
+    let args = |format: &str| {
+        vec![
+            "section".to_string(),
+            spec.to_str().unwrap().to_string(),
+            "--system".into(),
+            "Body".into(),
+            "--param".into(),
+            "a=1".into(),
+            "--param".into(),
+            "b=2".into(),
+            "--param".into(),
+            "c=3".into(),
+            "--mu0".into(),
+            "0.3,1,0.2".into(),
+            "--where".into(),
+            "m2=0".into(),
+            "--direction".into(),
+            "up".into(),
+            "--t-end".into(),
+            "100".into(),
+            "--format".into(),
+            format.into(),
+        ]
+    };
+    let csv_args = args("csv");
+    let (code, csv, err) = lie(&csv_args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 4, "{csv}");
+    for r in &rows {
+        assert!(r[2].abs() < 1e-12, "{r:?}");
+        let sphere = r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+        assert!((sphere - (0.09 + 1.0 + 0.04)).abs() < 1e-10, "{r:?}");
+    }
+    let json_args = args("json");
+    let (code, json, err) = lie(&json_args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["system"], "Body");
+    assert_eq!(v["where"], "m2=0");
+    let crossings = v["crossings"].as_array().unwrap();
+    assert_eq!(crossings.len(), rows.len());
+    for (c, r) in crossings.iter().zip(&rows) {
+        assert_eq!(c["t"].as_f64().unwrap(), r[0]);
+        assert_eq!(c["point"][0].as_f64().unwrap(), r[1]);
+    }
+    // Second way: SciPy's event location on its own integration of Euler's equations.
+    let script = r#"
+from scipy.integrate import solve_ivp
+a, b, c = 1, 2, 3
+def f(t, m):
+    m1, m2, m3 = m
+    return [m2*m3*(1/c - 1/b), m3*m1*(1/a - 1/c), m1*m2*(1/b - 1/a)]
+ev = lambda t, m: m[1]
+ev.direction = 1
+sol = solve_ivp(f, (0, 100), [0.3, 1, 0.2], method="DOP853", rtol=1e-13, atol=1e-13, events=ev)
+print(" ".join(repr(float(t)) for t in sol.t_events[0]))
+"#;
+    if let Some(out) = python(script) {
+        let theirs: Vec<f64> = out.split_whitespace().map(|v| v.parse().unwrap()).collect();
+        assert_eq!(theirs.len(), rows.len(), "{out}");
+        for (t, r) in theirs.iter().zip(&rows) {
+            assert!((t - r[0]).abs() < 1e-7, "SciPy {t} against {}", r[0]);
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -41,6 +41,7 @@ pub fn run_to(cli: Cli, out: &mut dyn std::io::Write) -> Result<String, CliError
         Command::Casimirs(a) => casimirs::casimirs(&a),
         Command::Cohomology(a) => cohomology::cohomology(&a),
         Command::Simulate(a) => simulate::simulate(&a, out),
+        Command::Section(a) => simulate::section(&a),
         Command::Plot(a) => simulate::plot(&a),
         Command::Body(a) => body::body(&a),
         Command::Extend(a) => extend::extend(&a),

@@ -1,7 +1,9 @@
 //! `lie simulate` and `lie plot`: integrate a system of a spec file, print the trajectory, or
 //! draw its figures.
 
-use crate::cli::{PlotArgs, SimArgs, SimFormat, SimMethod, SimulateArgs};
+use crate::cli::{
+    PlotArgs, SectionArgs, SectionDirection, SimArgs, SimFormat, SimMethod, SimulateArgs,
+};
 use crate::commands::body::body_outline;
 use crate::error::{invalid, CliError};
 use crate::input::{load, numbers, parse_body, pick_systems};
@@ -327,4 +329,93 @@ fn ensemble(
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Output(e)),
         _ => Ok(String::new()),
     }
+}
+
+/// `lie section`: the crossings of `--where EXPR=VALUE`, as CSV `t,<coordinates>` or JSON.
+pub fn section(a: &SectionArgs) -> Result<String, CliError> {
+    let run = SimArgs {
+        file: a.file.clone(),
+        system: a.system.clone(),
+        mu0: Some(a.mu0.clone()),
+        ensemble: None,
+        t_end: a.t_end,
+        dt: a.dt.unwrap_or(a.t_end / 100.0),
+        method: SimMethod::Dopri,
+        params: a.params.clone(),
+        mass: a.mass.clone(),
+        body: a.body.clone(),
+        every: 1,
+        atol: Some(a.atol.unwrap_or(1e-12)),
+        rtol: Some(a.rtol.unwrap_or(1e-12)),
+        no_pose: true,
+    };
+    let (opts, _) = sim_options(&run)?;
+    let coords = opts.tensor.coordinates().clone();
+    let (lhs, rhs) = a.level.split_once('=').ok_or_else(|| {
+        invalid(format!(
+            "--where `{}`: write EXPR=VALUE, like {}=0",
+            a.level, coords.dual[0]
+        ))
+    })?;
+    let mut names = coords.dual.clone();
+    names.extend(coords.parameters.iter().cloned());
+    let read = |text: &str| {
+        lie::spec_file::parse_polynomial(text, &names).map_err(|e| {
+            invalid(format!(
+                "--where `{}`: {}; write a polynomial in {}",
+                a.level,
+                e.to_string().trim_end(),
+                names.join(", ")
+            ))
+        })
+    };
+    let g = &read(lhs)? - &read(rhs)?;
+    let direction = match a.direction {
+        SectionDirection::Up => lie::dynamics::simulate::Direction::Up,
+        SectionDirection::Down => lie::dynamics::simulate::Direction::Down,
+        SectionDirection::Both => lie::dynamics::simulate::Direction::Both,
+    };
+    let crossings = opts.section(&g, direction)?;
+    Ok(match a.format {
+        SimFormat::Csv => {
+            let mut out = format!("t,{}\n", coords.dual.join(","));
+            for c in &crossings {
+                let cells: Vec<String> = std::iter::once(c.t)
+                    .chain(c.point.iter().copied())
+                    .map(crate::input::format_f64)
+                    .collect();
+                out.push_str(&cells.join(","));
+                out.push('\n');
+            }
+            out
+        }
+        SimFormat::Json => {
+            #[derive(serde::Serialize)]
+            struct Point<'a> {
+                t: f64,
+                point: &'a [f64],
+            }
+            #[derive(serde::Serialize)]
+            struct Document<'a> {
+                format_version: u32,
+                system: &'a str,
+                #[serde(rename = "where")]
+                level: &'a str,
+                crossings: Vec<Point<'a>>,
+            }
+            let doc = Document {
+                format_version: crate::commands::derive::JSON_FORMAT_VERSION,
+                system: &opts.name,
+                level: &a.level,
+                crossings: crossings
+                    .iter()
+                    .map(|c| Point {
+                        t: c.t,
+                        point: &c.point,
+                    })
+                    .collect(),
+            };
+            format!("{}\n", crate::json::to_string(&doc))
+        }
+    })
 }

@@ -33,10 +33,12 @@ mod error;
 pub mod leaf;
 mod pose;
 mod run;
+mod section;
 
 pub use decimate::Decimate;
 pub use error::{SimError, StartCause, Warning, Words};
 pub use run::EnsembleRun;
+pub use section::{Crossing, Direction, MAX_CROSSINGS};
 
 /// The integration method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,0 +1,198 @@
+//! Poincaré sections: the times and points where a run crosses a level set `g(μ) = 0`, each
+//! located by a root finder on the integrator's own steps, not on the sample grid.
+//!
+//! The run is the adaptive Dormand–Prince method at the request's tolerances. Between two
+//! accepted steps where `g` changes sign in the wanted direction, the crossing time is the root
+//! of `s ↦ g(y(t_k + s))`, where `y(t_k + s)` is one Dormand–Prince step of length `s` from the
+//! step's start (the method's own solution, accurate to its tolerance at every `s`: a continuous
+//! extension of the order of the method). The root is bracketed and found by the Illinois variant
+//! of regula falsi to 10⁻¹³ of the step.
+
+use lie_core::Polynomial;
+
+use super::run::{prepare, Prepared};
+use super::{SimError, Simulation};
+use crate::integrate::dopri_step;
+
+/// Which crossings of the level set are kept.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Direction {
+    /// `g` increasing through 0.
+    Up,
+    /// `g` decreasing through 0.
+    Down,
+    /// Both.
+    Both,
+}
+
+/// One crossing of the level set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Crossing {
+    /// The time.
+    pub t: f64,
+    /// The momentum there.
+    pub point: Vec<f64>,
+}
+
+/// The most crossings a section keeps.
+pub const MAX_CROSSINGS: usize = 1_000_000;
+
+impl Simulation {
+    /// The crossings of `g(μ) = 0` by the run from [`Simulation::mu0`] to
+    /// [`Simulation::t_end`] in `direction` (`g` a polynomial in the layout of the tensor's
+    /// coordinates: μ, the parameters at their values, ∂H/∂μ), integrated by the adaptive
+    /// Dormand–Prince method at [`Simulation::tol`], with steps of at most [`Simulation::dt`].
+    /// The momentum alone is integrated (no pose).
+    pub fn section(&self, g: &Polynomial, direction: Direction) -> Result<Vec<Crossing>, SimError> {
+        macro_rules! dispatch {
+            ($($k:literal),*) => {
+                match self.tensor.dim() {
+                    $($k => section::<$k>(self, g, direction),)*
+                    n => Err(SimError::Dimension { system: self.name.clone(), dimension: n }),
+                }
+            };
+        }
+        dispatch!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
+    }
+}
+
+/// `g` at `mu` (the gradient and the parameters in the field's layout).
+fn level<const N: usize>(p: &Prepared<N>, g: &Polynomial, mu: &[f64; N]) -> f64 {
+    g.eval_f64(&p.field.layout_point(mu)).unwrap_or(f64::NAN)
+}
+
+fn section<const N: usize>(
+    o: &Simulation,
+    g: &Polynomial,
+    direction: Direction,
+) -> Result<Vec<Crossing>, SimError> {
+    let p = prepare::<N>(o)?;
+    let (atol, rtol) = o.tol;
+    let mut y = p.mu0;
+    let (mut t, mut h) = (0.0f64, o.dt.min(1e-2));
+    let mut gy = level(&p, g, &y);
+    let mut out = Vec::new();
+    let mut steps = 0usize;
+    while t < o.t_end {
+        if steps >= super::MAX_DOPRI_STEPS {
+            return Err(SimError::Stiff {
+                projected: steps as f64 * o.t_end / t.max(f64::MIN_POSITIVE),
+                t_end: o.t_end,
+                used: steps,
+                t,
+                h,
+            });
+        }
+        steps += 1;
+        let step = h.min(o.dt).min(o.t_end - t);
+        let (y5, err) = dopri_step(&p.field, &y, step);
+        let e = (0..N)
+            .map(|i| (err[i] / (atol + rtol * y[i].abs().max(y5[i].abs()))).abs())
+            .fold(0.0f64, f64::max);
+        let ok = e <= 1.0 && y5.iter().all(|v| v.is_finite());
+        let factor = if e == 0.0 {
+            5.0
+        } else if e.is_finite() {
+            (0.9 * e.powf(-0.2)).clamp(0.2, 5.0)
+        } else {
+            0.2
+        };
+        if !ok {
+            h = step * factor;
+            if h < 1e-14 * t.abs().max(1.0) {
+                return Err(SimError::NotFinite { t });
+            }
+            continue;
+        }
+        let g1 = level(&p, g, &y5);
+        let wanted = match direction {
+            Direction::Up => gy < 0.0 && g1 >= 0.0,
+            Direction::Down => gy > 0.0 && g1 <= 0.0,
+            Direction::Both => (gy < 0.0 && g1 >= 0.0) || (gy > 0.0 && g1 <= 0.0),
+        };
+        if wanted {
+            let s = root(
+                |s| level(&p, g, &dopri_step(&p.field, &y, s).0),
+                step,
+                gy,
+                g1,
+            );
+            let point = if s == step {
+                y5
+            } else {
+                dopri_step(&p.field, &y, s).0
+            };
+            out.push(Crossing {
+                t: t + s,
+                point: point.to_vec(),
+            });
+            if out.len() > MAX_CROSSINGS {
+                return Err(SimError::TooManyRows {
+                    rows: out.len() as f64,
+                    every: 1,
+                });
+            }
+        }
+        t += step;
+        y = y5;
+        gy = g1;
+        h = step * factor;
+    }
+    Ok(out)
+}
+
+/// The root in `[0, h]` of `f` with `f(0) = f0` and `f(h) = fh` of opposite signs (or `fh = 0`),
+/// by the Illinois variant of regula falsi, to `10⁻¹³·h`.
+fn root(f: impl Fn(f64) -> f64, h: f64, f0: f64, fh: f64) -> f64 {
+    if fh == 0.0 {
+        return h;
+    }
+    let (mut a, mut fa, mut b, mut fb) = (0.0, f0, h, fh);
+    let mut side = 0i8;
+    for _ in 0..200 {
+        if (b - a).abs() <= 1e-13 * h {
+            break;
+        }
+        let c = (a * fb - b * fa) / (fb - fa);
+        let c = if c.is_finite() && c > a && c < b {
+            c
+        } else {
+            0.5 * (a + b)
+        };
+        let fc = f(c);
+        if fc == 0.0 {
+            return c;
+        }
+        if (fc < 0.0) == (fa < 0.0) {
+            (a, fa) = (c, fc);
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            (b, fb) = (c, fc);
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    if fa.abs() < fb.abs() {
+        a
+    } else {
+        b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_root_finder_reaches_the_root_of_a_steep_and_a_flat_function() {
+        let s = root(|x| (x - 0.3).powi(3) + 1e-3 * (x - 0.3), 1.0, -0.028, 0.344);
+        assert!((s - 0.3).abs() < 1e-12, "{s}");
+        let s = root(|x| (x * 40.0).tanh() - 0.5, 1.0, -0.5, 0.5);
+        assert!((s - 0.5f64.atanh() / 40.0).abs() < 1e-13, "{s}");
+    }
+}
