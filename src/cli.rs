@@ -356,8 +356,13 @@ pub struct SectionArgs {
     #[arg(long)]
     pub system: String,
     /// The initial momentum, comma-separated (one value per coordinate).
-    #[arg(long, allow_hyphen_values = true)]
-    pub mu0: String,
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "ensemble")]
+    pub mu0: Option<String>,
+    /// The sections of many runs instead of --mu0: a CSV file with a header naming the
+    /// coordinates, then one initial momentum per row; one output with a first column `run`, and
+    /// one figure with a colour per run.
+    #[arg(long, conflicts_with = "mu0")]
+    pub ensemble: Option<String>,
     /// The level set, `EXPR=VALUE`: a polynomial in the coordinates and parameters, like m2=0.
     #[arg(long = "where", allow_hyphen_values = true)]
     pub level: String,
@@ -388,6 +393,13 @@ pub struct SectionArgs {
     /// The output format.
     #[arg(long, value_enum, default_value = "csv")]
     pub format: SimFormat,
+    /// Also draw the section into this folder (section.svg, .png, .pdf).
+    #[arg(long)]
+    pub out: Option<String>,
+    /// The figure's two coordinates, across and up, like m1,m3 [default: the first two the level
+    /// set does not name].
+    #[arg(long)]
+    pub axes: Option<String>,
 }
 
 /// The arguments of `lie plot`.

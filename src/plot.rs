@@ -888,6 +888,68 @@ pub fn write_portrait(
     Ok(vec![svg, png_path, pdf])
 }
 
+/// A Poincaré section drawn: the crossings as points in two coordinates.
+pub struct SectionFigure {
+    /// The title: the system and the level set.
+    pub title: String,
+    /// The two coordinates' names, across and up.
+    pub axes: [String; 2],
+    /// The crossings, one set of points per run.
+    pub points: Vec<Vec<(f64, f64)>>,
+}
+
+fn draw_section<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &SectionFigure, k: u32) -> Res
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(err)?;
+    let all = || f.points.iter().flatten();
+    let (x0, x1) = range(all().map(|p| p.0));
+    let (y0, y1) = range(all().map(|p| p.1));
+    let mut chart = ChartBuilder::on(root)
+        .caption(&f.title, ("sans-serif", 18 * k))
+        .margin(12 * k)
+        .x_label_area_size(40 * k)
+        .y_label_area_size(60 * k)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(err)?;
+    let (xs, ys) = (x1 - x0, y1 - y0);
+    chart
+        .configure_mesh()
+        .x_desc(f.axes[0].as_str())
+        .y_desc(f.axes[1].as_str())
+        .label_style(("sans-serif", 13 * k))
+        .axis_desc_style(("sans-serif", 15 * k))
+        .x_label_formatter(&|v| tick(*v, xs))
+        .y_label_formatter(&|v| tick(*v, ys))
+        .draw()
+        .map_err(err)?;
+    for (r, run) in f.points.iter().enumerate() {
+        let color = COLORS[r % COLORS.len()];
+        chart
+            .draw_series(
+                run.iter()
+                    .map(|&(x, y)| Circle::new((x, y), k + 1, color.filled())),
+            )
+            .map_err(err)?;
+    }
+    root.present().map_err(err)
+}
+
+/// Writes the section's figure as `section.svg`, `.png` and `.pdf` in `dir`.
+pub fn write_section(dir: &Path, f: &SectionFigure) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
+    register_fonts();
+    let size = (1000, 900);
+    let svg = dir.join("section.svg");
+    draw_section(&SVGBackend::new(&svg, size).into_drawing_area(), f, 1)?;
+    let png_path = dir.join("section.png");
+    png(&png_path, size, |area| draw_section(area, f, 2))?;
+    let pdf = dir.join("section.pdf");
+    draw_section(&PdfBackend::new(&pdf, size).into_drawing_area(), f, 1)?;
+    Ok(vec![svg, png_path, pdf])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -497,3 +497,90 @@ fn an_ensemble_is_its_runs_one_by_one() {
     assert!(err.contains("drop --format json"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `lie section --ensemble`: the sections of each row, numbered, each the section of that start
+/// alone (second way), and one figure of them all; H and |γ|² hold at every crossing of
+/// Chaplygin's body.
+#[test]
+fn a_section_of_an_ensemble_is_the_sections_of_its_runs() {
+    let dir = std::env::temp_dir().join(format!("lie-section-ensemble-{}", std::process::id()));
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "section",
+            "examples/specs/chaplygin.lie",
+            "--system",
+            "Chaplygin",
+            "--param",
+            "I=1",
+            "--param",
+            "m1=1",
+            "--param",
+            "m2=2",
+            "--param",
+            "Gamma=1",
+            "--param",
+            "W=1",
+            "--param",
+            "G=0.5",
+            "--param",
+            "a=0.3",
+            "--param",
+            "b=0.1",
+            "--where",
+            "Pi=0",
+            "--direction",
+            "up",
+            "--t-end",
+            "60",
+        ];
+        args.extend(extra);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_lie"))
+            .args(&args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let file = dir.join("starts.csv");
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string("examples/data/chaplygin_starts.csv").unwrap();
+    let starts: Vec<&str> = text.lines().skip(1).take(2).collect();
+    std::fs::write(&file, format!("Pi,Px,Py,Gx,Gy\n{}\n", starts.join("\n"))).unwrap();
+    let out = dir.join("figures");
+    let all = run(&[
+        "--ensemble",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let mut lines = all.lines();
+    assert_eq!(lines.next(), Some("run,t,Pi,Px,Py,Gx,Gy"));
+    let (i, m1, m2, w, g, a, b) = (1.0, 1.0, 2.0, 1.0, 0.5, 0.3, 0.1);
+    for (k, start) in starts.iter().enumerate() {
+        let one = run(&["--mu0", start]);
+        let rows: Vec<&str> = one.lines().skip(1).collect();
+        assert!(rows.len() > 5, "{one}");
+        for row in rows {
+            assert_eq!(lines.next().unwrap(), format!("{},{row}", k + 1));
+            let v: Vec<f64> = row.split(',').map(|x| x.parse().unwrap()).collect();
+            let (pi, px, py, gx, gy) = (v[1], v[2], v[3], v[4], v[5]);
+            let h = pi * pi / (2.0 * i)
+                + px * px / (2.0 * m1)
+                + py * py / (2.0 * m2)
+                + w * (gx * py - gy * px)
+                + g * (a * gx + b * gy);
+            assert!(pi.abs() < 1e-12 && (h - 1.5).abs() < 1e-8, "{row}");
+            assert!((gx * gx + gy * gy - 1.0).abs() < 1e-8, "{row}");
+        }
+    }
+    assert_eq!(lines.next(), None);
+    for ext in ["svg", "png", "pdf"] {
+        assert!(out.join(format!("section.{ext}")).exists());
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -243,52 +243,7 @@ fn ensemble(
             "--ensemble writes one CSV with a column `run`; drop --format json",
         ));
     }
-    let coords = &opts.tensor.coordinates().dual;
-    let text =
-        std::fs::read_to_string(file).map_err(|e| invalid(format!("--ensemble {file}: {e}")))?;
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines.next().ok_or_else(|| {
-        invalid(format!(
-            "--ensemble {file} is empty; its first line names the coordinates ({})",
-            coords.join(",")
-        ))
-    })?;
-    let names: Vec<&str> = header.split(',').map(str::trim).collect();
-    if names != coords.iter().map(String::as_str).collect::<Vec<_>>() {
-        return Err(invalid(format!(
-            "--ensemble {file}: the header is `{header}`; it must name the coordinates of `{}` in order: {}",
-            opts.name,
-            coords.join(",")
-        )));
-    }
-    let (mut starts, mut at) = (Vec::new(), Vec::new());
-    for (k, line) in lines {
-        if starts.len() == MAX_RUNS {
-            return Err(invalid(format!(
-                "--ensemble {file} holds more than {MAX_RUNS} runs; split it"
-            )));
-        }
-        let mu = numbers(&format!("--ensemble {file}, line {}", k + 1), line)?;
-        if mu.len() != coords.len() {
-            return Err(invalid(format!(
-                "--ensemble {file}, line {}: {} values for the {} coordinates {}",
-                k + 1,
-                mu.len(),
-                coords.len(),
-                coords.join(",")
-            )));
-        }
-        starts.push(mu);
-        at.push(k + 1);
-    }
-    if starts.is_empty() {
-        return Err(invalid(format!(
-            "--ensemble {file} has a header and no run"
-        )));
-    }
+    let (starts, at) = read_starts(opts, file)?;
     // The rows of every run together stay within the one run's limit.
     let per_run = ((opts.t_end / opts.dt).ceil() / opts.every.max(1) as f64).ceil() + 1.0;
     let total = per_run * starts.len() as f64;
@@ -336,7 +291,7 @@ pub fn section(a: &SectionArgs) -> Result<String, CliError> {
     let run = SimArgs {
         file: a.file.clone(),
         system: a.system.clone(),
-        mu0: Some(a.mu0.clone()),
+        mu0: a.mu0.clone(),
         ensemble: None,
         t_end: a.t_end,
         dt: a.dt.unwrap_or(a.t_end / 100.0),
@@ -375,23 +330,114 @@ pub fn section(a: &SectionArgs) -> Result<String, CliError> {
         SectionDirection::Down => lie::dynamics::simulate::Direction::Down,
         SectionDirection::Both => lie::dynamics::simulate::Direction::Both,
     };
-    let crossings = opts.section(&g, direction)?;
+    // One run, or one per row of the ensemble file (then numbered from 1 in the output).
+    let runs: Vec<Vec<lie::dynamics::simulate::Crossing>> = match &a.ensemble {
+        None => vec![opts.section(&g, direction)?],
+        Some(file) => {
+            let (starts, at) = read_starts(&opts, file)?;
+            opts.section_ensemble(&g, direction, &starts)
+                .into_iter()
+                .enumerate()
+                .map(|(k, r)| {
+                    r.map_err(|e| invalid(format!("run {} (line {} of {file}): {e}", k + 1, at[k])))
+                })
+                .collect::<Result<_, _>>()?
+        }
+    };
+    let numbered = a.ensemble.is_some();
+    let count: usize = runs.iter().map(Vec::len).sum();
+    if let Some(dir) = &a.out {
+        let n = coords.dual.len();
+        let named = g.variables();
+        let axes: Vec<usize> = match &a.axes {
+            Some(text) => text
+                .split(',')
+                .map(|name| {
+                    coords
+                        .dual
+                        .iter()
+                        .position(|c| c == name.trim())
+                        .ok_or_else(|| {
+                            invalid(format!(
+                                "--axes `{text}`: `{}` is not a coordinate; the coordinates are {}",
+                                name.trim(),
+                                coords.dual.join(", ")
+                            ))
+                        })
+                })
+                .collect::<Result<_, _>>()?,
+            None => (0..n)
+                .filter(|i| !named.contains(i))
+                .chain(0..n)
+                .take(2)
+                .collect(),
+        };
+        let [u, v] = axes[..] else {
+            return Err(invalid(format!(
+                "--axes names two coordinates, like {}",
+                coords
+                    .dual
+                    .iter()
+                    .take(2)
+                    .cloned()
+                    .collect::<Vec<_>>()
+                    .join(",")
+            )));
+        };
+        if count == 0 {
+            return Err(invalid(format!(
+                "no run crosses {} by t = {}: nothing to draw",
+                a.level, a.t_end
+            )));
+        }
+        let figure = crate::plot::SectionFigure {
+            title: format!(
+                "{}: the section {} ({} crossings{})",
+                opts.name,
+                a.level,
+                count,
+                if numbered {
+                    format!(" of {} orbits", runs.len())
+                } else {
+                    String::new()
+                }
+            ),
+            axes: [coords.dual[u].clone(), coords.dual[v].clone()],
+            points: runs
+                .iter()
+                .map(|r| r.iter().map(|c| (c.point[u], c.point[v])).collect())
+                .collect(),
+        };
+        for p in crate::plot::write_section(std::path::Path::new(dir), &figure).map_err(invalid)? {
+            eprintln!("wrote {}", p.display());
+        }
+    }
     Ok(match a.format {
         SimFormat::Csv => {
-            let mut out = format!("t,{}\n", coords.dual.join(","));
-            for c in &crossings {
-                let cells: Vec<String> = std::iter::once(c.t)
-                    .chain(c.point.iter().copied())
-                    .map(crate::input::format_f64)
-                    .collect();
-                out.push_str(&cells.join(","));
-                out.push('\n');
+            let run_col = if numbered { "run," } else { "" };
+            let mut out = format!("{run_col}t,{}\n", coords.dual.join(","));
+            for (k, crossings) in runs.iter().enumerate() {
+                for c in crossings {
+                    let mut cells: Vec<String> = Vec::new();
+                    if numbered {
+                        cells.push((k + 1).to_string());
+                    }
+                    cells.extend(
+                        std::iter::once(c.t)
+                            .chain(c.point.iter().copied())
+                            .map(crate::input::format_f64),
+                    );
+                    out.push_str(&cells.join(","));
+                    out.push('\n');
+                }
             }
             out
         }
         SimFormat::Json => {
             #[derive(serde::Serialize)]
             struct Point<'a> {
+                #[serde(skip_serializing_if = "Option::is_none")]
+                run: Option<usize>,
                 t: f64,
                 point: &'a [f64],
             }
@@ -407,15 +453,71 @@ pub fn section(a: &SectionArgs) -> Result<String, CliError> {
                 format_version: crate::commands::derive::JSON_FORMAT_VERSION,
                 system: &opts.name,
                 level: &a.level,
-                crossings: crossings
+                crossings: runs
                     .iter()
-                    .map(|c| Point {
-                        t: c.t,
-                        point: &c.point,
+                    .enumerate()
+                    .flat_map(|(k, r)| {
+                        r.iter().map(move |c| Point {
+                            run: numbered.then_some(k + 1),
+                            t: c.t,
+                            point: &c.point,
+                        })
                     })
                     .collect(),
             };
             format!("{}\n", crate::json::to_string(&doc))
         }
     })
+}
+
+/// The starts of an ensemble file: a header naming the coordinates of `opts`' system in order,
+/// then one initial momentum per row; with the line of each.
+fn read_starts(opts: &Simulation, file: &str) -> Result<(Vec<Vec<f64>>, Vec<usize>), CliError> {
+    let coords = &opts.tensor.coordinates().dual;
+    let text =
+        std::fs::read_to_string(file).map_err(|e| invalid(format!("--ensemble {file}: {e}")))?;
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let (_, header) = lines.next().ok_or_else(|| {
+        invalid(format!(
+            "--ensemble {file} is empty; its first line names the coordinates ({})",
+            coords.join(",")
+        ))
+    })?;
+    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    if names != coords.iter().map(String::as_str).collect::<Vec<_>>() {
+        return Err(invalid(format!(
+            "--ensemble {file}: the header is `{header}`; it must name the coordinates of `{}` in order: {}",
+            opts.name,
+            coords.join(",")
+        )));
+    }
+    let (mut starts, mut at) = (Vec::new(), Vec::new());
+    for (k, line) in lines {
+        if starts.len() == MAX_RUNS {
+            return Err(invalid(format!(
+                "--ensemble {file} holds more than {MAX_RUNS} runs; split it"
+            )));
+        }
+        let mu = numbers(&format!("--ensemble {file}, line {}", k + 1), line)?;
+        if mu.len() != coords.len() {
+            return Err(invalid(format!(
+                "--ensemble {file}, line {}: {} values for the {} coordinates {}",
+                k + 1,
+                mu.len(),
+                coords.len(),
+                coords.join(",")
+            )));
+        }
+        starts.push(mu);
+        at.push(k + 1);
+    }
+    if starts.is_empty() {
+        return Err(invalid(format!(
+            "--ensemble {file} has a header and no run"
+        )));
+    }
+    Ok((starts, at))
 }

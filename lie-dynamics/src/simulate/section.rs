@@ -56,6 +56,35 @@ impl Simulation {
     }
 }
 
+impl Simulation {
+    /// [`Simulation::section`] from each of `starts` (one initial momentum each, in place of
+    /// [`Simulation::mu0`]); with the crate's `parallel` feature, the runs share every core. In
+    /// the order of `starts`.
+    pub fn section_ensemble(
+        &self,
+        g: &Polynomial,
+        direction: Direction,
+        starts: &[Vec<f64>],
+    ) -> Vec<Result<Vec<Crossing>, SimError>> {
+        let one = |start: &Vec<f64>| {
+            Simulation {
+                mu0: start.clone(),
+                ..self.clone()
+            }
+            .section(g, direction)
+        };
+        #[cfg(feature = "parallel")]
+        {
+            use rayon::prelude::*;
+            starts.par_iter().map(one).collect()
+        }
+        #[cfg(not(feature = "parallel"))]
+        {
+            starts.iter().map(one).collect()
+        }
+    }
+}
+
 /// `g` at `mu` (the gradient and the parameters in the field's layout).
 fn level<const N: usize>(p: &Prepared<N>, g: &Polynomial, mu: &[f64; N]) -> f64 {
     g.eval_f64(&p.field.layout_point(mu)).unwrap_or(f64::NAN)
