@@ -240,7 +240,7 @@ pub enum Command {
     ///
     /// --format json gives one object: point, exact, method ("exact"), equilibrium, residual,
     /// data_rounding, residual_tolerance, leaf_dimension, generic_rank, singular, characteristic_polynomial (a polynomial in
-    /// `lambda` with exact coefficients), semisimple, eigenvalues ([re, im] pairs), growth (the
+    /// `lambda_`, in SymPy's syntax, with exact coefficients), semisimple, eigenvalues ([re, im] pairs), growth (the
     /// largest real part), energy_casimir {multipliers, free_multipliers, space_dimension,
     /// second_variation}, higher_order {order, extremum} or null, verdict and reason.
     Stability(StabilityArgs),

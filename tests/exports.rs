@@ -671,3 +671,52 @@ print(" ".join(repr(float(t)) for t in sol.t_events[0]))
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The stability document's characteristic polynomial is SymPy's to read (in `lambda_`, with
+/// `**`): its roots, found exactly by SymPy, are the document's eigenvalues with their
+/// multiplicities (the heavy top upright, a double pair; where SymPy is installed).
+#[test]
+fn the_characteristic_polynomial_reads_back_as_the_eigenvalues() {
+    let (code, json, err) = lie(&[
+        "stability",
+        "examples/specs/heavy_top.lie",
+        "--system",
+        "HeavyTop",
+        "--at",
+        "0,0,3,0,0,1",
+        "--param",
+        "I1=1",
+        "--param",
+        "I2=1",
+        "--param",
+        "I3=2",
+        "--param",
+        "m=1",
+        "--param",
+        "g=1",
+        "--param",
+        "l=1",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let p = v["characteristic_polynomial"].as_str().unwrap();
+    assert!(p.contains("lambda_**"), "{p}");
+    let script = format!(
+        r#"
+import json
+from sympy import Symbol, sympify, Poly
+d = json.loads({json:?})
+x = Symbol("lambda_")
+p = Poly(sympify(d["characteristic_polynomial"], locals={{"lambda_": x}}), x)
+key = lambda z: (round(z.real, 9), round(z.imag, 9))
+roots = sorted((complex(r.evalf(30)) for r in p.all_roots()), key=key)
+ours = sorted((complex(a, b) for a, b in d["eigenvalues"]), key=key)
+print(len(roots) == len(ours), max(abs(a - b) for a, b in zip(roots, ours)) < 1e-12)
+"#
+    );
+    if let Some(out) = python(&script) {
+        assert_eq!(out.trim(), "True True");
+    }
+}

@@ -1144,7 +1144,7 @@ fn the_command_reports_the_exact_path_and_checks_conserved_quantities() {
     assert_eq!(v["generic_rank"], 4);
     assert_eq!(
         v["characteristic_polynomial"],
-        "lambda^4 + 401/20*lambda^2 + 241081/2500"
+        "lambda_**4 + 401/20*lambda_**2 + 241081/2500"
     );
     assert_eq!(v["verdict"], "nonlinearly stable");
     assert_eq!(v["energy_casimir"]["free_multipliers"], 1);

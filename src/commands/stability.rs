@@ -425,7 +425,7 @@ impl<'a> StabilityFields<'a> {
             characteristic_polynomial: a
                 .spectrum
                 .as_ref()
-                .map(|s| s.characteristic.display_in("lambda")),
+                .map(|s| s.characteristic.display_sympy("lambda_")),
             semisimple: a.spectrum.as_ref().map(|s| s.semisimple),
             eigenvalues: (!r.beyond_f64)
                 .then(|| r.eigenvalues.iter().map(|&(re, im)| [re, im]).collect()),

@@ -434,6 +434,21 @@ impl UPoly {
     /// The polynomial written in the variable `var`, highest power first, with exact
     /// coefficients: `lambda^4 + 5/4*lambda^2 - 3`.
     pub fn display_in(&self, var: &str) -> String {
+        self.written(var, "^")
+    }
+
+    /// [`UPoly::display_in`] in SymPy's syntax: `lam**4 + 5/4*lam**2 - 3`.
+    ///
+    /// ```
+    /// use lie_core::UPoly;
+    /// let p = UPoly::from_i64(&[-3, 0, 1]);
+    /// assert_eq!(p.display_sympy("lambda_"), "lambda_**2 - 3");
+    /// ```
+    pub fn display_sympy(&self, var: &str) -> String {
+        self.written(var, "**")
+    }
+
+    fn written(&self, var: &str, pow: &str) -> String {
         if self.is_zero() {
             return "0".into();
         }
@@ -454,7 +469,7 @@ impl UPoly {
             let power = match k {
                 0 => String::new(),
                 1 => var.to_string(),
-                _ => format!("{var}^{k}"),
+                _ => format!("{var}{pow}{k}"),
             };
             if k == 0 {
                 out.push_str(&a.to_string());
