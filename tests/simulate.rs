@@ -354,28 +354,46 @@ fn a_failed_midpoint_step_is_reported_at_its_time() {
     assert_eq!(e.to_string().matches("t = ").count(), 1, "{e}");
 }
 
+/// `lie simulate` of the heavy top (I = (1, 1, 1/2), m = g = l = 1) with `extra` arguments: the
+/// exit code, standard output and standard error.
+fn heavy_top(extra: &[&str]) -> (i32, String, String) {
+    let mut args = vec![
+        "simulate",
+        "examples/specs/heavy_top.lie",
+        "--system",
+        "HeavyTop",
+        "--param",
+        "I1=1",
+        "--param",
+        "I2=1",
+        "--param",
+        "I3=1/2",
+        "--param",
+        "m=1",
+        "--param",
+        "g=1",
+        "--param",
+        "l=1",
+    ];
+    args.extend(extra);
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lie"))
+        .args(&args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
 /// `--no-pose` integrates the momentum alone on se(3): no pose columns, and the same momentum as
 /// the run with its pose (RK4 advances μ by itself either way).
 #[test]
 fn no_pose_integrates_the_momentum_alone() {
     let run = |extra: &[&str]| {
         let mut args = vec![
-            "simulate",
-            "examples/specs/heavy_top.lie",
-            "--system",
-            "HeavyTop",
-            "--param",
-            "I1=1",
-            "--param",
-            "I2=1",
-            "--param",
-            "I3=1/2",
-            "--param",
-            "m=1",
-            "--param",
-            "g=1",
-            "--param",
-            "l=1",
             "--mu0",
             "0.1,0.2,3,0,0.6,0.8",
             "--t-end",
@@ -384,17 +402,9 @@ fn no_pose_integrates_the_momentum_alone() {
             "0.01",
         ];
         args.extend(extra);
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_lie"))
-            .args(&args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        String::from_utf8(out.stdout).unwrap()
+        let (code, out, err) = heavy_top(&args);
+        assert_eq!(code, 0, "{err}");
+        out
     };
     let (with, without) = (run(&[]), run(&["--no-pose"]));
     let header = |s: &str| s.lines().next().unwrap().to_string();
@@ -425,41 +435,9 @@ fn an_ensemble_is_its_runs_one_by_one() {
     let file = dir.join("starts.csv");
     std::fs::write(&file, format!("M1,M2,M3,G1,G2,G3\n{}\n", starts.join("\n"))).unwrap();
     let lie = |extra: &[&str]| {
-        let mut args = vec![
-            "simulate",
-            "examples/specs/heavy_top.lie",
-            "--system",
-            "HeavyTop",
-            "--param",
-            "I1=1",
-            "--param",
-            "I2=1",
-            "--param",
-            "I3=1/2",
-            "--param",
-            "m=1",
-            "--param",
-            "g=1",
-            "--param",
-            "l=1",
-            "--t-end",
-            "1",
-            "--dt",
-            "0.01",
-            "--every",
-            "10",
-        ];
+        let mut args = vec!["--t-end", "1", "--dt", "0.01", "--every", "10"];
         args.extend(extra);
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_lie"))
-            .args(&args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .unwrap();
-        (
-            out.status.code().unwrap_or(-1),
-            String::from_utf8(out.stdout).unwrap(),
-            String::from_utf8(out.stderr).unwrap(),
-        )
+        heavy_top(&args)
     };
     let (code, all, err) = lie(&["--ensemble", file.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
@@ -582,5 +560,28 @@ fn a_section_of_an_ensemble_is_the_sections_of_its_runs() {
     for ext in ["svg", "png", "pdf"] {
         assert!(out.join(format!("section.{ext}")).exists());
     }
+    // A section needs a positive end time (the default step is a hundredth of it).
+    let refused = std::process::Command::new(env!("CARGO_BIN_EXE_lie"))
+        .args([
+            "section",
+            "examples/specs/so3.lie",
+            "--system",
+            "RigidBody",
+            "--mu0",
+            "1,1,1",
+            "--where",
+            "m2=0",
+            "--t-end",
+            "0",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert_eq!(refused.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        err.contains("--t-end must be a positive number, got 0"),
+        "{err}"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }

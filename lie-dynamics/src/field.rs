@@ -287,7 +287,13 @@ impl<const N: usize> CompiledField<N> {
         } else {
             None
         };
-        let fixed = |p: &Polynomial| at_point(p, N, &exact).ok_or(FieldError::BeyondF64);
+        // A parameter in a denominator is non-zero (checked above), so every substitution holds.
+        let fixed = |p: &Polynomial| {
+            at_point(p, N, &exact).ok_or_else(|| {
+                let r = (0..params.len()).find(|r| params[*r] == 0.0).unwrap_or(0);
+                zero(r)
+            })
+        };
         let rhs: Vec<Polynomial> = (0..N)
             .map(|i| fixed(&eq.rhs(i)))
             .collect::<Result<_, _>>()?;

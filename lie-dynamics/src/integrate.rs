@@ -274,6 +274,32 @@ fn dopri_stages<const N: usize, F: VectorField<N>>(
     (y5, err, k[6])
 }
 
+/// The error of a Dormand–Prince step from `y` to `y5` with estimate `err`, in units of the
+/// tolerance `atol + rtol·max(|y|, |y5|)` (the largest component): the step is kept at most 1.
+pub(crate) fn dopri_error<const N: usize>(
+    y: &[f64; N],
+    y5: &[f64; N],
+    err: &[f64; N],
+    atol: f64,
+    rtol: f64,
+) -> f64 {
+    (0..N)
+        .map(|i| (err[i] / (atol + rtol * y[i].abs().max(y5[i].abs()))).abs())
+        .fold(0.0f64, f64::max)
+}
+
+/// The factor by which the controller scales the step after an error `e` ([`dopri_error`]):
+/// `0.9 e^(-1/5)` within [0.2, 5].
+pub(crate) fn dopri_factor(e: f64) -> f64 {
+    if e == 0.0 {
+        5.0
+    } else if e.is_finite() {
+        (0.9 * e.powf(-0.2)).clamp(0.2, 5.0)
+    } else {
+        0.2
+    }
+}
+
 /// Options of the adaptive Dormand–Prince method.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DopriOptions {
@@ -382,11 +408,7 @@ pub fn dopri_until<const N: usize, F: VectorField<N>>(
             let step = h.min(opts.h_max).min(remaining);
             let hits = step >= remaining;
             let (y5, err, k7) = dopri_stages(f, &y, step, k1);
-            let mut e = 0.0f64;
-            for i in 0..N {
-                let sc = opts.atol + opts.rtol * y[i].abs().max(y5[i].abs());
-                e = e.max((err[i] / sc).abs());
-            }
+            let e = dopri_error(&y, &y5, &err, opts.atol, opts.rtol);
             let ok = e <= 1.0 && y5.iter().all(|v| v.is_finite());
             if ok {
                 t = if hits { target } else { t + step };
@@ -396,14 +418,7 @@ pub fn dopri_until<const N: usize, F: VectorField<N>>(
             } else {
                 rejected += 1;
             }
-            let factor = if e == 0.0 {
-                5.0
-            } else if e.is_finite() {
-                (0.9 * e.powf(-0.2)).clamp(0.2, 5.0)
-            } else {
-                0.2
-            };
-            let proposal = step * factor;
+            let proposal = step * dopri_factor(e);
             // A step shortened to land on an output time says nothing against the current h.
             h = if ok && hits {
                 h.max(proposal)

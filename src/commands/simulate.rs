@@ -288,6 +288,12 @@ fn ensemble(
 
 /// `lie section`: the crossings of `--where EXPR=VALUE`, as CSV `t,<coordinates>` or JSON.
 pub fn section(a: &SectionArgs) -> Result<String, CliError> {
+    if a.dt.is_none() && !(a.t_end.is_finite() && a.t_end > 0.0) {
+        return Err(invalid(format!(
+            "--t-end must be a positive number, got {}",
+            a.t_end
+        )));
+    }
     let run = SimArgs {
         file: a.file.clone(),
         system: a.system.clone(),

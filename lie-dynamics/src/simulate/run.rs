@@ -65,7 +65,7 @@ impl<const N: usize> Prepared<N> {
 }
 
 /// The time and size checks of a request; the number of steps.
-fn steps(o: &Simulation) -> Result<usize, SimError> {
+pub(super) fn steps(o: &Simulation) -> Result<usize, SimError> {
     if !(o.dt.is_finite() && o.dt > 0.0) {
         return Err(SimError::Step { dt: o.dt });
     }

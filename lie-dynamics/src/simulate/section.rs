@@ -12,7 +12,7 @@ use lie_core::Polynomial;
 
 use super::run::{prepare, Prepared};
 use super::{SimError, Simulation};
-use crate::integrate::dopri_step;
+use crate::integrate::{dopri_error, dopri_factor, dopri_step};
 
 /// Which crossings of the level set are kept.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -66,22 +66,53 @@ impl Simulation {
         direction: Direction,
         starts: &[Vec<f64>],
     ) -> Vec<Result<Vec<Crossing>, SimError>> {
-        let one = |start: &Vec<f64>| {
-            Simulation {
-                mu0: start.clone(),
-                ..self.clone()
-            }
-            .section(g, direction)
+        macro_rules! dispatch {
+            ($($k:literal),*) => {
+                match self.tensor.dim() {
+                    $($k => ensemble::<$k>(self, g, direction, starts),)*
+                    n => starts
+                        .iter()
+                        .map(|_| Err(SimError::Dimension { system: self.name.clone(), dimension: n }))
+                        .collect(),
+                }
+            };
+        }
+        dispatch!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
+    }
+}
+
+/// The sections from each of `starts`, the system prepared once.
+fn ensemble<const N: usize>(
+    o: &Simulation,
+    g: &Polynomial,
+    direction: Direction,
+    starts: &[Vec<f64>],
+) -> Vec<Result<Vec<Crossing>, SimError>> {
+    let shared = prepare::<N>(&Simulation {
+        mu0: vec![0.0; N],
+        ..o.clone()
+    });
+    let one = |start: &Vec<f64>| {
+        let o = Simulation {
+            mu0: start.clone(),
+            ..o.clone()
         };
-        #[cfg(feature = "parallel")]
-        {
-            use rayon::prelude::*;
-            starts.par_iter().map(one).collect()
-        }
-        #[cfg(not(feature = "parallel"))]
-        {
-            starts.iter().map(one).collect()
-        }
+        // The start's own checks (its length, finite values), then the shared preparation.
+        super::run::steps(&o)?;
+        let p = Prepared {
+            mu0: std::array::from_fn(|i| start[i]),
+            ..shared.clone()?
+        };
+        crossings(&o, p, g, direction)
+    };
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        starts.par_iter().map(one).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        starts.iter().map(one).collect()
     }
 }
 
@@ -95,7 +126,16 @@ fn section<const N: usize>(
     g: &Polynomial,
     direction: Direction,
 ) -> Result<Vec<Crossing>, SimError> {
-    let p = prepare::<N>(o)?;
+    crossings(o, prepare::<N>(o)?, g, direction)
+}
+
+/// The crossings of the run of a prepared request.
+fn crossings<const N: usize>(
+    o: &Simulation,
+    p: Prepared<N>,
+    g: &Polynomial,
+    direction: Direction,
+) -> Result<Vec<Crossing>, SimError> {
     let (atol, rtol) = o.tol;
     let mut y = p.mu0;
     let (mut t, mut h) = (0.0f64, o.dt.min(1e-2));
@@ -115,17 +155,9 @@ fn section<const N: usize>(
         steps += 1;
         let step = h.min(o.dt).min(o.t_end - t);
         let (y5, err) = dopri_step(&p.field, &y, step);
-        let e = (0..N)
-            .map(|i| (err[i] / (atol + rtol * y[i].abs().max(y5[i].abs()))).abs())
-            .fold(0.0f64, f64::max);
+        let e = dopri_error(&y, &y5, &err, atol, rtol);
         let ok = e <= 1.0 && y5.iter().all(|v| v.is_finite());
-        let factor = if e == 0.0 {
-            5.0
-        } else if e.is_finite() {
-            (0.9 * e.powf(-0.2)).clamp(0.2, 5.0)
-        } else {
-            0.2
-        };
+        let factor = dopri_factor(e);
         if !ok {
             h = step * factor;
             if h < 1e-14 * t.abs().max(1.0) {
