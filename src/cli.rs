@@ -77,6 +77,8 @@ pub enum SimMethod {
     Rk4,
     /// Adaptive Dormand–Prince 5(4).
     Dopri,
+    /// Adaptive Dormand–Prince 8(5,3) (DOP853): fewer steps at tight tolerances.
+    Dop853,
     /// Implicit midpoint (keeps quadratic invariants).
     Midpoint,
     /// Exact-subflow Lie–Poisson splitting (circulation on se(2), diagonal mass).
@@ -167,7 +169,7 @@ pub struct SimArgs {
     /// The final time.
     #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
     pub t_end: f64,
-    /// The step (the output interval for dopri).
+    /// The step (the output interval for dopri and dop853).
     #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
     pub dt: f64,
     /// The method.
@@ -186,10 +188,10 @@ pub struct SimArgs {
     /// Keep every K-th step (K ≥ 1).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
     pub every: u32,
-    /// Absolute tolerance of dopri [default: 1e-10]
+    /// Absolute tolerance of dopri and dop853 [default: 1e-10]
     #[arg(long, value_parser = crate::input::f64_arg)]
     pub atol: Option<f64>,
-    /// Relative tolerance of dopri [default: 1e-10]
+    /// Relative tolerance of dopri and dop853 [default: 1e-10]
     #[arg(long, value_parser = crate::input::f64_arg)]
     pub rtol: Option<f64>,
     /// On se(2) and se(3), integrate the momentum alone: no pose columns and no path figure.

@@ -183,7 +183,7 @@ fn simulate_writes_the_contracted_columns_and_refuses_bad_requests() {
     assert_eq!(code, 0, "{err}");
     assert_eq!(out.lines().next(), Some("t,Pi,Px,Py,x,y,theta,H,C1"));
     assert_eq!(out.lines().count(), 4);
-    for method in ["rk4", "dopri", "midpoint", "splitting"] {
+    for method in ["rk4", "dopri", "dop853", "midpoint", "splitting"] {
         let (code, out, err) = run(&[
             "--mu0", "0.1,1,0", "--t-end", "2", "--dt", "0.1", "--method", method, "--format",
             "json",

@@ -391,11 +391,12 @@ mod numeric {
         "12345678901234567890",
     ];
 
-    const SWAPS: [&str; 18] = [
+    const SWAPS: [&str; 19] = [
         "--conserved",
         "M3",
         "rk4",
         "dopri",
+        "dop853",
         "midpoint",
         "splitting",
         "--every",

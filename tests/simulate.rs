@@ -6,8 +6,8 @@ mod instances;
 use instances::Circulation;
 use lie::groups::{spatial_momentum, Se2Element};
 use lie::integrate::{
-    dopri, dopri_step, integrate_fixed, midpoint_step, rk4_step, CirculationSplitting,
-    DopriOptions, FixedMethod,
+    dop853_step, dopri, dopri_step, integrate_fixed, midpoint_step, rk4_step, CirculationSplitting,
+    DopriOptions, FixedMethod, Pair,
 };
 
 fn diag(i: f64, m1: f64, m2: f64) -> [[f64; 3]; 3] {
@@ -196,7 +196,7 @@ fn rk4_dopri_midpoint_and_splitting_converge_at_their_orders() {
         m2: 4.7,
         gamma,
     };
-    let methods: [Case; 4] = [
+    let methods: [Case; 5] = [
         (
             "rk4",
             4.0,
@@ -208,6 +208,12 @@ fn rk4_dopri_midpoint_and_splitting_converge_at_their_orders() {
             5.0,
             Box::new(|y, h| dopri_step(&body, y, h).0),
             [0.2, 0.1, 0.05, 0.025],
+        ),
+        (
+            "dop853",
+            8.0,
+            Box::new(|y, h| dop853_step(&body, y, h, (1e-10, 1e-10)).0),
+            [0.25, 0.2, 0.125, 0.1],
         ),
         (
             "midpoint",
@@ -284,6 +290,41 @@ fn the_splitting_keeps_the_casimir_and_the_adaptive_method_meets_its_tolerance()
         .fold(0.0, f64::max);
     assert!(err < 1e-5, "{err}");
     assert!(coarse.accepted > 5);
+}
+
+#[test]
+fn dop853_meets_its_tolerance_in_fewer_steps_than_dopri5() {
+    let body = Circulation::new(1.3, diag(0.7, 2.4, 4.7)).unwrap();
+    let mu0 = [0.2, 2.0, 0.5];
+    let run = |pair, tol| {
+        dopri(
+            &body,
+            &mu0,
+            0.0,
+            &[1.0, 2.5, 20.0],
+            &DopriOptions {
+                pair,
+                atol: tol,
+                rtol: tol,
+                ..DopriOptions::default()
+            },
+        )
+        .unwrap()
+    };
+    let fine = run(Pair::Dopri5, 1e-14).states[2];
+    for tol in [1e-6, 1e-9, 1e-12] {
+        let (d5, d8) = (run(Pair::Dopri5, tol), run(Pair::Dop853, tol));
+        let err = (0..3)
+            .map(|i| (d8.states[2][i] - fine[i]).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e3 * tol, "tol {tol}: error {err}");
+        assert!(
+            2 * d8.accepted < d5.accepted,
+            "tol {tol}: {} steps against {}",
+            d8.accepted,
+            d5.accepted
+        );
+    }
 }
 
 #[test]

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """`lie simulate` side by side: against the code the `spec!` macro generates for the same system,
 and against SciPy's solve_ivp (DOP853, LSODA) on the lambdified SymPy export of the same spec file
-(`lie derive --format sympy`, the path a Python user takes). Every timing is the best of several
-runs of the whole `lie` process; every ratio is printed after the end states agree.
+(`lie derive --format sympy`, the path a Python user takes), for the rigid body, the heavy top and a
+12-dimensional chain of four rigid bodies. Every timing is the best of several runs of the whole
+`lie` process; every ratio is printed after the end states agree (the chain is chaotic, so its
+states are compared over a stretch where round-off has not yet grown: 10⁴ steps, t = 40).
 
 Run from the repository root:  python3 benches/peers/simulate.py
 It builds the release binaries first; SciPy, NumPy and SymPy are installed with pip when missing.
@@ -30,6 +32,18 @@ LIE = "target/release/lie"
 BODY = """algebra So3 { basis e1, e2, e3; dual m1, m2, m3; [e1, e2] = e3; [e2, e3] = e1; [e3, e1] = e2; }
 system Body on So3 { hamiltonian 1/2*m1^2/a + 1/2*m2^2/b + 1/2*m3^2/c; }
 """
+# The chain of `examples/field_speed.rs`: four rigid bodies on so(3)⁴ coupled by J mᵢ·mᵢ₊₁.
+CHAIN = """algebra Chain = so(3) + so(3) + so(3) + so(3) {
+    basis e1, e2, e3, f1, f2, f3, g1, g2, g3, k1, k2, k3;
+    dual a1, a2, a3, b1, b2, b3, c1, c2, c3, d1, d2, d3;
+}
+system Spins on Chain {
+    hamiltonian 1/2*(a1^2 + b1^2 + c1^2 + d1^2) + 1/4*(a2^2 + b2^2 + c2^2 + d2^2)
+        + 1/6*(a3^2 + b3^2 + c3^2 + d3^2)
+        + J*(a1*b1 + a2*b2 + a3*b3 + b1*c1 + b2*c2 + b3*c3 + c1*d1 + c2*d2 + c3*d3);
+}
+"""
+CHAIN_MU0 = [0.3, 1, 0.2, 1, 0, 0, 0, 1, 0, 0, 0, 1]
 TOP = ["examples/specs/heavy_top.lie", "--system", "HeavyTop"]
 TOP_PARAMS = {"I1": 1.0, "I2": 1.0, "I3": 0.5, "m": 1.0, "g": 1.0, "l": 1.0}
 TOP_MU0 = [0.1, 0.2, 3.0, 0.0, 0.6, 0.8]
@@ -80,41 +94,62 @@ def main():
     row("problem", "lie", "peer", "peer's time", "ratio", "end states differ by")
     row(*["---"] * 6)
 
-    # The rigid body with its moments in denominators, 10⁶ RK4 steps, against the macro's code.
+    # RK4 against the macro's code: 10⁶ steps timed, the states compared after 10⁴.
     with open("target/body.lie", "w") as f:
         f.write(BODY)
-    # Alternating the two, three rounds (the machine's speed drifts), the best of each.
-    t_lie, generated = float("inf"), {"seconds": float("inf")}
-    for _ in range(3):
-        t, end = lie(["simulate", "target/body.lie", "--system", "Body",
-                      *params({"a": 1, "b": 2, "c": 3}), "--mu0", "0.3,1,0.2",
-                      "--t-end", "1000", "--dt", "0.001", "--every", "1000000"], 3)
-        t_lie = min(t_lie, t)
-        ways = [json.loads(line) for line in subprocess.run(
-            ["target/release/examples/field_speed", "1000000"],
-            capture_output=True, text=True, check=True).stdout.splitlines()]
-        g = next(w for w in ways if w["way"] == "generated")
-        generated = min(generated, g, key=lambda w: w["seconds"])
-    diff = float(np.max(np.abs(np.array(end[1:4]) - np.array(generated["final"]))))
-    assert diff < 1e-8, diff
-    row("rigid body, 10⁶ RK4 steps", ms(t_lie), "`spec!` generated code", ms(generated["seconds"]),
-        f"{t_lie / generated['seconds']:.2f}× slower", f"{diff:.1e}")
+    with open("target/chain.lie", "w") as f:
+        f.write(CHAIN)
+    cases = [("rigid body", "Body", ["target/body.lie", "--system", "Body",
+                                     *params({"a": 1, "b": 2, "c": 3}), "--mu0", "0.3,1,0.2"], 3),
+             ("12-dimensional chain", "Spins", ["target/chain.lie", "--system", "Spins",
+                                                *params({"J": 0.5}), "--mu0",
+                                                ",".join(map(str, CHAIN_MU0))], 12)]
 
-    # The heavy top to t = 1000 at 10⁻¹⁰, momentum alone, against SciPy on the SymPy export.
+    def generated(system, steps):
+        lines = subprocess.run(["target/release/examples/field_speed", str(steps)],
+                               capture_output=True, text=True, check=True).stdout.splitlines()
+        return next(w for w in map(json.loads, lines)
+                    if w["system"] == system and w["way"] == "generated")
+
+    for label, system, args, n in cases:
+        short = lie(["simulate", *args, "--t-end", "10", "--dt", "0.001", "--every", "10000"], 1)[1]
+        diff = float(np.max(np.abs(np.array(short[1:n + 1]) - generated(system, 10_000)["final"])))
+        assert diff < 1e-8, diff
+        # Alternating the two, three rounds (the machine's speed drifts), the best of each.
+        t_lie, t_gen = float("inf"), float("inf")
+        for _ in range(3):
+            t, _ = lie(["simulate", *args, "--t-end", "1000", "--dt", "0.001", "--every",
+                        "1000000"], 3)
+            t_lie = min(t_lie, t)
+            t_gen = min(t_gen, generated(system, 1_000_000)["seconds"])
+        row(f"{label}, 10⁶ RK4 steps", ms(t_lie), "`spec!` generated code", ms(t_gen),
+            f"{t_lie / t_gen:.2f}× slower", f"{diff:.1e}")
+
+    # The adaptive methods at 10⁻¹⁰, momentum alone, against SciPy on the SymPy export.
+    def against_scipy(label, spec, values, mu0, t_end):
+        rhs = sympy_rhs(spec, values)
+        peers = {m: best_of(lambda: solve_ivp(rhs, (0, t_end), mu0, method=m, rtol=1e-10,
+                                              atol=1e-10), 2) for m in ("DOP853", "LSODA")}
+        for method in ("dopri", "dop853"):
+            t_lie, end = lie(["simulate", *spec, *params(values), "--mu0",
+                              ",".join(map(str, mu0)), "--t-end", str(t_end), "--dt", str(t_end),
+                              "--method", method, "--atol", "1e-10", "--rtol", "1e-10",
+                              "--no-pose"])
+            for peer, (t_py, sol) in peers.items():
+                diff = float(np.max(np.abs(np.array(end[1:len(mu0) + 1]) - sol.y[:, -1])))
+                ratio = f"{t_py / t_lie:.0f}× faster" if diff < 1e-5 else "(differ)"
+                row(f"{label}, {method} 10⁻¹⁰ to t = {t_end}", ms(t_lie),
+                    f"SciPy {peer}, lambdified export", ms(t_py), ratio, f"{diff:.1e}")
+
+    against_scipy("heavy top", TOP, TOP_PARAMS, TOP_MU0, 1000)
+    against_scipy("12-dimensional chain", ["target/chain.lie", "--system", "Spins"], {"J": 0.5},
+                  CHAIN_MU0, 40)
     dopri = ["simulate", *TOP, *params(TOP_PARAMS), "--mu0", ",".join(map(str, TOP_MU0)),
-             "--t-end", "1000", "--dt", "1000", "--method", "dopri", "--atol", "1e-10",
-             "--rtol", "1e-10"]
-    t_lie, end = lie([*dopri, "--no-pose"])
-    rhs = sympy_rhs(TOP, TOP_PARAMS)
-    for method in ("DOP853", "LSODA"):
-        t_py, sol = best_of(lambda: solve_ivp(rhs, (0, 1000), TOP_MU0, method=method,
-                                              rtol=1e-10, atol=1e-10), 2)
-        diff = float(np.max(np.abs(np.array(end[1:7]) - sol.y[:, -1])))
-        ratio = f"{t_py / t_lie:.0f}× faster" if diff < 1e-5 else "(differ)"
-        row("heavy top, dopri 10⁻¹⁰ to t = 1000", ms(t_lie), f"SciPy {method}, lambdified export",
-            ms(t_py), ratio, f"{diff:.1e}")
-    t_pose, _ = lie(dopri, 3)
-    row("the same with its pose on SE(3)", ms(t_pose), "", "", "", "")
+             "--t-end", "1000", "--dt", "1000", "--atol", "1e-10", "--rtol", "1e-10"]
+    for method in ("dopri", "dop853"):
+        t_pose, _ = lie([*dopri, "--method", method], 3)
+        row(f"heavy top with its pose on SE(3), {method} 10⁻¹⁰ to t = 1000", ms(t_pose), "", "",
+            "", "")
 
     # The pose: the implicit midpoint rule's group step against RK4's (RKMK), 10⁵ steps.
     fixed = ["simulate", *TOP, *params(TOP_PARAMS), "--mu0", ",".join(map(str, TOP_MU0)),

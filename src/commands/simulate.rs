@@ -46,15 +46,19 @@ pub fn sim_options(a: &SimArgs) -> Result<(Simulation, FigureInfo), CliError> {
         }
         (None, None) => Mass::None,
     };
-    if (a.atol.is_some() || a.rtol.is_some()) && !matches!(a.method, SimMethod::Dopri) {
+    if (a.atol.is_some() || a.rtol.is_some())
+        && !matches!(a.method, SimMethod::Dopri | SimMethod::Dop853)
+    {
         eprintln!(
-            "warning: --atol and --rtol apply to --method dopri; {} takes the fixed step --dt",
+            "warning: --atol and --rtol apply to --method dopri and dop853; {} takes the fixed \
+             step --dt",
             format!("{:?}", a.method).to_lowercase()
         );
     }
     let method = match a.method {
         SimMethod::Rk4 => Method::Rk4,
         SimMethod::Dopri => Method::Dopri,
+        SimMethod::Dop853 => Method::Dop853,
         SimMethod::Midpoint => Method::Midpoint,
         SimMethod::Splitting => Method::Splitting,
     };

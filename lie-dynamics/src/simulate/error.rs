@@ -206,6 +206,8 @@ pub enum SimError {
     Adaptive(IntegrateError),
     /// The adaptive method would take more than [`MAX_DOPRI_STEPS`] steps.
     Stiff {
+        /// The adaptive method.
+        method: Method,
         /// The steps it would take.
         projected: f64,
         /// The final time.
@@ -305,8 +307,8 @@ impl SimError {
                 w.pick("the simulation", "`lie simulate`")
             ),
             SimError::Splitting => "the splitting method applies to a system on se(2) with a \
-                diagonal mass matrix and a magnetic term Γ Vx*∧Vy* only; use rk4, dopri or \
-                midpoint"
+                diagonal mass matrix and a magnetic term Γ Vx*∧Vy* only; use rk4, dopri, \
+                dop853 or midpoint"
                 .into(),
             SimError::NotFiniteAtStart {
                 quantity,
@@ -341,16 +343,18 @@ impl SimError {
             SimError::StepFailed { t, error } => format!("at t = {t}: {error}"),
             SimError::Adaptive(e) => e.to_string(),
             SimError::Stiff {
+                method,
                 projected,
                 t_end,
                 used,
                 t,
                 h,
             } => format!(
-                "dopri would need about {projected:.1e} steps to reach t = {t_end} (it took \
+                "{} would need about {projected:.1e} steps to reach t = {t_end} (it took \
                  {used} to reach t = {t:.3e}, where its step is {h:.1e}); the limit is \
                  {MAX_DOPRI_STEPS}: the problem is stiff at these tolerances; use {}, or loosen \
                  {}",
+                method.name(),
                 w.midpoint(),
                 w.pick("tol", "--atol/--rtol")
             ),

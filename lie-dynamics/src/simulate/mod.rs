@@ -48,6 +48,9 @@ pub enum Method {
     /// Adaptive Dormand–Prince 5(4), output every `dt`; on SE(3) the attitude as a unit
     /// quaternion.
     Dopri,
+    /// Adaptive Dormand–Prince 8(5,3) (Hairer's DOP853), as [`Method::Dopri`] otherwise: the
+    /// method for tight tolerances.
+    Dop853,
     /// Implicit midpoint, fixed step, Newton on the exact Jacobian; on SE(3) the pose by the
     /// Cayley map of the midpoint velocity (the rule itself, written on the group).
     Midpoint,
@@ -56,15 +59,21 @@ pub enum Method {
 }
 
 impl Method {
-    /// The method's name as the `lie` command spells it: `rk4`, `dopri`, `midpoint`,
-    /// `splitting`.
+    /// The method's name as the `lie` command spells it: `rk4`, `dopri`, `dop853`,
+    /// `midpoint`, `splitting`.
     pub fn name(self) -> &'static str {
         match self {
             Method::Rk4 => "rk4",
             Method::Dopri => "dopri",
+            Method::Dop853 => "dop853",
             Method::Midpoint => "midpoint",
             Method::Splitting => "splitting",
         }
+    }
+
+    /// Whether the method chooses its own steps (dopri, dop853), `dt` being the output interval.
+    pub fn is_adaptive(self) -> bool {
+        matches!(self, Method::Dopri | Method::Dop853)
     }
 }
 

@@ -244,7 +244,7 @@ impl VectorField<13> for WithQuaternion<'_> {
 /// The state of a run on se(3) as the drive sees it: μ (6), then for the fixed-step methods R
 /// row by row (9) and x (3), for the adaptive one q (4), x (3) and a zero (2).
 fn pose_of(method: Method, y: &[f64; 18]) -> Se3 {
-    if method == Method::Dopri {
+    if method.is_adaptive() {
         Se3 {
             rotation: So3::from_quaternion(&[y[6], y[7], y[8], y[9]]),
             t: [y[10], y[11], y[12]],
@@ -329,7 +329,7 @@ pub(super) fn run_se3_prepared(
         Watch::check(&mut watch, &s, &p.casimir_names, o, sink)?;
         Ok(sink.sample(&layout, &s))
     };
-    let y0 = if o.method == Method::Dopri {
+    let y0 = if o.method.is_adaptive() {
         let mut y = [0.0; 18];
         y[..6].copy_from_slice(&p.mu0);
         y[6] = 1.0;

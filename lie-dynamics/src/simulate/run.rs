@@ -10,7 +10,7 @@ use super::{
     MAX_DOPRI_STEPS, MAX_DRIFT, MAX_ROWS, WARN_DRIFT,
 };
 use crate::field::CompiledField;
-use crate::integrate::{dopri_until, midpoint_step, rk4_step, DopriOptions};
+use crate::integrate::{dopri_until, midpoint_step, rk4_step, DopriOptions, Pair};
 use crate::VectorField;
 
 /// The steps the adaptive method takes between two judgements of its pace.
@@ -377,7 +377,7 @@ pub(super) fn drive<const M: usize, F: VectorField<M>>(
         return Ok(());
     }
     match o.method {
-        Method::Dopri => adaptive(o, f, y0, total, record),
+        Method::Dopri | Method::Dop853 => adaptive(o, f, y0, total, record),
         Method::Splitting | Method::Rk4 | Method::Midpoint => {
             let every = o.every.max(1);
             let mut y = y0;
@@ -431,6 +431,11 @@ fn adaptive<const M: usize, F: VectorField<M>>(
     let every = o.every.max(1);
     let times: Vec<f64> = (1..=total).map(|k| output_time(o, k, total)).collect();
     let mut opts = DopriOptions {
+        pair: if o.method == Method::Dop853 {
+            Pair::Dop853
+        } else {
+            Pair::Dopri5
+        },
         atol: o.tol.0,
         rtol: o.tol.1,
         h_init: o.dt.min(1e-2),
@@ -454,6 +459,7 @@ fn adaptive<const M: usize, F: VectorField<M>>(
         let projected = used as f64 * o.t_end / t.max(f64::MIN_POSITIVE);
         if next < times.len() && (used >= MAX_DOPRI_STEPS || projected > MAX_DOPRI_STEPS as f64) {
             return Err(SimError::Stiff {
+                method: o.method,
                 projected,
                 t_end: o.t_end,
                 used,

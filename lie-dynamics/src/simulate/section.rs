@@ -145,6 +145,7 @@ fn crossings<const N: usize>(
     while t < o.t_end {
         if steps >= super::MAX_DOPRI_STEPS {
             return Err(SimError::Stiff {
+                method: super::Method::Dopri,
                 projected: steps as f64 * o.t_end / t.max(f64::MIN_POSITIVE),
                 t_end: o.t_end,
                 used: steps,

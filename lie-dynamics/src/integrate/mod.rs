@@ -1,11 +1,13 @@
-//! Integrators for any [`VectorField`]: classic RK4, the adaptive Dormand–Prince 5(4) pair with
-//! absolute and relative tolerances, the implicit midpoint rule (Newton on the Jacobian), which
+//! Integrators for any [`VectorField`]: classic RK4, the adaptive Dormand–Prince 5(4) and
+//! 8(5,3) pairs with absolute and relative tolerances, the implicit midpoint rule (Newton on the Jacobian), which
 //! keeps every quadratic invariant to round-off, and an exact-subflow Lie–Poisson splitting for
 //! the circulation system on se(2)* with a diagonal mass matrix.
 
 use std::fmt;
 
 use crate::VectorField;
+
+mod dop853;
 
 /// Why one step of the implicit midpoint rule failed: Newton's iteration did not converge. A step
 /// knows no time; the integrators that take steps say when ([`IntegrateError::NewtonFailed`]).
@@ -251,6 +253,19 @@ pub fn dopri_step<const N: usize, F: VectorField<N>>(
     (y5, err)
 }
 
+/// One step of Dormand–Prince 8(5,3) (DOP853): the eighth-order solution and Hairer's
+/// estimate of its error, in units of the tolerances `(atol, rtol)` (the step is kept at
+/// most 1).
+pub fn dop853_step<const N: usize, F: VectorField<N>>(
+    f: &F,
+    y: &[f64; N],
+    h: f64,
+    tol: (f64, f64),
+) -> ([f64; N], f64) {
+    let (y8, err5, err3, _) = dop853::stages(f, y, h, f.rhs(y));
+    (y8, dop853::error(y, &y8, (&err5, &err3), h, tol))
+}
+
 /// [`dopri_step`] from the first stage `k1 = f(y)`, returning also the last, `f(y5)` (the last
 /// stage is taken at the fifth-order solution itself: the first stage of the next step, "first
 /// same as last").
@@ -300,9 +315,23 @@ pub(crate) fn dopri_factor(e: f64) -> f64 {
     }
 }
 
+/// The embedded Runge–Kutta pair of the adaptive method.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Pair {
+    /// Dormand–Prince 5(4): seven stages, six evaluations a step; the error of the
+    /// fourth-order solution in the largest scaled component.
+    #[default]
+    Dopri5,
+    /// Dormand–Prince 8(5,3) (Hairer's DOP853): twelve evaluations a step and far fewer steps
+    /// at tight tolerances; the error as Hairer's code measures it (root-mean-square).
+    Dop853,
+}
+
 /// Options of the adaptive Dormand–Prince method.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DopriOptions {
+    /// The embedded pair.
+    pub pair: Pair,
     /// Absolute tolerance.
     pub atol: f64,
     /// Relative tolerance.
@@ -320,6 +349,7 @@ pub struct DopriOptions {
 impl Default for DopriOptions {
     fn default() -> DopriOptions {
         DopriOptions {
+            pair: Pair::Dopri5,
             atol: 1e-10,
             rtol: 1e-10,
             h_init: 1e-3,
@@ -344,7 +374,7 @@ pub struct DopriResult<const N: usize> {
 }
 
 /// Integrates from `t0` through the increasing output times `t_out` with the adaptive
-/// Dormand–Prince 5(4) method, stepping exactly onto each output time.
+/// Dormand–Prince method of `opts.pair`, stepping exactly onto each output time.
 pub fn dopri<const N: usize, F: VectorField<N>>(
     f: &F,
     y0: &[f64; N],
@@ -407,18 +437,29 @@ pub fn dopri_until<const N: usize, F: VectorField<N>>(
             let remaining = target - t;
             let step = h.min(opts.h_max).min(remaining);
             let hits = step >= remaining;
-            let (y5, err, k7) = dopri_stages(f, &y, step, k1);
-            let e = dopri_error(&y, &y5, &err, opts.atol, opts.rtol);
-            let ok = e <= 1.0 && y5.iter().all(|v| v.is_finite());
+            let (y1, e, last, factor) = match opts.pair {
+                Pair::Dopri5 => {
+                    let (y5, err, k7) = dopri_stages(f, &y, step, k1);
+                    let e = dopri_error(&y, &y5, &err, opts.atol, opts.rtol);
+                    (y5, e, k7, dopri_factor(e))
+                }
+                Pair::Dop853 => {
+                    let (y8, err5, err3, last) = dop853::stages(f, &y, step, k1);
+                    let e = dop853::error(&y, &y8, (&err5, &err3), step, (opts.atol, opts.rtol));
+                    (y8, e, last, dop853::factor(e))
+                }
+            };
+            let ok = e <= 1.0 && y1.iter().all(|v| v.is_finite());
             if ok {
                 t = if hits { target } else { t + step };
-                y = y5;
-                k1 = k7;
+                y = y1;
+                k1 = last;
                 accepted += 1;
             } else {
                 rejected += 1;
             }
-            let proposal = step * dopri_factor(e);
+            // After a rejection the step only shrinks.
+            let proposal = step * if ok { factor } else { factor.min(1.0) };
             // A step shortened to land on an output time says nothing against the current h.
             h = if ok && hits {
                 h.max(proposal)
