@@ -221,6 +221,13 @@ pub enum Command {
     /// own steps (adaptive Dormand–Prince; the momentum alone). CSV `t,<coordinates>`, or JSON
     /// {"system", "where", "crossings": [{"t", "point"}]}.
     Section(SectionArgs),
+    /// The largest Lyapunov exponent of a run by Benettin's method: the motion and a tangent
+    /// vector (the tangent equation with the exact Jacobian) integrated together, the vector's
+    /// growth logged and its length set back to 1 every --interval. Prints the estimate, how far
+    /// it stays over the second half of the run, and the estimate along the run (its
+    /// convergence); CSV `t,estimate`, or JSON {"system", "method", "interval", "t_end",
+    /// "exponent", "spread", "end", "convergence": [{"t", "estimate"}]}.
+    Lyapunov(LyapunovArgs),
     /// Simulate as `simulate` does and write the figures as SVG, PNG and PDF: the coordinates and the
     /// drift of H and the Casimirs for any system; the path and the leaves for systems on se(2).
     Plot(PlotArgs),
@@ -402,6 +409,63 @@ pub struct SectionArgs {
     /// set does not name].
     #[arg(long)]
     pub axes: Option<String>,
+}
+
+/// The output formats of `lie lyapunov`.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum LyapunovFormat {
+    /// The estimate, its spread and its convergence at a dozen times.
+    Text,
+    /// `t,estimate` after every renormalization.
+    Csv,
+    /// One JSON object.
+    Json,
+}
+
+/// The arguments of `lie lyapunov`.
+#[derive(clap::Args, Debug)]
+pub struct LyapunovArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+    /// The system (or the plain system of an algebra).
+    #[arg(long)]
+    pub system: String,
+    /// The initial momentum, comma-separated (one value per coordinate).
+    #[arg(long, allow_hyphen_values = true)]
+    pub mu0: String,
+    /// The final time.
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
+    pub t_end: f64,
+    /// The time between two renormalizations of the tangent vector.
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
+    pub interval: f64,
+    /// The method: rk4 (steps of --dt), dopri or dop853 (--atol, --rtol).
+    #[arg(long, value_enum, default_value = "dop853")]
+    pub method: SimMethod,
+    /// The step of rk4 [default: interval / 100].
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::input::f64_arg)]
+    pub dt: Option<f64>,
+    /// A parameter value, like Gamma=1 (repeat for several).
+    #[arg(long = "param")]
+    pub params: Vec<String>,
+    /// The mass matrix of a kinetic Hamiltonian: the diagonal, or all entries row by row.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+    pub mass: Option<String>,
+    /// A body whose masses give M (as for `lie simulate`).
+    #[arg(long)]
+    pub body: Option<String>,
+    /// Absolute tolerance of dopri and dop853 [default: 1e-10]
+    #[arg(long, value_parser = crate::input::f64_arg)]
+    pub atol: Option<f64>,
+    /// Relative tolerance of dopri and dop853 [default: 1e-10]
+    #[arg(long, value_parser = crate::input::f64_arg)]
+    pub rtol: Option<f64>,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: LyapunovFormat,
+    /// Also draw the convergence into this folder (lyapunov.svg, .png, .pdf).
+    #[arg(long)]
+    pub out: Option<String>,
 }
 
 /// The arguments of `lie plot`.

@@ -672,6 +672,35 @@ impl DrawingBackend for Shown<'_> {
     }
 }
 
+/// Draws one figure into `dir/NAME.svg`, `NAME.png` (at twice the scale) and `NAME.pdf`; the
+/// expression draws on `area` at scale `k`. Evaluates to the three paths; `?` on failure.
+macro_rules! three_formats {
+    ($dir:expr, $name:expr, $size:expr, |$area:ident, $k:ident| $draw:expr) => {{
+        let (dir, name, size): (&Path, String, (u32, u32)) = ($dir, $name, $size);
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
+        register_fonts();
+        let svg = dir.join(format!("{name}.svg"));
+        {
+            let $area = &SVGBackend::new(&svg, size).into_drawing_area();
+            let $k = 1;
+            $draw?;
+        }
+        let png_path = dir.join(format!("{name}.png"));
+        png(&png_path, size, |$area| {
+            let $k = 2;
+            $draw
+        })?;
+        let pdf = dir.join(format!("{name}.pdf"));
+        {
+            let $area = &PdfBackend::new(&pdf, size).into_drawing_area();
+            let $k = 1;
+            $draw?;
+        }
+        vec![svg, png_path, pdf]
+    }};
+}
+
 fn png(path: &Path, (w, h): (u32, u32), draw: impl Fn(&DrawingArea<Shown, Shift>) -> Res) -> Res {
     let mut big = vec![0u8; (4 * w * h * 3) as usize];
     {
@@ -737,15 +766,10 @@ pub fn write_figures(
     let mut written = Vec::new();
     macro_rules! emit {
         ($name:literal, $size:expr, $draw:ident) => {{
-            let p = dir.join(format!("{}{}.svg", info.prefix, $name));
-            $draw(&SVGBackend::new(&p, $size).into_drawing_area(), t, info, 1)?;
-            written.push(p);
-            let p = dir.join(format!("{}{}.png", info.prefix, $name));
-            png(&p, $size, |area| $draw(area, t, info, 2))?;
-            written.push(p);
-            let p = dir.join(format!("{}{}.pdf", info.prefix, $name));
-            $draw(&PdfBackend::new(&p, $size).into_drawing_area(), t, info, 1)?;
-            written.push(p);
+            let name = format!("{}{}", info.prefix, $name);
+            written.extend(three_formats!(dir, name, $size, |area, k| $draw(
+                area, t, info, k
+            )));
         }};
     }
     emit!("coordinates", (1100, 900), draw_coordinates);
@@ -876,16 +900,12 @@ pub fn write_portrait(
     prefix: &str,
     p: &crate::portrait::Portrait,
 ) -> Result<Vec<PathBuf>, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
-    register_fonts();
-    let size = (1200, 900);
-    let svg = dir.join(format!("{prefix}portrait.svg"));
-    draw_portrait(&SVGBackend::new(&svg, size).into_drawing_area(), p, 1)?;
-    let png_path = dir.join(format!("{prefix}portrait.png"));
-    png(&png_path, size, |area| draw_portrait(area, p, 2))?;
-    let pdf = dir.join(format!("{prefix}portrait.pdf"));
-    draw_portrait(&PdfBackend::new(&pdf, size).into_drawing_area(), p, 1)?;
-    Ok(vec![svg, png_path, pdf])
+    Ok(three_formats!(
+        dir,
+        format!("{prefix}portrait"),
+        (1200, 900),
+        |area, k| draw_portrait(area, p, k)
+    ))
 }
 
 /// A Poincaré section drawn: the crossings as points in two coordinates.
@@ -936,18 +956,78 @@ where
     root.present().map_err(err)
 }
 
+/// The convergence of a Lyapunov exponent drawn: the estimate against t.
+pub struct ConvergenceFigure {
+    /// The title: the system, the exponent and the method.
+    pub title: String,
+    /// The renormalization times.
+    pub times: Vec<f64>,
+    /// The estimate at each.
+    pub estimates: Vec<f64>,
+}
+
+fn draw_convergence<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    f: &ConvergenceFigure,
+    k: u32,
+) -> Res
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(err)?;
+    let (x0, x1) = range(f.times.iter().copied());
+    let (y0, y1) = range(f.estimates.iter().copied().chain([0.0]));
+    let mut chart = ChartBuilder::on(root)
+        .caption(&f.title, ("sans-serif", 16 * k))
+        .margin(12 * k)
+        .x_label_area_size(40 * k)
+        .y_label_area_size(70 * k)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(err)?;
+    let (xs, ys) = (x1 - x0, y1 - y0);
+    chart
+        .configure_mesh()
+        .x_desc("t")
+        .y_desc("estimate")
+        .label_style(("sans-serif", 13 * k))
+        .axis_desc_style(("sans-serif", 15 * k))
+        .x_label_formatter(&|v| tick(*v, xs))
+        .y_label_formatter(&|v| tick(*v, ys))
+        .draw()
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(
+            thin(&f.times, &f.estimates),
+            COLORS[0].stroke_width(k),
+        ))
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(
+            [(x0, 0.0), (x1, 0.0)],
+            BLACK.mix(0.4).stroke_width(k),
+        ))
+        .map_err(err)?;
+    root.present().map_err(err)
+}
+
+/// Writes the convergence figure as `lyapunov.svg`, `.png` and `.pdf` in `dir`.
+pub fn write_lyapunov(dir: &Path, f: &ConvergenceFigure) -> Result<Vec<PathBuf>, String> {
+    Ok(three_formats!(
+        dir,
+        "lyapunov".to_string(),
+        (1000, 600),
+        |area, k| draw_convergence(area, f, k)
+    ))
+}
+
 /// Writes the section's figure as `section.svg`, `.png` and `.pdf` in `dir`.
 pub fn write_section(dir: &Path, f: &SectionFigure) -> Result<Vec<PathBuf>, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
-    register_fonts();
-    let size = (1000, 900);
-    let svg = dir.join("section.svg");
-    draw_section(&SVGBackend::new(&svg, size).into_drawing_area(), f, 1)?;
-    let png_path = dir.join("section.png");
-    png(&png_path, size, |area| draw_section(area, f, 2))?;
-    let pdf = dir.join("section.pdf");
-    draw_section(&PdfBackend::new(&pdf, size).into_drawing_area(), f, 1)?;
-    Ok(vec![svg, png_path, pdf])
+    Ok(three_formats!(
+        dir,
+        "section".to_string(),
+        (1000, 900),
+        |area, k| draw_section(area, f, k)
+    ))
 }
 
 #[cfg(test)]

@@ -1138,3 +1138,89 @@ fn casimir_columns_are_the_generators_by_their_names() {
     assert_eq!(header, "t,x,y,H,C4,C5");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn lyapunov_prints_the_exponent_with_its_convergence_in_every_format() {
+    // The rigid body (kinetic, masses 1, 2, 3) about its intermediate axis: the exponent is the
+    // linearization's growth rate √(1/12) (`lie stability` gives it exactly, tests/stability.rs).
+    let base = [
+        "lyapunov",
+        "examples/specs/so3.lie",
+        "--system",
+        "So3",
+        "--mass",
+        "1,2,3",
+        "--mu0",
+        "0,1,0",
+        "--t-end",
+        "300",
+    ];
+    let run = |extra: &[&str]| {
+        let args: Vec<&str> = base
+            .iter()
+            .chain(&["--interval", "0.5"])
+            .chain(extra)
+            .copied()
+            .collect();
+        let (code, out, err) = lie(&args);
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    let rate = (1.0f64 / 12.0).sqrt();
+    let doc: serde_json::Value = serde_json::from_str(&run(&["--format", "json"])).unwrap();
+    let exponent = doc["exponent"].as_f64().unwrap();
+    assert!((exponent - rate).abs() < 3e-3, "{exponent}");
+    let convergence = doc["convergence"].as_array().unwrap();
+    assert_eq!(convergence.len(), 600);
+    assert_eq!(convergence[599]["estimate"].as_f64(), Some(exponent));
+    assert_eq!(convergence[599]["t"].as_f64(), Some(300.0));
+    assert_eq!(doc["method"], "dop853");
+    let [lo, hi] = [0, 1].map(|k| doc["spread"][k].as_f64().unwrap());
+    assert!(
+        lo <= exponent && exponent <= hi && hi - lo < 5e-3,
+        "{lo} {hi}"
+    );
+    // RK4 gives the same to its accuracy; the CSV is the convergence row by row.
+    let csv = run(&["--method", "rk4", "--dt", "0.01", "--format", "csv"]);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "t,estimate");
+    assert_eq!(lines.len(), 601);
+    let last: f64 = lines[600].split(',').nth(1).unwrap().parse().unwrap();
+    assert!((last - exponent).abs() < 1e-6, "{last} {exponent}");
+    let text = run(&[]);
+    assert!(
+        text.starts_with("system So3: largest Lyapunov exponent 0.28"),
+        "{text}"
+    );
+    assert!(
+        text.contains("the tangent equation with the exact Jacobian"),
+        "{text}"
+    );
+    assert!(
+        text.contains("convergence: over the second half of the run (t ≥ 150)"),
+        "{text}"
+    );
+    let dir = std::env::temp_dir().join(format!("lie-lyapunov-{}", std::process::id()));
+    run(&["--out", dir.to_str().unwrap()]);
+    for ext in ["svg", "png", "pdf"] {
+        assert!(dir.join(format!("lyapunov.{ext}")).exists(), "{ext}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    // Refusals, by name.
+    for (extra, says) in [
+        (&["--method", "midpoint"][..], "rk4, dopri or dop853"),
+        (
+            &["--interval", "0"][..],
+            "--interval must be a positive number",
+        ),
+        (
+            &["--interval", "1e-5"][..],
+            "renormalizations; the limit is 1000000: take --interval",
+        ),
+    ] {
+        let args: Vec<&str> = base.iter().chain(extra).copied().collect();
+        let (code, _, err) = lie(&args);
+        assert_eq!(code, 1, "{extra:?}");
+        assert!(err.contains(says), "{extra:?}: {err}");
+    }
+}

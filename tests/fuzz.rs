@@ -355,7 +355,9 @@ mod numeric {
     use clap::Parser;
     use lie_cli::cli::{Cli, Command};
 
-    const BASES: [&str; 14] = [
+    const BASES: [&str; 16] = [
+        "lyapunov examples/specs/heavy_top.lie --system HeavyTop --param I1=1 --param I2=1 --param I3=1/2 --param m=1 --param g=1 --param l=1 --mu0 0.1,0.2,3,0,0.6,0.8 --t-end 20 --interval 1 --format json",
+        "lyapunov examples/specs/so3.lie --system So3 --mass 1,2,3 --mu0 0,1,0 --t-end 10 --interval 0.5 --method rk4 --dt 0.01 --format csv",
         "plot examples/specs/circulation.lie --system Circulation --param Gamma=1 --body ellipse:1,0.5 --mu0 0.142353,2.356194,0 --t-end 1 --dt 0.01 --portrait",
         "plot examples/specs/heavy_top.lie --system HeavyTop --param I1=1 --param I2=1 --param I3=2 --param m=1 --param g=1 --param l=1 --mu0 0.1,0.2,3,0,0.6,0.8 --t-end 2 --dt 0.01",
         "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,3,0,0,1 --param I1=1 --param I2=1 --param I3=2 --param m=1 --param g=1 --param l=1 --format json",
@@ -391,7 +393,8 @@ mod numeric {
         "12345678901234567890",
     ];
 
-    const SWAPS: [&str; 19] = [
+    const SWAPS: [&str; 20] = [
+        "--interval",
         "--conserved",
         "M3",
         "rk4",
@@ -464,8 +467,12 @@ mod numeric {
                 .and_then(|i| args.get(i + 1))
                 .and_then(|v| v.parse::<f64>().ok())
         };
-        match (at("--t-end"), at("--dt")) {
-            (Some(t), Some(h)) if h > 0.0 => t / h,
+        let step = match (at("--dt"), at("--interval")) {
+            (Some(h), Some(i)) => h.min(i),
+            (h, i) => h.or(i).unwrap_or(0.0),
+        };
+        match at("--t-end") {
+            Some(t) if step > 0.0 => t / step,
             _ => 0.0,
         }
     }
@@ -487,12 +494,13 @@ mod numeric {
         };
         match &cli.command {
             Some(Command::Simulate(_)) if steps(args) > 1e5 => return,
-            Some(Command::Plot(_)) if steps(args) > 1e4 => return,
+            Some(Command::Plot(_) | Command::Lyapunov(_)) if steps(args) > 1e4 => return,
             Some(
                 Command::Simulate(_)
                 | Command::Plot(_)
                 | Command::Stability(_)
                 | Command::Equilibria(_)
+                | Command::Lyapunov(_)
                 | Command::Body(_),
             ) => {}
             _ => return,
@@ -504,6 +512,8 @@ mod numeric {
             return;
         }
         let simulate = matches!(cli.command, Some(Command::Simulate(_)));
+        // A Lyapunov document has no field that may be null.
+        let no_null = matches!(cli.command, Some(Command::Lyapunov(_)));
         let mut streamed = Vec::new();
         let Ok(out) = lie_cli::commands::run_to(cli, &mut streamed) else {
             return;
@@ -526,8 +536,9 @@ mod numeric {
             }
         } else {
             assert!(
-                !out.contains("NaN") && !out.contains("inf"),
-                "a non-finite answer was accepted: {out}"
+                !(out.contains("NaN") || out.contains("inf") || no_null && out.contains("null")),
+                "a non-finite answer was accepted: lie {}\n{out}",
+                args.join(" ")
             );
         }
     }

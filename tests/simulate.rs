@@ -626,3 +626,179 @@ fn a_section_of_an_ensemble_is_the_sections_of_its_runs() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Lyapunov exponents by Benettin's method (`Simulation::lyapunov`, the tangent equation with the
+/// exact Jacobian of the compiled field), each checked a second way.
+mod lyapunov {
+    use lie::dynamics::simulate::{Method, Simulation};
+    use lie::integrate::rk4_step;
+    use lie::stability::{stability, Verdict};
+    use lie::{Rational, VectorField};
+
+    lie::spec! {
+        algebra Chain = so(3) + so(3) + so(3) + so(3) {
+            basis e1, e2, e3, f1, f2, f3, g1, g2, g3, k1, k2, k3;
+            dual a1, a2, a3, b1, b2, b3, c1, c2, c3, d1, d2, d3;
+        }
+        system Spins on Chain {
+            hamiltonian 1/2*(a1^2 + b1^2 + c1^2 + d1^2) + 1/4*(a2^2 + b2^2 + c2^2 + d2^2)
+                + 1/6*(a3^2 + b3^2 + c3^2 + d3^2)
+                + J*(a1*b1 + a2*b2 + a3*b3 + b1*c1 + b2*c2 + b3*c3 + c1*d1 + c2*d2 + c3*d3);
+        }
+    }
+
+    const SPEC: &str = "algebra So3 { basis e1, e2, e3; dual m1, m2, m3; [e1, e2] = e3; [e2, e3] = e1; [e3, e1] = e2; }
+system Body on So3 { hamiltonian 1/2*m1^2/a + 1/2*m2^2/b + 1/2*m3^2/c; }
+algebra Chain = so(3) + so(3) + so(3) + so(3) {
+    basis e1, e2, e3, f1, f2, f3, g1, g2, g3, k1, k2, k3;
+    dual a1, a2, a3, b1, b2, b3, c1, c2, c3, d1, d2, d3;
+}
+system Spins on Chain {
+    hamiltonian 1/2*(a1^2 + b1^2 + c1^2 + d1^2) + 1/4*(a2^2 + b2^2 + c2^2 + d2^2)
+        + 1/6*(a3^2 + b3^2 + c3^2 + d3^2)
+        + J*(a1*b1 + a2*b2 + a3*b3 + b1*c1 + b2*c2 + b3*c3 + c1*d1 + c2*d2 + c3*d3);
+}";
+
+    fn request(name: &str, params: &[(&str, f64)], mu0: &[f64], t_end: f64) -> Simulation {
+        let model = lie::spec_file::load(SPEC).unwrap();
+        let s = model.system(name).unwrap();
+        let mut o = Simulation::new(name, s.tensor.clone(), s.hamiltonian.clone());
+        o.params = params.iter().map(|(n, v)| (n.to_string(), *v)).collect();
+        o.mu0 = mu0.to_vec();
+        o.t_end = t_end;
+        o.method = Method::Dop853;
+        o
+    }
+
+    #[test]
+    fn at_a_saddle_the_exponent_is_the_exact_growth_rate_of_the_linearization() {
+        // The rigid body I = (1, 2, 3) turning about its intermediate axis.
+        let model = lie::spec_file::load(SPEC).unwrap();
+        let s = model.system("Body").unwrap();
+        let eq = s.equations();
+        let q = |n: i64| Rational::from(n);
+        let exact = stability(
+            &s.tensor,
+            &eq,
+            &s.tensor.casimirs(2).unwrap(),
+            &[],
+            &[q(0), q(1), q(0)],
+            &[q(1), q(2), q(3)],
+        )
+        .unwrap();
+        assert_eq!(exact.verdict, Verdict::Unstable);
+        let growth = exact.growth();
+        assert!((growth - (1.0f64 / 12.0).sqrt()).abs() < 1e-12, "{growth}");
+        for method in [Method::Rk4, Method::Dopri, Method::Dop853] {
+            let mut o = request(
+                "Body",
+                &[("a", 1.0), ("b", 2.0), ("c", 3.0)],
+                &[0.0, 1.0, 0.0],
+                400.0,
+            );
+            o.method = method;
+            o.dt = 0.01;
+            let l = o.lyapunov(1.0).unwrap();
+            // The estimate is the rate plus the first vector's transient, O(1/t).
+            assert!(
+                (l.exponent() - growth).abs() < 2e-3,
+                "{method:?}: {} against {growth}",
+                l.exponent()
+            );
+            assert_eq!(l.times.len(), 400);
+        }
+    }
+
+    #[test]
+    fn a_regular_motion_has_an_exponent_falling_like_log_t_over_t() {
+        let o = request(
+            "Body",
+            &[("a", 1.0), ("b", 2.0), ("c", 3.0)],
+            &[0.3, 1.0, 0.2],
+            2000.0,
+        );
+        let l = o.lyapunov(1.0).unwrap();
+        // Nearby motions on the integrable rigid body separate linearly in t: ln t / t.
+        for (t, e) in l
+            .times
+            .iter()
+            .zip(&l.estimates)
+            .filter(|(t, _)| **t >= 100.0)
+        {
+            assert!(*e < 3.0 * t.ln() / t, "t = {t}: {e}");
+        }
+        assert!(
+            l.exponent() > 0.0 && l.exponent() < 0.01,
+            "{}",
+            l.exponent()
+        );
+    }
+
+    #[test]
+    fn a_chaotic_exponent_is_what_two_nearby_orbits_of_the_generated_code_give() {
+        let mu0 = [0.3, 1.0, 0.2, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+        let t_end = 3000.0;
+        let l = request("Spins", &[("J", 0.5)], &mu0, t_end)
+            .lyapunov(1.0)
+            .unwrap();
+        // The second way: no Jacobian, the macro's code, two orbits 10⁻⁹ apart, their distance
+        // set back every unit of time.
+        let field = Spins::new(0.5);
+        let (mut x, mut y) = (mu0, mu0);
+        y[0] += 1e-9;
+        let mut logs = 0.0;
+        for _ in 0..t_end as usize {
+            for _ in 0..100 {
+                x = rk4_step(&field, &x, 0.01);
+                y = rk4_step(&field, &y, 0.01);
+            }
+            let d = (0..12).map(|i| (y[i] - x[i]).powi(2)).sum::<f64>().sqrt();
+            logs += (d / 1e-9).ln();
+            y = std::array::from_fn(|i| x[i] + (y[i] - x[i]) * 1e-9 / d);
+        }
+        let two_orbits = logs / t_end;
+        let (lo, hi) = l.spread();
+        assert!(l.exponent() > 0.1, "{}", l.exponent());
+        assert!(
+            (l.exponent() - two_orbits).abs() < 0.1 * two_orbits,
+            "tangent {} ({lo}..{hi}), two orbits {two_orbits}",
+            l.exponent()
+        );
+        // The macro's field and the compiled one are the same system's.
+        let model = lie::spec_file::load(SPEC).unwrap();
+        let compiled = lie::field::CompiledField::<12>::new(
+            &model.system("Spins").unwrap().equations(),
+            &[0.5],
+            None,
+        )
+        .unwrap();
+        let (f, g) = (field.rhs(&mu0), compiled.rhs(&mu0));
+        assert!((0..12).all(|i| (f[i] - g[i]).abs() < 1e-14), "{f:?} {g:?}");
+    }
+
+    #[test]
+    fn an_implicit_method_and_a_bad_interval_are_refused_by_name() {
+        let mut o = request(
+            "Body",
+            &[("a", 1.0), ("b", 2.0), ("c", 3.0)],
+            &[0.3, 1.0, 0.2],
+            10.0,
+        );
+        o.method = Method::Midpoint;
+        let e = o.lyapunov(1.0).unwrap_err();
+        assert!(e.to_string().contains("rk4, dopri or dop853"), "{e}");
+        o.method = Method::Dop853;
+        for bad in [0.0, -1.0, f64::NAN] {
+            let e = o.lyapunov(bad).unwrap_err();
+            assert!(
+                e.to_string().contains("interval must be a positive number"),
+                "{e}"
+            );
+        }
+        let e = o.lyapunov(1e-8).unwrap_err();
+        assert!(
+            e.to_string().contains("renormalizations; the limit is"),
+            "{e}"
+        );
+    }
+}

@@ -6,6 +6,7 @@ pub mod check;
 pub mod cohomology;
 pub mod derive;
 pub mod extend;
+pub mod lyapunov;
 pub mod main_job;
 pub mod simulate;
 pub mod stability;
@@ -42,6 +43,7 @@ pub fn run_to(cli: Cli, out: &mut dyn std::io::Write) -> Result<String, CliError
         Command::Cohomology(a) => cohomology::cohomology(&a),
         Command::Simulate(a) => simulate::simulate(&a, out),
         Command::Section(a) => simulate::section(&a),
+        Command::Lyapunov(a) => lyapunov::lyapunov(&a),
         Command::Plot(a) => simulate::plot(&a),
         Command::Body(a) => body::body(&a),
         Command::Extend(a) => extend::extend(&a),

@@ -7,7 +7,7 @@ use std::fmt;
 use crate::field::FieldError;
 use crate::integrate::{IntegrateError, NewtonFailure};
 
-use super::{Method, MAX_DOPRI_STEPS, MAX_DRIFT, MAX_ROWS};
+use super::{Method, MAX_DOPRI_STEPS, MAX_DRIFT, MAX_INTERVALS, MAX_ROWS};
 
 /// The words a message uses for the fields of the request.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -204,6 +204,47 @@ pub enum SimError {
     },
     /// The adaptive method failed.
     Adaptive(IntegrateError),
+    /// The tangent equation of a Lyapunov exponent was asked of an implicit method.
+    TangentMethod {
+        /// The method asked for.
+        method: Method,
+    },
+    /// A Lyapunov exponent was asked of a run of no time.
+    NoTime {
+        /// The final time given.
+        t_end: f64,
+    },
+    /// The renormalization interval of a Lyapunov exponent is not a positive number.
+    Interval {
+        /// The interval given.
+        interval: f64,
+    },
+    /// More renormalizations than [`MAX_INTERVALS`] would be kept.
+    TooManyIntervals {
+        /// How many.
+        count: f64,
+        /// The least interval within the limit.
+        least: f64,
+    },
+    /// The motion and its tangent would take the adaptive method more than
+    /// [`MAX_DOPRI_STEPS`] steps.
+    TangentStiff {
+        /// The adaptive method.
+        method: Method,
+        /// The steps it would take.
+        projected: f64,
+        /// The final time.
+        t_end: f64,
+        /// The time reached.
+        t: f64,
+    },
+    /// The tangent vector grew past floating point within one interval.
+    TangentGrowth {
+        /// The end of the interval.
+        t: f64,
+        /// The interval.
+        interval: f64,
+    },
     /// The adaptive method would take more than [`MAX_DOPRI_STEPS`] steps.
     Stiff {
         /// The adaptive method.
@@ -342,6 +383,45 @@ impl SimError {
             ),
             SimError::StepFailed { t, error } => format!("at t = {t}: {error}"),
             SimError::Adaptive(e) => e.to_string(),
+            SimError::TangentMethod { method } => format!(
+                "the tangent equation is integrated by rk4, dopri or dop853 (an implicit method \
+                 would need the field's second derivatives); {} is not one of them",
+                method.name()
+            ),
+            SimError::NoTime { t_end } => format!(
+                "a Lyapunov exponent needs a run of some length: {} must be a positive number, \
+                 got {t_end}",
+                w.pick("t_end", "--t-end")
+            ),
+            SimError::Interval { interval } => format!(
+                "{} must be a positive number, got {interval}",
+                w.pick("the interval", "--interval")
+            ),
+            SimError::TooManyIntervals { count, least } => format!(
+                "{count:e} renormalizations; the limit is {MAX_INTERVALS}: take {} {least:e} or \
+                 more",
+                w.pick("an interval of", "--interval")
+            ),
+            SimError::TangentGrowth { t, interval } => format!(
+                "the tangent vector grew past floating point within the interval ending at t = \
+                 {t} (length {interval}); take a shorter {}",
+                w.pick("interval", "--interval")
+            ),
+            SimError::TangentStiff {
+                method,
+                projected,
+                t_end,
+                t,
+            } => format!(
+                "{} would need about {projected:.1e} steps for the motion and its tangent to \
+                 reach t = {t_end} (judged at t = {t:.3e}); the limit is {MAX_DOPRI_STEPS}: the \
+                 problem is stiff at these tolerances; loosen {}, shorten {}, or use {} rk4 with \
+                 a step that resolves the motion",
+                method.name(),
+                w.pick("tol", "--atol/--rtol"),
+                w.pick("t_end", "--t-end"),
+                w.pick("the method", "--method")
+            ),
             SimError::Stiff {
                 method,
                 projected,

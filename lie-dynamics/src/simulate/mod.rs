@@ -31,12 +31,14 @@ use crate::groups::{LieGroup, Se2Element, So3};
 mod decimate;
 mod error;
 pub mod leaf;
+mod lyapunov;
 mod pose;
 mod run;
 mod section;
 
 pub use decimate::Decimate;
 pub use error::{SimError, StartCause, Warning, Words};
+pub use lyapunov::{Lyapunov, MAX_INTERVALS};
 pub use run::EnsembleRun;
 pub use section::{Crossing, Direction, MAX_CROSSINGS};
 

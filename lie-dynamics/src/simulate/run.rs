@@ -14,7 +14,7 @@ use crate::integrate::{dopri_until, midpoint_step, rk4_step, DopriOptions, Pair}
 use crate::VectorField;
 
 /// The steps the adaptive method takes between two judgements of its pace.
-const DOPRI_SLICE: usize = 20_000;
+pub(super) const DOPRI_SLICE: usize = 20_000;
 
 /// The checked request: the compiled field, the initial state, the Casimirs and the layout.
 #[derive(Clone)]
@@ -419,6 +419,22 @@ pub(super) fn drive<const M: usize, F: VectorField<M>>(
     }
 }
 
+/// The options of the request's adaptive method (its pair and tolerances), the first step at most
+/// `first` and 10⁻².
+pub(super) fn dopri_options(o: &Simulation, first: f64) -> DopriOptions {
+    DopriOptions {
+        pair: if o.method == Method::Dop853 {
+            Pair::Dop853
+        } else {
+            Pair::Dopri5
+        },
+        atol: o.tol.0,
+        rtol: o.tol.1,
+        h_init: first.min(1e-2),
+        ..DopriOptions::default()
+    }
+}
+
 /// The adaptive method: one step budget for the whole run, spent in slices; after each, a run
 /// whose pace would take it past the budget is refused at once, and the progress is shown.
 fn adaptive<const M: usize, F: VectorField<M>>(
@@ -430,17 +446,7 @@ fn adaptive<const M: usize, F: VectorField<M>>(
 ) -> Result<(), SimError> {
     let every = o.every.max(1);
     let times: Vec<f64> = (1..=total).map(|k| output_time(o, k, total)).collect();
-    let mut opts = DopriOptions {
-        pair: if o.method == Method::Dop853 {
-            Pair::Dop853
-        } else {
-            Pair::Dopri5
-        },
-        atol: o.tol.0,
-        rtol: o.tol.1,
-        h_init: o.dt.min(1e-2),
-        ..DopriOptions::default()
-    };
+    let mut opts = dopri_options(o, o.dt);
     let mut used = 0usize;
     let (mut y, mut t, mut next) = (y0, 0.0, 0usize);
     while next < times.len() {
