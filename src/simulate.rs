@@ -3,7 +3,7 @@
 //! Casimirs are the library's ([`lie::dynamics::simulate`]).
 
 pub use lie::dynamics::simulate::{
-    circulation_of, on_se2, on_se3, Mass, Method, Pose3, Sample, SimError, Simulation, Sink,
+    circulation_of, on_se2, on_se3, Mass, Method, Pose3, Sample, SimError, Simulation, Sink, Start,
     Trajectory, Warning, Words, MAX_DOPRI_STEPS, MAX_DRIFT, MAX_ROWS, WARN_DRIFT,
 };
 use lie::spec_file::SystemModel;

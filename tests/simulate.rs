@@ -502,7 +502,7 @@ fn an_ensemble_is_its_runs_one_by_one() {
         ),
         (
             "M1,M2,M3,G1,G2,G3\n1,2,3\n",
-            "line 2: 3 values for the 6 coordinates",
+            "line 2: 3 values for the 6 columns M1,M2,M3,G1,G2,G3",
         ),
         ("M1,M2,M3,G1,G2,G3\n", "has a header and no run"),
     ] {
@@ -514,6 +514,100 @@ fn an_ensemble_is_its_runs_one_by_one() {
     let (code, _, err) = lie(&["--ensemble", file.to_str().unwrap(), "--format", "json"]);
     assert_eq!(code, 1);
     assert!(err.contains("drop --format json"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// An ensemble file may give parameter values per row after the coordinates (here I3 and m, over
+/// the --param values): each run is the run with those values given by --param (second way).
+#[test]
+fn an_ensemble_with_parameter_columns_is_its_runs_with_those_values() {
+    let dir = std::env::temp_dir().join(format!("lie-ensemble-params-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("starts.csv");
+    let rows = [
+        ("0.1,0.2,3,0,0.6,0.8", "1/2", "1"),
+        ("0.1,0.2,3,0,0.6,0.8", "2", "1"),
+        ("0.2,0.1,2,0.6,0,0.8", "0.5", "3"),
+    ];
+    let body: Vec<String> = rows
+        .iter()
+        .map(|(mu, i3, m)| format!("{mu},{i3},{m}"))
+        .collect();
+    std::fs::write(
+        &file,
+        format!("M1,M2,M3,G1,G2,G3,I3,m\n{}\n", body.join("\n")),
+    )
+    .unwrap();
+    let lie = |extra: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "examples/specs/heavy_top.lie",
+            "--system",
+            "HeavyTop",
+            "--param",
+            "I1=1",
+            "--param",
+            "I2=1",
+            "--param",
+            "g=1",
+            "--param",
+            "l=1",
+            "--t-end",
+            "1",
+            "--dt",
+            "0.01",
+            "--every",
+            "10",
+        ];
+        args.extend(extra);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_lie"))
+            .args(&args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        let text = |b: Vec<u8>| String::from_utf8(b).unwrap();
+        (
+            out.status.code().unwrap_or(-1),
+            text(out.stdout),
+            text(out.stderr),
+        )
+    };
+    // The columns give I3 and m; a --param of the same name is overridden row by row.
+    for over in [&[][..], &["--param", "m=7"][..]] {
+        let mut args = vec!["--ensemble", file.to_str().unwrap()];
+        args.extend(over);
+        let (code, all, err) = lie(&args);
+        assert_eq!(code, 0, "{err}");
+        let mut lines = all.lines().skip(1);
+        for (k, (mu, i3, m)) in rows.iter().enumerate() {
+            let (i3, m) = (format!("I3={i3}"), format!("m={m}"));
+            let (code, one, err) = lie(&["--mu0", mu, "--param", &i3, "--param", &m]);
+            assert_eq!(code, 0, "{err}");
+            for row in one.lines().skip(1) {
+                assert_eq!(lines.next().unwrap(), format!("{},{row}", k + 1));
+            }
+        }
+        assert_eq!(lines.next(), None);
+    }
+    for (text, says) in [
+        (
+            "M1,M2,M3,G1,G2,G3,x\n1,2,3,0,0.6,0.8,1\n",
+            "`x` in the header is no parameter of `HeavyTop`",
+        ),
+        (
+            "M1,M2,M3,G1,G2,G3,m,m\n1,2,3,0,0.6,0.8,1,1\n",
+            "names the parameter m twice",
+        ),
+        (
+            "M1,M2,M3,G1,G2,G3,I3,m\n1,2,3,0,0.6,0.8,0,1\n",
+            "run 1 (line 2 of",
+        ),
+    ] {
+        std::fs::write(&file, text).unwrap();
+        let (code, _, err) = lie(&["--ensemble", file.to_str().unwrap()]);
+        assert_eq!(code, 1, "{text}");
+        assert!(err.contains(says), "{err}");
+    }
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -12,8 +12,8 @@ use std::io::Write;
 use std::ops::ControlFlow;
 
 use crate::simulate::{
-    body_mass, simulation, Mass, Method, Sample, Simulation, Sink, Table, Trajectory, Warning,
-    Words, JSON_TAIL,
+    body_mass, simulation, Mass, Method, Sample, Simulation, Sink, Start, Table, Trajectory,
+    Warning, Words, JSON_TAIL,
 };
 
 /// The simulation a command line asks for, and what its figures should say.
@@ -258,13 +258,18 @@ fn ensemble(
             crate::simulate::MAX_ROWS
         )));
     }
-    let runs = opts.run_ensemble(&starts);
+    let runs = opts.run_ensemble_of(&starts);
     let mut w = std::io::BufWriter::new(out);
     let mut header_written = false;
     for (k, r) in runs.iter().enumerate() {
-        let (t, warnings) = r
-            .as_ref()
-            .map_err(|e| invalid(format!("run {} (line {} of {file}): {e}", k + 1, at[k])))?;
+        let (t, warnings) = r.as_ref().map_err(|e| {
+            invalid(format!(
+                "run {} (line {} of {file}): {}",
+                k + 1,
+                at[k],
+                e.message(Words::Flags)
+            ))
+        })?;
         for warning in warnings {
             eprintln!("warning: run {}: {}", k + 1, warning.message(Words::Flags));
         }
@@ -345,11 +350,18 @@ pub fn section(a: &SectionArgs) -> Result<String, CliError> {
         None => vec![opts.section(&g, direction)?],
         Some(file) => {
             let (starts, at) = read_starts(&opts, file)?;
-            opts.section_ensemble(&g, direction, &starts)
+            opts.section_ensemble_of(&g, direction, &starts)
                 .into_iter()
                 .enumerate()
                 .map(|(k, r)| {
-                    r.map_err(|e| invalid(format!("run {} (line {} of {file}): {e}", k + 1, at[k])))
+                    r.map_err(|e| {
+                        invalid(format!(
+                            "run {} (line {} of {file}): {}",
+                            k + 1,
+                            at[k],
+                            e.message(Words::Flags)
+                        ))
+                    })
                 })
                 .collect::<Result<_, _>>()?
         }
@@ -480,10 +492,13 @@ pub fn section(a: &SectionArgs) -> Result<String, CliError> {
     })
 }
 
-/// The starts of an ensemble file: a header naming the coordinates of `opts`' system in order,
-/// then one initial momentum per row; with the line of each.
-fn read_starts(opts: &Simulation, file: &str) -> Result<(Vec<Vec<f64>>, Vec<usize>), CliError> {
+/// The starts of an ensemble file: a header naming the coordinates of `opts`' system in order
+/// and then, optionally, some of its parameters; then one row per run, its initial momentum and
+/// its values of those parameters (each in place of a --param of that name); with the line of
+/// each.
+fn read_starts(opts: &Simulation, file: &str) -> Result<(Vec<Start>, Vec<usize>), CliError> {
     let coords = &opts.tensor.coordinates().dual;
+    let parameters = &opts.tensor.coordinates().parameters;
     let text =
         std::fs::read_to_string(file).map_err(|e| invalid(format!("--ensemble {file}: {e}")))?;
     let mut lines = text
@@ -497,12 +512,38 @@ fn read_starts(opts: &Simulation, file: &str) -> Result<(Vec<Vec<f64>>, Vec<usiz
         ))
     })?;
     let names: Vec<&str> = header.split(',').map(str::trim).collect();
-    if names != coords.iter().map(String::as_str).collect::<Vec<_>>() {
-        return Err(invalid(format!(
-            "--ensemble {file}: the header is `{header}`; it must name the coordinates of `{}` in order: {}",
+    let wanted = || {
+        format!(
+            "it must name the coordinates of `{}` in order: {}{}",
             opts.name,
-            coords.join(",")
+            coords.join(","),
+            if parameters.is_empty() {
+                String::new()
+            } else {
+                format!(", then any of its parameters ({})", parameters.join(", "))
+            }
+        )
+    };
+    if names.len() < coords.len() || names[..coords.len()] != coords[..] {
+        return Err(invalid(format!(
+            "--ensemble {file}: the header is `{header}`; {}",
+            wanted()
         )));
+    }
+    let columns = &names[coords.len()..];
+    for (k, name) in columns.iter().enumerate() {
+        if !parameters.iter().any(|p| p == name) {
+            return Err(invalid(format!(
+                "--ensemble {file}: `{name}` in the header is no parameter of `{}`; {}",
+                opts.name,
+                wanted()
+            )));
+        }
+        if columns[..k].contains(name) {
+            return Err(invalid(format!(
+                "--ensemble {file}: the header names the parameter {name} twice"
+            )));
+        }
     }
     let (mut starts, mut at) = (Vec::new(), Vec::new());
     for (k, line) in lines {
@@ -511,17 +552,25 @@ fn read_starts(opts: &Simulation, file: &str) -> Result<(Vec<Vec<f64>>, Vec<usiz
                 "--ensemble {file} holds more than {MAX_RUNS} runs; split it"
             )));
         }
-        let mu = numbers(&format!("--ensemble {file}, line {}", k + 1), line)?;
-        if mu.len() != coords.len() {
+        let values = numbers(&format!("--ensemble {file}, line {}", k + 1), line)?;
+        if values.len() != names.len() {
             return Err(invalid(format!(
-                "--ensemble {file}, line {}: {} values for the {} coordinates {}",
+                "--ensemble {file}, line {}: {} values for the {} columns {}",
                 k + 1,
-                mu.len(),
-                coords.len(),
-                coords.join(",")
+                values.len(),
+                names.len(),
+                names.join(",")
             )));
         }
-        starts.push(mu);
+        let (mu0, own) = values.split_at(coords.len());
+        starts.push(Start {
+            mu0: mu0.to_vec(),
+            params: columns
+                .iter()
+                .zip(own)
+                .map(|(n, v)| (n.to_string(), *v))
+                .collect(),
+        });
         at.push(k + 1);
     }
     if starts.is_empty() {

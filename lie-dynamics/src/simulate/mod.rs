@@ -39,7 +39,7 @@ mod section;
 pub use decimate::Decimate;
 pub use error::{SimError, StartCause, Warning, Words};
 pub use lyapunov::{Lyapunov, MAX_INTERVALS};
-pub use run::EnsembleRun;
+pub use run::{EnsembleRun, Start};
 pub use section::{Crossing, Direction, MAX_CROSSINGS};
 
 /// The integration method.
@@ -169,6 +169,14 @@ impl Simulation {
     /// with the crate's `parallel` feature, the runs share every core. The runs come back in the
     /// order of `starts`, each with its samples and warnings or the reason it was refused.
     pub fn run_ensemble(&self, starts: &[Vec<f64>]) -> Vec<EnsembleRun> {
+        let starts: Vec<Start> = starts.iter().cloned().map(Start::from).collect();
+        self.run_ensemble_of(&starts)
+    }
+
+    /// [`Simulation::run_ensemble`] from starts that may give parameter values of their own
+    /// (each in place of the request's value for that name): the system is derived and its
+    /// Casimirs found once, and a field compiled for each start with values of its own.
+    pub fn run_ensemble_of(&self, starts: &[Start]) -> Vec<EnsembleRun> {
         let n = self.tensor.dim();
         if self.pose && n == 3 && on_se2(&self.tensor) {
             return run::ensemble::<3>(self, starts, pose::run_se2_prepared);

@@ -166,14 +166,17 @@ fn mass<const N: usize>(o: &Simulation) -> Result<Option<[[f64; N]; N]>, SimErro
     }
 }
 
-/// Checks the request and compiles its field.
-pub(super) fn prepare<const N: usize>(o: &Simulation) -> Result<Prepared<N>, SimError> {
-    let steps = steps(o)?;
-    let mu0: [f64; N] = std::array::from_fn(|i| o.mu0[i]);
-    let params = parameters(o)?;
-    let mass = mass::<N>(o)?;
+/// What a request's system gives before any value: its equations and its Casimirs' generators
+/// (searched on the tensor with the parameters as symbols), with their names.
+pub(super) struct Derived {
+    eq: lie_core::Equations,
+    casimirs: Vec<Polynomial>,
+    casimir_names: Vec<String>,
+}
+
+/// Derives the equations of `o`'s system and finds its Casimirs.
+pub(super) fn derive(o: &Simulation) -> Derived {
     let eq = lie_core::Equations::derive(&o.tensor, &o.hamiltonian);
-    let field = CompiledField::<N>::new(&eq, &params, mass.as_ref()).map_err(SimError::Field)?;
     // The degree counts the parameters of Λ: a family's quadratic Casimirs (`eps*m1^2 + m2^2`)
     // are of degree 2 plus their parameters'.
     let extra = o.tensor.family().map_or(0, |f| f.parameters().len() as u32);
@@ -188,12 +191,37 @@ pub(super) fn prepare<const N: usize>(o: &Simulation) -> Result<Prepared<N>, Sim
                 .map_or_else(|| "C?".to_string(), |i| format!("C{}", i + 1))
         })
         .collect();
+    Derived {
+        eq,
+        casimirs,
+        casimir_names,
+    }
+}
+
+/// Checks the request and compiles its field.
+pub(super) fn prepare<const N: usize>(o: &Simulation) -> Result<Prepared<N>, SimError> {
+    steps(o)?;
+    prepare_derived(o, &derive(o))
+}
+
+/// Checks the request (its values: the start, the parameters, the mass) and compiles the field
+/// of the system `derived` from it.
+pub(super) fn prepare_derived<const N: usize>(
+    o: &Simulation,
+    derived: &Derived,
+) -> Result<Prepared<N>, SimError> {
+    let steps = steps(o)?;
+    let mu0: [f64; N] = std::array::from_fn(|i| o.mu0[i]);
+    let params = parameters(o)?;
+    let mass = mass::<N>(o)?;
+    let field =
+        CompiledField::<N>::new(&derived.eq, &params, mass.as_ref()).map_err(SimError::Field)?;
     Ok(Prepared {
         field,
         mu0,
         mass,
-        casimirs,
-        casimir_names,
+        casimirs: derived.casimirs.clone(),
+        casimir_names: derived.casimir_names.clone(),
         params,
         steps,
     })
@@ -515,31 +543,100 @@ pub(super) fn run_prepared<const N: usize>(
     Ok(layout)
 }
 
+/// One start of an ensemble: an initial momentum and, optionally, values of some parameters
+/// in place of the request's.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Start {
+    /// The initial momentum, one value per coordinate.
+    pub mu0: Vec<f64>,
+    /// Parameter values by name, each in place of the request's value for that name.
+    pub params: Vec<(String, f64)>,
+}
+
+impl Start {
+    /// The request `o` from this start: its momentum, and its parameter values over `o`'s.
+    pub(super) fn request(&self, o: &Simulation) -> Simulation {
+        let mut params: Vec<(String, f64)> = o
+            .params
+            .iter()
+            .filter(|(n, _)| !self.params.iter().any(|(m, _)| m == n))
+            .cloned()
+            .collect();
+        params.extend(self.params.iter().cloned());
+        Simulation {
+            mu0: self.mu0.clone(),
+            params,
+            ..o.clone()
+        }
+    }
+}
+
+impl From<Vec<f64>> for Start {
+    fn from(mu0: Vec<f64>) -> Start {
+        Start {
+            mu0,
+            params: Vec::new(),
+        }
+    }
+}
+
+/// An ensemble's preparation: the system derived once, and its field compiled once for the starts
+/// without parameter values of their own.
+pub(super) struct Shared<const N: usize> {
+    derived: Derived,
+    common: Option<Result<Prepared<N>, SimError>>,
+}
+
+impl<const N: usize> Shared<N> {
+    /// The preparation of `o` for `starts`.
+    pub(super) fn new(o: &Simulation, starts: &[Start]) -> Shared<N> {
+        let derived = derive(o);
+        let common = starts.iter().any(|s| s.params.is_empty()).then(|| {
+            prepare_derived::<N>(
+                &Simulation {
+                    mu0: vec![0.0; N],
+                    ..o.clone()
+                },
+                &derived,
+            )
+        });
+        Shared { derived, common }
+    }
+
+    /// The request of `start` and its preparation: the start's own checks (its length, finite
+    /// values), then the common field, or its own where it gives parameter values.
+    pub(super) fn prepare(
+        &self,
+        o: &Simulation,
+        start: &Start,
+    ) -> Result<(Simulation, Prepared<N>), SimError> {
+        let o = start.request(o);
+        steps(&o)?;
+        let p = match &self.common {
+            Some(common) if start.params.is_empty() => Prepared {
+                mu0: std::array::from_fn(|i| start.mu0[i]),
+                ..common.clone()?
+            },
+            _ => prepare_derived::<N>(&o, &self.derived)?,
+        };
+        Ok((o, p))
+    }
+}
+
 /// One run of an ensemble: its trajectory with every sample, and its warnings.
 pub type EnsembleRun = Result<(Trajectory, Vec<Warning>), SimError>;
 
-/// The runs of `o` from each of `starts`, the system derived, its Casimirs found and its field
-/// compiled once; with the `parallel` feature, on every core. In the order of `starts`.
+/// The runs of `o` from each of `starts`, the system derived and its Casimirs found once, and
+/// its field compiled once for all the starts without parameter values of their own; with the
+/// `parallel` feature, on every core. In the order of `starts`.
 pub(super) fn ensemble<const N: usize>(
     o: &Simulation,
-    starts: &[Vec<f64>],
+    starts: &[Start],
     run: impl Fn(&Simulation, Prepared<N>, &mut dyn Sink) -> Result<Trajectory, SimError> + Sync,
 ) -> Vec<EnsembleRun> {
-    let shared = prepare::<N>(&Simulation {
-        mu0: vec![0.0; N],
-        ..o.clone()
-    });
-    let one = |start: &Vec<f64>| -> EnsembleRun {
-        let o = Simulation {
-            mu0: start.clone(),
-            ..o.clone()
-        };
-        // The start's own checks (its length, finite values), then the shared preparation.
-        steps(&o)?;
-        let p = Prepared {
-            mu0: std::array::from_fn(|i| start[i]),
-            ..shared.clone()?
-        };
+    let shared = Shared::<N>::new(o, starts);
+    let one = |start: &Start| -> EnsembleRun {
+        let (o, p) = shared.prepare(o, start)?;
         let mut c = super::Collect::default();
         let mut t = run(&o, p, &mut c)?;
         t.samples = c.samples;

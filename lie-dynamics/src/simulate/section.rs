@@ -10,7 +10,7 @@
 
 use lie_core::Polynomial;
 
-use super::run::{prepare, Prepared};
+use super::run::{prepare, Prepared, Shared, Start};
 use super::{SimError, Simulation};
 use crate::integrate::{dopri_error, dopri_factor, dopri_step};
 
@@ -66,6 +66,18 @@ impl Simulation {
         direction: Direction,
         starts: &[Vec<f64>],
     ) -> Vec<Result<Vec<Crossing>, SimError>> {
+        let starts: Vec<Start> = starts.iter().cloned().map(Start::from).collect();
+        self.section_ensemble_of(g, direction, &starts)
+    }
+
+    /// [`Simulation::section_ensemble`] from starts that may give parameter values of their own
+    /// (as [`Simulation::run_ensemble_of`] takes them).
+    pub fn section_ensemble_of(
+        &self,
+        g: &Polynomial,
+        direction: Direction,
+        starts: &[Start],
+    ) -> Vec<Result<Vec<Crossing>, SimError>> {
         macro_rules! dispatch {
             ($($k:literal),*) => {
                 match self.tensor.dim() {
@@ -81,28 +93,17 @@ impl Simulation {
     }
 }
 
-/// The sections from each of `starts`, the system prepared once.
+/// The sections from each of `starts`, the system derived once and its field compiled once for
+/// the starts without parameter values of their own.
 fn ensemble<const N: usize>(
     o: &Simulation,
     g: &Polynomial,
     direction: Direction,
-    starts: &[Vec<f64>],
+    starts: &[Start],
 ) -> Vec<Result<Vec<Crossing>, SimError>> {
-    let shared = prepare::<N>(&Simulation {
-        mu0: vec![0.0; N],
-        ..o.clone()
-    });
-    let one = |start: &Vec<f64>| {
-        let o = Simulation {
-            mu0: start.clone(),
-            ..o.clone()
-        };
-        // The start's own checks (its length, finite values), then the shared preparation.
-        super::run::steps(&o)?;
-        let p = Prepared {
-            mu0: std::array::from_fn(|i| start[i]),
-            ..shared.clone()?
-        };
+    let shared = Shared::<N>::new(o, starts);
+    let one = |start: &Start| {
+        let (o, p) = shared.prepare(o, start)?;
         crossings(&o, p, g, direction)
     };
     #[cfg(feature = "parallel")]
