@@ -247,6 +247,13 @@ pub enum Command {
     /// counts as vanishing (the tolerance is stated), and a decision the rounding could have made
     /// is undetermined.
     ///
+    /// At a point written in names (--at w,0,0, or a parameter not given): the stability
+    /// conditions in closed form over the rationals in those names: the equilibrium conditions,
+    /// the characteristic polynomial on the leaf, and the spectral stability condition (every
+    /// root of q in p(λ) = q(λ²) real and not positive: sign conditions on q's coefficients and
+    /// its discriminant, factored), with their assumptions; JSON {"conditions": {"equilibrium":
+    /// [...], "spectral": "...", "energy_casimir": null}, ...} in SymPy's syntax.
+    ///
     /// --format json gives one object: point, exact, method ("exact"), equilibrium, residual,
     /// data_rounding, residual_tolerance, leaf_dimension, generic_rank, singular, characteristic_polynomial (a polynomial in
     /// `lambda_`, in SymPy's syntax, with exact coefficients), semisimple, eigenvalues ([re, im] pairs), growth (the
@@ -509,10 +516,13 @@ pub struct StabilityArgs {
     /// The system (or the plain system of an algebra).
     #[arg(long)]
     pub system: String,
-    /// The point, one exact value per coordinate (decimals or fractions: 0,1/3,2.5).
+    /// The point, one exact value per coordinate (decimals or fractions: 0,1/3,2.5); or
+    /// polynomials in names (0,0,L,0,0,1): then the stability conditions in closed form, in the
+    /// point's names and the parameters not given.
     #[arg(long, allow_hyphen_values = true)]
     pub at: String,
-    /// A parameter value, exact, like I1=1/3 (repeat for several).
+    /// A parameter value, exact, like I1=1/3, or a polynomial in the other names, like I2=I1
+    /// (repeat for several); a parameter not given stays free (the conditions in closed form).
     #[arg(long = "param")]
     pub params: Vec<String>,
     /// A first integral that is not a Casimir, a polynomial in the coordinates and

@@ -720,3 +720,89 @@ print(len(roots) == len(ours), max(abs(a - b) for a, b in zip(roots, ours)) < 1e
         assert_eq!(out.trim(), "True True");
     }
 }
+
+/// `lie stability` at a point written in names: SymPy reads the JSON's spectral condition, and
+/// it is true and false where the sleeping top (I3 = 1/2, g = l = 1) is stable and not: at
+/// L = 2.1 and not 1.9 with I1 = I2 = 1 and m = 1, at 1.9 with I1 = I2 = 1/2, not at 2.1 with
+/// m = 3/2; for the pure rotations of a body with circulation (I = 1, m1 = 2, m2 = 4), false
+/// exactly inside the band Γ/4 < w < Γ/2 for Γ = 1 and 2 (where SymPy is installed).
+#[test]
+fn the_stability_conditions_are_sympys_to_evaluate() {
+    let top = |extra: &[&str]| {
+        let mut args = vec![
+            "stability",
+            "examples/specs/heavy_top.lie",
+            "--system",
+            "HeavyTop",
+            "--at",
+            "0,0,L,0,0,1",
+            "--format",
+            "json",
+        ];
+        args.extend(extra);
+        let (code, json, err) = lie(&args);
+        assert_eq!(code, 0, "{err}");
+        json
+    };
+    let free = top(&[]);
+    let lagrange = top(&["--param", "I2=I1"]);
+    let v: serde_json::Value = serde_json::from_str(&lagrange).unwrap();
+    let spectral = v["conditions"]["spectral"].as_str().unwrap();
+    assert!(spectral.contains("4*I1*m*g*l - L**2 <= 0"), "{spectral}");
+    assert_eq!(v["conditions"]["equilibrium"], serde_json::json!([]));
+    let spec = "algebra Se2 { basis Omega, Vx, Vy; dual Pi, Px, Py; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }
+system Body on Se2 { bracket minus; magnetic (Vx, Vy) = Gamma; hamiltonian 1/2*Pi^2/I + 1/2*Px^2/m1 + 1/2*Py^2/m2; }";
+    let dir = std::env::temp_dir().join(format!("lie-conditions-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("body.lie");
+    std::fs::write(&file, spec).unwrap();
+    let (code, rotations, err) = lie(&[
+        "stability",
+        file.to_str().unwrap(),
+        "--system",
+        "Body",
+        "--at",
+        "w,0,0",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+    let script = format!(
+        r#"
+import json
+from sympy import Rational, Symbol, sympify
+def condition(doc):
+    d = json.loads(doc)
+    names = {{n: Symbol(n) for n in d["free"]}}
+    return sympify(d["conditions"]["spectral"], locals=names), names
+R = Rational
+out = []
+for doc, case in (({free:?}, "free"), ({lagrange:?}, "lagrange")):
+    c, s = condition(doc)
+    def at(L, I, m):
+        v = {{"L": L, "I1": I, "I3": R(1, 2), "m": m, "g": 1, "l": 1}}
+        if case == "free":
+            v["I2"] = I
+        return bool(c.subs({{s[k]: x for k, x in v.items() if k in s}}))
+    out.append([at(R(21, 10), 1, 1), at(R(19, 10), 1, 1), at(R(19, 10), R(1, 2), 1),
+                at(R(21, 10), 1, R(3, 2))])
+c, s = condition({rotations:?})
+for G in (1, 2):
+    ok = True
+    for k in range(0, 41):
+        w = R(k, 40) * G
+        inside = R(G, 4) < w < R(G, 2)
+        v = {{"Gamma": G, "I": 1, "m1": 2, "m2": 4, "w": w}}
+        ok = ok and bool(c.subs({{s[n]: x for n, x in v.items()}})) == (not inside)
+    out.append(ok)
+print(out)
+"#
+    );
+    if let Some(out) = python(&script) {
+        assert_eq!(
+            out.trim(),
+            "[[True, False, True, False], [True, False, True, False], True, True]"
+        );
+    }
+}

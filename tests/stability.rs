@@ -318,18 +318,6 @@ fn the_command_prints_one_document_and_exits_0_whatever_the_verdict() {
         ),
         (
             vec![
-                "examples/specs/circulation.lie",
-                "--system",
-                "Circulation",
-                "--at",
-                "0,0,1",
-                "--mass",
-                "1,1,4",
-            ],
-            "--param Gamma=VALUE",
-        ),
-        (
-            vec![
                 "examples/specs/heavy_top.lie",
                 "--system",
                 "HeavyTop",
@@ -357,6 +345,23 @@ fn the_command_prints_one_document_and_exits_0_whatever_the_verdict() {
         assert_eq!(code, 1, "{err}");
         assert!(err.contains(want), "{err}");
     }
+    // A parameter not given stays free: the conditions in closed form, here the equilibrium
+    // condition Γ = 0 of a translation along the axis of m2.
+    let (code, out, err) = lie(&[
+        "stability",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--at",
+        "0,0,1",
+        "--mass",
+        "1,1,4",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("free: Gamma\nequilibrium: where\n  Γ = 0\n"),
+        "{out}"
+    );
     let (code, _, _) = lie(&[
         "stability",
         "tests/bad/lone_sign.lie",
@@ -1347,4 +1352,158 @@ fn equilibria_once_each_on_the_leaf_asked_for_and_lines_as_lines() {
         assert!(field.rhs(&[t, 0.0, 0.0]).iter().all(|v| *v == 0.0));
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Stability conditions in closed form (`lie::stability::point_conditions_with`) against the
+/// exact analysis at numbers: at every sample of the names, the condition holds exactly where
+/// the analysis finds no eigenvalue with a positive real part, and the leaf's characteristic
+/// polynomial is the analysis's there.
+mod conditions {
+    use super::{load, q};
+    use lie::stability::{analyse, point_conditions_with, PointConditions};
+    use lie::{Polynomial, Rational};
+
+    /// Checks `c` against the analysis at each sample: `params` the parameters' values, `names`
+    /// those of the point's own names, `mu` the point there.
+    fn agree(
+        s: &lie::spec_file::SystemModel,
+        c: &PointConditions,
+        samples: &[(Vec<Rational>, Vec<Rational>)],
+        point: &dyn Fn(&[Rational]) -> Vec<Rational>,
+    ) -> (usize, usize) {
+        let n = s.tensor.dim();
+        let k = s.tensor.coordinates().parameters.len();
+        let cas = s.tensor.casimirs(2).unwrap();
+        let eq = s.equations();
+        let condition = c.spectral.as_ref().unwrap();
+        let (mut stable, mut unstable) = (0, 0);
+        for (params, names) in samples {
+            let mut x = vec![Rational::ZERO; 2 * n + k];
+            x[n..n + k].clone_from_slice(params);
+            x.extend(names.iter().cloned());
+            let mu = point(names);
+            let a = analyse(&s.tensor, &eq, &cas, &[], &mu, params).unwrap();
+            let spectrum = a.spectrum.as_ref().unwrap();
+            let holds = condition.holds_at(&x).unwrap();
+            assert_eq!(holds, !spectrum.right_half_plane, "{params:?} {names:?}");
+            let here: Vec<Rational> = c
+                .characteristic
+                .iter()
+                .map(|p| p.eval(&x).unwrap())
+                .collect();
+            assert_eq!(
+                here,
+                spectrum.characteristic.coeffs().to_vec(),
+                "{params:?} {names:?}"
+            );
+            if holds {
+                stable += 1;
+            } else {
+                unstable += 1;
+            }
+        }
+        (stable, unstable)
+    }
+
+    #[test]
+    fn the_sleeping_top_is_spectrally_stable_exactly_where_its_condition_says() {
+        let model = load("examples/specs/heavy_top.lie");
+        let s = model.system("HeavyTop").unwrap();
+        // The point (0, 0, L, 0, 0, 1), L the variable after the layout (6 + 6 + 6); I1 and I2
+        // free, then I2 = I1.
+        let l = Polynomial::var(18);
+        let point = [0, 0, 2, 0, 0, 1].map(|e| match e {
+            2 => l.clone(),
+            1 => Polynomial::constant(Rational::ONE),
+            _ => Polynomial::zero(),
+        });
+        let at = |names: &[Rational]| {
+            let mut mu = vec![Rational::ZERO; 6];
+            mu[2] = names[0].clone();
+            mu[5] = Rational::ONE;
+            mu
+        };
+        let values = [q(1, 2), q(1, 1), q(2, 1), q(3, 1)];
+        let ls = [q(1, 2), q(19, 10), q(21, 10), q(5, 1)];
+        let free = point_conditions_with(&s.tensor, &s.equations(), &point, 1, &[]).unwrap();
+        let mut samples = Vec::new();
+        for i1 in &values {
+            for i2 in &values {
+                for m in &values[..2] {
+                    for l in &ls {
+                        let params =
+                            vec![i1.clone(), i2.clone(), q(1, 2), m.clone(), q(1, 1), q(1, 1)];
+                        samples.push((params, vec![l.clone()]));
+                    }
+                }
+            }
+        }
+        let (stable, unstable) = agree(&s, &free, &samples, &at);
+        assert!(stable > 10 && unstable > 10, "{stable} {unstable}");
+        // I2 = I1 (the Lagrange top): the factor L² − 4 I1 m g l appears.
+        let i2 = s.tensor.coordinates().param(1);
+        let i1 = Polynomial::var(s.tensor.coordinates().param(0));
+        let lagrange =
+            point_conditions_with(&s.tensor, &s.equations(), &point, 1, &[(i2, i1)]).unwrap();
+        let text = lie::render::render_condition(
+            lagrange.spectral.as_ref().unwrap(),
+            lie::render::Style::Sympy,
+            &lie::render::styled_names(
+                &[s.tensor.coordinates().symbols().names(), &["L".to_string()]].concat(),
+                lie::render::Style::Sympy,
+            ),
+        );
+        assert!(text.contains("4*I1*m*g*l - L**2 <= 0"), "{text}");
+        let symmetric: Vec<_> = samples
+            .iter()
+            .filter(|(p, _)| p[0] == p[1])
+            .cloned()
+            .collect();
+        let (stable, unstable) = agree(&s, &lagrange, &symmetric, &at);
+        assert!(stable > 3 && unstable > 3, "{stable} {unstable}");
+    }
+
+    #[test]
+    fn the_pure_rotations_with_circulation_are_unstable_exactly_inside_the_band() {
+        let spec = "algebra Se2 { basis Omega, Vx, Vy; dual Pi, Px, Py; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }
+system Body on Se2 { bracket minus; magnetic (Vx, Vy) = Gamma; hamiltonian 1/2*Pi^2/I + 1/2*Px^2/m1 + 1/2*Py^2/m2; }";
+        let model = lie::spec_file::load(spec).unwrap();
+        let s = model.system("Body").unwrap();
+        let k = s.tensor.coordinates().parameters.len();
+        let w = Polynomial::var(6 + k);
+        let c = point_conditions_with(
+            &s.tensor,
+            &s.equations(),
+            &[w, Polynomial::zero(), Polynomial::zero()],
+            1,
+            &[],
+        )
+        .unwrap();
+        // Parameters in the order of the file: Gamma, I, m1, m2.
+        let names = s.tensor.coordinates().parameters.clone();
+        assert_eq!(names, ["Gamma", "I", "m1", "m2"]);
+        let mut samples = Vec::new();
+        for gamma in [q(1, 1), q(2, 1)] {
+            for w in 0..=12 {
+                // I = 1, m1 = 2, m2 = 4: the band Γ/m2 < Ω < Γ/m1 is (Γ/4, Γ/2).
+                let w = q(w, 16) * gamma.clone();
+                samples.push((vec![gamma.clone(), q(1, 1), q(2, 1), q(4, 1)], vec![w]));
+            }
+        }
+        let at = |n: &[Rational]| vec![n[0].clone(), Rational::ZERO, Rational::ZERO];
+        agree(&s, &c, &samples, &at);
+        // Inside the band exactly: unstable at 5/16 Γ … 7/16 Γ, stable at the ends and outside.
+        for (params, names) in &samples {
+            let omega = names[0].clone().checked_div(&params[0]).unwrap();
+            let inside = omega > q(1, 4) && omega < q(1, 2);
+            let mut x = vec![Rational::ZERO; 6 + k];
+            x[3..3 + k].clone_from_slice(params);
+            x.push(names[0].clone());
+            assert_eq!(
+                c.spectral.as_ref().unwrap().holds_at(&x),
+                Some(!inside),
+                "{omega:?}"
+            );
+        }
+    }
 }

@@ -28,10 +28,10 @@ pub mod render;
 use algebras::{algebra, declare, declared, jacobi, origin, parametric, table};
 pub use algebras::{chevalley, families, grading};
 use extensions::{cocycle, cohomology, extension};
-pub use mechanics::stability;
 use mechanics::{casimirs, equations, poisson};
+pub use mechanics::{conditions, stability};
+pub use numbers::{factor, linalg, random, upoly};
 use numbers::{float, poly, rational};
-pub use numbers::{linalg, random, upoly};
 
 pub use algebra::{
     is_identifier, Algebra, AlgebraBuilder, AlgebraError, AlgebraErrors, JacobiFailure,

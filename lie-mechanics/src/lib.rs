@@ -91,6 +91,12 @@ pub use lie_dynamics::{numeric_rank, AffineCoadjoint, VectorField};
 /// assert!(matches!(e, Err(lie::stability::StabilityError::NotConserved { .. })));
 /// ```
 pub mod stability {
+    /// Stability conditions in closed form at a point written in names: the equilibrium
+    /// conditions, the leaf's characteristic polynomial, the spectral condition.
+    pub use lie_core::conditions::{
+        characteristic_polynomial, point_conditions, point_conditions_with, Condition,
+        ConditionsError, PointConditions, Relation,
+    };
     /// The exact analysis of a point, which decides without floating point where it can.
     pub use lie_core::stability::{
         analyse, analyse_within, check_conserved, definiteness, line_of_equilibria,

@@ -4,6 +4,7 @@ pub mod body;
 pub mod casimirs;
 pub mod check;
 pub mod cohomology;
+pub mod conditions;
 pub mod derive;
 pub mod extend;
 pub mod lyapunov;

@@ -144,6 +144,15 @@ pub fn stability(a: &StabilityArgs) -> Result<String, CliError> {
         with_mass(&mut s, extras)?;
     }
     let coords = s.tensor.coordinates().clone();
+    if crate::commands::conditions::is_symbolic(a, &coords.parameters) {
+        if !conserved.is_empty() {
+            eprintln!(
+                "warning: --conserved applies to the energy–Casimir–momentum test at a point of \
+                 numbers; the conditions at a point written in names do not use it"
+            );
+        }
+        return crate::commands::conditions::conditions(a, &s);
+    }
     let mu = exact_numbers("--at", at)?;
     if mu.len() != coords.dual.len() {
         return Err(invalid(format!(

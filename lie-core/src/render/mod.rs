@@ -13,6 +13,7 @@ use crate::equations::Equations;
 use crate::poisson::Coordinates;
 use crate::{Monomial, Polynomial, Rational};
 mod casimirs;
+mod condition;
 mod equations;
 mod julia;
 mod names;
@@ -27,6 +28,7 @@ pub use terms::{
 };
 
 pub use casimirs::render_casimirs;
+pub use condition::{render_condition, render_factors, styled_names};
 pub use julia::julia_names;
 use julia::*;
 pub use sympy::sympy_systems;

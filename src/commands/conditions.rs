@@ -1,0 +1,347 @@
+//! `lie stability` at a point written in names (`--at 0,0,L,0,0,1`, parameters left free or
+//! given as expressions): the stability conditions in closed form.
+
+use lie::render::{render_condition, render_polynomial, styled_names, Style};
+use lie::spec_file::SystemModel;
+use lie::stability::{point_conditions_with, Condition, PointConditions};
+use lie::Polynomial;
+use serde::Serialize;
+
+use crate::cli::{CohomologyFormat, StabilityArgs};
+use crate::error::{invalid, CliError};
+
+/// The identifiers of `text`: runs of letters, digits and `_` that do not start with a digit
+/// (so the `e` of `2e-3` is none), other than the spellings of non-finite numbers (`NaN`, `inf`,
+/// `infinity`: the exact reader refuses those as numbers).
+pub fn identifiers(text: &str) -> Vec<String> {
+    text.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+        .filter(|w| {
+            w.chars()
+                .next()
+                .is_some_and(|c| c.is_alphabetic() || c == '_')
+        })
+        .filter(|w| !["nan", "inf", "infinity"].contains(&w.to_ascii_lowercase().as_str()))
+        .map(str::to_string)
+        .collect()
+}
+
+/// Whether `lie stability` is asked for conditions rather than a verdict: the point names
+/// something, a parameter is given an expression, or a parameter is not given.
+pub fn is_symbolic(a: &StabilityArgs, parameters: &[String]) -> bool {
+    let given: Vec<&str> = a
+        .params
+        .iter()
+        .filter_map(|p| p.split_once('=').map(|(n, _)| n.trim()))
+        .collect();
+    !identifiers(&a.at).is_empty()
+        || a.params.iter().any(|p| {
+            p.split_once('=')
+                .is_some_and(|(_, v)| !identifiers(v).is_empty())
+        })
+        || parameters.iter().any(|p| !given.contains(&p.as_str()))
+}
+
+/// The names of the layout (coordinates, parameters, gradient) and then the point's own, and the
+/// point's entries and the parameters' values parsed in them.
+struct Parsed {
+    names: Vec<String>,
+    own: Vec<String>,
+    point: Vec<Polynomial>,
+    values: Vec<(usize, Polynomial)>,
+}
+
+fn parse(a: &StabilityArgs, s: &SystemModel) -> Result<Parsed, CliError> {
+    let c = s.tensor.coordinates();
+    let entries: Vec<&str> = a.at.split(',').map(str::trim).collect();
+    if entries.len() != c.dual.len() {
+        return Err(invalid(format!(
+            "--at has {} entries but `{}` has {} coordinates ({})",
+            entries.len(),
+            s.name,
+            c.dual.len(),
+            c.dual.join(", ")
+        )));
+    }
+    let mut own: Vec<String> = Vec::new();
+    let texts = entries
+        .iter()
+        .map(|e| ("--at".to_string(), *e))
+        .chain(a.params.iter().filter_map(|p| {
+            p.split_once('=')
+                .map(|(n, v)| (format!("--param {}", n.trim()), v.trim()))
+        }));
+    for (flag, text) in texts {
+        let words = text.split(|c: char| !(c.is_alphanumeric() || c == '_'));
+        if let Some(w) = words
+            .into_iter()
+            .find(|w| ["nan", "inf", "infinity"].contains(&w.to_ascii_lowercase().as_str()))
+        {
+            return Err(invalid(format!(
+                "{flag} `{text}`: `{w}` is not a finite number; give numbers like 1.5 or 3/2, or \
+                 names"
+            )));
+        }
+        for name in identifiers(text) {
+            if c.dual.contains(&name) || c.gradient.contains(&name) {
+                return Err(invalid(format!(
+                    "{flag} `{text}` names the coordinate {name}; write the point in parameters \
+                     and names of its own, like {}",
+                    if name == "L" { "K" } else { "L" }
+                )));
+            }
+            if !c.parameters.contains(&name) && !own.contains(&name) {
+                own.push(name);
+            }
+        }
+    }
+    let mut names: Vec<String> = c.dual.clone();
+    names.extend(c.parameters.iter().cloned());
+    names.extend(c.gradient.iter().cloned());
+    names.extend(own.iter().cloned());
+    let read = |what: &str, text: &str| {
+        lie::spec_file::parse_polynomial(text, &names).map_err(|e| {
+            invalid(format!(
+                "{what} `{text}`: {}; write a polynomial in numbers, the parameters and names of \
+                 the point's own",
+                e.to_string().trim_end()
+            ))
+        })
+    };
+    let point = entries
+        .iter()
+        .map(|e| read("--at", e))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut values: Vec<(usize, Polynomial)> = Vec::new();
+    for p in &a.params {
+        let (n, v) = p
+            .split_once('=')
+            .ok_or_else(|| invalid(format!("--param `{p}`: write NAME=VALUE, like I2=I1")))?;
+        let n = n.trim();
+        let r = c.parameters.iter().position(|q| q == n).ok_or_else(|| {
+            invalid(format!(
+                "`{n}` is not a parameter; the parameters are {}",
+                if c.parameters.is_empty() {
+                    "none".to_string()
+                } else {
+                    c.parameters.join(", ")
+                }
+            ))
+        })?;
+        let var = c.param(r);
+        if values.iter().any(|(v, _)| *v == var) {
+            return Err(invalid(format!(
+                "--param {n} is given twice; give each parameter once"
+            )));
+        }
+        let value = read(&format!("--param {n}"), v.trim())?;
+        if value.variables().contains(&var) {
+            return Err(invalid(format!(
+                "--param {n}={}: a parameter's value cannot name the parameter itself",
+                v.trim()
+            )));
+        }
+        values.push((var, value));
+    }
+    Ok(Parsed {
+        names,
+        own,
+        point,
+        values,
+    })
+}
+
+/// `lie stability` at a point written in names.
+pub fn conditions(a: &StabilityArgs, s: &SystemModel) -> Result<String, CliError> {
+    let p = parse(a, s)?;
+    let eq = s.equations();
+    let c = point_conditions_with(&s.tensor, &eq, &p.point, p.own.len(), &p.values).map_err(
+        |e| match e {
+            lie::stability::ConditionsError::Value { var } => invalid(format!(
+                "--param {}: a parameter that stands in a denominator takes a number or a single \
+                 term, like I2=I1 or I2=2*I1",
+                p.names[var]
+            )),
+            e => invalid(e.to_string()),
+        },
+    )?;
+    Ok(match a.format {
+        CohomologyFormat::Text => text(a, s, &p, &c),
+        CohomologyFormat::Json => json(a, s, &p, &c),
+    })
+}
+
+/// The names still free: the parameters without a value and the point's own.
+fn free_names(s: &SystemModel, p: &Parsed) -> Vec<String> {
+    let c = s.tensor.coordinates();
+    (0..c.parameters.len())
+        .filter(|r| !p.values.iter().any(|(v, _)| *v == c.param(*r)))
+        .map(|r| c.parameters[r].clone())
+        .chain(p.own.iter().cloned())
+        .collect()
+}
+
+/// The characteristic polynomial in `λ` (`lambda_` in SymPy's style).
+fn polynomial_in_lambda(coeffs: &[Polynomial], style: Style, vars: &[String]) -> String {
+    let lambda = if style == Style::Sympy {
+        "lambda_"
+    } else {
+        "λ"
+    };
+    let mut parts = Vec::new();
+    for (k, c) in coeffs.iter().enumerate().rev() {
+        if c.is_zero() {
+            continue;
+        }
+        let power = match (k, style) {
+            (0, _) => String::new(),
+            (1, _) => lambda.to_string(),
+            (k, Style::Sympy) => format!("{lambda}**{k}"),
+            (k, _) => format!("{lambda}^{k}"),
+        };
+        let coeff = render_polynomial(c, style, vars);
+        let times = if style == Style::Sympy { "*" } else { "·" };
+        parts.push(match (k, c.len(), coeff.as_str()) {
+            (0, _, _) => format!("({coeff})"),
+            (_, _, "1") => power,
+            (_, 1, _) => format!("{coeff}{times}{power}"),
+            _ => format!("({coeff}){times}{power}"),
+        });
+    }
+    parts.join(" + ")
+}
+
+/// `r` as it is written in `r = 0`: factored, without its rational factor.
+fn vanishing(r: &Polynomial, style: Style, vars: &[String]) -> String {
+    let mut f = lie::exact::factor::factor(r);
+    f.unit = lie::Rational::ONE;
+    lie::render::render_factors(&f, style, vars)
+}
+
+/// The assumptions the conditions hold under.
+fn assumptions(p: &Parsed, c: &PointConditions) -> Vec<String> {
+    let mut out = Vec::new();
+    if c.residual.iter().any(|r| !r.is_zero()) {
+        out.push("the point is an equilibrium (the conditions above)".to_string());
+    }
+    if !c.positive.is_empty() {
+        let names: Vec<String> = c.positive.iter().map(|&v| p.names[v].clone()).collect();
+        out.push(format!(
+            "{} > 0 (they stand in denominators)",
+            names.join(", ")
+        ));
+    }
+    out.push(format!(
+        "the leaf through the point has dimension {} (its dimension for generic values of the \
+         names)",
+        c.leaf_dimension
+    ));
+    out
+}
+
+fn text(a: &StabilityArgs, s: &SystemModel, p: &Parsed, c: &PointConditions) -> String {
+    let vars = styled_names(&p.names, Style::Text);
+    let mut out = format!("system {} at ({})", s.name, a.at.replace(',', ", "));
+    for (v, value) in &p.values {
+        out.push_str(&format!(
+            ", {} = {}",
+            vars[*v],
+            render_polynomial(value, Style::Text, &vars)
+        ));
+    }
+    out.push_str(&format!("; free: {}\n", free_names(s, p).join(", ")));
+    let nonzero: Vec<&Polynomial> = c.residual.iter().filter(|r| !r.is_zero()).collect();
+    if nonzero.is_empty() {
+        out.push_str("equilibrium: identically (every entry of the residual vanishes)\n");
+    } else {
+        out.push_str("equilibrium: where\n");
+        for r in nonzero {
+            out.push_str(&format!("  {} = 0\n", vanishing(r, Style::Text, &vars)));
+        }
+    }
+    out.push_str(&format!("leaf: dimension {}\n", c.leaf_dimension));
+    if !c.characteristic.is_empty() {
+        out.push_str(&format!(
+            "characteristic polynomial on the leaf: {}\n",
+            polynomial_in_lambda(&c.characteristic, Style::Text, &vars)
+        ));
+    }
+    match &c.spectral {
+        Ok(cond) => out.push_str(&format!(
+            "spectrally stable exactly where: {}\n",
+            render_condition(cond, Style::Text, &vars)
+        )),
+        Err(why) => out.push_str(&format!("spectral condition: not derived: {why}\n")),
+    }
+    out.push_str(
+        "energy–Casimir conditions: not derived at a point written in names (give numbers for \
+         the verdict of the energy–Casimir test)\n",
+    );
+    out.push_str(&format!("assuming {}\n", assumptions(p, c).join("; ")));
+    out
+}
+
+fn json(a: &StabilityArgs, s: &SystemModel, p: &Parsed, c: &PointConditions) -> String {
+    let vars = styled_names(&p.names, Style::Sympy);
+    #[derive(Serialize)]
+    struct Conditions {
+        equilibrium: Vec<String>,
+        spectral: Option<String>,
+        energy_casimir: Option<String>,
+    }
+    #[derive(Serialize)]
+    struct Document {
+        format_version: u32,
+        system: String,
+        method: &'static str,
+        point: Vec<String>,
+        values: std::collections::BTreeMap<String, String>,
+        free: Vec<String>,
+        leaf_dimension: usize,
+        characteristic_polynomial: Option<String>,
+        conditions: Conditions,
+        spectral_reason: Option<String>,
+        energy_casimir_reason: &'static str,
+        assumptions: Vec<String>,
+    }
+    let _ = a;
+    let doc = Document {
+        format_version: crate::commands::derive::JSON_FORMAT_VERSION,
+        system: s.name.clone(),
+        method: "symbolic",
+        point: p
+            .point
+            .iter()
+            .map(|e| render_polynomial(e, Style::Sympy, &vars))
+            .collect(),
+        values: p
+            .values
+            .iter()
+            .map(|(v, e)| (vars[*v].clone(), render_polynomial(e, Style::Sympy, &vars)))
+            .collect(),
+        free: free_names(s, p)
+            .iter()
+            .map(|n| vars[p.names.iter().position(|m| m == n).expect("a name")].clone())
+            .collect(),
+        leaf_dimension: c.leaf_dimension,
+        characteristic_polynomial: (!c.characteristic.is_empty())
+            .then(|| polynomial_in_lambda(&c.characteristic, Style::Sympy, &vars)),
+        conditions: Conditions {
+            equilibrium: c
+                .residual
+                .iter()
+                .filter(|r| !r.is_zero())
+                .map(|r| format!("Eq({}, 0)", vanishing(r, Style::Sympy, &vars)))
+                .collect(),
+            spectral: c
+                .spectral
+                .as_ref()
+                .ok()
+                .map(|cond: &Condition| render_condition(cond, Style::Sympy, &vars)),
+            energy_casimir: None,
+        },
+        spectral_reason: c.spectral.as_ref().err().cloned(),
+        energy_casimir_reason: "not derived at a point written in names",
+        assumptions: assumptions(p, c),
+    };
+    format!("{}\n", crate::json::to_string(&doc))
+}
