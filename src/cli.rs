@@ -275,6 +275,16 @@ pub enum Command {
     /// {point, exact: false, method: "numeric", equilibrium, residual, leaf_dimension,
     /// eigenvalues, energy_casimir {multipliers, second_variation}, verdict}.
     Equilibria(EquilibriaArgs),
+    /// A branch of equilibria followed through a parameter or a coordinate (--vary NAME=A..B) by
+    /// pseudo-arclength continuation from the equilibrium --at: every point judged as `lie
+    /// stability` judges a point in floating point, and the points where the verdict can change
+    /// located on the branch as roots of a test function: a zero eigenvalue (fold or branch
+    /// point), a Hamiltonian–Hopf point (two pairs leave the imaginary axis), a change of
+    /// definiteness of the second variation. JSON {"system", "parameter", "complete",
+    /// "branch": [{"value", "point", "verdict", "eigenvalues"}], "bifurcations": [{"value",
+    /// "kind", "point"}]}, and "undefined_at" where a denominator stops the branch; --out DIR
+    /// draws the diagram.
+    Continue(ContinueArgs),
     /// Print an algebra (typically an extension) as spec text that parses again.
     Extend(ExtendArgs),
 }
@@ -542,6 +552,42 @@ pub struct StabilityArgs {
     /// The output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: CohomologyFormat,
+}
+
+/// The arguments of `lie continue`.
+#[derive(clap::Args, Debug)]
+pub struct ContinueArgs {
+    /// The spec file (`-` reads standard input).
+    pub file: String,
+    /// The system (or the plain system of an algebra).
+    #[arg(long)]
+    pub system: String,
+    /// The equilibrium the branch starts from, one value per coordinate.
+    #[arg(long, allow_hyphen_values = true)]
+    pub at: String,
+    /// What the branch varies and over which range, NAME=A..B: a parameter (every other one
+    /// given with --param), or a coordinate (the family of equilibria on which it takes each
+    /// value).
+    #[arg(long, allow_hyphen_values = true)]
+    pub vary: String,
+    /// The number of steps the range is first cut into (the step adapts).
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub steps: u32,
+    /// A parameter value, like Gamma=1 (repeat for several).
+    #[arg(long = "param")]
+    pub params: Vec<String>,
+    /// The mass matrix of a kinetic Hamiltonian (the diagonal or all entries).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "body")]
+    pub mass: Option<String>,
+    /// A body whose masses give M (systems on se(2)).
+    #[arg(long)]
+    pub body: Option<String>,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: CohomologyFormat,
+    /// Also draw the diagram into this folder (branch.svg, .png, .pdf).
+    #[arg(long)]
+    pub out: Option<String>,
 }
 
 /// The arguments of `lie equilibria`.

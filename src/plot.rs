@@ -1020,6 +1020,131 @@ pub fn write_lyapunov(dir: &Path, f: &ConvergenceFigure) -> Result<Vec<PathBuf>,
     ))
 }
 
+/// A branch of equilibria drawn: a coordinate against the varied quantity coloured by verdict,
+/// the real and the imaginary parts of the eigenvalues below, the bifurcations marked and named.
+pub struct BranchFigure<'a> {
+    /// The title.
+    pub title: String,
+    /// The varied quantity's name.
+    pub parameter: String,
+    /// The branch.
+    pub branch: &'a lie::dynamics::continuation::Branch,
+    /// The coordinates' names.
+    pub coordinates: &'a [String],
+}
+
+fn draw_branch<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &BranchFigure, k: u32) -> Res
+where
+    DB::ErrorType: 'static,
+{
+    use lie::dynamics::continuation::Kind;
+    root.fill(&WHITE).map_err(err)?;
+    let b = f.branch;
+    let (x0, x1) = range(b.points.iter().map(|p| p.value));
+    let n = f.coordinates.len();
+    // The coordinate that changes most along the branch (the first on a tie).
+    let spread = |i: usize| {
+        let (lo, hi) = range(b.points.iter().map(|p| p.point[i]));
+        hi - lo
+    };
+    let shown = (0..n)
+        .max_by(|&i, &j| spread(i).total_cmp(&spread(j)).then(j.cmp(&i)))
+        .unwrap_or(0);
+    let panels = root
+        .margin(8 * k, 0, 0, 0)
+        .titled(&f.title, ("sans-serif", 16 * k))
+        .map_err(err)?
+        .split_evenly((3, 1));
+    let values: [Vec<(f64, f64, RGBColor)>; 3] = [
+        b.points
+            .iter()
+            .map(|p| (p.value, p.point[shown], verdict_color(p.verdict.as_str())))
+            .collect(),
+        b.points
+            .iter()
+            .flat_map(|p| {
+                let c = verdict_color(p.verdict.as_str());
+                p.eigenvalues.iter().map(move |e| (p.value, e.0, c))
+            })
+            .collect(),
+        b.points
+            .iter()
+            .flat_map(|p| {
+                let c = verdict_color(p.verdict.as_str());
+                p.eigenvalues.iter().map(move |e| (p.value, e.1, c))
+            })
+            .collect(),
+    ];
+    let labels = [
+        f.coordinates[shown].clone(),
+        "Re λ".to_string(),
+        "Im λ".to_string(),
+    ];
+    for (panel, (series, label)) in panels.iter().zip(values.iter().zip(&labels)) {
+        let (y0, y1) = range(series.iter().map(|v| v.1).chain([0.0]));
+        let mut chart = ChartBuilder::on(panel)
+            .margin(10 * k)
+            .x_label_area_size(30 * k)
+            .y_label_area_size(70 * k)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(err)?;
+        let (xs, ys) = (x1 - x0, y1 - y0);
+        chart
+            .configure_mesh()
+            .x_desc(f.parameter.as_str())
+            .y_desc(label.as_str())
+            .label_style(("sans-serif", 12 * k))
+            .axis_desc_style(("sans-serif", 14 * k))
+            .x_label_formatter(&|v| tick(*v, xs))
+            .y_label_formatter(&|v| tick(*v, ys))
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(
+                series
+                    .iter()
+                    .map(|&(x, y, c)| Circle::new((x, y), k + 1, c.filled())),
+            )
+            .map_err(err)?;
+        for bif in &b.bifurcations {
+            chart
+                .draw_series(LineSeries::new(
+                    [(bif.value, y0), (bif.value, y1)],
+                    BLACK.mix(0.5).stroke_width(k),
+                ))
+                .map_err(err)?;
+        }
+        if label == &labels[0] {
+            for bif in &b.bifurcations {
+                let name = match bif.kind {
+                    Kind::ZeroEigenvalue => "zero eigenvalue",
+                    Kind::HamiltonianHopf => "Hamiltonian–Hopf",
+                    Kind::Collision => "collision",
+                    Kind::Definiteness => "definiteness",
+                };
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("{name} at {}", tick(bif.value, xs / 100.0)),
+                        (bif.value, y1),
+                        ("sans-serif", 12 * k).into_font(),
+                    )))
+                    .map_err(err)?;
+            }
+        }
+    }
+    root.present().map_err(err)
+}
+
+/// Writes the branch's diagram as `branch.svg`, `.png` and `.pdf` in `dir`.
+pub fn write_branch(dir: &Path, f: &BranchFigure) -> Result<Vec<PathBuf>, String> {
+    Ok(three_formats!(
+        dir,
+        "branch".to_string(),
+        (1000, 1000),
+        |area, k| draw_branch(area, f, k)
+    ))
+}
+
 /// Writes the section's figure as `section.svg`, `.png` and `.pdf` in `dir`.
 pub fn write_section(dir: &Path, f: &SectionFigure) -> Result<Vec<PathBuf>, String> {
     Ok(three_formats!(

@@ -355,7 +355,10 @@ mod numeric {
     use clap::Parser;
     use lie_cli::cli::{Cli, Command};
 
-    const BASES: [&str; 16] = [
+    const BASES: [&str; 19] = [
+        "continue examples/specs/heavy_top.lie --system HeavyTop --param I1=1 --param I2=1 --param I3=1/2 --param m=1 --param g=1 --param l=1 --at 0,0,1,0,0,1 --vary M3=1..3 --steps 20 --format json",
+        "continue examples/specs/circulation.lie --system Circulation --mass 1,2,4 --param Gamma=1 --at 0.05,0,0 --vary Pi=0.05..0.8 --steps 20",
+        "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,L,0,0,1 --param I2=I1 --param I3=1/2 --format json",
         "lyapunov examples/specs/heavy_top.lie --system HeavyTop --param I1=1 --param I2=1 --param I3=1/2 --param m=1 --param g=1 --param l=1 --mu0 0.1,0.2,3,0,0.6,0.8 --t-end 20 --interval 1 --format json",
         "lyapunov examples/specs/so3.lie --system So3 --mass 1,2,3 --mu0 0,1,0 --t-end 10 --interval 0.5 --method rk4 --dt 0.01 --format csv",
         "plot examples/specs/circulation.lie --system Circulation --param Gamma=1 --body ellipse:1,0.5 --mu0 0.142353,2.356194,0 --t-end 1 --dt 0.01 --portrait",
@@ -495,12 +498,14 @@ mod numeric {
         match &cli.command {
             Some(Command::Simulate(_)) if steps(args) > 1e5 => return,
             Some(Command::Plot(_) | Command::Lyapunov(_)) if steps(args) > 1e4 => return,
+            Some(Command::Continue(c)) if c.steps > 1000 => return,
             Some(
                 Command::Simulate(_)
                 | Command::Plot(_)
                 | Command::Stability(_)
                 | Command::Equilibria(_)
                 | Command::Lyapunov(_)
+                | Command::Continue(_)
                 | Command::Body(_),
             ) => {}
             _ => return,
@@ -512,8 +517,11 @@ mod numeric {
             return;
         }
         let simulate = matches!(cli.command, Some(Command::Simulate(_)));
-        // A Lyapunov document has no field that may be null.
-        let no_null = matches!(cli.command, Some(Command::Lyapunov(_)));
+        // A Lyapunov or branch document has no field that may be null.
+        let no_null = matches!(
+            cli.command,
+            Some(Command::Lyapunov(_) | Command::Continue(_))
+        );
         let mut streamed = Vec::new();
         let Ok(out) = lie_cli::commands::run_to(cli, &mut streamed) else {
             return;
@@ -688,7 +696,19 @@ mod numeric {
             let args = mutate(&mut rng, base);
             let line = args.join(" ");
             let began = Instant::now();
-            let outcome = catch_unwind(AssertUnwindSafe(|| exercise(&args)));
+            // On a thread of its own, so that a hang is reported with its input rather than
+            // stopping the test.
+            let (done, finished) = std::sync::mpsc::channel();
+            let run = args.clone();
+            std::thread::spawn(move || {
+                let outcome = catch_unwind(AssertUnwindSafe(|| exercise(&run)));
+                let _ = done.send(outcome.is_ok());
+            });
+            let outcome = match finished.recv_timeout(SLOW) {
+                Ok(true) => Ok(()),
+                Ok(false) => Err(()),
+                Err(_) => panic!("numeric input ran past {SLOW:?}: lie {line}"),
+            };
             let took = began.elapsed();
             if base.starts_with("plot") {
                 plotting += took;

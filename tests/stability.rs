@@ -1507,3 +1507,209 @@ system Body on Se2 { bracket minus; magnetic (Vx, Vy) = Gamma; hamiltonian 1/2*P
         }
     }
 }
+
+/// `lie continue`: the sleeping top's Hamiltonian–Hopf point and the pure rotations' changes,
+/// located on their branches and checked against the exact roots of the closed-form conditions
+/// (`lie stability` at the point written in names); the branch's verdicts against perturbed
+/// integrations; the diagram written.
+mod continuation {
+    use super::{excursion, lie};
+    use lie::field::CompiledField;
+
+    fn branch(args: &[&str]) -> serde_json::Value {
+        let mut all = vec!["continue"];
+        all.extend(args);
+        all.extend(["--format", "json"]);
+        let (code, out, err) = lie(&all);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str(&out).unwrap()
+    }
+
+    fn values(doc: &serde_json::Value, kind: &str) -> Vec<f64> {
+        doc["bifurcations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|b| b["kind"].as_str().unwrap().starts_with(kind))
+            .map(|b| b["value"].as_f64().unwrap())
+            .collect()
+    }
+
+    const TOP: [&str; 16] = [
+        "examples/specs/heavy_top.lie",
+        "--system",
+        "HeavyTop",
+        "--param",
+        "I1=1",
+        "--param",
+        "I2=1",
+        "--param",
+        "I3=1/2",
+        "--param",
+        "m=1",
+        "--param",
+        "g=1",
+        "--param",
+        "l=1",
+        "--at",
+    ];
+
+    #[test]
+    fn the_sleeping_tops_hamiltonian_hopf_point_is_the_root_of_its_condition() {
+        let mut args = TOP.to_vec();
+        args.extend(["0,0,1,0,0,1", "--vary", "M3=1..3"]);
+        let doc = branch(&args);
+        assert_eq!(doc["parameter"], "M3");
+        assert_eq!(doc["complete"], true);
+        let hh = values(&doc, "Hamiltonian–Hopf");
+        // The exact root: the factor 4·I1·m·g·l − L² of `lie stability --at 0,0,L,0,0,1
+        // --param I2=I1` vanishes at L = 2√(I1 m g l) = 2.
+        let (code, conditions, err) = lie(&[
+            "stability",
+            "examples/specs/heavy_top.lie",
+            "--system",
+            "HeavyTop",
+            "--at",
+            "0,0,L,0,0,1",
+            "--param",
+            "I2=I1",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        assert!(conditions.contains("4·I1·m·g·l − L² ≤ 0"), "{conditions}");
+        assert_eq!(hh.len(), 1, "{doc}");
+        assert!((hh[0] - 2.0).abs() < 1e-10, "{hh:?}");
+        // The verdicts: unstable below, spectrally stable above; a perturbation of 10⁻⁴ grows to
+        // order one below and stays small above.
+        let model = super::load("examples/specs/heavy_top.lie");
+        let s = model.system("HeavyTop").unwrap();
+        let field =
+            CompiledField::<6>::new(&s.equations(), &[1.0, 1.0, 0.5, 1.0, 1.0, 1.0], None).unwrap();
+        for p in doc["branch"].as_array().unwrap().iter().step_by(7) {
+            let value = p["value"].as_f64().unwrap();
+            if (value - 2.0).abs() < 0.15 {
+                continue;
+            }
+            let mu: Vec<f64> = p["point"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
+            let mu: [f64; 6] = std::array::from_fn(|i| mu[i]);
+            let far = excursion(&field, mu, [1e-4, 1e-4, 0.0, 0.0, 0.0, 0.0], 60.0);
+            match p["verdict"].as_str().unwrap() {
+                "unstable" => assert!(value < 2.0 && far > 0.05, "{value}: {far}"),
+                "spectrally stable" => assert!(value > 2.0 && far < 1e-2, "{value}: {far}"),
+                v => panic!("{value}: {v}"),
+            }
+        }
+    }
+
+    #[test]
+    fn the_pure_rotations_change_stability_at_the_roots_of_their_condition() {
+        let dir = std::env::temp_dir().join(format!("lie-continue-{}", std::process::id()));
+        let doc = branch(&[
+            "examples/specs/circulation.lie",
+            "--system",
+            "Circulation",
+            "--mass",
+            "1,2,4",
+            "--param",
+            "Gamma=1",
+            "--at",
+            "0.05,0,0",
+            "--vary",
+            "Pi=0.05..0.8",
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        // (Γ·I − m1·w)(Γ·I − m2·w) = 0 at w = 1/4 and 1/2 (I = 1, m1 = 2, m2 = 4, Γ = 1).
+        let zeros = values(&doc, "zero eigenvalue");
+        assert_eq!(zeros.len(), 2, "{doc}");
+        assert!(
+            (zeros[0] - 0.25).abs() < 1e-10 && (zeros[1] - 0.5).abs() < 1e-10,
+            "{zeros:?}"
+        );
+        let verdicts: Vec<(f64, &str)> = doc["branch"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| (p["value"].as_f64().unwrap(), p["verdict"].as_str().unwrap()))
+            .collect();
+        for (w, v) in verdicts {
+            let inside = w > 0.25 && w < 0.5;
+            assert_eq!(v == "unstable", inside, "{w}: {v}");
+        }
+        for ext in ["svg", "png", "pdf"] {
+            assert!(dir.join(format!("branch.{ext}")).exists(), "{ext}");
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    /// I2 in a denominator: the branch in I2 from 1 towards −1 stops before 0 and reports no
+    /// zero eigenvalue at the pole, where the determinant changes sign through infinity. Its
+    /// changes are the roots of the factors `lie stability` prints at the point with I2 free:
+    /// 4·I2 − 1 (a zero eigenvalue) and 23·I2² + 8·I2 − 4 (two pairs meet off the axis). A
+    /// start at I2 = 0 is refused.
+    #[test]
+    fn a_branch_stops_where_a_denominator_vanishes() {
+        let mut top = TOP.to_vec();
+        top.drain(5..7);
+        let mut at = top.clone();
+        at.extend(["0,0,1,0,0,1"]);
+        let (code, conditions, err) = lie(&[&["stability"][..], &at].concat());
+        assert_eq!(code, 0, "{err}");
+        assert!(
+            conditions.contains("4·I2 − 1 ≥ 0") && conditions.contains("23·I2² + 8·I2 − 4 ≤ 0"),
+            "{conditions}"
+        );
+        let mut args = at.clone();
+        args.extend(["--vary", "I2=1..-1", "--steps", "20"]);
+        let doc = branch(&args);
+        assert_eq!(doc["complete"], false, "{doc}");
+        assert_eq!(doc["undefined_at"], 0.0, "{doc}");
+        let zeros = values(&doc, "zero eigenvalue");
+        assert_eq!(zeros.len(), 1, "{doc}");
+        assert!((zeros[0] - 0.25).abs() < 1e-10, "{zeros:?}");
+        let meet = values(&doc, "collision");
+        let root = (-8.0 + 432f64.sqrt()) / 46.0;
+        assert_eq!(meet.len(), 1, "{doc}");
+        assert!((meet[0] - root).abs() < 1e-10, "{meet:?} vs {root}");
+        let last = doc["branch"].as_array().unwrap().last().unwrap()["value"]
+            .as_f64()
+            .unwrap();
+        assert!(last > 0.0, "{last}");
+        let mut zero = TOP.to_vec();
+        zero[6] = "I2=0";
+        zero.extend(["0,0,1,0,0,1", "--vary", "M3=1..3"]);
+        let (code, _, err) = lie(&[&["continue"][..], &zero].concat());
+        assert_eq!(code, 1, "{err}");
+        assert!(err.contains("a parameter in a denominator is 0"), "{err}");
+    }
+
+    #[test]
+    fn a_start_that_is_no_equilibrium_and_a_bad_range_are_refused() {
+        for (extra, says) in [
+            (
+                &["0.1,0.2,1,0,0,1", "--vary", "M3=1..3"][..],
+                "is not an equilibrium",
+            ),
+            (
+                &["0,0,1,0,0,1", "--vary", "M3=2..3"][..],
+                "but the range starts at 2",
+            ),
+            (&["0,0,1,0,0,1", "--vary", "M3"][..], "write NAME=A..B"),
+            (
+                &["0,0,1,0,0,1", "--vary", "x=0..1"][..],
+                "not a parameter or a coordinate",
+            ),
+        ] {
+            let mut args = vec!["continue"];
+            args.extend(TOP);
+            args.extend(extra);
+            let (code, _, err) = lie(&args);
+            assert_eq!(code, 1, "{extra:?}: {err}");
+            assert!(err.contains(says), "{extra:?}: {err}");
+        }
+    }
+}

@@ -77,34 +77,69 @@ impl std::fmt::Display for EquilibriaError {
 
 impl std::error::Error for EquilibriaError {}
 
-struct Problem<'a> {
-    n: usize,
-    point_len: usize,
-    params: &'a [f64],
-    grad_h: Vec<Polynomial>,
-    hess_h: Vec<Vec<Polynomial>>,
-    cas: &'a [Polynomial],
-    grad_c: Vec<Vec<Polynomial>>,
-    hess_c: Vec<Vec<Vec<Polynomial>>>,
-    levels: &'a [f64],
-    rhs: Vec<Polynomial>,
-    jac_rhs: Vec<Vec<Polynomial>>,
+pub(crate) struct Problem<'a> {
+    pub(crate) n: usize,
+    pub(crate) point_len: usize,
+    pub(crate) params: Vec<f64>,
+    pub(crate) grad_h: Vec<Polynomial>,
+    pub(crate) hess_h: Vec<Vec<Polynomial>>,
+    pub(crate) cas: &'a [Polynomial],
+    pub(crate) grad_c: Vec<Vec<Polynomial>>,
+    pub(crate) hess_c: Vec<Vec<Vec<Polynomial>>>,
+    pub(crate) levels: Vec<f64>,
+    pub(crate) rhs: Vec<Polynomial>,
+    pub(crate) jac_rhs: Vec<Vec<Polynomial>>,
 }
 
-impl Problem<'_> {
-    fn point(&self, mu: &[f64]) -> Vec<f64> {
+impl<'a> Problem<'a> {
+    /// The equilibria of `eq` (Hamiltonian `h`) on the level set `levels` of `casimirs`, at the
+    /// parameter values `params`.
+    pub(crate) fn new(
+        tensor: &PoissonTensor,
+        eq: &Equations,
+        h: &Polynomial,
+        casimirs: &'a [Polynomial],
+        params: Vec<f64>,
+        levels: Vec<f64>,
+    ) -> Problem<'a> {
+        let c = tensor.coordinates();
+        let n = tensor.dim();
+        let d = |p: &Polynomial, j: usize| p.derivative(c.mu(j));
+        let grad = |p: &Polynomial| (0..n).map(|j| d(p, j)).collect::<Vec<_>>();
+        let hess = |p: &Polynomial| {
+            (0..n)
+                .map(|j| (0..n).map(|m| d(&d(p, j), m)).collect())
+                .collect::<Vec<Vec<_>>>()
+        };
+        Problem {
+            n,
+            point_len: n + c.parameters.len() + c.gradient.len(),
+            params,
+            grad_h: grad(h),
+            hess_h: hess(h),
+            cas: casimirs,
+            grad_c: casimirs.iter().map(grad).collect(),
+            hess_c: casimirs.iter().map(hess).collect(),
+            levels,
+            rhs: (0..n).map(|i| eq.rhs(i)).collect(),
+            jac_rhs: (0..n).map(|i| grad(&eq.rhs(i))).collect(),
+        }
+    }
+
+    /// The point of the polynomials' layout at `mu`: μ, the parameters, zeros for ∂H/∂μ.
+    pub(crate) fn point(&self, mu: &[f64]) -> Vec<f64> {
         let mut p = mu.to_vec();
-        p.extend_from_slice(self.params);
+        p.extend_from_slice(&self.params);
         p.resize(self.point_len, 0.0);
         p
     }
 
-    fn ev(p: &Polynomial, at: &[f64]) -> f64 {
+    pub(crate) fn ev(p: &Polynomial, at: &[f64]) -> f64 {
         p.eval_f64(at).unwrap_or(f64::NAN)
     }
 
     /// F(μ, λ) and its Jacobian.
-    fn system(&self, x: &[f64]) -> (DVector<f64>, DMatrix<f64>) {
+    pub(crate) fn system(&self, x: &[f64]) -> (DVector<f64>, DMatrix<f64>) {
         let (n, k) = (self.n, self.cas.len());
         let at = self.point(&x[..n]);
         let lam = &x[n..];
@@ -398,26 +433,7 @@ fn search(
         return Err(EquilibriaError::Length);
     }
     let pf: Vec<f64> = params.iter().map(Rational::to_f64).collect();
-    let d = |p: &Polynomial, j: usize| p.derivative(c.mu(j));
-    let grad = |p: &Polynomial| (0..n).map(|j| d(p, j)).collect::<Vec<_>>();
-    let hess = |p: &Polynomial| {
-        (0..n)
-            .map(|j| (0..n).map(|m| d(&d(p, j), m)).collect())
-            .collect::<Vec<Vec<_>>>()
-    };
-    let prob = Problem {
-        n,
-        point_len: n + c.parameters.len() + c.gradient.len(),
-        params: &pf,
-        grad_h: grad(h),
-        hess_h: hess(h),
-        cas: casimirs,
-        grad_c: casimirs.iter().map(grad).collect(),
-        hess_c: casimirs.iter().map(hess).collect(),
-        levels,
-        rhs: (0..n).map(|i| eq.rhs(i)).collect(),
-        jac_rhs: (0..n).map(|i| grad(&eq.rhs(i))).collect(),
-    };
+    let prob = Problem::new(tensor, eq, h, casimirs, pf, levels.to_vec());
     let k = casimirs.len();
     let scale = scale.max(1e-3);
     let mut found: Vec<(Vec<f64>, bool)> = Vec::new();
@@ -529,6 +545,49 @@ fn numeric_stability(
     prob: &Problem,
     x: &[f64],
 ) -> Option<NumericStability> {
+    judged(tensor, eq, prob, x).map(|(s, _)| s)
+}
+
+/// The test functions of a branch at a point: their signs change where its stability can; each
+/// is 0 where it is within its rounding of 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Tests {
+    /// The determinant of the linearization on the leaf (the product of its eigenvalues): 0
+    /// where an eigenvalue is.
+    pub(crate) det: f64,
+    /// The discriminant of q in p(λ) = q(λ²) (degree 2 or 3; `None` otherwise): 0 where two
+    /// pairs of eigenvalues meet.
+    pub(crate) disc: Option<f64>,
+    /// The determinant of the second variation on the leaf: 0 where its definiteness can
+    /// change.
+    pub(crate) second: f64,
+    /// The three before rounding to 0 (the discriminant NaN where there is none), for the
+    /// root-finding between two points where a test has opposite signs.
+    pub(crate) raw: [f64; 3],
+}
+
+/// The characteristic polynomial `det(λ − A)` of a small matrix in floating point
+/// (Faddeev–LeVerrier), the coefficient of `λ^k` at `k`.
+fn charpoly_f64(a: &DMatrix<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    let mut c = vec![0.0; n + 1];
+    c[n] = 1.0;
+    let mut m = DMatrix::<f64>::zeros(n, n);
+    for k in 1..=n {
+        m = a * &m + DMatrix::identity(n, n) * c[n - k + 1];
+        c[n - k] = -(a * &m).trace() / k as f64;
+    }
+    c
+}
+
+/// The verdict on the equilibrium `x` (the point and its multipliers) of `prob`, with the test
+/// functions of [`Tests`].
+pub(crate) fn judged(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    prob: &Problem,
+    x: &[f64],
+) -> Option<(NumericStability, Tests)> {
     let n = prob.n;
     let at = prob.point(&x[..n]);
     let residual = (0..n)
@@ -589,12 +648,13 @@ fn numeric_stability(
         }
         v
     });
-    let q = t.transpose() * hess * &t;
-    if !finite(&q) {
+    let second = t.transpose() * hess * &t;
+    if !finite(&second) {
         return None;
     }
     let qe =
-        nalgebra::linalg::SymmetricEigen::try_new(q, f64::EPSILON, MAX_ITERATIONS)?.eigenvalues;
+        nalgebra::linalg::SymmetricEigen::try_new(second.clone(), f64::EPSILON, MAX_ITERATIONS)?
+            .eigenvalues;
     let qmax = qe.iter().map(|v| v.abs()).fold(0.0, f64::max);
     let tol = 1e-9 * qmax.max(1e-300);
     let second_variation = if qe.iter().any(|v| v.abs() <= tol) {
@@ -618,13 +678,80 @@ fn numeric_stability(
     } else {
         Verdict::SpectrallyStable
     };
+    let p = charpoly_f64(&a);
+    let qc: Vec<f64> = p.iter().step_by(2).copied().collect();
+    let disc = match qc.len() {
+        3 => Some(qc[1] * qc[1] - 4.0 * qc[0]),
+        4 => {
+            let (a2, a1, a0) = (qc[2], qc[1], qc[0]);
+            Some(
+                a2 * a2 * a1 * a1 - 4.0 * a1.powi(3) - 4.0 * a2.powi(3) * a0 + 18.0 * a2 * a1 * a0
+                    - 27.0 * a0 * a0,
+            )
+        }
+        _ => None,
+    };
+    // Each test is 0 where it is within its rounding of 0 (a sign there says nothing): 10⁻⁸
+    // of the matrix's norm to the power r, or of the size of the discriminant's terms (which
+    // cancel: a quartet ±a ± bi with b ≪ a has a discriminant −16a²b² beside terms of a⁴).
+    let within = |v: f64, size: f64| if v.abs() <= 1e-8 * size { 0.0 } else { v };
+    let size = |m: &DMatrix<f64>| m.norm().powi(m.nrows() as i32);
+    let disc_size = match qc.len() {
+        3 => qc[1] * qc[1] + 4.0 * qc[0].abs(),
+        4 => {
+            let (a2, a1, a0) = (qc[2].abs(), qc[1].abs(), qc[0].abs());
+            a2 * a2 * a1 * a1
+                + 4.0 * a1.powi(3)
+                + 4.0 * a2.powi(3) * a0
+                + 18.0 * a2 * a1 * a0
+                + 27.0 * a0 * a0
+        }
+        _ => 0.0,
+    };
+    // And a discriminant is 0 within what the rounding of the linearization's entries can
+    // move it: each entry of `a` is off by up to δ ≈ n·ε·‖jac‖, so the coefficient of λ^(r−k)
+    // (the sum of the k × k principal minors) by up to C(r, k)·k·‖a‖^(k−1)·δ, and the
+    // discriminant by the sum of its partial derivatives times those. On a far from normal
+    // linearization (entries of 10¹⁵ beside eigenvalues of 10⁷) this is what decides.
+    let delta = 4.0 * n as f64 * f64::EPSILON * jac.norm();
+    let an = a.norm();
+    let coefficient_error = |k: usize| {
+        let binom = (0..k).fold(1.0, |b, i| b * (r - i) as f64 / (i + 1) as f64);
+        binom * k as f64 * an.powi(k as i32 - 1) * delta
+    };
+    // qc[i] is the coefficient of λ^(2i), k = r − 2i.
+    let e: Vec<f64> = (0..qc.len())
+        .map(|i| coefficient_error(r - 2 * i))
+        .collect();
+    let disc_error = 10.0
+        * match qc.len() {
+            3 => 2.0 * qc[1].abs() * e[1] + 4.0 * e[0],
+            4 => {
+                let (a2, a1, a0) = (qc[2], qc[1], qc[0]);
+                (2.0 * a2 * a1 * a1 - 12.0 * a2 * a2 * a0 + 18.0 * a1 * a0).abs() * e[2]
+                    + (2.0 * a2 * a2 * a1 - 12.0 * a1 * a1 + 18.0 * a2 * a0).abs() * e[1]
+                    + (-4.0 * a2.powi(3) + 18.0 * a2 * a1 - 54.0 * a0).abs() * e[0]
+            }
+            _ => 0.0,
+        };
+    let disc = disc.map(|d| if d.abs() <= disc_error { 0.0 } else { d });
+    let (det, second_det) = (a.determinant(), second.determinant());
+    let tests = Tests {
+        det: within(det, size(&a)),
+        disc: disc.map(|d| within(d, disc_size)),
+        second: within(second_det, size(&second)),
+        raw: [det, disc.unwrap_or(f64::NAN), second_det],
+    };
     (ev.iter().all(|(a, b)| a.is_finite() && b.is_finite()) && lams.iter().all(|v| v.is_finite()))
-        .then_some(NumericStability {
-            residual,
-            leaf_dimension: r,
-            eigenvalues: ev,
-            multipliers: lams,
-            second_variation,
-            verdict,
-        })
+        .then_some((
+            NumericStability {
+                residual,
+                leaf_dimension: r,
+                eigenvalues: ev,
+                multipliers: lams,
+                second_variation,
+                verdict,
+            },
+            tests,
+        ))
 }

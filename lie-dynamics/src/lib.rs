@@ -6,6 +6,7 @@
 #![warn(missing_docs)]
 
 mod affine;
+pub mod continuation;
 pub mod equilibria;
 pub mod field;
 pub mod groups;

@@ -5,6 +5,7 @@ pub mod casimirs;
 pub mod check;
 pub mod cohomology;
 pub mod conditions;
+pub mod continuation;
 pub mod derive;
 pub mod extend;
 pub mod lyapunov;
@@ -47,6 +48,7 @@ pub fn run_to(cli: Cli, out: &mut dyn std::io::Write) -> Result<String, CliError
         Command::Lyapunov(a) => lyapunov::lyapunov(&a),
         Command::Plot(a) => simulate::plot(&a),
         Command::Body(a) => body::body(&a),
+        Command::Continue(a) => continuation::continuation(&a),
         Command::Extend(a) => extend::extend(&a),
         Command::Equilibria(a) => stability::equilibria(&a),
         Command::Stability(a) => stability::stability(&a),

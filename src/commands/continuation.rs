@@ -1,0 +1,279 @@
+//! `lie continue`: a branch of equilibria through a parameter or a coordinate, its verdicts and
+//! its bifurcations, as text, JSON and a diagram.
+
+use lie::dynamics::continuation::{follow, Branch, Request, Vary};
+use lie::Hamiltonian;
+use serde::Serialize;
+
+use crate::cli::{CohomologyFormat, ContinueArgs};
+use crate::commands::derive::{with_mass, Extras};
+use crate::error::{invalid, CliError};
+use crate::input::{format_f64, load, numbers, pick_systems};
+
+/// The rows of the branch the text output shows (the bifurcations all).
+const SHOWN: usize = 24;
+
+/// `lie continue`.
+pub fn continuation(a: &ContinueArgs) -> Result<String, CliError> {
+    let model = load(&a.file)?;
+    let mut s = pick_systems(&model, Some(&a.system))?.remove(0);
+    let extras = Extras {
+        mass: a.mass.clone(),
+        body: a.body.clone(),
+        standalone: false,
+    };
+    if matches!(s.hamiltonian, Hamiltonian::Kinetic) || a.mass.is_some() || a.body.is_some() {
+        with_mass(&mut s, &extras)?;
+    }
+    let c = s.tensor.coordinates().clone();
+    let (name, range) = a.vary.split_once('=').ok_or_else(|| {
+        invalid(format!(
+            "--vary `{}`: write NAME=A..B, like {}=0..1",
+            a.vary,
+            c.parameters.first().unwrap_or(&c.dual[0])
+        ))
+    })?;
+    let name = name.trim();
+    let (from, to) = range.split_once("..").ok_or_else(|| {
+        invalid(format!(
+            "--vary `{}`: the range is A..B, like {name}=0..1",
+            a.vary
+        ))
+    })?;
+    let from = numbers(&format!("--vary {name}"), from)?[0];
+    let to = numbers(&format!("--vary {name}"), to)?[0];
+    let vary = if let Some(r) = c.parameters.iter().position(|p| p == name) {
+        Vary::Parameter(r)
+    } else if let Some(j) = c.dual.iter().position(|p| p == name) {
+        Vary::Coordinate(j)
+    } else {
+        return Err(invalid(format!(
+            "--vary {name}: not a parameter or a coordinate of `{}`; its parameters are {}, its \
+             coordinates {}",
+            s.name,
+            if c.parameters.is_empty() {
+                "none".to_string()
+            } else {
+                c.parameters.join(", ")
+            },
+            c.dual.join(", ")
+        )));
+    };
+    let mu0 = numbers("--at", &a.at)?;
+    if mu0.len() != c.dual.len() {
+        return Err(invalid(format!(
+            "--at has {} values but `{}` has {} coordinates ({})",
+            mu0.len(),
+            s.name,
+            c.dual.len(),
+            c.dual.join(", ")
+        )));
+    }
+    if let Vary::Coordinate(j) = vary {
+        if mu0[j] != from {
+            return Err(invalid(format!(
+                "--at gives {name} = {} but the range starts at {}; start the branch at its \
+                 first value",
+                format_f64(mu0[j]),
+                format_f64(from)
+            )));
+        }
+    }
+    let mut params = vec![f64::NAN; c.parameters.len()];
+    for p in &a.params {
+        let (n, v) = p
+            .split_once('=')
+            .ok_or_else(|| invalid(format!("--param `{p}`: write NAME=VALUE, like Gamma=1")))?;
+        let n = n.trim();
+        let r = c.parameters.iter().position(|q| q == n).ok_or_else(|| {
+            invalid(format!(
+                "`{n}` is not a parameter; the parameters are {}",
+                c.parameters.join(", ")
+            ))
+        })?;
+        if vary == Vary::Parameter(r) {
+            return Err(invalid(format!(
+                "--param {n}: {n} is varied by --vary; its range gives its values"
+            )));
+        }
+        if !params[r].is_nan() {
+            return Err(invalid(format!(
+                "--param {n} is given twice; give each parameter once"
+            )));
+        }
+        params[r] = numbers(&format!("--param {n}"), v)?[0];
+    }
+    if let Vary::Parameter(r) = vary {
+        params[r] = from;
+    }
+    if let Some(r) = params.iter().position(|v| v.is_nan()) {
+        return Err(invalid(format!(
+            "give the parameter with --param {}=VALUE",
+            c.parameters[r]
+        )));
+    }
+    let extra = s.tensor.family().map_or(0, |f| f.parameters().len() as u32);
+    let all = s
+        .tensor
+        .casimirs(2 + extra)
+        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
+    let casimirs = lie::casimir_generators(&all, &c, 2 + extra);
+    let eq = s.equations();
+    let branch = follow(&Request {
+        tensor: &s.tensor,
+        eq: &eq,
+        casimirs: &casimirs,
+        params,
+        mu0,
+        vary,
+        to,
+        steps: a.steps as usize,
+    })
+    .map_err(|e| invalid(format!("--at {}: {e}", a.at)))?;
+    if let Some(dir) = &a.out {
+        let figure = crate::plot::BranchFigure {
+            title: format!(
+                "{}: the branch in {name} (green: nonlinearly stable, blue: spectrally stable, \
+                 red: unstable)",
+                s.name
+            ),
+            parameter: name.to_string(),
+            branch: &branch,
+            coordinates: &c.dual,
+        };
+        for p in crate::plot::write_branch(std::path::Path::new(dir), &figure).map_err(invalid)? {
+            eprintln!("wrote {}", p.display());
+        }
+    }
+    Ok(match a.format {
+        CohomologyFormat::Text => text(&s.name, name, &c.dual, &branch),
+        CohomologyFormat::Json => json(&s.name, name, &branch),
+    })
+}
+
+fn point_text(p: &[f64]) -> String {
+    p.iter()
+        .map(|v| format!("{v:.6}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn eigen_text(ev: &[(f64, f64)]) -> String {
+    ev.iter()
+        .map(|(re, im)| match (*re == 0.0, *im == 0.0) {
+            (_, true) => format!("{re:.6}"),
+            (true, false) => format!("{im:.6}i"),
+            _ => format!("{re:.6}{:+.6}i", im),
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn text(system: &str, name: &str, coords: &[String], b: &Branch) -> String {
+    let first = b.points.first().map_or(0.0, |p| p.value);
+    let last = b.points.last().map_or(0.0, |p| p.value);
+    let mut out = format!(
+        "system {system}: the branch of equilibria in {name} from {} to {} ({} points; \
+         pseudo-arclength continuation){}\n",
+        format_f64(first),
+        format_f64(last),
+        b.points.len(),
+        if b.complete {
+            String::new()
+        } else if let Some(v) = b.undefined {
+            format!(
+                "; it stops before {name} = {}, where a denominator of the equations vanishes",
+                format_f64(v)
+            )
+        } else {
+            "; it did not reach the end of the range (it turned back at a fold, or the steps \
+             ran out)"
+                .to_string()
+        }
+    );
+    out.push_str(&format!(
+        "  {name}  ({})  verdict  eigenvalues on the leaf\n",
+        coords.join(", ")
+    ));
+    let n = b.points.len();
+    let every = n.div_ceil(SHOWN).max(1);
+    for (i, p) in b.points.iter().enumerate() {
+        if i % every == 0 || i + 1 == n {
+            out.push_str(&format!(
+                "  {:.6}  ({})  {}  {}\n",
+                p.value,
+                point_text(&p.point),
+                p.verdict.as_str(),
+                eigen_text(&p.eigenvalues)
+            ));
+        }
+    }
+    if b.bifurcations.is_empty() {
+        out.push_str("bifurcations: none on the branch\n");
+    } else {
+        out.push_str("bifurcations:\n");
+        for f in &b.bifurcations {
+            out.push_str(&format!(
+                "  {name} = {:.10}: {} at ({})\n",
+                f.value,
+                f.kind.as_str(),
+                point_text(&f.point)
+            ));
+        }
+    }
+    out
+}
+
+fn json(system: &str, name: &str, b: &Branch) -> String {
+    #[derive(Serialize)]
+    struct Point<'a> {
+        value: f64,
+        point: &'a [f64],
+        verdict: &'static str,
+        eigenvalues: Vec<[f64; 2]>,
+    }
+    #[derive(Serialize)]
+    struct Bif<'a> {
+        value: f64,
+        kind: &'static str,
+        point: &'a [f64],
+    }
+    #[derive(Serialize)]
+    struct Document<'a> {
+        format_version: u32,
+        system: &'a str,
+        parameter: &'a str,
+        complete: bool,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        undefined_at: Option<f64>,
+        branch: Vec<Point<'a>>,
+        bifurcations: Vec<Bif<'a>>,
+    }
+    let doc = Document {
+        format_version: crate::commands::derive::JSON_FORMAT_VERSION,
+        system,
+        parameter: name,
+        complete: b.complete,
+        undefined_at: b.undefined,
+        branch: b
+            .points
+            .iter()
+            .map(|p| Point {
+                value: p.value,
+                point: &p.point,
+                verdict: p.verdict.as_str(),
+                eigenvalues: p.eigenvalues.iter().map(|(a, b)| [*a, *b]).collect(),
+            })
+            .collect(),
+        bifurcations: b
+            .bifurcations
+            .iter()
+            .map(|f| Bif {
+                value: f.value,
+                kind: f.kind.as_str(),
+                point: &f.point,
+            })
+            .collect(),
+    };
+    format!("{}\n", crate::json::to_string(&doc))
+}
