@@ -1042,14 +1042,34 @@ where
     let b = f.branch;
     let (x0, x1) = range(b.points.iter().map(|p| p.value));
     let n = f.coordinates.len();
-    // The coordinate that changes most along the branch (the first on a tie).
+    // The coordinate that changes most along the branch (the first on a tie), other than the
+    // varied one where another changes at all.
     let spread = |i: usize| {
-        let (lo, hi) = range(b.points.iter().map(|p| p.point[i]));
-        hi - lo
+        let (lo, hi) = b
+            .points
+            .iter()
+            .map(|p| p.point[i])
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
+        let d = hi - lo;
+        // A change within round-off of the values is none.
+        if d > 1e-9 * lo.abs().max(hi.abs()) {
+            d
+        } else {
+            0.0
+        }
     };
-    let shown = (0..n)
-        .max_by(|&i, &j| spread(i).total_cmp(&spread(j)).then(j.cmp(&i)))
-        .unwrap_or(0);
+    let most = |skip: Option<usize>| {
+        (0..n)
+            .filter(|&i| Some(i) != skip)
+            .max_by(|&i, &j| spread(i).total_cmp(&spread(j)).then(j.cmp(&i)))
+    };
+    let varied = f.coordinates.iter().position(|c| *c == f.parameter);
+    let shown = match most(varied) {
+        Some(i) if varied.is_none() || spread(i) > 0.0 => i,
+        _ => most(None).unwrap_or(0),
+    };
     let panels = root
         .margin(8 * k, 0, 0, 0)
         .titled(&f.title, ("sans-serif", 16 * k))
@@ -1142,6 +1162,125 @@ pub fn write_branch(dir: &Path, f: &BranchFigure) -> Result<Vec<PathBuf>, String
         "branch".to_string(),
         (1000, 1000),
         |area, k| draw_branch(area, f, k)
+    ))
+}
+
+/// A stability diagram: several branches of equilibria in a plane of two of their quantities,
+/// each point coloured by its verdict, and the bifurcations marked and named.
+pub struct StabilityDiagram {
+    /// The title.
+    pub title: String,
+    /// The horizontal axis's name.
+    pub x_label: String,
+    /// The vertical axis's name.
+    pub y_label: String,
+    /// Each branch's points: (x, y, verdict).
+    pub branches: Vec<Vec<(f64, f64, &'static str)>>,
+    /// The bifurcations: (x, y, name).
+    pub marks: Vec<(f64, f64, String)>,
+}
+
+fn draw_stability<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    f: &StabilityDiagram,
+    k: u32,
+) -> Res
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(err)?;
+    let all = || f.branches.iter().flatten();
+    let (x0, x1) = range(all().map(|p| p.0));
+    let (y0, y1) = range(all().map(|p| p.1));
+    let (xs, ys) = (x1 - x0, y1 - y0);
+    let (x0, x1, y0, y1) = (
+        x0 - 0.05 * xs,
+        x1 + 0.05 * xs,
+        y0 - 0.05 * ys,
+        y1 + 0.05 * ys,
+    );
+    let mut chart = ChartBuilder::on(root)
+        .caption(&f.title, ("sans-serif", 16 * k))
+        .margin(12 * k)
+        .x_label_area_size(40 * k)
+        .y_label_area_size(70 * k)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(f.x_label.as_str())
+        .y_desc(f.y_label.as_str())
+        .label_style(("sans-serif", 12 * k))
+        .axis_desc_style(("sans-serif", 14 * k))
+        .x_label_formatter(&|v| tick(*v, xs))
+        .y_label_formatter(&|v| tick(*v, ys))
+        .draw()
+        .map_err(err)?;
+    for b in &f.branches {
+        chart
+            .draw_series(b.windows(2).map(|w| {
+                PathElement::new(
+                    vec![(w[0].0, w[0].1), (w[1].0, w[1].1)],
+                    verdict_color(w[1].2).stroke_width(2 * k),
+                )
+            }))
+            .map_err(err)?;
+        chart
+            .draw_series(
+                b.iter()
+                    .map(|&(x, y, v)| Circle::new((x, y), k + 1, verdict_color(v).filled())),
+            )
+            .map_err(err)?;
+    }
+    for (x, y, name) in &f.marks {
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                (*x, *y),
+                4 * k,
+                BLACK.stroke_width(k),
+            )))
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                name.clone(),
+                (*x + 0.01 * xs, *y + 0.03 * ys),
+                ("sans-serif", 12 * k).into_font(),
+            )))
+            .map_err(err)?;
+    }
+    for (i, v) in ["nonlinearly stable", "spectrally stable", "unstable"]
+        .iter()
+        .enumerate()
+    {
+        let at = (
+            x0 + 0.72 * (x1 - x0),
+            y1 - (0.05 + 0.05 * i as f64) * (y1 - y0),
+        );
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                at,
+                3 * k,
+                verdict_color(v).filled(),
+            )))
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                v.to_string(),
+                (at.0 + 0.02 * (x1 - x0), at.1),
+                ("sans-serif", 12 * k).into_font(),
+            )))
+            .map_err(err)?;
+    }
+    root.present().map_err(err)
+}
+
+/// Writes the stability diagram as `stability.svg`, `.png` and `.pdf` in `dir`.
+pub fn write_stability(dir: &Path, f: &StabilityDiagram) -> Result<Vec<PathBuf>, String> {
+    Ok(three_formats!(
+        dir,
+        "stability".to_string(),
+        (1000, 800),
+        |area, k| draw_stability(area, f, k)
     ))
 }
 

@@ -138,6 +138,7 @@ fn the_main_job_runs_with_no_arguments() {
         "coordinates",
         "leaves",
         "portrait",
+        "stability",
         "joukowski_trajectory",
         "joukowski_leaves",
     ] {
@@ -156,6 +157,19 @@ fn the_main_job_runs_with_no_arguments() {
     assert!(stdout.contains("dPx/dt = Py·Ω − Γ·Vy"), "{stdout}");
     assert!(stdout.contains("C1 = 2·Π·Γ + Px² + Py²"));
     assert!(stdout.contains("EoM: holds"));
+    // The stability diagram: the rotations change at the roots I·Γ/m2 and I·Γ/m1 of their
+    // closed-form condition, located to round-off.
+    let changes: Vec<f64> = stdout
+        .lines()
+        .filter(|l| l.contains("zero eigenvalue") && l.ends_with(" apart)"))
+        .map(|l| {
+            let gap = l.rsplit(", ").next().unwrap().trim_end_matches(" apart)");
+            gap.parse().unwrap()
+        })
+        .collect();
+    assert_eq!(changes.len(), 2, "{stdout}");
+    assert!(changes.iter().all(|g| *g < 1e-10), "{changes:?}");
+    assert!(stdout.contains("nonlinearly stable, then unstable, then nonlinearly stable"));
     let last = stdout.lines().last().unwrap();
     assert_eq!(last, "17 claims checked, 9 hold, 8 fail");
 }

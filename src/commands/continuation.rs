@@ -112,24 +112,8 @@ pub fn continuation(a: &ContinueArgs) -> Result<String, CliError> {
             c.parameters[r]
         )));
     }
-    let extra = s.tensor.family().map_or(0, |f| f.parameters().len() as u32);
-    let all = s
-        .tensor
-        .casimirs(2 + extra)
-        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
-    let casimirs = lie::casimir_generators(&all, &c, 2 + extra);
-    let eq = s.equations();
-    let branch = follow(&Request {
-        tensor: &s.tensor,
-        eq: &eq,
-        casimirs: &casimirs,
-        params,
-        mu0,
-        vary,
-        to,
-        steps: a.steps as usize,
-    })
-    .map_err(|e| invalid(format!("--at {}: {e}", a.at)))?;
+    let branch = branch_of(&s, params, mu0, vary, to, a.steps as usize)
+        .map_err(|e| invalid(format!("--at {}: {e}", a.at)))?;
     if let Some(dir) = &a.out {
         let figure = crate::plot::BranchFigure {
             title: format!(
@@ -149,6 +133,38 @@ pub fn continuation(a: &ContinueArgs) -> Result<String, CliError> {
         CohomologyFormat::Text => text(&s.name, name, &c.dual, &branch),
         CohomologyFormat::Json => json(&s.name, name, &branch),
     })
+}
+
+/// The branch of `s` (its mass matrix given) from `mu0` with parameter values `params`, varying
+/// `vary` to `to` in about `steps` steps; the Casimirs are the generators of degree ≤ 2 (and the
+/// family's parameters' degree).
+pub fn branch_of(
+    s: &lie::spec_file::SystemModel,
+    params: Vec<f64>,
+    mu0: Vec<f64>,
+    vary: Vary,
+    to: f64,
+    steps: usize,
+) -> Result<Branch, CliError> {
+    let c = s.tensor.coordinates();
+    let extra = s.tensor.family().map_or(0, |f| f.parameters().len() as u32);
+    let all = s
+        .tensor
+        .casimirs(2 + extra)
+        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
+    let casimirs = lie::casimir_generators(&all, c, 2 + extra);
+    let eq = s.equations();
+    follow(&Request {
+        tensor: &s.tensor,
+        eq: &eq,
+        casimirs: &casimirs,
+        params,
+        mu0,
+        vary,
+        to,
+        steps,
+    })
+    .map_err(|e| invalid(e.to_string()))
 }
 
 fn point_text(p: &[f64]) -> String {

@@ -146,6 +146,7 @@ pub fn main_job() -> Result<String, CliError> {
     };
     simulate_and_draw(&opts, &info, "integrated", &mut out)?;
     portrait_section(&sys, &body, &mu0, gamma, &mut out)?;
+    stability_section(&sys, &body, gamma, &mut out)?;
     joukowski_section(&sys, &xi0, gamma, &mut out)?;
     out.push_str(
         "\nThe machine check of the paper (cargo run --release --example paper_check):\n\n",
@@ -203,6 +204,121 @@ fn portrait_section(
             out.push('\n');
         }
         Err(e) => out.push_str(&format!("  portrait not written: {e}\n")),
+    }
+    Ok(())
+}
+
+/// The stability diagram of the ellipse's relative equilibria: the pure rotations (Π, 0, 0) and
+/// the two families of translations that branch off them, (IΓ/m1, Px, 0) and (IΓ/m2, 0, Py),
+/// each followed by `lie continue`, its bifurcations located and compared with the roots of the
+/// closed-form condition (Γ·I − m1·w)(Γ·I − m2·w) ≥ 0.
+fn stability_section(
+    sys: &lie::spec_file::SystemModel,
+    body: &lie::body::Ellipse,
+    gamma: f64,
+    out: &mut String,
+) -> Result<(), CliError> {
+    use crate::commands::continuation::branch_of;
+    use lie::dynamics::continuation::{Branch, Vary};
+    let mut exact_sys = sys.clone();
+    crate::commands::derive::with_mass(
+        &mut exact_sys,
+        &crate::commands::derive::Extras {
+            mass: None,
+            body: Some(format!("ellipse:{},{}", body.a, body.b)),
+            standalone: false,
+        },
+    )?;
+    let m = body.mass_matrix();
+    let (inertia, m1, m2) = (m[0][0], m[1][1], m[2][2]);
+    let (wx, wy) = (inertia * gamma / m1, inertia * gamma / m2);
+    let follow = |mu0: [f64; 3], j: usize, to: f64| -> Result<Branch, CliError> {
+        branch_of(
+            &exact_sys,
+            vec![gamma],
+            mu0.to_vec(),
+            Vary::Coordinate(j),
+            to,
+            60,
+        )
+    };
+    let rotations = follow([-0.15, 0.0, 0.0], 0, 0.45)?;
+    let families = [
+        follow([wx, 0.02, 0.0], 1, 0.8)?,
+        follow([wx, -0.02, 0.0], 1, -0.8)?,
+        follow([wy, 0.0, 0.02], 2, 0.8)?,
+        follow([wy, 0.0, -0.02], 2, -0.8)?,
+    ];
+    let verdicts = |b: &Branch| {
+        let mut v: Vec<&str> = Vec::new();
+        for p in &b.points {
+            if v.last() != Some(&p.verdict.as_str()) {
+                v.push(p.verdict.as_str());
+            }
+        }
+        v.join(", then ")
+    };
+    out.push_str(&format!(
+        "
+The stability diagram (lie continue --vary Pi=…, Px=…, Py=…, from the closed-form \
+         condition (Γ·I − m1·w)·(Γ·I − m2·w) ≥ 0 of lie stability --at w,0,0):\n  the pure \
+         rotations (Π, 0, 0), Π from −0.15 to 0.45: {}\n",
+        verdicts(&rotations)
+    ));
+    for f in &rotations.bifurcations {
+        let exact = if (f.value - wy).abs() < (f.value - wx).abs() {
+            ("I·Γ/m2", wy)
+        } else {
+            ("I·Γ/m1", wx)
+        };
+        out.push_str(&format!(
+            "    Π = {:.10}: {} ({} = {:.10}, {:.1e} apart)\n",
+            f.value,
+            f.kind.as_str(),
+            exact.0,
+            exact.1,
+            (f.value - exact.1).abs()
+        ));
+    }
+    out.push_str(&format!(
+        "  the translations along x branching there, (I·Γ/m1, Px, 0), 0.02 ≤ |Px| ≤ 0.8: {}\n  \
+         the translations along y, (I·Γ/m2, 0, Py), 0.02 ≤ |Py| ≤ 0.8: {}\n",
+        verdicts(&families[0]),
+        verdicts(&families[2])
+    ));
+    let points = |b: &Branch| -> Vec<(f64, f64, &'static str)> {
+        b.points
+            .iter()
+            .map(|p| (p.point[0], p.point[1] + p.point[2], p.verdict.as_str()))
+            .collect()
+    };
+    let diagram = crate::plot::StabilityDiagram {
+        title: format!(
+            "ellipse a = {}, b = {}, Γ = {gamma}: relative equilibria (green: nonlinearly stable, \
+             red: unstable)",
+            body.a, body.b
+        ),
+        x_label: "Π".into(),
+        y_label: "Px (translations along x), Py (along y)".into(),
+        branches: std::iter::once(&rotations)
+            .chain(&families)
+            .map(points)
+            .collect(),
+        marks: rotations
+            .bifurcations
+            .iter()
+            .map(|f| (f.value, 0.0, format!("Π = {:.6}", f.value)))
+            .collect(),
+    };
+    match crate::plot::write_stability(std::path::Path::new("out"), &diagram) {
+        Ok(paths) => {
+            out.push_str("  stability diagram:");
+            for p in paths {
+                out.push_str(&format!(" {}", p.display()));
+            }
+            out.push('\n');
+        }
+        Err(e) => out.push_str(&format!("  stability diagram not written: {e}\n")),
     }
     Ok(())
 }
