@@ -549,6 +549,14 @@ pub struct StabilityArgs {
     /// The largest degree of the Casimirs the energy–Casimir test uses.
     #[arg(long, default_value_t = 2)]
     pub degree: u32,
+    /// At a point written in names: the plane of two free names and their ranges,
+    /// X=A..B,Y=C..D (like w=0..1,Gamma=0..2), in which to draw where the point is spectrally
+    /// stable, from the exact condition (with --out; every other name given a value).
+    #[arg(long, requires = "out", allow_hyphen_values = true)]
+    pub region: Option<String>,
+    /// The folder the region's figure goes to (region.svg, .png, .pdf).
+    #[arg(long, requires = "region")]
+    pub out: Option<String>,
     /// The output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: CohomologyFormat,

@@ -1284,6 +1284,134 @@ pub fn write_stability(dir: &Path, f: &StabilityDiagram) -> Result<Vec<PathBuf>,
     ))
 }
 
+/// How a cell of a region figure is judged.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Judged {
+    /// The condition holds: spectrally stable.
+    Stable,
+    /// It fails: unstable.
+    Unstable,
+    /// The point is no equilibrium there.
+    NoEquilibrium,
+    /// Outside the condition's assumptions (a name in a denominator not positive).
+    Outside,
+}
+
+/// The plane of two names, each cell shaded by its judgement, and the boundaries as curves.
+pub struct RegionFigure {
+    /// The title.
+    pub title: String,
+    /// The horizontal name.
+    pub x_name: String,
+    /// The vertical name.
+    pub y_name: String,
+    /// The horizontal range.
+    pub x_range: (f64, f64),
+    /// The vertical range.
+    pub y_range: (f64, f64),
+    /// The cells, row `j` (bottom first) and column `i`.
+    pub cells: Vec<Vec<Judged>>,
+    /// The boundary's segments.
+    pub segments: Vec<[(f64, f64); 2]>,
+}
+
+fn judged_color(j: Judged) -> RGBColor {
+    match j {
+        Judged::Stable => RGBColor(186, 228, 179),
+        Judged::Unstable => RGBColor(252, 187, 161),
+        Judged::NoEquilibrium => RGBColor(230, 230, 230),
+        Judged::Outside => RGBColor(255, 255, 255),
+    }
+}
+
+fn draw_region<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &RegionFigure, k: u32) -> Res
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(err)?;
+    let ((x0, x1), (y0, y1)) = (f.x_range, f.y_range);
+    let (xs, ys) = (x1 - x0, y1 - y0);
+    let mut chart = ChartBuilder::on(root)
+        .caption(&f.title, ("sans-serif", 16 * k))
+        .margin(12 * k)
+        .x_label_area_size(40 * k)
+        .y_label_area_size(70 * k)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(err)?;
+    let rows = f.cells.len().max(1);
+    let cols = f.cells.first().map_or(1, |r| r.len().max(1));
+    let (dx, dy) = (xs / cols as f64, ys / rows as f64);
+    chart
+        .draw_series(f.cells.iter().enumerate().flat_map(|(j, row)| {
+            row.iter().enumerate().map(move |(i, c)| {
+                let (a, b) = (x0 + i as f64 * dx, y0 + j as f64 * dy);
+                Rectangle::new([(a, b), (a + dx, b + dy)], judged_color(*c).filled())
+            })
+        }))
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(f.x_name.as_str())
+        .y_desc(f.y_name.as_str())
+        .label_style(("sans-serif", 12 * k))
+        .axis_desc_style(("sans-serif", 14 * k))
+        .x_label_formatter(&|v| tick(*v, xs))
+        .y_label_formatter(&|v| tick(*v, ys))
+        .draw()
+        .map_err(err)?;
+    chart
+        .draw_series(
+            f.segments
+                .iter()
+                .map(|s| PathElement::new(vec![s[0], s[1]], BLACK.stroke_width(2 * k))),
+        )
+        .map_err(err)?;
+    let present = |j: Judged| f.cells.iter().flatten().any(|c| *c == j);
+    let legend: Vec<(Judged, &str)> = [
+        (Judged::Stable, "spectrally stable"),
+        (Judged::Unstable, "unstable"),
+        (Judged::NoEquilibrium, "not an equilibrium"),
+        (Judged::Outside, "outside the assumptions"),
+    ]
+    .into_iter()
+    .filter(|(j, _)| present(*j))
+    .collect();
+    for (i, (j, label)) in legend.iter().enumerate() {
+        let at = (x0 + 0.03 * xs, y1 - (0.05 + 0.06 * i as f64) * ys);
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [at, (at.0 + 0.03 * xs, at.1 - 0.035 * ys)],
+                judged_color(*j).filled(),
+            )))
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [at, (at.0 + 0.03 * xs, at.1 - 0.035 * ys)],
+                BLACK.stroke_width(k),
+            )))
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                label.to_string(),
+                (at.0 + 0.04 * xs, at.1),
+                ("sans-serif", 13 * k).into_font(),
+            )))
+            .map_err(err)?;
+    }
+    root.present().map_err(err)
+}
+
+/// Writes the region figure as `region.svg`, `.png` and `.pdf` in `dir`.
+pub fn write_region(dir: &Path, f: &RegionFigure) -> Result<Vec<PathBuf>, String> {
+    Ok(three_formats!(
+        dir,
+        "region".to_string(),
+        (900, 800),
+        |area, k| draw_region(area, f, k)
+    ))
+}
+
 /// Writes the section's figure as `section.svg`, `.png` and `.pdf` in `dir`.
 pub fn write_section(dir: &Path, f: &SectionFigure) -> Result<Vec<PathBuf>, String> {
     Ok(three_formats!(

@@ -355,9 +355,10 @@ mod numeric {
     use clap::Parser;
     use lie_cli::cli::{Cli, Command};
 
-    const BASES: [&str; 19] = [
+    const BASES: [&str; 20] = [
         "continue examples/specs/heavy_top.lie --system HeavyTop --param I1=1 --param I2=1 --param I3=1/2 --param m=1 --param g=1 --param l=1 --at 0,0,1,0,0,1 --vary M3=1..3 --steps 20 --format json",
         "continue examples/specs/circulation.lie --system Circulation --mass 1,2,4 --param Gamma=1 --at 0.05,0,0 --vary Pi=0.05..0.8 --steps 20",
+        "stability examples/specs/circulation.lie --system Circulation --mass 1,2,4 --at w,0,0 --region w=0..1,Gamma=0..2",
         "stability examples/specs/heavy_top.lie --system HeavyTop --at 0,0,L,0,0,1 --param I2=I1 --param I3=1/2 --format json",
         "lyapunov examples/specs/heavy_top.lie --system HeavyTop --param I1=1 --param I2=1 --param I3=1/2 --param m=1 --param g=1 --param l=1 --mu0 0.1,0.2,3,0,0.6,0.8 --t-end 20 --interval 1 --format json",
         "lyapunov examples/specs/so3.lie --system So3 --mass 1,2,3 --mu0 0,1,0 --t-end 10 --interval 0.5 --method rk4 --dt 0.01 --format csv",
@@ -488,7 +489,8 @@ mod numeric {
         let mut argv: Vec<String> = std::iter::once("lie".to_string())
             .chain(args.iter().cloned())
             .collect();
-        if args[0] == "plot" {
+        let region = args.iter().any(|a| a == "--region");
+        if args[0] == "plot" || region {
             let _ = std::fs::remove_dir_all(&figures);
             argv.extend(["--out".to_string(), figures.display().to_string()]);
         }
@@ -510,7 +512,7 @@ mod numeric {
             ) => {}
             _ => return,
         }
-        if matches!(cli.command, Some(Command::Plot(_))) {
+        if matches!(cli.command, Some(Command::Plot(_))) || region {
             if lie_cli::commands::run_to(cli, &mut std::io::sink()).is_ok() {
                 check_figures(&figures, &args.join(" "));
             }
@@ -587,7 +589,9 @@ mod numeric {
             }
             pdfs += 1;
         }
-        assert!(pdfs >= 2, "lie plot wrote {pdfs} PDF files: lie {line}");
+        // `lie plot` writes two figures or more, a region one.
+        let least = if line.contains("--region") { 1 } else { 2 };
+        assert!(pdfs >= least, "wrote {pdfs} PDF files: lie {line}");
     }
 
     /// The PDF's structure, read from its end: `startxref` gives the table, whose every object in
@@ -690,7 +694,8 @@ mod numeric {
         let mut plotting = Duration::ZERO;
         while start.elapsed() < Duration::from_secs(secs) {
             let mut base = BASES[rng.below(BASES.len())];
-            while base.starts_with("plot") && plotting * 3 > start.elapsed() {
+            let draws = |b: &str| b.starts_with("plot") || b.contains("--region");
+            while draws(base) && plotting * 3 > start.elapsed() {
                 base = BASES[rng.below(BASES.len())];
             }
             let args = mutate(&mut rng, base);
@@ -710,7 +715,7 @@ mod numeric {
                 Err(_) => panic!("numeric input ran past {SLOW:?}: lie {line}"),
             };
             let took = began.elapsed();
-            if base.starts_with("plot") {
+            if draws(base) {
                 plotting += took;
             }
             if outcome.is_err() {

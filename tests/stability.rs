@@ -1508,6 +1508,87 @@ system Body on Se2 { bracket minus; magnetic (Vx, Vy) = Gamma; hamiltonian 1/2*P
     }
 }
 
+/// `lie stability --at w,0,0 --region w=0..1,Gamma=0..2 --out DIR`: the pure rotations' plane of
+/// w and Γ, each cell judged from the closed-form condition; cells spread over the plane judged
+/// a second way by the exact analysis at the cell's centre (`lie stability` at numbers), and the
+/// unstable share against the area of the wedge 2·w < Γ < 4·w in the box (1/4).
+#[test]
+fn the_region_of_the_pure_rotations_is_the_exact_analysis_cell_by_cell() {
+    let dir = std::env::temp_dir().join(format!("lie-region-{}", std::process::id()));
+    let (code, out, err) = lie(&[
+        "stability",
+        "examples/specs/circulation.lie",
+        "--system",
+        "Circulation",
+        "--mass",
+        "1,2,4",
+        "--at",
+        "w,0,0",
+        "--region",
+        "w=0..1,Gamma=0..2",
+        "--out",
+        dir.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    for ext in ["svg", "png", "pdf"] {
+        assert!(dir.join(format!("region.{ext}")).exists(), "{ext}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    let doc: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let rows: Vec<&str> = doc["region"]["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_str().unwrap())
+        .collect();
+    let n = rows.len();
+    assert!(n >= 50 && rows.iter().all(|r| r.len() == n), "{n}");
+    let unstable = rows
+        .iter()
+        .flat_map(|r| r.chars())
+        .filter(|c| *c == 'u')
+        .count();
+    let share = unstable as f64 / (n * n) as f64;
+    assert!((share - 0.25).abs() < 4.0 / n as f64, "{share}");
+    let mut checked = 0;
+    for j in (0..n).step_by(n / 9 + 1) {
+        for i in (0..n).step_by(n / 7 + 1) {
+            // The centre: w = (2i + 1)/(2n), Γ = 2·(2j + 1)/(2n).
+            let w = format!("{}/{}", 2 * i + 1, 2 * n);
+            let gamma = format!("{}/{}", 2 * (2 * j + 1), 2 * n);
+            let (code, verdict, err) = lie(&[
+                "stability",
+                "examples/specs/circulation.lie",
+                "--system",
+                "Circulation",
+                "--mass",
+                "1,2,4",
+                "--at",
+                &format!("{w},0,0"),
+                "--param",
+                &format!("Gamma={gamma}"),
+            ]);
+            assert_eq!(code, 0, "{err}");
+            let cell = rows[j].as_bytes()[i] as char;
+            let last = verdict.lines().last().unwrap();
+            if i == j {
+                // The centre is on the boundary Γ = 2·w: the spectrum is {0}, twice and not
+                // semisimple, so spectrally stable (the condition's ≥), while the exact verdict
+                // goes further, to the nonlinear instability of a degenerate saddle.
+                assert_eq!(cell, 's', "w = {w}, Γ = {gamma}");
+                assert!(verdict.contains("lambda^2\n") && last.contains("unstable"));
+                continue;
+            }
+            let expected = if last.contains("unstable") { 'u' } else { 's' };
+            assert_eq!(cell, expected, "w = {w}, Γ = {gamma}: {last}");
+            checked += 1;
+        }
+    }
+    assert!(checked >= 40, "{checked}");
+}
+
 /// `lie continue`: the sleeping top's Hamiltonian–Hopf point and the pure rotations' changes,
 /// located on their branches and checked against the exact roots of the closed-form conditions
 /// (`lie stability` at the point written in names); the branch's verdicts against perturbed

@@ -164,10 +164,233 @@ pub fn conditions(a: &StabilityArgs, s: &SystemModel) -> Result<String, CliError
             e => invalid(e.to_string()),
         },
     )?;
+    let mut figure = None;
+    if let (Some(region), Some(dir)) = (&a.region, &a.out) {
+        let f = region_figure(s, &p, &c, region)?;
+        for path in crate::plot::write_region(std::path::Path::new(dir), &f).map_err(invalid)? {
+            eprintln!("wrote {}", path.display());
+        }
+        figure = Some(f);
+    }
     Ok(match a.format {
         CohomologyFormat::Text => text(a, s, &p, &c),
-        CohomologyFormat::Json => json(a, s, &p, &c),
+        CohomologyFormat::Json => json(a, s, &p, &c, figure.as_ref()),
     })
+}
+
+/// The cells of a region's grid on a side.
+const REGION_CELLS: usize = 160;
+
+/// The region figure of `--region X=A..B,Y=C..D`: each cell of a grid judged exactly at its
+/// centre (spectrally stable, unstable, no equilibrium, or outside the assumptions), and the zero
+/// sets of the condition's factors where they separate cells judged differently.
+fn region_figure(
+    s: &SystemModel,
+    p: &Parsed,
+    c: &PointConditions,
+    region: &str,
+) -> Result<crate::plot::RegionFigure, CliError> {
+    use lie::Rational;
+    let free = free_names(s, p);
+    let axes: Vec<&str> = region.split(',').map(str::trim).collect();
+    let example = || {
+        let mut f = free.iter();
+        match (f.next(), f.next()) {
+            (Some(x), Some(y)) => format!("{x}=0..1,{y}=0..1"),
+            _ => "w=0..1,Gamma=0..2".to_string(),
+        }
+    };
+    if axes.len() != 2 {
+        return Err(invalid(format!(
+            "--region `{region}`: give two names and their ranges, like {}",
+            example()
+        )));
+    }
+    let mut parsed = Vec::new();
+    for axis in &axes {
+        let (name, range) = axis
+            .split_once('=')
+            .and_then(|(n, r)| r.split_once("..").map(|(a, b)| (n.trim(), (a, b))))
+            .ok_or_else(|| {
+                invalid(format!(
+                    "--region `{axis}`: write NAME=A..B, like {}",
+                    example()
+                ))
+            })?;
+        if !free.iter().any(|f| f == name) {
+            return Err(invalid(format!(
+                "--region {name}: not a free name of the point; the free names are {}",
+                free.join(", ")
+            )));
+        }
+        let var = p.names.iter().position(|n| n == name).expect("a free name");
+        let lo = crate::input::exact_numbers(&format!("--region {name}"), range.0)?;
+        let hi = crate::input::exact_numbers(&format!("--region {name}"), range.1)?;
+        if lo[0] >= hi[0] {
+            return Err(invalid(format!(
+                "--region {name}={}..{}: the range is empty; give A < B",
+                range.0.trim(),
+                range.1.trim()
+            )));
+        }
+        parsed.push((name.to_string(), var, lo[0].clone(), hi[0].clone()));
+    }
+    if parsed[0].1 == parsed[1].1 {
+        return Err(invalid(format!(
+            "--region names {} twice; give two different names",
+            parsed[0].0
+        )));
+    }
+    let others: Vec<&String> = free
+        .iter()
+        .filter(|f| **f != parsed[0].0 && **f != parsed[1].0)
+        .collect();
+    if !others.is_empty() {
+        return Err(invalid(format!(
+            "--region draws a plane of two names, and {} still free; give {} a value with --param",
+            others
+                .iter()
+                .map(|o| o.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+            if others.len() == 1 { "it" } else { "each" }
+        )));
+    }
+    let spectral = c.spectral.as_ref().map_err(|why| {
+        invalid(format!(
+            "--region: the spectral condition was not derived ({why})"
+        ))
+    })?;
+    let n = REGION_CELLS;
+    let at = |i: usize, j: usize, half: bool| -> Vec<Rational> {
+        let mut point = vec![Rational::ZERO; p.names.len()];
+        for (k, idx) in [(0usize, i), (1, j)] {
+            let (_, var, lo, hi) = &parsed[k];
+            let t = Rational::integer((2 * idx + usize::from(half)) as i64)
+                / Rational::integer(2 * n as i64);
+            point[*var] = lo.clone() + (hi.clone() - lo.clone()) * t;
+        }
+        point
+    };
+    use crate::plot::Judged;
+    let judge = |point: &[Rational]| -> Judged {
+        if c.positive.iter().any(|&v| point[v] <= Rational::ZERO) {
+            return Judged::Outside;
+        }
+        if c.residual
+            .iter()
+            .any(|r| r.eval(point).is_none_or(|v| !v.is_zero()))
+        {
+            return Judged::NoEquilibrium;
+        }
+        match spectral.holds_at(point) {
+            Some(true) => Judged::Stable,
+            Some(false) => Judged::Unstable,
+            None => Judged::Outside,
+        }
+    };
+    let cells: Vec<Vec<Judged>> = (0..n)
+        .map(|j| (0..n).map(|i| judge(&at(i, j, true))).collect())
+        .collect();
+    // The factors of the condition's atoms, and their zero sets by marching squares on the grid's
+    // corners, kept in the cells beside one judged otherwise.
+    let mut factors: Vec<lie::Polynomial> = Vec::new();
+    collect_factors(spectral, &mut factors);
+    let corner =
+        |i: usize, j: usize| -> Vec<f64> { at(i, j, false).iter().map(|r| r.to_f64()).collect() };
+    let corners: Vec<Vec<Vec<f64>>> = (0..=n)
+        .map(|j| (0..=n).map(|i| corner(i, j)).collect())
+        .collect();
+    let (xv, yv) = (parsed[0].1, parsed[1].1);
+    let mut segments = Vec::new();
+    for f in &factors {
+        let v: Vec<Vec<f64>> = corners
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|pt| f.eval_f64(pt).unwrap_or(f64::NAN))
+                    .collect()
+            })
+            .collect();
+        for j in 0..n {
+            for i in 0..n {
+                let here = cells[j][i];
+                let differs = [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)]
+                    .iter()
+                    .any(|(di, dj)| {
+                        let (a, b) = (i as i64 + di, j as i64 + dj);
+                        (0..n as i64).contains(&a)
+                            && (0..n as i64).contains(&b)
+                            && cells[b as usize][a as usize] != here
+                    });
+                if !differs {
+                    continue;
+                }
+                let ring = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
+                let mut cuts = Vec::new();
+                for e in 0..4 {
+                    let (a, b) = (ring[e], ring[(e + 1) % 4]);
+                    let (fa, fb) = (v[a.1][a.0], v[b.1][b.0]);
+                    if fa.is_finite() && fb.is_finite() && (fa < 0.0) != (fb < 0.0) {
+                        let t = fa / (fa - fb);
+                        let (pa, pb) = (&corners[a.1][a.0], &corners[b.1][b.0]);
+                        cuts.push((
+                            pa[xv] + t * (pb[xv] - pa[xv]),
+                            pa[yv] + t * (pb[yv] - pa[yv]),
+                        ));
+                    }
+                }
+                for pair in cuts.chunks(2) {
+                    if let [a, b] = pair {
+                        segments.push([*a, *b]);
+                    }
+                }
+            }
+        }
+    }
+    let range = |k: usize| (parsed[k].2.to_f64(), parsed[k].3.to_f64());
+    Ok(crate::plot::RegionFigure {
+        title: format!(
+            "{} at ({}): where it is spectrally stable",
+            s.name,
+            p.point
+                .iter()
+                .map(|e| render_polynomial(e, Style::Text, &styled_names(&p.names, Style::Text)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        x_name: parsed[0].0.clone(),
+        y_name: parsed[1].0.clone(),
+        x_range: range(0),
+        y_range: range(1),
+        cells,
+        segments,
+    })
+}
+
+/// The distinct non-constant factors of the condition's atoms.
+fn collect_factors(c: &Condition, out: &mut Vec<lie::Polynomial>) {
+    match c {
+        Condition::True | Condition::False => {}
+        Condition::Atom(f, _) => {
+            for (q, _) in &f.factors {
+                if !out.contains(q) {
+                    out.push(q.clone());
+                }
+            }
+            for &(v, _) in f.monomial.factors() {
+                let x = lie::Polynomial::var(v);
+                if !out.contains(&x) {
+                    out.push(x);
+                }
+            }
+        }
+        Condition::All(v) | Condition::Any(v) => {
+            for c in v {
+                collect_factors(c, out);
+            }
+        }
+    }
 }
 
 /// The names still free: the parameters without a value and the point's own.
@@ -280,7 +503,49 @@ fn text(a: &StabilityArgs, s: &SystemModel, p: &Parsed, c: &PointConditions) -> 
     out
 }
 
-fn json(a: &StabilityArgs, s: &SystemModel, p: &Parsed, c: &PointConditions) -> String {
+/// The region in JSON: the names, their ranges, and the cells' judgements row by row from the
+/// bottom (`s` spectrally stable, `u` unstable, `n` no equilibrium, `o` outside the
+/// assumptions), each judged exactly at its centre.
+#[derive(Serialize)]
+struct RegionJson<'a> {
+    x: &'a str,
+    y: &'a str,
+    x_range: [f64; 2],
+    y_range: [f64; 2],
+    cells: Vec<String>,
+}
+
+fn region_json(f: &crate::plot::RegionFigure) -> RegionJson<'_> {
+    use crate::plot::Judged;
+    RegionJson {
+        x: &f.x_name,
+        y: &f.y_name,
+        x_range: [f.x_range.0, f.x_range.1],
+        y_range: [f.y_range.0, f.y_range.1],
+        cells: f
+            .cells
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|c| match c {
+                        Judged::Stable => 's',
+                        Judged::Unstable => 'u',
+                        Judged::NoEquilibrium => 'n',
+                        Judged::Outside => 'o',
+                    })
+                    .collect()
+            })
+            .collect(),
+    }
+}
+
+fn json(
+    a: &StabilityArgs,
+    s: &SystemModel,
+    p: &Parsed,
+    c: &PointConditions,
+    figure: Option<&crate::plot::RegionFigure>,
+) -> String {
     let vars = styled_names(&p.names, Style::Sympy);
     #[derive(Serialize)]
     struct Conditions {
@@ -289,7 +554,7 @@ fn json(a: &StabilityArgs, s: &SystemModel, p: &Parsed, c: &PointConditions) -> 
         energy_casimir: Option<String>,
     }
     #[derive(Serialize)]
-    struct Document {
+    struct Document<'a> {
         format_version: u32,
         system: String,
         method: &'static str,
@@ -302,6 +567,8 @@ fn json(a: &StabilityArgs, s: &SystemModel, p: &Parsed, c: &PointConditions) -> 
         spectral_reason: Option<String>,
         energy_casimir_reason: &'static str,
         assumptions: Vec<String>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        region: Option<RegionJson<'a>>,
     }
     let _ = a;
     let doc = Document {
@@ -342,6 +609,7 @@ fn json(a: &StabilityArgs, s: &SystemModel, p: &Parsed, c: &PointConditions) -> 
         spectral_reason: c.spectral.as_ref().err().cloned(),
         energy_casimir_reason: "not derived at a point written in names",
         assumptions: assumptions(p, c),
+        region: figure.map(region_json),
     };
     format!("{}\n", crate::json::to_string(&doc))
 }

@@ -153,6 +153,11 @@ pub fn stability(a: &StabilityArgs) -> Result<String, CliError> {
         }
         return crate::commands::conditions::conditions(a, &s);
     }
+    if a.region.is_some() {
+        return Err(invalid(
+            "--region draws the stability condition at a point written in names, and this point              and its parameters are all numbers; leave the two names of the plane free, like              --at w,0,0 --region w=0..1,Gamma=0..2",
+        ));
+    }
     let mu = exact_numbers("--at", at)?;
     if mu.len() != coords.dual.len() {
         return Err(invalid(format!(
