@@ -796,13 +796,23 @@ for G in (1, 2):
         v = {{"Gamma": G, "I": 1, "m1": 2, "m2": 4, "w": w}}
         ok = ok and bool(c.subs({{s[n]: x for n, x in v.items()}})) == (not inside)
     out.append(ok)
+# The energy-Casimir condition: definite exactly outside the closed band (strictly).
+e = sympify(json.loads({rotations:?})["conditions"]["energy_casimir"], locals=s)
+for G in (1, 2):
+    ok = True
+    for k in range(0, 41):
+        w = R(k, 40) * G
+        outside = w < R(G, 4) or w > R(G, 2)
+        v = {{"Gamma": G, "I": 1, "m1": 2, "m2": 4, "w": w}}
+        ok = ok and bool(e.subs({{s[n]: x for n, x in v.items()}})) == outside
+    out.append(ok)
 print(out)
 "#
     );
     if let Some(out) = python(&script) {
         assert_eq!(
             out.trim(),
-            "[[True, False, True, False], [True, False, True, False], True, True]"
+            "[[True, False, True, False], [True, False, True, False], True, True, True, True]"
         );
     }
 }

@@ -317,12 +317,12 @@ fn check_leaves(t: &lie::PoissonTensor, params: &[f64], seed: u64) {
         let l = t.eval_f64(&mu, params).unwrap();
         let image: Vec<Vec<f64>> = (0..n).map(|k| (0..n).map(|i| l[i][k]).collect()).collect();
         let gens: Vec<Vec<f64>> = (0..n).map(|i| aff.generator(i, &mu)).collect();
-        let r_image = lie::numeric_rank(&image, 1e-9);
-        let r_gens = lie::numeric_rank(&gens, 1e-9);
+        let r_image = lie::numeric_rank(&image, 1e-9).unwrap();
+        let r_gens = lie::numeric_rank(&gens, 1e-9).unwrap();
         let both: Vec<Vec<f64>> = image.iter().chain(&gens).cloned().collect();
         assert_eq!(r_image, r_gens);
         assert_eq!(
-            lie::numeric_rank(&both, 1e-9),
+            lie::numeric_rank(&both, 1e-9).unwrap(),
             r_image,
             "the orbit leaves the leaf"
         );

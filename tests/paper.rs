@@ -170,7 +170,7 @@ fn rank_with_leaf(
         let g = action(Se2Element::exp([-e * b[0], -e * b[1], -e * b[2]]), mu);
         vecs.push((0..3).map(|i| (f[i] - g[i]) / (2.0 * e)).collect());
     }
-    lie::numeric_rank(&vecs, 1e-6)
+    lie::numeric_rank(&vecs, 1e-6).unwrap()
 }
 
 #[test]

@@ -1360,7 +1360,7 @@ fn equilibria_once_each_on_the_leaf_asked_for_and_lines_as_lines() {
 /// polynomial is the analysis's there.
 mod conditions {
     use super::{load, q};
-    use lie::stability::{analyse, point_conditions_with, PointConditions};
+    use lie::stability::{analyse, point_conditions_casimirs, PointConditions};
     use lie::{Polynomial, Rational};
 
     /// Checks `c` against the analysis at each sample: `params` the parameters' values, `names`
@@ -1376,7 +1376,9 @@ mod conditions {
         let cas = s.tensor.casimirs(2).unwrap();
         let eq = s.equations();
         let condition = c.spectral.as_ref().unwrap();
+        let ec = c.energy_casimir.as_ref().unwrap();
         let (mut stable, mut unstable) = (0, 0);
+        let (mut definite, mut indefinite) = (0, 0);
         for (params, names) in samples {
             let mut x = vec![Rational::ZERO; 2 * n + k];
             x[n..n + k].clone_from_slice(params);
@@ -1401,8 +1403,40 @@ mod conditions {
             } else {
                 unstable += 1;
             }
+            // The energy–Casimir condition against the exact test at the numbers, where its
+            // assumptions hold (the multipliers' denominator and the Gram determinant not 0).
+            let nonzero = |p: &Polynomial| p.eval(&x).is_some_and(|v| !v.is_zero());
+            if nonzero(&ec.denominator) && nonzero(&ec.gram) {
+                let exact = a
+                    .energy_casimir
+                    .as_ref()
+                    .is_some_and(|e| e.multipliers.is_some() && e.second_variation.is_definite());
+                assert_eq!(
+                    ec.definite.holds_at(&x).unwrap(),
+                    exact,
+                    "energy–Casimir at {params:?} {names:?}"
+                );
+                if exact {
+                    definite += 1;
+                } else {
+                    indefinite += 1;
+                }
+            }
         }
+        assert!(
+            definite > 0 && indefinite > 0,
+            "definite {definite}, not {indefinite}"
+        );
         (stable, unstable)
+    }
+
+    fn conditions(
+        s: &lie::spec_file::SystemModel,
+        point: &[Polynomial],
+        values: &[(usize, Polynomial)],
+    ) -> PointConditions {
+        let cas = s.tensor.casimirs(2).unwrap();
+        point_conditions_casimirs(&s.tensor, &s.equations(), &cas, point, 1, values).unwrap()
     }
 
     #[test]
@@ -1425,15 +1459,17 @@ mod conditions {
         };
         let values = [q(1, 2), q(1, 1), q(2, 1), q(3, 1)];
         let ls = [q(1, 2), q(19, 10), q(21, 10), q(5, 1)];
-        let free = point_conditions_with(&s.tensor, &s.equations(), &point, 1, &[]).unwrap();
+        let free = conditions(&s, &point, &[]);
         let mut samples = Vec::new();
         for i1 in &values {
             for i2 in &values {
                 for m in &values[..2] {
                     for l in &ls {
-                        let params =
-                            vec![i1.clone(), i2.clone(), q(1, 2), m.clone(), q(1, 1), q(1, 1)];
-                        samples.push((params, vec![l.clone()]));
+                        for i3 in [q(1, 2), q(4, 1)] {
+                            let params =
+                                vec![i1.clone(), i2.clone(), i3, m.clone(), q(1, 1), q(1, 1)];
+                            samples.push((params, vec![l.clone()]));
+                        }
                     }
                 }
             }
@@ -1443,8 +1479,7 @@ mod conditions {
         // I2 = I1 (the Lagrange top): the factor L² − 4 I1 m g l appears.
         let i2 = s.tensor.coordinates().param(1);
         let i1 = Polynomial::var(s.tensor.coordinates().param(0));
-        let lagrange =
-            point_conditions_with(&s.tensor, &s.equations(), &point, 1, &[(i2, i1)]).unwrap();
+        let lagrange = conditions(&s, &point, &[(i2, i1)]);
         let text = lie::render::render_condition(
             lagrange.spectral.as_ref().unwrap(),
             lie::render::Style::Sympy,
@@ -1471,14 +1506,7 @@ system Body on Se2 { bracket minus; magnetic (Vx, Vy) = Gamma; hamiltonian 1/2*P
         let s = model.system("Body").unwrap();
         let k = s.tensor.coordinates().parameters.len();
         let w = Polynomial::var(6 + k);
-        let c = point_conditions_with(
-            &s.tensor,
-            &s.equations(),
-            &[w, Polynomial::zero(), Polynomial::zero()],
-            1,
-            &[],
-        )
-        .unwrap();
+        let c = conditions(&s, &[w, Polynomial::zero(), Polynomial::zero()], &[]);
         // Parameters in the order of the file: Gamma, I, m1, m2.
         let names = s.tensor.coordinates().parameters.clone();
         assert_eq!(names, ["Gamma", "I", "m1", "m2"]);
@@ -1780,6 +1808,10 @@ mod continuation {
                 "but the range starts at 2",
             ),
             (&["0,0,1,0,0,1", "--vary", "M3"][..], "write NAME=A..B"),
+            (
+                &["0,0,1,0,0,-1e308", "--vary", "M3=1..3"][..],
+                "beyond the range of floating point",
+            ),
             (
                 &["0,0,1,0,0,1", "--vary", "x=0..1"][..],
                 "not a parameter or a coordinate",

@@ -106,14 +106,18 @@ impl AffineCoadjoint {
     }
 }
 
-/// The rank of a set of vectors, by an SVD with relative tolerance `tol`.
-pub fn numeric_rank(vectors: &[Vec<f64>], tol: f64) -> usize {
+/// The rank of a set of vectors (of one length), by an SVD with relative tolerance `tol`;
+/// `None` where an entry is not finite or the lengths differ.
+pub fn numeric_rank(vectors: &[Vec<f64>], tol: f64) -> Option<usize> {
     if vectors.is_empty() {
-        return 0;
+        return Some(0);
     }
     let n = vectors[0].len();
+    if vectors.iter().any(|v| v.len() != n) {
+        return None;
+    }
     let m = DMatrix::from_fn(vectors.len(), n, |r, c| vectors[r][c]);
-    let sv = m.svd(false, false).singular_values;
+    let sv = crate::equilibria::svd(m, false, false)?.singular_values;
     let max = sv.iter().cloned().fold(0.0, f64::max);
-    sv.iter().filter(|s| **s > tol * max.max(1e-300)).count()
+    Some(sv.iter().filter(|s| **s > tol * max.max(1e-300)).count())
 }

@@ -336,7 +336,7 @@ fn multipliers(prob: &Problem, mu: &[f64]) -> Option<Vec<f64>> {
     let at = prob.point(mu);
     let g = DMatrix::from_fn(n, k, |j, i| Problem::ev(&prob.grad_c[i][j], &at));
     let gh = DVector::from_fn(n, |j, _| -Problem::ev(&prob.grad_h[j], &at));
-    let svd = nalgebra::linalg::SVD::try_new(g, true, true, f64::EPSILON, 10_000)?;
+    let svd = crate::equilibria::svd(g, true, true)?;
     Some(svd.solve(&gh, 1e-12).ok()?.iter().copied().collect())
 }
 
@@ -448,8 +448,7 @@ pub fn follow(req: &Request) -> Result<Branch, ContinuationError> {
                 col /= norm;
             }
         }
-        let Some(svd) = nalgebra::linalg::SVD::try_new(jac, false, false, f64::EPSILON, 10_000)
-        else {
+        let Some(svd) = crate::equilibria::svd(jac, false, false) else {
             return false;
         };
         let sv = svd.singular_values;

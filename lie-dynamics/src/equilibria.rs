@@ -200,11 +200,7 @@ fn damped_newton(
         } else {
             None
         };
-        let step = lu.or_else(|| {
-            nalgebra::linalg::SVD::try_new(jac, true, true, f64::EPSILON, MAX_ITERATIONS)?
-                .solve(&(-&f), 1e-12)
-                .ok()
-        })?;
+        let step = lu.or_else(|| svd(jac, true, true)?.solve(&(-&f), 1e-12).ok())?;
         let mut t = 1.0;
         loop {
             let y: Vec<f64> = x.iter().zip(step.iter()).map(|(a, d)| a + t * d).collect();
@@ -465,9 +461,7 @@ fn search(
             let lam: Vec<f64> = if k == 0 {
                 Vec::new()
             } else {
-                match nalgebra::linalg::SVD::try_new(g, true, true, f64::EPSILON, MAX_ITERATIONS)
-                    .and_then(|svd| svd.solve(&gh, 1e-12).ok())
-                {
+                match svd(g, true, true).and_then(|svd| svd.solve(&gh, 1e-12).ok()) {
                     Some(l) => l.iter().copied().collect(),
                     None => continue,
                 }
@@ -548,6 +542,19 @@ fn numeric_stability(
     judged(tensor, eq, prob, x).map(|(s, _)| s)
 }
 
+/// The singular value decomposition of `m`, or `None` where an entry is not finite (nalgebra
+/// panics on a NaN singular value) or the iteration does not converge.
+pub(crate) fn svd(
+    m: DMatrix<f64>,
+    u: bool,
+    v: bool,
+) -> Option<nalgebra::linalg::SVD<f64, nalgebra::Dyn, nalgebra::Dyn>> {
+    if !m.iter().all(|x| x.is_finite()) {
+        return None;
+    }
+    nalgebra::linalg::SVD::try_new(m, u, v, f64::EPSILON, MAX_ITERATIONS)
+}
+
 /// The test functions of a branch at a point: their signs change where its stability can; each
 /// is 0 where it is within its rounding of 0.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -598,7 +605,7 @@ pub(crate) fn judged(
     if !residual.is_finite() || !finite(&lam) || x.iter().any(|v| !v.is_finite()) {
         return None;
     }
-    let svd = nalgebra::linalg::SVD::try_new(lam, true, false, f64::EPSILON, MAX_ITERATIONS)?;
+    let svd = svd(lam, true, false)?;
     let smax = svd.singular_values.iter().cloned().fold(0.0, f64::max);
     let u = svd.u.expect("computed");
     let cols: Vec<usize> = (0..n)

@@ -90,18 +90,62 @@ pub use lie_dynamics::{numeric_rank, AffineCoadjoint, VectorField};
 /// let e = stability(&Body::tensor(), &Body::equations(), &casimirs, &[m3], &at, &[]);
 /// assert!(matches!(e, Err(lie::stability::StabilityError::NotConserved { .. })));
 /// ```
+///
+/// A branch of equilibria and where its verdict changes: the sleeping Lagrange top followed
+/// through its spin M3 (a coordinate: the level of M·Γ is freed), its Hamiltonian–Hopf point at
+/// M3 = 2√(I1 m g l) = 2, the root of the factor `4·I1·m·g·l − L²` that
+/// [`point_conditions_with`](stability::point_conditions_with) gives.
+///
+/// ```
+/// # extern crate lie_mechanics as lie;
+/// lie::spec! {
+///     algebra Se3 = semidirect(so(3), standard) {
+///         basis e1, e2, e3, f1, f2, f3;
+///         dual M1, M2, M3, G1, G2, G3;
+///     }
+///     system Top on Se3 { hamiltonian 1/2*M1^2 + 1/2*M2^2 + M3^2 + mgl*G3; }
+/// }
+/// use lie::stability::{follow, Kind, Request, Vary};
+/// let branch = follow(&Request {
+///     tensor: &Top::tensor(),
+///     eq: &Top::equations(),
+///     casimirs: &Top::casimirs(2).unwrap(),
+///     params: vec![1.0],
+///     mu0: vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0],
+///     vary: Vary::Coordinate(2),
+///     to: 3.0,
+///     steps: 40,
+/// })
+/// .unwrap();
+/// assert!(branch.complete);
+/// let hh: Vec<f64> = branch
+///     .bifurcations
+///     .iter()
+///     .filter(|b| b.kind == Kind::HamiltonianHopf)
+///     .map(|b| b.value)
+///     .collect();
+/// assert_eq!(hh.len(), 1);
+/// assert!((hh[0] - 2.0).abs() < 1e-10);
+/// ```
 pub mod stability {
     /// Stability conditions in closed form at a point written in names: the equilibrium
     /// conditions, the leaf's characteristic polynomial, the spectral condition.
     pub use lie_core::conditions::{
-        characteristic_polynomial, point_conditions, point_conditions_with, Condition,
-        ConditionsError, PointConditions, Relation,
+        characteristic_polynomial, point_conditions, point_conditions_casimirs,
+        point_conditions_with, Condition, ConditionsError, EnergyCasimirConditions,
+        PointConditions, Relation,
     };
     /// The exact analysis of a point, which decides without floating point where it can.
     pub use lie_core::stability::{
         analyse, analyse_within, check_conserved, definiteness, line_of_equilibria,
         with_parameters, Definiteness, EnergyCasimir, Extremum, HigherOrder, PointAnalysis,
         Spectrum, StabilityError, Verdict, HIGHER_ORDER, MAX_HIGHER_ORDER_LEAF,
+    };
+    /// Branches of equilibria through a parameter or a coordinate, and where their verdict
+    /// changes.
+    pub use lie_dynamics::continuation::{
+        follow, Bifurcation, Branch, BranchPoint, ContinuationError, Kind, Request, Vary,
+        MAX_POINTS,
     };
     /// Equilibria on a level set of the Casimirs, found numerically and verified.
     pub use lie_dynamics::equilibria::{

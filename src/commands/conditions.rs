@@ -3,7 +3,7 @@
 
 use lie::render::{render_condition, render_polynomial, styled_names, Style};
 use lie::spec_file::SystemModel;
-use lie::stability::{point_conditions_with, Condition, PointConditions};
+use lie::stability::{point_conditions_casimirs, Condition, PointConditions};
 use lie::Polynomial;
 use serde::Serialize;
 
@@ -154,16 +154,23 @@ fn parse(a: &StabilityArgs, s: &SystemModel) -> Result<Parsed, CliError> {
 pub fn conditions(a: &StabilityArgs, s: &SystemModel) -> Result<String, CliError> {
     let p = parse(a, s)?;
     let eq = s.equations();
-    let c = point_conditions_with(&s.tensor, &eq, &p.point, p.own.len(), &p.values).map_err(
-        |e| match e {
+    // The generating Casimirs (degree 2, and the family's parameters' degree beside).
+    let coords = s.tensor.coordinates();
+    let extra = s.tensor.family().map_or(0, |f| f.parameters().len() as u32);
+    let all = s
+        .tensor
+        .casimirs(2 + extra)
+        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
+    let casimirs = lie::casimir_generators(&all, coords, 2 + extra);
+    let c = point_conditions_casimirs(&s.tensor, &eq, &casimirs, &p.point, p.own.len(), &p.values)
+        .map_err(|e| match e {
             lie::stability::ConditionsError::Value { var } => invalid(format!(
                 "--param {}: a parameter that stands in a denominator takes a number or a single \
                  term, like I2=I1 or I2=2*I1",
                 p.names[var]
             )),
             e => invalid(e.to_string()),
-        },
-    )?;
+        })?;
     let mut figure = None;
     if let (Some(region), Some(dir)) = (&a.region, &a.out) {
         let f = region_figure(s, &p, &c, region)?;
@@ -441,7 +448,7 @@ fn vanishing(r: &Polynomial, style: Style, vars: &[String]) -> String {
 }
 
 /// The assumptions the conditions hold under.
-fn assumptions(p: &Parsed, c: &PointConditions) -> Vec<String> {
+fn assumptions(p: &Parsed, c: &PointConditions, style: Style) -> Vec<String> {
     let mut out = Vec::new();
     if c.residual.iter().any(|r| !r.is_zero()) {
         out.push("the point is an equilibrium (the conditions above)".to_string());
@@ -458,6 +465,33 @@ fn assumptions(p: &Parsed, c: &PointConditions) -> Vec<String> {
          names)",
         c.leaf_dimension
     ));
+    if let Ok(ec) = &c.energy_casimir {
+        let vars = styled_names(&p.names, style);
+        let ne = |q: &Polynomial| {
+            render_condition(
+                &Condition::Atom(lie::exact::factor::factor(q), lie::stability::Relation::Ne),
+                style,
+                &vars,
+            )
+        };
+        if !ec.denominator.variables().is_empty() {
+            out.push(format!(
+                "{} (the multipliers' denominator)",
+                ne(&ec.denominator)
+            ));
+        }
+        if !ec.gram.variables().is_empty() {
+            out.push(format!(
+                "{} (columns {} of Λ span the leaf's tangent space)",
+                ne(&ec.gram),
+                ec.columns
+                    .iter()
+                    .map(|j| (j + 1).to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        }
+    }
     out
 }
 
@@ -495,11 +529,41 @@ fn text(a: &StabilityArgs, s: &SystemModel, p: &Parsed, c: &PointConditions) -> 
         )),
         Err(why) => out.push_str(&format!("spectral condition: not derived: {why}\n")),
     }
-    out.push_str(
-        "energy–Casimir conditions: not derived at a point written in names (give numbers for \
-         the verdict of the energy–Casimir test)\n",
-    );
-    out.push_str(&format!("assuming {}\n", assumptions(p, c).join("; ")));
+    match &c.energy_casimir {
+        Ok(ec) => {
+            let d = render_polynomial(&ec.denominator, Style::Text, &vars);
+            let one = ec.denominator == Polynomial::constant(lie::Rational::ONE);
+            let lambdas: Vec<String> = ec
+                .numerators
+                .iter()
+                .enumerate()
+                .map(|(i, n)| {
+                    let n = render_polynomial(n, Style::Text, &vars);
+                    if one {
+                        format!("λ{} = {n}", i + 1)
+                    } else {
+                        format!("λ{} = ({n})/({d})", i + 1)
+                    }
+                })
+                .collect();
+            if !lambdas.is_empty() {
+                out.push_str(&format!(
+                    "energy–Casimir multipliers (∇H + Σ λᵢ ∇Cᵢ = 0): {}\n",
+                    lambdas.join(", ")
+                ));
+            }
+            out.push_str(&format!(
+                "energy–Casimir: the second variation on the leaf is definite (nonlinearly \
+                 stable) where: {}\n",
+                render_condition(&ec.definite, Style::Text, &vars)
+            ));
+        }
+        Err(why) => out.push_str(&format!("energy–Casimir conditions: not derived: {why}\n")),
+    }
+    out.push_str(&format!(
+        "assuming {}\n",
+        assumptions(p, c, Style::Text).join("; ")
+    ));
     out
 }
 
@@ -565,7 +629,9 @@ fn json(
         characteristic_polynomial: Option<String>,
         conditions: Conditions,
         spectral_reason: Option<String>,
-        energy_casimir_reason: &'static str,
+        energy_casimir_reason: Option<String>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        multipliers: Option<Vec<String>>,
         assumptions: Vec<String>,
         #[serde(skip_serializing_if = "Option::is_none")]
         region: Option<RegionJson<'a>>,
@@ -604,11 +670,22 @@ fn json(
                 .as_ref()
                 .ok()
                 .map(|cond: &Condition| render_condition(cond, Style::Sympy, &vars)),
-            energy_casimir: None,
+            energy_casimir: c
+                .energy_casimir
+                .as_ref()
+                .ok()
+                .map(|ec| render_condition(&ec.definite, Style::Sympy, &vars)),
         },
         spectral_reason: c.spectral.as_ref().err().cloned(),
-        energy_casimir_reason: "not derived at a point written in names",
-        assumptions: assumptions(p, c),
+        energy_casimir_reason: c.energy_casimir.as_ref().err().cloned(),
+        multipliers: c.energy_casimir.as_ref().ok().map(|ec| {
+            let d = render_polynomial(&ec.denominator, Style::Sympy, &vars);
+            ec.numerators
+                .iter()
+                .map(|n| format!("({})/({d})", render_polynomial(n, Style::Sympy, &vars)))
+                .collect()
+        }),
+        assumptions: assumptions(p, c, Style::Sympy),
         region: figure.map(region_json),
     };
     format!("{}\n", crate::json::to_string(&doc))

@@ -77,14 +77,57 @@ pub enum Condition {
 }
 
 impl Condition {
+    /// Whether `self` (an atom `q ≠ 0`) follows from `other` (an atom `p > 0` or `p < 0`
+    /// with every factor of q among p's).
+    fn implied_by(&self, other: &Condition) -> bool {
+        let (Condition::Atom(q, Relation::Ne), Condition::Atom(p, rel)) = (self, other) else {
+            return false;
+        };
+        matches!(rel, Relation::Gt | Relation::Lt)
+            && q.factors
+                .iter()
+                .all(|(f, _)| p.factors.iter().any(|(g, _)| g == f))
+            && q.monomial
+                .factors()
+                .iter()
+                .all(|(v, _)| p.monomial.factors().iter().any(|(w, _)| w == v))
+    }
+
     fn all(parts: Vec<Condition>) -> Condition {
+        let parts = Self::all_flat(parts);
+        let Condition::All(v) = parts else {
+            return parts;
+        };
+        // `q ≠ 0` beside `q·… > 0` says nothing more.
+        let kept: Vec<Condition> = v
+            .iter()
+            .filter(|c| !v.iter().any(|o| c.implied_by(o)))
+            .cloned()
+            .collect();
+        match kept.len() {
+            1 => kept.into_iter().next().expect("one"),
+            _ => Condition::All(kept),
+        }
+    }
+
+    fn all_flat(parts: Vec<Condition>) -> Condition {
         let mut out = Vec::new();
         for p in parts {
             match p {
                 Condition::True => {}
                 Condition::False => return Condition::False,
-                Condition::All(q) => out.extend(q),
-                p => out.push(p),
+                Condition::All(q) => {
+                    for c in q {
+                        if !out.contains(&c) {
+                            out.push(c);
+                        }
+                    }
+                }
+                p => {
+                    if !out.contains(&p) {
+                        out.push(p);
+                    }
+                }
             }
         }
         match out.len() {
@@ -100,8 +143,18 @@ impl Condition {
             match p {
                 Condition::False => {}
                 Condition::True => return Condition::True,
-                Condition::Any(q) => out.extend(q),
-                p => out.push(p),
+                Condition::Any(q) => {
+                    for c in q {
+                        if !out.contains(&c) {
+                            out.push(c);
+                        }
+                    }
+                }
+                p => {
+                    if !out.contains(&p) {
+                        out.push(p);
+                    }
+                }
             }
         }
         match out.len() {
@@ -161,6 +214,33 @@ pub struct PointConditions {
     pub spectral: Result<Condition, String>,
     /// The variables assumed positive: the parameters that stand in a denominator.
     pub positive: Vec<usize>,
+    /// The energy–Casimir conditions, or why they were not derived.
+    pub energy_casimir: Result<EnergyCasimirConditions, String>,
+}
+
+/// The energy–Casimir conditions of a point written in names: the multipliers with
+/// `∇H + Σ λᵢ ∇Cᵢ = 0` as rational functions `λᵢ = Nᵢ / D`, and the second variation of
+/// `H + Σ λᵢ Cᵢ` on the tangent space of the leaf (spanned by columns of Λ at the point), times
+/// `D`, tested by its leading principal minors (Sylvester): it is definite exactly where every
+/// minor is positive, or where they alternate in sign starting negative.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnergyCasimirConditions {
+    /// The multipliers' numerators `Nᵢ`, one per Casimir.
+    pub numerators: Vec<Polynomial>,
+    /// Their common denominator `D` (a minor of the Casimirs' gradients; 1 without Casimirs),
+    /// assumed non-zero.
+    pub denominator: Polynomial,
+    /// The columns of Λ whose values at the point span the leaf's tangent space (assumed
+    /// independent: their Gram determinant non-zero).
+    pub columns: Vec<usize>,
+    /// The Gram determinant of those columns, assumed non-zero.
+    pub gram: Polynomial,
+    /// The leading principal minors of `D` times the second variation in that basis, of orders
+    /// 1 to the leaf's dimension.
+    pub minors: Vec<Polynomial>,
+    /// Where the second variation on the leaf is definite (either sign): the energy–Casimir
+    /// test proves nonlinear stability there.
+    pub definite: Condition,
 }
 
 /// Why the conditions of a point could not be derived.
@@ -293,10 +373,39 @@ pub fn point_conditions(
 }
 
 /// [`point_conditions`] with some parameters given values, polynomials in the other names
-/// (`(variable, value)`; a parameter in a denominator takes a value of one term).
+/// (`(variable, value)`; a parameter in a denominator takes a value of one term). Without
+/// Casimirs, the energy–Casimir conditions are derived only on a leaf that is all of g*; use
+/// [`point_conditions_casimirs`] to give them.
 pub fn point_conditions_with(
     tensor: &PoissonTensor,
     eq: &Equations,
+    point: &[Polynomial],
+    names: usize,
+    values: &[(usize, Polynomial)],
+) -> Result<PointConditions, ConditionsError> {
+    point_conditions_casimirs(tensor, eq, &[], point, names, values)
+}
+
+/// The determinant of a square matrix of polynomials (1 for the empty one).
+fn determinant(a: &[Vec<Polynomial>]) -> Polynomial {
+    let n = a.len();
+    if n == 0 {
+        return Polynomial::constant(Rational::ONE);
+    }
+    let p = characteristic_polynomial(a);
+    if n % 2 == 0 {
+        p[0].clone()
+    } else {
+        p[0].scale(&Rational::integer(-1))
+    }
+}
+
+/// [`point_conditions_with`] with the Casimirs the energy–Casimir conditions use (one per
+/// dimension of the leaf's codimension, their gradients independent at the point).
+pub fn point_conditions_casimirs(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    casimirs: &[Polynomial],
     point: &[Polynomial],
     names: usize,
     values: &[(usize, Polynomial)],
@@ -388,13 +497,240 @@ pub fn point_conditions_with(
         let spectral = spectral_condition(&p, &positive);
         (p, spectral)
     };
+    let energy_casimir = if spectral.is_err() && !characteristic.is_empty() {
+        Err("the spectral conditions were not derived".to_string())
+    } else if characteristic.is_empty() {
+        Err("the point is not an equilibrium identically".to_string())
+    } else {
+        let lambda_at: Vec<Vec<Polynomial>> = (0..n)
+            .map(|i| (0..n).map(|j| at(&tensor.entry(i, j))).collect())
+            .collect::<Result<_, _>>()?;
+        let h = match eq.hamiltonian() {
+            crate::Hamiltonian::Polynomial(h) => Some(h.clone()),
+            _ => None,
+        };
+        match h {
+            None => Err("the Hamiltonian is kinetic: give its mass matrix".to_string()),
+            Some(h) => energy_casimir_conditions(
+                &h,
+                casimirs,
+                &at,
+                &lambda_at,
+                leaf_dimension,
+                &generic,
+                &positive,
+            )?,
+        }
+    };
     Ok(PointConditions {
         residual,
         leaf_dimension,
         characteristic,
         spectral,
         positive,
+        energy_casimir,
     })
+}
+
+/// The energy–Casimir conditions (see [`EnergyCasimirConditions`]); `at` substitutes the point
+/// and the given values, `lambda` is Λ there, `generic` a generic value of every variable.
+#[allow(clippy::too_many_arguments)]
+fn energy_casimir_conditions(
+    h: &Polynomial,
+    casimirs: &[Polynomial],
+    at: &dyn Fn(&Polynomial) -> Result<Polynomial, ConditionsError>,
+    lambda: &[Vec<Polynomial>],
+    leaf_dimension: usize,
+    generic: &[Rational],
+    positive: &[usize],
+) -> Result<Result<EnergyCasimirConditions, String>, ConditionsError> {
+    let n = lambda.len();
+    let k = casimirs.len();
+    let corank = n - leaf_dimension;
+    if k != corank {
+        return Ok(Err(format!(
+            "the leaf has codimension {corank} and {k} Casimirs were given; the energy–Casimir \
+             conditions take one Casimir per dimension of the codimension"
+        )));
+    }
+    let nonzero = |p: &Polynomial| p.eval(generic).is_some_and(|v| !v.is_zero());
+    let grad_h: Vec<Polynomial> = (0..n)
+        .map(|j| at(&h.derivative(j)))
+        .collect::<Result<_, _>>()?;
+    let grad_c: Vec<Vec<Polynomial>> = casimirs
+        .iter()
+        .map(|c| (0..n).map(|j| at(&c.derivative(j))).collect())
+        .collect::<Result<_, _>>()?;
+    // k coordinates on which the Casimirs' gradients are independent: D, their minor there.
+    let mut rows: Option<(Vec<usize>, Polynomial)> = None;
+    let mut choice: Vec<usize> = (0..k).collect();
+    loop {
+        let g: Vec<Vec<Polynomial>> = choice
+            .iter()
+            .map(|&j| (0..k).map(|i| grad_c[i][j].clone()).collect())
+            .collect();
+        let d = determinant(&g);
+        if nonzero(&d) {
+            rows = Some((choice.clone(), d));
+            break;
+        }
+        // The next k-subset of 0..n in lexicographic order.
+        let Some(i) = (0..k).rev().find(|&i| choice[i] < n - k + i) else {
+            break;
+        };
+        choice[i] += 1;
+        for j in i + 1..k {
+            choice[j] = choice[j - 1] + 1;
+        }
+    }
+    let Some((rows, mut denominator)) = rows else {
+        return Ok(Err(
+            "the Casimirs' gradients are dependent at the point for generic values of the names"
+                .to_string(),
+        ));
+    };
+    // Cramer's rule on those rows: Nᵢ = det(G with column i replaced by −∇H).
+    let numerators: Vec<Polynomial> = (0..k)
+        .map(|i| {
+            let g: Vec<Vec<Polynomial>> = rows
+                .iter()
+                .map(|&j| {
+                    (0..k)
+                        .map(|c| {
+                            if c == i {
+                                grad_h[j].scale(&Rational::integer(-1))
+                            } else {
+                                grad_c[c][j].clone()
+                            }
+                        })
+                        .collect()
+                })
+                .collect();
+            determinant(&g)
+        })
+        .collect();
+    // A constant denominator divides the numerators: D = 1.
+    let mut numerators = numerators;
+    if denominator.variables().is_empty() {
+        let d = denominator.eval(&[]).unwrap_or(Rational::ONE);
+        if let Some(inv) = d.recip() {
+            for nu in &mut numerators {
+                *nu = nu.scale(&inv);
+            }
+            denominator = Polynomial::constant(Rational::ONE);
+        }
+    }
+    // D ∇H + Σ Nᵢ ∇Cᵢ vanishes in every coordinate, not only on the rows chosen.
+    for j in 0..n {
+        let mut r = &grad_h[j] * &denominator;
+        for i in 0..k {
+            r = &r + &(&numerators[i] * &grad_c[i][j]);
+        }
+        if !r.is_zero() {
+            return Ok(Err(
+                "∇H is not a combination of the Casimirs' gradients at the point identically"
+                    .to_string(),
+            ));
+        }
+    }
+    // The tangent space: columns of Λ independent for generic values, greedily.
+    let value = |p: &Polynomial| p.eval(generic).unwrap_or(Rational::ZERO);
+    let mut columns: Vec<usize> = Vec::new();
+    for c in 0..n {
+        let mut trial = columns.clone();
+        trial.push(c);
+        let rows: Vec<Vec<Rational>> = (0..n)
+            .map(|i| trial.iter().map(|&t| value(&lambda[i][t])).collect())
+            .collect();
+        if Matrix::from_rows(rows).is_some_and(|m| m.rank() == trial.len()) {
+            columns = trial;
+        }
+        if columns.len() == leaf_dimension {
+            break;
+        }
+    }
+    if columns.len() != leaf_dimension {
+        return Ok(Err(
+            "the columns of Λ at the point do not span the leaf's tangent space".to_string(),
+        ));
+    }
+    let r = leaf_dimension;
+    let t = |i: usize, a: usize| &lambda[i][columns[a]];
+    let gram_matrix: Vec<Vec<Polynomial>> = (0..r)
+        .map(|a| {
+            (0..r)
+                .map(|b| (0..n).fold(Polynomial::zero(), |acc, i| &acc + &(t(i, a) * t(i, b))))
+                .collect()
+        })
+        .collect();
+    let gram = determinant(&gram_matrix);
+    // D times the Hessian of H + Σ λᵢ Cᵢ at the point, then on the tangent space.
+    let hessian: Vec<Vec<Polynomial>> = (0..n)
+        .map(|a| {
+            (0..n)
+                .map(|b| {
+                    let mut q = &at(&h.derivative(a).derivative(b))? * &denominator;
+                    for (i, c) in casimirs.iter().enumerate() {
+                        q = &q + &(&numerators[i] * &at(&c.derivative(a).derivative(b))?);
+                    }
+                    Ok(q)
+                })
+                .collect::<Result<Vec<_>, ConditionsError>>()
+        })
+        .collect::<Result<_, _>>()?;
+    let second: Vec<Vec<Polynomial>> = (0..r)
+        .map(|a| {
+            (0..r)
+                .map(|b| {
+                    let mut q = Polynomial::zero();
+                    for (i, row) in hessian.iter().enumerate() {
+                        for (j, h) in row.iter().enumerate() {
+                            if !h.is_zero() {
+                                q = &q + &(&(t(i, a) * h) * t(j, b));
+                            }
+                        }
+                    }
+                    q
+                })
+                .collect()
+        })
+        .collect();
+    let minors: Vec<Polynomial> = (1..=r)
+        .map(|m| {
+            let sub: Vec<Vec<Polynomial>> =
+                second[..m].iter().map(|row| row[..m].to_vec()).collect();
+            determinant(&sub)
+        })
+        .collect();
+    // Definite of either sign (Sylvester): positive definite where every leading minor is
+    // positive, negative definite where Δₖ has the sign of (−1)ᵏ; together, every minor of even
+    // order positive and every one of odd order of the sign of Δ₁ (Δ₁·Δₖ > 0; Δ₁ ≠ 0 follows
+    // from Δ₂ > 0 on a leaf of dimension 2 or more). On a point leaf there is no minor: true.
+    let gt = |p: &Polynomial| atom(p, Relation::Gt, positive);
+    let mut parts = Vec::new();
+    for (m, d) in minors.iter().enumerate() {
+        let order = m + 1;
+        if order % 2 == 0 {
+            parts.push(gt(d));
+        } else if order > 1 {
+            parts.push(product_atom(
+                &[minors[0].clone(), d.clone()],
+                Relation::Gt,
+                positive,
+            ));
+        } else if r == 1 {
+            parts.push(atom(d, Relation::Ne, positive));
+        }
+    }
+    let definite = Condition::all(parts);
+    Ok(Ok(EnergyCasimirConditions {
+        numerators,
+        denominator,
+        columns,
+        gram,
+        minors,
+        definite,
+    }))
 }
 
 /// The spectral stability condition of the monic, even polynomial `p` (its coefficients low to
