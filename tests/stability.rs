@@ -1687,6 +1687,10 @@ mod continuation {
         assert!(conditions.contains("4·I1·m·g·l − L² ≤ 0"), "{conditions}");
         assert_eq!(hh.len(), 1, "{doc}");
         assert!((hh[0] - 2.0).abs() < 1e-10, "{hh:?}");
+        // Its exact value, from the conditions at the point written in M3.
+        let hopf = &doc["bifurcations"][0];
+        assert_eq!(hopf["exact"], "2", "{doc}");
+        assert_eq!(hopf["factor"], "M3 - 2", "{doc}");
         // The verdicts: unstable below, spectrally stable above; a perturbation of 10⁻⁴ grows to
         // order one below and stays small above.
         let model = super::load("examples/specs/heavy_top.lie");
@@ -1739,6 +1743,13 @@ mod continuation {
             (zeros[0] - 0.25).abs() < 1e-10 && (zeros[1] - 0.5).abs() < 1e-10,
             "{zeros:?}"
         );
+        let exact: Vec<&str> = doc["bifurcations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|b| b["exact"].as_str().unwrap())
+            .collect();
+        assert_eq!(exact, ["1/4", "1/2"], "{doc}");
         let verdicts: Vec<(f64, &str)> = doc["branch"]
             .as_array()
             .unwrap()
@@ -1784,6 +1795,17 @@ mod continuation {
         let root = (-8.0 + 432f64.sqrt()) / 46.0;
         assert_eq!(meet.len(), 1, "{doc}");
         assert!((meet[0] - root).abs() < 1e-10, "{meet:?} vs {root}");
+        let exact: Vec<(&str, &str)> = doc["bifurcations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|b| (b["exact"].as_str().unwrap(), b["factor"].as_str().unwrap()))
+            .collect();
+        assert!(
+            exact.contains(&("1/4", "4*I2 - 1"))
+                && exact.contains(&("(-8 + sqrt(432))/(46)", "23*I2**2 + 8*I2 - 4")),
+            "{exact:?}"
+        );
         let last = doc["branch"].as_array().unwrap().last().unwrap()["value"]
             .as_f64()
             .unwrap();

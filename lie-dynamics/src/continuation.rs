@@ -16,8 +16,9 @@
 //! they leave the imaginary axis, a Hamiltonian–Hopf point), and the determinant of the second
 //! variation on the leaf (where it changes definiteness, the energy–Casimir verdict changes).
 
+use lie_core::conditions::{point_conditions_casimirs, Condition};
 use lie_core::stability::Verdict;
-use lie_core::{Equations, Hamiltonian, PoissonTensor, Polynomial};
+use lie_core::{Equations, Hamiltonian, PoissonTensor, Polynomial, Rational};
 use nalgebra::{DMatrix, DVector};
 
 use crate::equilibria::{judged, Problem, Tests};
@@ -676,4 +677,189 @@ fn locate(
     }
     // A sign change through a pole is no root: the test grows there instead of vanishing.
     best.filter(|_| last < ends)
+}
+
+/// A bifurcation's value exactly: a root of a factor of the closed-form conditions of the
+/// branch's point written in the varied name.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExactValue {
+    /// The factor, as a polynomial in the varied quantity alone (in the variable of the
+    /// parameter, or in the variable after the layout for a coordinate).
+    pub factor: Polynomial,
+    /// The root.
+    pub root: ExactRoot,
+}
+
+/// A root of a factor of degree 1 or 2.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExactRoot {
+    /// A rational root.
+    Rational(Rational),
+    /// `(−b + sign·√disc) / (2a)` for the factor `a x² + b x + c`, `disc = b² − 4ac` no square.
+    Quadratic {
+        /// The leading coefficient.
+        a: Rational,
+        /// The linear coefficient.
+        b: Rational,
+        /// The discriminant (positive, no square).
+        disc: Rational,
+        /// +1 or −1.
+        sign: i8,
+    },
+}
+
+impl ExactRoot {
+    /// Its value in floating point.
+    pub fn to_f64(&self) -> f64 {
+        match self {
+            ExactRoot::Rational(r) => r.to_f64(),
+            ExactRoot::Quadratic { a, b, disc, sign } => {
+                (-b.to_f64() + f64::from(*sign) * disc.to_f64().sqrt()) / (2.0 * a.to_f64())
+            }
+        }
+    }
+}
+
+/// The exact value near `value` of a change on a branch whose point does not move but in the
+/// varied coordinate: `mu` the point (exact), `params` every parameter's exact value (the varied
+/// one's ignored). The point is written in the varied name, its conditions derived over ℚ(name)
+/// ([`point_conditions_casimirs`]), and among the factors of the spectral and energy–Casimir
+/// conditions of degree 1 or 2 the root nearest `value`, within 10⁻⁶ of it, is returned;
+/// `None` where there is none.
+pub fn exact_value(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    casimirs: &[Polynomial],
+    mu: &[Rational],
+    params: &[Rational],
+    vary: Vary,
+    value: f64,
+) -> Option<ExactValue> {
+    let c = tensor.coordinates();
+    let (n, k) = (tensor.dim(), c.parameters.len());
+    if mu.len() != n || params.len() != k {
+        return None;
+    }
+    let constant = |r: &Rational| Polynomial::constant(r.clone());
+    let mut point: Vec<Polynomial> = mu.iter().map(constant).collect();
+    let (x, names, values): (usize, usize, Vec<(usize, Polynomial)>) = match vary {
+        Vary::Parameter(r) => (
+            c.param(r),
+            0,
+            (0..k)
+                .filter(|&q| q != r)
+                .map(|q| (c.param(q), constant(&params[q])))
+                .collect(),
+        ),
+        Vary::Coordinate(j) => {
+            let x = 2 * n + k;
+            point[j] = Polynomial::var(x);
+            (
+                x,
+                1,
+                (0..k).map(|q| (c.param(q), constant(&params[q]))).collect(),
+            )
+        }
+    };
+    let pc = point_conditions_casimirs(tensor, eq, casimirs, &point, names, &values).ok()?;
+    let mut factors: Vec<Polynomial> = Vec::new();
+    let mut collect = |cond: &Condition| collect_factors(cond, &mut factors);
+    if let Ok(cond) = &pc.spectral {
+        collect(cond);
+    }
+    if let Ok(ec) = &pc.energy_casimir {
+        collect(&ec.definite);
+    }
+    let tolerance = 1e-6 * value.abs().max(1.0);
+    let mut best: Option<(f64, ExactValue)> = None;
+    for f in factors {
+        // The coefficients in x, low to high; a factor in other variables is none of these.
+        let mut coeffs = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
+        let mut fits = true;
+        for (m, coef) in f.terms() {
+            match m.factors() {
+                [] => coeffs[0] = coeffs[0].clone() + coef.clone(),
+                [(v, e)] if *v == x && (1..=2).contains(e) => {
+                    coeffs[*e as usize] = coeffs[*e as usize].clone() + coef.clone()
+                }
+                _ => fits = false,
+            }
+        }
+        if !fits {
+            continue;
+        }
+        let [c0, c1, c2] = coeffs;
+        let roots: Vec<ExactRoot> = if c2.is_zero() {
+            match (c1.is_zero(), (-c0).checked_div(&c1)) {
+                (false, Some(r)) => vec![ExactRoot::Rational(r)],
+                _ => Vec::new(),
+            }
+        } else {
+            let disc = c1.clone() * c1.clone() - Rational::integer(4) * c2.clone() * c0;
+            if disc.is_negative() {
+                Vec::new()
+            } else {
+                match lie_core::factor::sqrt(&Polynomial::constant(disc.clone()))
+                    .and_then(|s| s.eval(&[]))
+                {
+                    Some(s) => [s.clone(), -s]
+                        .into_iter()
+                        .filter_map(|s| {
+                            (s - c1.clone())
+                                .checked_div(&(Rational::integer(2) * c2.clone()))
+                                .map(ExactRoot::Rational)
+                        })
+                        .collect(),
+                    None => [1i8, -1]
+                        .into_iter()
+                        .map(|sign| ExactRoot::Quadratic {
+                            a: c2.clone(),
+                            b: c1.clone(),
+                            disc: disc.clone(),
+                            sign,
+                        })
+                        .collect(),
+                }
+            }
+        };
+        for root in roots {
+            let gap = (root.to_f64() - value).abs();
+            if gap <= tolerance && best.as_ref().is_none_or(|(g, _)| gap < *g) {
+                best = Some((
+                    gap,
+                    ExactValue {
+                        factor: f.clone(),
+                        root,
+                    },
+                ));
+            }
+        }
+    }
+    best.map(|(_, v)| v)
+}
+
+/// The distinct non-constant factors of a condition's atoms (and the variables of their
+/// monomials).
+fn collect_factors(c: &Condition, out: &mut Vec<Polynomial>) {
+    match c {
+        Condition::True | Condition::False => {}
+        Condition::Atom(f, _) => {
+            for (q, _) in &f.factors {
+                if !out.contains(q) {
+                    out.push(q.clone());
+                }
+            }
+            for &(v, _) in f.monomial.factors() {
+                let x = Polynomial::var(v);
+                if !out.contains(&x) {
+                    out.push(x);
+                }
+            }
+        }
+        Condition::All(v) | Condition::Any(v) => {
+            for c in v {
+                collect_factors(c, out);
+            }
+        }
+    }
 }

@@ -114,6 +114,7 @@ pub fn continuation(a: &ContinueArgs) -> Result<String, CliError> {
     }
     let branch = branch_of(&s, params, mu0, vary, to, a.steps as usize)
         .map_err(|e| invalid(format!("--at {}: {e}", a.at)))?;
+    let exact = exact_values(&s, a, name, vary, &branch)?;
     if let Some(dir) = &a.out {
         let figure = crate::plot::BranchFigure {
             title: format!(
@@ -130,9 +131,111 @@ pub fn continuation(a: &ContinueArgs) -> Result<String, CliError> {
         }
     }
     Ok(match a.format {
-        CohomologyFormat::Text => text(&s.name, name, &c.dual, &branch),
-        CohomologyFormat::Json => json(&s.name, name, &branch),
+        CohomologyFormat::Text => text(&s.name, name, &c.dual, &branch, &exact),
+        CohomologyFormat::Json => json(&s.name, name, &branch, &exact),
     })
+}
+
+/// A bifurcation's exact value and its factor, in text and in SymPy's syntax.
+struct Exact {
+    text: String,
+    factor_text: String,
+    sympy: String,
+    factor_sympy: String,
+}
+
+/// The exact value of each bifurcation where the branch's point does not move but in the
+/// varied coordinate (`lie::stability::exact_value`), the values of `--at` and `--param` read
+/// exactly.
+fn exact_values(
+    s: &lie::spec_file::SystemModel,
+    a: &ContinueArgs,
+    name: &str,
+    vary: Vary,
+    b: &Branch,
+) -> Result<Vec<Option<Exact>>, CliError> {
+    use lie::render::{render_polynomial, styled_names, Style};
+    let none = || Ok(b.bifurcations.iter().map(|_| None).collect());
+    let c = s.tensor.coordinates();
+    let n = c.dual.len();
+    let first = &b.points[0].point;
+    let still = |i: usize| {
+        b.points
+            .iter()
+            .all(|p| (p.point[i] - first[i]).abs() <= 1e-12 * first[i].abs().max(1.0))
+    };
+    if !(0..n).all(|i| vary == Vary::Coordinate(i) || still(i)) {
+        return none();
+    }
+    let Ok(mu) = crate::input::exact_numbers("--at", &a.at) else {
+        return none();
+    };
+    let mut params = vec![lie::Rational::ZERO; c.parameters.len()];
+    for p in &a.params {
+        if let Some((n, v)) = p.split_once('=') {
+            if let (Some(r), Ok(v)) = (
+                c.parameters.iter().position(|q| q == n.trim()),
+                crate::input::exact_numbers("--param", v),
+            ) {
+                params[r] = v[0].clone();
+            }
+        }
+    }
+    let casimirs = casimirs_of(s)?;
+    let mut names: Vec<String> = c.dual.clone();
+    names.extend(c.parameters.iter().cloned());
+    names.extend(c.gradient.iter().cloned());
+    names.push(name.to_string());
+    let eq = s.equations();
+    Ok(b.bifurcations
+        .iter()
+        .map(|f| {
+            let v = lie::stability::exact_value(
+                &s.tensor, &eq, &casimirs, &mu, &params, vary, f.value,
+            )?;
+            let render = |style: Style| {
+                let vars = styled_names(&names, style);
+                let root = match &v.root {
+                    lie::stability::ExactRoot::Rational(r) => {
+                        render_polynomial(&lie::Polynomial::constant(r.clone()), style, &vars)
+                    }
+                    lie::stability::ExactRoot::Quadratic { a, b, disc, sign } => {
+                        let num = |r: &lie::Rational| {
+                            render_polynomial(&lie::Polynomial::constant(r.clone()), style, &vars)
+                        };
+                        let sqrt = if style == Style::Sympy { "sqrt" } else { "√" };
+                        format!(
+                            "({} {} {sqrt}({}))/({})",
+                            num(&-b.clone()),
+                            if *sign > 0 { "+" } else { "-" },
+                            num(disc),
+                            num(&(lie::Rational::integer(2) * a.clone()))
+                        )
+                    }
+                };
+                (root, render_polynomial(&v.factor, style, &vars))
+            };
+            let (text, factor_text) = render(Style::Text);
+            let (sympy, factor_sympy) = render(Style::Sympy);
+            Some(Exact {
+                text,
+                factor_text,
+                sympy,
+                factor_sympy,
+            })
+        })
+        .collect())
+}
+
+/// The generating Casimirs of degree ≤ 2 (and the family's parameters' degree).
+fn casimirs_of(s: &lie::spec_file::SystemModel) -> Result<Vec<lie::Polynomial>, CliError> {
+    let c = s.tensor.coordinates();
+    let extra = s.tensor.family().map_or(0, |f| f.parameters().len() as u32);
+    let all = s
+        .tensor
+        .casimirs(2 + extra)
+        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
+    Ok(lie::casimir_generators(&all, c, 2 + extra))
 }
 
 /// The branch of `s` (its mass matrix given) from `mu0` with parameter values `params`, varying
@@ -146,13 +249,7 @@ pub fn branch_of(
     to: f64,
     steps: usize,
 ) -> Result<Branch, CliError> {
-    let c = s.tensor.coordinates();
-    let extra = s.tensor.family().map_or(0, |f| f.parameters().len() as u32);
-    let all = s
-        .tensor
-        .casimirs(2 + extra)
-        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
-    let casimirs = lie::casimir_generators(&all, c, 2 + extra);
+    let casimirs = casimirs_of(s)?;
     let eq = s.equations();
     follow(&Request {
         tensor: &s.tensor,
@@ -185,7 +282,13 @@ fn eigen_text(ev: &[(f64, f64)]) -> String {
         .join(", ")
 }
 
-fn text(system: &str, name: &str, coords: &[String], b: &Branch) -> String {
+fn text(
+    system: &str,
+    name: &str,
+    coords: &[String],
+    b: &Branch,
+    exact: &[Option<Exact>],
+) -> String {
     let first = b.points.first().map_or(0.0, |p| p.value);
     let last = b.points.last().map_or(0.0, |p| p.value);
     let mut out = format!(
@@ -228,9 +331,12 @@ fn text(system: &str, name: &str, coords: &[String], b: &Branch) -> String {
         out.push_str("bifurcations: none on the branch\n");
     } else {
         out.push_str("bifurcations:\n");
-        for f in &b.bifurcations {
+        for (f, e) in b.bifurcations.iter().zip(exact) {
+            let exactly = e.as_ref().map_or(String::new(), |e| {
+                format!(" (exactly {}, a root of {})", e.text, e.factor_text)
+            });
             out.push_str(&format!(
-                "  {name} = {:.10}: {} at ({})\n",
+                "  {name} = {:.10}{exactly}: {} at ({})\n",
                 f.value,
                 f.kind.as_str(),
                 point_text(&f.point)
@@ -240,7 +346,7 @@ fn text(system: &str, name: &str, coords: &[String], b: &Branch) -> String {
     out
 }
 
-fn json(system: &str, name: &str, b: &Branch) -> String {
+fn json(system: &str, name: &str, b: &Branch, exact: &[Option<Exact>]) -> String {
     #[derive(Serialize)]
     struct Point<'a> {
         value: f64,
@@ -251,6 +357,10 @@ fn json(system: &str, name: &str, b: &Branch) -> String {
     #[derive(Serialize)]
     struct Bif<'a> {
         value: f64,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        exact: Option<&'a str>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        factor: Option<&'a str>,
         kind: &'static str,
         point: &'a [f64],
     }
@@ -284,8 +394,11 @@ fn json(system: &str, name: &str, b: &Branch) -> String {
         bifurcations: b
             .bifurcations
             .iter()
-            .map(|f| Bif {
+            .zip(exact)
+            .map(|(f, e)| Bif {
                 value: f.value,
+                exact: e.as_ref().map(|e| e.sympy.as_str()),
+                factor: e.as_ref().map(|e| e.factor_sympy.as_str()),
                 kind: f.kind.as_str(),
                 point: &f.point,
             })
