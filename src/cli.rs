@@ -52,12 +52,13 @@ impl From<OutFormat> for Format {
     }
 }
 
-/// The output formats of `cohomology`.
+/// The output formats of the commands that write text or one JSON document (`cohomology`,
+/// `stability`, `equilibria`, `continue`).
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum CohomologyFormat {
     /// Plain text.
     Text,
-    /// JSON: {"dim_h2": N, "basis": [{"a,b": "value", ..}, ..]}.
+    /// One JSON document (the command's help gives its keys).
     Json,
 }
 
@@ -211,7 +212,8 @@ pub enum Command {
     Derive(DeriveArgs),
     /// A basis of the polynomial Casimirs of degree at most D with zero constant term.
     Casimirs(CasimirsArgs),
-    /// The second cohomology H²(g, ℝ): its dimension and a basis of cocycle classes.
+    /// The second cohomology H²(g, ℝ): its dimension and a basis of cocycle classes. JSON
+    /// {"dim_h2": N, "basis": [{"a,b": "value", ..}, ..]}.
     Cohomology(CohomologyArgs),
     /// Integrate a system: the momentum equations, the body's path on SE(2) for systems on se(2),
     /// the energy and the Casimirs. CSV columns: t, <coordinates>, x, y, theta, H, <casimirs>.
