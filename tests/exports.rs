@@ -750,6 +750,8 @@ fn the_stability_conditions_are_sympys_to_evaluate() {
     let spectral = v["conditions"]["spectral"].as_str().unwrap();
     assert!(spectral.contains("4*I1*m*g*l - L**2 <= 0"), "{spectral}");
     assert_eq!(v["conditions"]["equilibrium"], serde_json::json!([]));
+    assert_eq!(v["symbols"]["L"], "point name");
+    assert_eq!(v["symbols"]["I1"], "parameter");
     let spec = "algebra Se2 { basis Omega, Vx, Vy; dual Pi, Px, Py; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }
 system Body on Se2 { bracket minus; magnetic (Vx, Vy) = Gamma; hamiltonian 1/2*Pi^2/I + 1/2*Px^2/m1 + 1/2*Py^2/m2; }";
     let dir = std::env::temp_dir().join(format!("lie-conditions-{}", std::process::id()));
@@ -774,7 +776,7 @@ import json
 from sympy import Rational, Symbol, sympify
 def condition(doc):
     d = json.loads(doc)
-    names = {{n: Symbol(n) for n in d["free"]}}
+    names = {{n: Symbol(n) for n in d["symbols"]}}
     return sympify(d["conditions"]["spectral"], locals=names), names
 R = Rational
 out = []

@@ -1750,6 +1750,7 @@ mod continuation {
             .map(|b| b["exact"].as_str().unwrap())
             .collect();
         assert_eq!(exact, ["1/4", "1/2"], "{doc}");
+        assert_eq!(doc["symbols"]["Pi"], "coordinate", "{doc}");
         let verdicts: Vec<(f64, &str)> = doc["branch"]
             .as_array()
             .unwrap()

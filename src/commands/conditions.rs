@@ -632,6 +632,7 @@ fn json(
         energy_casimir_reason: Option<String>,
         #[serde(skip_serializing_if = "Option::is_none")]
         multipliers: Option<Vec<String>>,
+        symbols: std::collections::BTreeMap<String, &'static str>,
         assumptions: Vec<String>,
         #[serde(skip_serializing_if = "Option::is_none")]
         region: Option<RegionJson<'a>>,
@@ -687,6 +688,28 @@ fn json(
         }),
         assumptions: assumptions(p, c, Style::Sympy),
         region: figure.map(region_json),
+        symbols: {
+            // Every name the strings use and what it is, so a consumer parses them safely.
+            let c = s.tensor.coordinates();
+            let mut m = std::collections::BTreeMap::new();
+            for n in free_names(s, p) {
+                let i = p.names.iter().position(|m| *m == n).expect("a name");
+                let kind = if c.parameters.contains(&n) {
+                    "parameter"
+                } else {
+                    "point name"
+                };
+                m.insert(vars[i].clone(), kind);
+            }
+            for (v, value) in &p.values {
+                m.insert(vars[*v].clone(), "parameter");
+                for w in value.variables() {
+                    m.entry(vars[w].clone()).or_insert("parameter");
+                }
+            }
+            m.insert("lambda_".to_string(), "eigenvalue variable");
+            m
+        },
     };
     format!("{}\n", crate::json::to_string(&doc))
 }

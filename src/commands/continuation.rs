@@ -142,6 +142,8 @@ struct Exact {
     factor_text: String,
     sympy: String,
     factor_sympy: String,
+    /// The varied quantity's name in the SymPy strings, and what it is.
+    symbol: (String, &'static str),
 }
 
 /// The exact value of each bifurcation where the branch's point does not move but in the
@@ -217,11 +219,19 @@ fn exact_values(
             };
             let (text, factor_text) = render(Style::Text);
             let (sympy, factor_sympy) = render(Style::Sympy);
+            let symbol = styled_names(&names, Style::Sympy)
+                .pop()
+                .expect("the varied name");
+            let kind = match vary {
+                Vary::Parameter(_) => "parameter",
+                Vary::Coordinate(_) => "coordinate",
+            };
             Some(Exact {
                 text,
                 factor_text,
                 sympy,
                 factor_sympy,
+                symbol: (symbol, kind),
             })
         })
         .collect())
@@ -374,8 +384,16 @@ fn json(system: &str, name: &str, b: &Branch, exact: &[Option<Exact>]) -> String
         undefined_at: Option<f64>,
         branch: Vec<Point<'a>>,
         bifurcations: Vec<Bif<'a>>,
+        /// The names the exact values' strings use, and what each is.
+        #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+        symbols: std::collections::BTreeMap<&'a str, &'static str>,
     }
     let doc = Document {
+        symbols: exact
+            .iter()
+            .flatten()
+            .map(|e| (e.symbol.0.as_str(), e.symbol.1))
+            .collect(),
         format_version: crate::commands::derive::JSON_FORMAT_VERSION,
         system,
         parameter: name,
