@@ -16,7 +16,7 @@
 //! they leave the imaginary axis, a Hamiltonian–Hopf point), and the determinant of the second
 //! variation on the leaf (where it changes definiteness, the energy–Casimir verdict changes).
 
-use lie_core::conditions::{point_conditions_casimirs, Condition};
+use lie_core::conditions::point_conditions_casimirs;
 use lie_core::stability::Verdict;
 use lie_core::{Equations, Hamiltonian, PoissonTensor, Polynomial, Rational};
 use nalgebra::{DMatrix, DVector};
@@ -763,12 +763,18 @@ pub fn exact_value(
     };
     let pc = point_conditions_casimirs(tensor, eq, casimirs, &point, names, &values).ok()?;
     let mut factors: Vec<Polynomial> = Vec::new();
-    let mut collect = |cond: &Condition| collect_factors(cond, &mut factors);
-    if let Ok(cond) = &pc.spectral {
-        collect(cond);
-    }
-    if let Ok(ec) = &pc.energy_casimir {
-        collect(&ec.definite);
+    for cond in [
+        pc.spectral.as_ref().ok(),
+        pc.energy_casimir.as_ref().ok().map(|ec| &ec.definite),
+    ]
+    .into_iter()
+    .flatten()
+    {
+        for f in cond.factors() {
+            if !factors.contains(&f) {
+                factors.push(f);
+            }
+        }
     }
     let tolerance = 1e-6 * value.abs().max(1.0);
     let mut best: Option<(f64, ExactValue)> = None;
@@ -836,30 +842,4 @@ pub fn exact_value(
         }
     }
     best.map(|(_, v)| v)
-}
-
-/// The distinct non-constant factors of a condition's atoms (and the variables of their
-/// monomials).
-fn collect_factors(c: &Condition, out: &mut Vec<Polynomial>) {
-    match c {
-        Condition::True | Condition::False => {}
-        Condition::Atom(f, _) => {
-            for (q, _) in &f.factors {
-                if !out.contains(q) {
-                    out.push(q.clone());
-                }
-            }
-            for &(v, _) in f.monomial.factors() {
-                let x = Polynomial::var(v);
-                if !out.contains(&x) {
-                    out.push(x);
-                }
-            }
-        }
-        Condition::All(v) | Condition::Any(v) => {
-            for c in v {
-                collect_factors(c, out);
-            }
-        }
-    }
 }

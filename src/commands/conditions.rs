@@ -154,14 +154,7 @@ fn parse(a: &StabilityArgs, s: &SystemModel) -> Result<Parsed, CliError> {
 pub fn conditions(a: &StabilityArgs, s: &SystemModel) -> Result<String, CliError> {
     let p = parse(a, s)?;
     let eq = s.equations();
-    // The generating Casimirs (degree 2, and the family's parameters' degree beside).
-    let coords = s.tensor.coordinates();
-    let extra = s.tensor.family().map_or(0, |f| f.parameters().len() as u32);
-    let all = s
-        .tensor
-        .casimirs(2 + extra)
-        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
-    let casimirs = lie::casimir_generators(&all, coords, 2 + extra);
+    let casimirs = crate::commands::continuation::casimirs_of(s)?;
     let c = point_conditions_casimirs(&s.tensor, &eq, &casimirs, &p.point, p.own.len(), &p.values)
         .map_err(|e| match e {
             lie::stability::ConditionsError::Value { var } => invalid(format!(
@@ -301,8 +294,7 @@ fn region_figure(
         .collect();
     // The factors of the condition's atoms, and their zero sets by marching squares on the grid's
     // corners, kept in the cells beside one judged otherwise.
-    let mut factors: Vec<lie::Polynomial> = Vec::new();
-    collect_factors(spectral, &mut factors);
+    let factors = spectral.factors();
     let corner =
         |i: usize, j: usize| -> Vec<f64> { at(i, j, false).iter().map(|r| r.to_f64()).collect() };
     let corners: Vec<Vec<Vec<f64>>> = (0..=n)
@@ -373,31 +365,6 @@ fn region_figure(
         cells,
         segments,
     })
-}
-
-/// The distinct non-constant factors of the condition's atoms.
-fn collect_factors(c: &Condition, out: &mut Vec<lie::Polynomial>) {
-    match c {
-        Condition::True | Condition::False => {}
-        Condition::Atom(f, _) => {
-            for (q, _) in &f.factors {
-                if !out.contains(q) {
-                    out.push(q.clone());
-                }
-            }
-            for &(v, _) in f.monomial.factors() {
-                let x = lie::Polynomial::var(v);
-                if !out.contains(&x) {
-                    out.push(x);
-                }
-            }
-        }
-        Condition::All(v) | Condition::Any(v) => {
-            for c in v {
-                collect_factors(c, out);
-            }
-        }
-    }
 }
 
 /// The names still free: the parameters without a value and the point's own.

@@ -238,7 +238,9 @@ fn exact_values(
 }
 
 /// The generating Casimirs of degree ≤ 2 (and the family's parameters' degree).
-fn casimirs_of(s: &lie::spec_file::SystemModel) -> Result<Vec<lie::Polynomial>, CliError> {
+pub(crate) fn casimirs_of(
+    s: &lie::spec_file::SystemModel,
+) -> Result<Vec<lie::Polynomial>, CliError> {
     let c = s.tensor.coordinates();
     let extra = s.tensor.family().map_or(0, |f| f.parameters().len() as u32);
     let all = s

@@ -111,56 +111,75 @@ impl Condition {
     }
 
     fn all_flat(parts: Vec<Condition>) -> Condition {
-        let mut out = Vec::new();
-        for p in parts {
-            match p {
-                Condition::True => {}
-                Condition::False => return Condition::False,
-                Condition::All(q) => {
-                    for c in q {
-                        if !out.contains(&c) {
-                            out.push(c);
-                        }
-                    }
-                }
-                p => {
-                    if !out.contains(&p) {
-                        out.push(p);
-                    }
-                }
-            }
-        }
-        match out.len() {
-            0 => Condition::True,
-            1 => out.pop().expect("one"),
-            _ => Condition::All(out),
-        }
+        Self::join(parts, true)
     }
 
     fn any(parts: Vec<Condition>) -> Condition {
-        let mut out = Vec::new();
+        Self::join(parts, false)
+    }
+
+    /// All (`all`) or any of `parts`, flattened, each once, the constants absorbed.
+    fn join(parts: Vec<Condition>, all: bool) -> Condition {
+        // The neutral element and the absorbing one.
+        let (unit, zero) = if all {
+            (Condition::True, Condition::False)
+        } else {
+            (Condition::False, Condition::True)
+        };
+        let mut out: Vec<Condition> = Vec::new();
         for p in parts {
-            match p {
-                Condition::False => {}
-                Condition::True => return Condition::True,
-                Condition::Any(q) => {
-                    for c in q {
-                        if !out.contains(&c) {
-                            out.push(c);
-                        }
-                    }
-                }
-                p => {
-                    if !out.contains(&p) {
-                        out.push(p);
-                    }
+            if p == unit {
+                continue;
+            }
+            if p == zero {
+                return zero;
+            }
+            let inner = match p {
+                Condition::All(q) if all => q,
+                Condition::Any(q) if !all => q,
+                p => vec![p],
+            };
+            for c in inner {
+                if !out.contains(&c) {
+                    out.push(c);
                 }
             }
         }
         match out.len() {
-            0 => Condition::False,
+            0 => unit,
             1 => out.pop().expect("one"),
+            _ if all => Condition::All(out),
             _ => Condition::Any(out),
+        }
+    }
+
+    /// The distinct non-constant factors of the atoms (and the variables of their monomials).
+    pub fn factors(&self) -> Vec<Polynomial> {
+        let mut out = Vec::new();
+        self.collect_factors(&mut out);
+        out
+    }
+
+    fn collect_factors(&self, out: &mut Vec<Polynomial>) {
+        match self {
+            Condition::True | Condition::False => {}
+            Condition::Atom(f, _) => {
+                let vars = f
+                    .monomial
+                    .factors()
+                    .iter()
+                    .map(|&(v, _)| Polynomial::var(v));
+                for q in f.factors.iter().map(|(q, _)| q.clone()).chain(vars) {
+                    if !out.contains(&q) {
+                        out.push(q);
+                    }
+                }
+            }
+            Condition::All(v) | Condition::Any(v) => {
+                for c in v {
+                    c.collect_factors(out);
+                }
+            }
         }
     }
 
