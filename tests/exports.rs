@@ -808,13 +808,15 @@ for G in (1, 2):
         v = {{"Gamma": G, "I": 1, "m1": 2, "m2": 4, "w": w}}
         ok = ok and bool(e.subs({{s[n]: x for n, x in v.items()}})) == outside
     out.append(ok)
+# An exact quadratic value of `lie continue` reads as its number.
+out.append(sympify("(-8 + (432)**(1/2))/(46)").equals((-4 + 6 * sympify("sqrt(3)")) / 23))
 print(out)
 "#
     );
     if let Some(out) = python(&script) {
         assert_eq!(
             out.trim(),
-            "[[True, False, True, False], [True, False, True, False], True, True, True, True]"
+            "[[True, False, True, False], [True, False, True, False], True, True, True, True, True]"
         );
     }
 }

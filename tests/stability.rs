@@ -1498,6 +1498,42 @@ mod conditions {
         assert!(stable > 3 && unstable > 3, "{stable} {unstable}");
     }
 
+    /// A parameter named `lambda_` and one named `sqrt`: the characteristic polynomial's variable
+    /// takes another name, and `"symbols"` says what each is.
+    #[test]
+    fn the_eigenvalue_variable_never_takes_a_name_of_the_system() {
+        let spec = "algebra Se2 { basis Omega, Vx, Vy; dual Pi, Px, Py; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }
+system Body on Se2 { bracket minus; magnetic (Vx, Vy) = lambda_; hamiltonian 1/2*Pi^2/I + 1/2*Px^2/sqrt + 1/2*Py^2/m2; }";
+        let dir = std::env::temp_dir().join(format!("lie-lambda-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("body.lie");
+        std::fs::write(&file, spec).unwrap();
+        let (code, out, err) = super::lie(&[
+            "stability",
+            file.to_str().unwrap(),
+            "--system",
+            "Body",
+            "--at",
+            "w,0,0",
+            "--param",
+            "I=1",
+            "--param",
+            "sqrt=2",
+            "--param",
+            "m2=4",
+            "--format",
+            "json",
+        ]);
+        std::fs::remove_dir_all(&dir).ok();
+        assert_eq!(code, 0, "{err}");
+        let doc: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(doc["symbols"]["lambda_"], "parameter", "{doc}");
+        assert_eq!(doc["symbols"]["lambda__"], "eigenvalue variable", "{doc}");
+        let p = doc["characteristic_polynomial"].as_str().unwrap();
+        assert!(p.starts_with("lambda__**2 + "), "{p}");
+        assert!(p.contains("lambda_**2"), "{p}");
+    }
+
     #[test]
     fn the_pure_rotations_with_circulation_are_unstable_exactly_inside_the_band() {
         let spec = "algebra Se2 { basis Omega, Vx, Vy; dual Pi, Px, Py; [Omega, Vx] = Vy; [Omega, Vy] = -Vx; }
@@ -1804,7 +1840,7 @@ mod continuation {
             .collect();
         assert!(
             exact.contains(&("1/4", "4*I2 - 1"))
-                && exact.contains(&("(-8 + sqrt(432))/(46)", "23*I2**2 + 8*I2 - 4")),
+                && exact.contains(&("(-8 + (432)**(1/2))/(46)", "23*I2**2 + 8*I2 - 4")),
             "{exact:?}"
         );
         let last = doc["branch"].as_array().unwrap().last().unwrap()["value"]

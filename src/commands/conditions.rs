@@ -378,12 +378,23 @@ fn free_names(s: &SystemModel, p: &Parsed) -> Vec<String> {
 }
 
 /// The characteristic polynomial in `λ` (`lambda_` in SymPy's style).
-fn polynomial_in_lambda(coeffs: &[Polynomial], style: Style, vars: &[String]) -> String {
-    let lambda = if style == Style::Sympy {
+/// The eigenvalue variable's name in `style`: `λ` (text) or `lambda_` (SymPy), with `_` added
+/// until it is none of the names `vars` spells.
+fn lambda_name(style: Style, vars: &[String]) -> String {
+    let mut name = if style == Style::Sympy {
         "lambda_"
     } else {
         "λ"
-    };
+    }
+    .to_string();
+    while vars.contains(&name) {
+        name.push('_');
+    }
+    name
+}
+
+fn polynomial_in_lambda(coeffs: &[Polynomial], style: Style, vars: &[String]) -> String {
+    let lambda = lambda_name(style, vars);
     let mut parts = Vec::new();
     for (k, c) in coeffs.iter().enumerate().rev() {
         if c.is_zero() {
@@ -674,7 +685,7 @@ fn json(
                     m.entry(vars[w].clone()).or_insert("parameter");
                 }
             }
-            m.insert("lambda_".to_string(), "eigenvalue variable");
+            m.insert(lambda_name(Style::Sympy, &vars), "eigenvalue variable");
             m
         },
     };

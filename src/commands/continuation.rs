@@ -205,12 +205,17 @@ fn exact_values(
                         let num = |r: &lie::Rational| {
                             render_polynomial(&lie::Polynomial::constant(r.clone()), style, &vars)
                         };
-                        let sqrt = if style == Style::Sympy { "sqrt" } else { "√" };
+                        // SymPy's form names no function, so no name of the system can
+                        // shadow it: 432**(1/2) (sympify reads 1/2 as a Rational).
+                        let root = if style == Style::Sympy {
+                            format!("({})**(1/2)", num(disc))
+                        } else {
+                            format!("√({})", num(disc))
+                        };
                         format!(
-                            "({} {} {sqrt}({}))/({})",
+                            "({} {} {root})/({})",
                             num(&-b.clone()),
                             if *sign > 0 { "+" } else { "-" },
-                            num(disc),
                             num(&(lie::Rational::integer(2) * a.clone()))
                         )
                     }
