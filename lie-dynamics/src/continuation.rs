@@ -641,42 +641,17 @@ fn locate(
         v.is_finite().then_some((v, y))
     };
     let ends = fa.abs().min(fb.abs());
-    let mut last = f64::INFINITY;
-    let (mut a, mut fa, mut b, mut fb) = (0.0f64, fa, 1.0f64, fb);
-    let mut side = 0i8;
-    let mut best = None;
-    for _ in 0..100 {
-        if b - a <= 1e-12 {
-            break;
-        }
-        let c = (a * fb - b * fa) / (fb - fa);
-        let c = if c.is_finite() && c > a && c < b {
-            c
-        } else {
-            0.5 * (a + b)
-        };
-        let (fc, y) = test(sys, c)?;
-        best = Some(y);
-        last = fc.abs();
-        if fc == 0.0 {
-            break;
-        }
-        if (fc < 0.0) == (fa < 0.0) {
-            (a, fa) = (c, fc);
-            if side == -1 {
-                fb *= 0.5;
-            }
-            side = -1;
-        } else {
-            (b, fb) = (c, fc);
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
-        }
-    }
+    let (sigma, size) = crate::numeric::illinois(
+        |sigma| test(sys, sigma).map(|(v, _)| v),
+        (0.0, fa),
+        (1.0, fb),
+        1e-12,
+    )?;
     // A sign change through a pole is no root: the test grows there instead of vanishing.
-    best.filter(|_| last < ends)
+    if size >= ends {
+        return None;
+    }
+    test(sys, sigma).map(|(_, y)| y)
 }
 
 /// A bifurcation's value exactly: a root of a factor of the closed-form conditions of the

@@ -94,9 +94,68 @@ pub fn symmetric(r: &mut lie_core::random::Lcg) -> f64 {
     unit(r) * 2.0 - 1.0
 }
 
+/// The root in `[a, b]` of `f`, with `f(a) = fa` and `f(b) = fb` of opposite signs (or
+/// `fb = 0`), by the Illinois variant of regula falsi, to `tol` in the argument (at most 200
+/// evaluations): the root, or the end of the last bracket where `|f|` is smaller, with `|f|`
+/// there. `None` where an evaluation gives none.
+pub(crate) fn illinois(
+    mut f: impl FnMut(f64) -> Option<f64>,
+    (a, fa): (f64, f64),
+    (b, fb): (f64, f64),
+    tol: f64,
+) -> Option<(f64, f64)> {
+    if fb == 0.0 {
+        return Some((b, 0.0));
+    }
+    // The bracket, the values the secant uses (halved on a side that stays), and the true ones.
+    let (mut a, mut b) = (a, b);
+    let (mut wa, mut wb) = (fa, fb);
+    let (mut ta, mut tb) = (fa.abs(), fb.abs());
+    let mut side = 0i8;
+    for _ in 0..200 {
+        if (b - a).abs() <= tol {
+            break;
+        }
+        let c = (a * wb - b * wa) / (wb - wa);
+        let c = if c.is_finite() && c > a.min(b) && c < a.max(b) {
+            c
+        } else {
+            0.5 * (a + b)
+        };
+        let fc = f(c)?;
+        if fc == 0.0 {
+            return Some((c, 0.0));
+        }
+        if (fc < 0.0) == (wa < 0.0) {
+            (a, wa, ta) = (c, fc, fc.abs());
+            if side == -1 {
+                wb *= 0.5;
+            }
+            side = -1;
+        } else {
+            (b, wb, tb) = (c, fc, fc.abs());
+            if side == 1 {
+                wa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Some(if ta < tb { (a, ta) } else { (b, tb) })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_root_finder_reaches_the_root_of_a_steep_and_a_flat_function() {
+        let f = |x: f64| (x - 0.3).powi(3) + 1e-3 * (x - 0.3);
+        let (s, _) = illinois(|x| Some(f(x)), (0.0, f(0.0)), (1.0, f(1.0)), 1e-13).unwrap();
+        assert!((s - 0.3).abs() < 1e-12, "{s}");
+        let g = |x: f64| (x * 40.0).tanh() - 0.5;
+        let (s, _) = illinois(|x| Some(g(x)), (0.0, -0.5), (1.0, g(1.0)), 1e-13).unwrap();
+        assert!((s - 0.5f64.atanh() / 40.0).abs() < 1e-13, "{s}");
+    }
 
     #[test]
     #[allow(clippy::needless_range_loop)]

@@ -7,6 +7,37 @@ use crate::error::{invalid, CliError};
 use crate::plot::FigureInfo;
 use crate::simulate::{body_mass, simulation, Method, Simulation, Words};
 
+/// Reports the files a figure writer wrote, or why it wrote none.
+fn report(what: &str, written: Result<Vec<std::path::PathBuf>, String>, out: &mut String) {
+    match written {
+        Ok(paths) => {
+            out.push_str(&format!("  {what}:"));
+            for p in paths {
+                out.push_str(&format!(" {}", p.display()));
+            }
+            out.push('\n');
+        }
+        Err(e) => out.push_str(&format!("  {what} not written: {e}\n")),
+    }
+}
+
+/// The system with the ellipse's masses, exactly as `lie body` gives them.
+fn with_ellipse(
+    sys: &lie::spec_file::SystemModel,
+    body: &lie::body::Ellipse,
+) -> Result<lie::spec_file::SystemModel, CliError> {
+    let mut exact_sys = sys.clone();
+    crate::commands::derive::with_mass(
+        &mut exact_sys,
+        &crate::commands::derive::Extras {
+            mass: None,
+            body: Some(format!("ellipse:{},{}", body.a, body.b)),
+            standalone: false,
+        },
+    )?;
+    Ok(exact_sys)
+}
+
 /// Runs a simulation for the main job, writes its figures, and reports the end state and the
 /// largest relative drifts of the energy and the Casimir.
 fn simulate_and_draw(
@@ -46,16 +77,11 @@ fn simulate_and_draw(
         drift(Some(traj.energies())),
         drift(traj.casimir(0))
     ));
-    match crate::plot::write_figures(std::path::Path::new("out"), &traj, info) {
-        Ok(paths) => {
-            out.push_str("  figures:");
-            for p in paths {
-                out.push_str(&format!(" {}", p.display()));
-            }
-            out.push('\n');
-        }
-        Err(e) => out.push_str(&format!("  figures not written: {e}\n")),
-    }
+    report(
+        "figures",
+        crate::plot::write_figures(std::path::Path::new("out"), &traj, info),
+        out,
+    );
     Ok(())
 }
 
@@ -164,15 +190,7 @@ fn portrait_section(
     gamma: f64,
     out: &mut String,
 ) -> Result<(), CliError> {
-    let mut exact_sys = sys.clone();
-    crate::commands::derive::with_mass(
-        &mut exact_sys,
-        &crate::commands::derive::Extras {
-            mass: None,
-            body: Some(format!("ellipse:{},{}", body.a, body.b)),
-            standalone: false,
-        },
-    )?;
+    let exact_sys = with_ellipse(sys, body)?;
     let mu0_exact = crate::input::exact_numbers(
         "μ₀",
         &mu0.iter()
@@ -195,16 +213,11 @@ fn portrait_section(
         "  relative equilibria on the leaf of μ₀ (lie equilibria): {}\n",
         verdicts.join("; ")
     ));
-    match crate::plot::write_portrait(std::path::Path::new("out"), "", &portrait) {
-        Ok(paths) => {
-            out.push_str("  portrait:");
-            for p in paths {
-                out.push_str(&format!(" {}", p.display()));
-            }
-            out.push('\n');
-        }
-        Err(e) => out.push_str(&format!("  portrait not written: {e}\n")),
-    }
+    report(
+        "portrait",
+        crate::plot::write_portrait(std::path::Path::new("out"), "", &portrait),
+        out,
+    );
     Ok(())
 }
 
@@ -220,15 +233,7 @@ fn stability_section(
 ) -> Result<(), CliError> {
     use crate::commands::continuation::branch_of;
     use lie::dynamics::continuation::{Branch, Vary};
-    let mut exact_sys = sys.clone();
-    crate::commands::derive::with_mass(
-        &mut exact_sys,
-        &crate::commands::derive::Extras {
-            mass: None,
-            body: Some(format!("ellipse:{},{}", body.a, body.b)),
-            standalone: false,
-        },
-    )?;
+    let exact_sys = with_ellipse(sys, body)?;
     let m = body.mass_matrix();
     let (inertia, m1, m2) = (m[0][0], m[1][1], m[2][2]);
     let (wx, wy) = (inertia * gamma / m1, inertia * gamma / m2);
@@ -310,16 +315,11 @@ The stability diagram (lie continue --vary Pi=…, Px=…, Py=…, from the clos
             .map(|f| (f.value, 0.0, format!("Π = {:.6}", f.value)))
             .collect(),
     };
-    match crate::plot::write_stability(std::path::Path::new("out"), &diagram) {
-        Ok(paths) => {
-            out.push_str("  stability diagram:");
-            for p in paths {
-                out.push_str(&format!(" {}", p.display()));
-            }
-            out.push('\n');
-        }
-        Err(e) => out.push_str(&format!("  stability diagram not written: {e}\n")),
-    }
+    report(
+        "stability diagram",
+        crate::plot::write_stability(std::path::Path::new("out"), &diagram),
+        out,
+    );
     Ok(())
 }
 

@@ -174,12 +174,13 @@ fn crossings<const N: usize>(
             Direction::Both => (gy < 0.0 && g1 >= 0.0) || (gy > 0.0 && g1 <= 0.0),
         };
         if wanted {
-            let s = root(
-                |s| level(&p, g, &dopri_step(&p.field, &y, s).0),
-                step,
-                gy,
-                g1,
-            );
+            let s = crate::numeric::illinois(
+                |s| Some(level(&p, g, &dopri_step(&p.field, &y, s).0)),
+                (0.0, gy),
+                (step, g1),
+                1e-13 * step,
+            )
+            .map_or(step, |(s, _)| s);
             let point = if s == step {
                 y5
             } else {
@@ -202,60 +203,4 @@ fn crossings<const N: usize>(
         h = step * factor;
     }
     Ok(out)
-}
-
-/// The root in `[0, h]` of `f` with `f(0) = f0` and `f(h) = fh` of opposite signs (or `fh = 0`),
-/// by the Illinois variant of regula falsi, to `10⁻¹³·h`.
-fn root(f: impl Fn(f64) -> f64, h: f64, f0: f64, fh: f64) -> f64 {
-    if fh == 0.0 {
-        return h;
-    }
-    let (mut a, mut fa, mut b, mut fb) = (0.0, f0, h, fh);
-    let mut side = 0i8;
-    for _ in 0..200 {
-        if (b - a).abs() <= 1e-13 * h {
-            break;
-        }
-        let c = (a * fb - b * fa) / (fb - fa);
-        let c = if c.is_finite() && c > a && c < b {
-            c
-        } else {
-            0.5 * (a + b)
-        };
-        let fc = f(c);
-        if fc == 0.0 {
-            return c;
-        }
-        if (fc < 0.0) == (fa < 0.0) {
-            (a, fa) = (c, fc);
-            if side == -1 {
-                fb *= 0.5;
-            }
-            side = -1;
-        } else {
-            (b, fb) = (c, fc);
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    if fa.abs() < fb.abs() {
-        a
-    } else {
-        b
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_root_finder_reaches_the_root_of_a_steep_and_a_flat_function() {
-        let s = root(|x| (x - 0.3).powi(3) + 1e-3 * (x - 0.3), 1.0, -0.028, 0.344);
-        assert!((s - 0.3).abs() < 1e-12, "{s}");
-        let s = root(|x| (x * 40.0).tanh() - 0.5, 1.0, -0.5, 0.5);
-        assert!((s - 0.5f64.atanh() / 40.0).abs() < 1e-13, "{s}");
-    }
 }
