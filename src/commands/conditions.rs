@@ -174,7 +174,7 @@ pub fn conditions(a: &StabilityArgs, s: &SystemModel) -> Result<String, CliError
     }
     Ok(match a.format {
         CohomologyFormat::Text => text(a, s, &p, &c),
-        CohomologyFormat::Json => json(a, s, &p, &c, figure.as_ref()),
+        CohomologyFormat::Json => json(s, &p, &c, figure.as_ref()),
     })
 }
 
@@ -582,7 +582,6 @@ fn region_json(f: &crate::plot::RegionFigure) -> RegionJson<'_> {
 }
 
 fn json(
-    a: &StabilityArgs,
     s: &SystemModel,
     p: &Parsed,
     c: &PointConditions,
@@ -615,7 +614,6 @@ fn json(
         #[serde(skip_serializing_if = "Option::is_none")]
         region: Option<RegionJson<'a>>,
     }
-    let _ = a;
     let doc = Document {
         format_version: crate::commands::derive::JSON_FORMAT_VERSION,
         system: s.name.clone(),

@@ -94,7 +94,7 @@ impl Condition {
     }
 
     fn all(parts: Vec<Condition>) -> Condition {
-        let parts = Self::all_flat(parts);
+        let parts = Self::join(parts, true);
         let Condition::All(v) = parts else {
             return parts;
         };
@@ -108,10 +108,6 @@ impl Condition {
             1 => kept.into_iter().next().expect("one"),
             _ => Condition::All(kept),
         }
-    }
-
-    fn all_flat(parts: Vec<Condition>) -> Condition {
-        Self::join(parts, true)
     }
 
     fn any(parts: Vec<Condition>) -> Condition {
