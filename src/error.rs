@@ -153,6 +153,15 @@ from_library!(
     Equilibria(lie::stability::EquilibriaError),
 );
 
+impl From<lie::stability::OnLeafError> for CliError {
+    fn from(e: lie::stability::OnLeafError) -> Self {
+        match e {
+            lie::stability::OnLeafError::Stability(e) => CliError::Stability(e),
+            lie::stability::OnLeafError::Equilibria(e) => CliError::Equilibria(e),
+        }
+    }
+}
+
 /// An invalid request (exit 1) with a message.
 pub fn invalid(message: impl Into<String>) -> CliError {
     CliError::Invalid(message.into())

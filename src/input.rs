@@ -106,19 +106,7 @@ pub fn numbers(what: &str, text: &str) -> Result<Vec<f64>, CliError> {
 
 /// One number as the nearest `f64`, or why it cannot be one (see [`numbers`]).
 pub fn number_f64(x: &str) -> Result<f64, String> {
-    let r = exact_number(x)?;
-    let v = r.to_f64();
-    if !v.is_finite() {
-        return Err(format!(
-            "`{x}` is beyond the range of floating point (about ±1.8e308)"
-        ));
-    }
-    if v == 0.0 && !r.is_zero() {
-        return Err(format!(
-            "`{x}` is below the smallest floating-point number (about 4.9e-324) and would be read as 0"
-        ));
-    }
-    Ok(v)
+    lie::exact::read::read_f64(x).map_err(|e| e.0)
 }
 
 /// A command-line value read as [`number_f64`] (for clap's `value_parser`).
@@ -134,66 +122,9 @@ pub fn exact_numbers(what: &str, text: &str) -> Result<Vec<Rational>, CliError> 
         .collect()
 }
 
-/// The most digits and the largest exponent a number may have.
-const MAX_NUMBER_DIGITS: usize = 400;
-const MAX_NUMBER_EXPONENT: i32 = 400;
-
 /// One exact number (see [`exact_numbers`]), or what is wrong with it.
 fn exact_number(x: &str) -> Result<Rational, String> {
-    let example = "give numbers like 1.5, 3/2 or 2e-3";
-    if let Some((p, q)) = x.split_once('/') {
-        let (p, q) = (exact_number(p.trim())?, exact_number(q.trim())?);
-        return p
-            .checked_div(&q)
-            .ok_or_else(|| format!("`{x}` divides by zero"));
-    }
-    let bare = x.trim_start_matches(['-', '+']).to_ascii_lowercase();
-    if ["nan", "inf", "infinity"].contains(&bare.as_str()) {
-        return Err(format!("`{x}` is not a finite number; {example}"));
-    }
-    let (mantissa, exp) = match x.split_once(['e', 'E']) {
-        Some((m, e)) => {
-            let e: i32 = e.parse().map_err(|_| {
-                format!("`{x}` is not a number: its exponent `{e}` is not an integer; {example}")
-            })?;
-            if e.abs() > MAX_NUMBER_EXPONENT {
-                return Err(format!(
-                    "`{x}`: the exponent {e} is beyond the limit ±{MAX_NUMBER_EXPONENT}"
-                ));
-            }
-            (m, e)
-        }
-        None => (x, 0),
-    };
-    let (sign, digits) = match mantissa.strip_prefix('-') {
-        Some(rest) => (-1, rest),
-        None => (1, mantissa.strip_prefix('+').unwrap_or(mantissa)),
-    };
-    let (int, frac) = digits.split_once('.').unwrap_or((digits, ""));
-    if int.is_empty() && frac.is_empty()
-        || !int.bytes().chain(frac.bytes()).all(|b| b.is_ascii_digit())
-    {
-        return Err(format!("`{x}` is not a number; {example}"));
-    }
-    if int.len() + frac.len() > MAX_NUMBER_DIGITS {
-        return Err(format!(
-            "`{}…` has {} digits; the limit is {MAX_NUMBER_DIGITS}",
-            &x[..x.len().min(12)],
-            int.len() + frac.len()
-        ));
-    }
-    let all = format!("{int}{frac}");
-    let m: Rational = all
-        .parse()
-        .map_err(|_| format!("`{x}` is not a number; {example}"))?;
-    let shift = exp - frac.len() as i32;
-    let ten = Rational::from(10).pow(shift.unsigned_abs());
-    let v = if shift >= 0 {
-        &m * &ten
-    } else {
-        m.checked_div(&ten).expect("a power of ten is not zero")
-    };
-    Ok(if sign < 0 { -v } else { v })
+    lie::exact::read::read_number(x).map_err(|e| e.0)
 }
 
 /// An `f64` for output, shortest round-trip: positional between 10⁻⁵ and 10¹⁶, in exponent
@@ -276,39 +207,6 @@ pub fn read_polygon(file: &str) -> Result<Vec<[f64; 2]>, CliError> {
 #[cfg(test)]
 mod number_tests {
     use super::*;
-
-    #[test]
-    fn one_number_syntax_with_its_limits_named() {
-        let q = |n, d| Rational::new(n, d).unwrap();
-        assert_eq!(exact_number("3/2"), Ok(q(3, 2)));
-        assert_eq!(exact_number("-2.5e-3"), Ok(q(-1, 400)));
-        assert_eq!(exact_number("1/2e1"), Ok(q(1, 20)));
-        assert!(exact_number("1e-401")
-            .unwrap_err()
-            .contains("beyond the limit ±400"));
-        assert!(exact_number("NaN")
-            .unwrap_err()
-            .contains("not a finite number"));
-        assert!(exact_number("-inf")
-            .unwrap_err()
-            .contains("not a finite number"));
-        assert!(exact_number("1/0").unwrap_err().contains("divides by zero"));
-        assert!(exact_number("x")
-            .unwrap_err()
-            .contains("`x` is not a number"));
-        assert!(exact_number(&"9".repeat(401))
-            .unwrap_err()
-            .contains("the limit is 400"));
-        // The f64 reading: the same syntax, rounded, with the range of f64 named.
-        assert_eq!(number_f64("1/4"), Ok(0.25));
-        assert!(number_f64("1e309")
-            .unwrap_err()
-            .contains("beyond the range"));
-        assert!(number_f64("1e-330")
-            .unwrap_err()
-            .contains("below the smallest"));
-        assert_eq!(number_f64("0e-330"), Ok(0.0));
-    }
 
     #[test]
     fn floats_are_printed_shortest_and_in_exponent_form_at_the_extremes() {

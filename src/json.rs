@@ -4,7 +4,6 @@
 
 use std::io;
 
-use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 use serde_json::value::RawValue;
 
@@ -56,18 +55,7 @@ pub fn to_string<T: Serialize + ?Sized>(value: &T) -> String {
 }
 
 /// A JSON object whose keys keep the order they are given in.
-#[derive(Clone, Debug, Default)]
-pub struct Ordered<V>(pub Vec<(String, V)>);
-
-impl<V: Serialize> Serialize for Ordered<V> {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut m = s.serialize_map(Some(self.0.len()))?;
-        for (k, v) in &self.0 {
-            m.serialize_entry(k, v)?;
-        }
-        m.end()
-    }
-}
+pub use lie::documents::Ordered;
 
 /// A document a renderer wrote (the equations of `lie derive`, the Casimirs of `lie casimirs`),
 /// embedded as it is.

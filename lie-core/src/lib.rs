@@ -30,7 +30,7 @@ pub use algebras::{chevalley, families, grading};
 use extensions::{cocycle, cohomology, extension};
 use mechanics::{casimirs, equations, poisson};
 pub use mechanics::{conditions, stability};
-pub use numbers::{factor, linalg, random, upoly};
+pub use numbers::{factor, linalg, random, read, upoly};
 use numbers::{float, poly, rational};
 
 pub use algebra::{

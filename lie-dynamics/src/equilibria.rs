@@ -762,3 +762,146 @@ pub(crate) fn judged(
             tests,
         ))
 }
+
+/// The leaf whose equilibria [`equilibria_on_leaf`] finds.
+#[derive(Clone, Copy, Debug)]
+pub enum Leaf<'a> {
+    /// The leaf through this point (its Casimirs' values there, and only equilibria on leaves
+    /// of its dimension: the level set may hold smaller leaves).
+    Through(&'a [Rational]),
+    /// The level set where the generating Casimirs take these values.
+    Levels(&'a [Rational]),
+}
+
+/// The equilibria on a leaf, with the Casimirs' values that define it and whether every one was
+/// verified exactly.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OnLeaf {
+    /// The points and the lines of equilibria found.
+    pub found: Equilibria,
+    /// The generating Casimirs' values on the leaf.
+    pub levels: Vec<Rational>,
+    /// True when something was found and every point was verified exactly.
+    pub exact: bool,
+}
+
+/// Why [`equilibria_on_leaf`] could not answer.
+#[derive(Clone, Debug, PartialEq)]
+pub enum OnLeafError {
+    /// The point given could not be analysed.
+    Stability(lie_core::stability::StabilityError),
+    /// The search could not run.
+    Equilibria(EquilibriaError),
+}
+
+impl std::fmt::Display for OnLeafError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            OnLeafError::Stability(e) => write!(f, "{e}"),
+            OnLeafError::Equilibria(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for OnLeafError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            OnLeafError::Stability(e) => Some(e),
+            OnLeafError::Equilibria(e) => Some(e),
+        }
+    }
+}
+
+/// The equilibria of `eq` on a leaf: through a point, where a point leaf is its own only
+/// equilibrium and the search keeps the leaves of the point's dimension, or on the level set of
+/// the generating Casimirs `gens` (`all` every Casimir up to the degree, for the exact
+/// analysis of each point). `params` are the parameter values, exactly.
+#[allow(clippy::too_many_arguments)]
+pub fn equilibria_on_leaf(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    all: &[Polynomial],
+    gens: &[Polynomial],
+    leaf: Leaf<'_>,
+    params: &[Rational],
+) -> Result<OnLeaf, OnLeafError> {
+    let c = tensor.coordinates();
+    let n = c.dual.len();
+    let layout = |mu: &[Rational]| {
+        let mut v = mu.to_vec();
+        v.extend_from_slice(params);
+        v.resize(n + c.parameters.len() + c.gradient.len(), Rational::ZERO);
+        v
+    };
+    if eq
+        .denominator_parameters()
+        .iter()
+        .any(|&r| params.get(r).is_some_and(Rational::is_zero))
+    {
+        return Err(OnLeafError::Stability(
+            lie_core::stability::StabilityError::Undefined,
+        ));
+    }
+    type Through<'a> = Option<(&'a [Rational], Stability)>;
+    let (levels, scale, at): (Vec<Rational>, f64, Through) = match leaf {
+        Leaf::Through(mu) => {
+            if mu.len() != n {
+                return Err(OnLeafError::Equilibria(EquilibriaError::Length));
+            }
+            let pt = layout(mu);
+            let levels = gens
+                .iter()
+                .map(|g| g.eval(&pt))
+                .collect::<Option<Vec<_>>>()
+                .ok_or(OnLeafError::Stability(
+                    lie_core::stability::StabilityError::Undefined,
+                ))?;
+            let scale = mu.iter().map(|x| x.to_f64().abs()).fold(1.0, f64::max);
+            let a = stability(tensor, eq, all, &[], mu, params).map_err(OnLeafError::Stability)?;
+            (levels, scale, Some((mu, a)))
+        }
+        Leaf::Levels(l) => {
+            if l.len() != gens.len() {
+                return Err(OnLeafError::Equilibria(EquilibriaError::Length));
+            }
+            let scale = l
+                .iter()
+                .map(|x| x.to_f64().abs().sqrt())
+                .fold(1.0, f64::max);
+            (l.to_vec(), scale, None)
+        }
+    };
+    let found = match &at {
+        Some((mu, a)) if a.analysis.leaf_dimension == 0 => Equilibria {
+            points: if a.analysis.is_equilibrium() {
+                vec![Found::Exact(mu.to_vec(), Box::new(a.clone()))]
+            } else {
+                Vec::new()
+            },
+            families: Vec::new(),
+        },
+        _ => {
+            let lf: Vec<f64> = levels.iter().map(Rational::to_f64).collect();
+            let mut e =
+                equilibria_and_families(tensor, eq, gens, &lf, Some(&levels), params, scale)
+                    .map_err(OnLeafError::Equilibria)?;
+            if let Some((_, a)) = &at {
+                let r = a.analysis.leaf_dimension;
+                e.points.retain(|f| match f {
+                    Found::Exact(_, st) => st.analysis.leaf_dimension == r,
+                    Found::Numeric(_, st) => st.leaf_dimension == r,
+                });
+                e.families
+                    .retain(|f| f.stability.analysis.leaf_dimension == r);
+            }
+            e
+        }
+    };
+    let exact = !(found.points.is_empty() && found.families.is_empty())
+        && found.points.iter().all(|f| matches!(f, Found::Exact(..)));
+    Ok(OnLeaf {
+        found,
+        levels,
+        exact,
+    })
+}

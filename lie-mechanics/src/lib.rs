@@ -149,8 +149,8 @@ pub mod stability {
     };
     /// Equilibria on a level set of the Casimirs, found numerically and verified.
     pub use lie_dynamics::equilibria::{
-        equilibria_and_families, equilibria_on_level, Equilibria, EquilibriaError, Family, Found,
-        NumericStability, STARTS,
+        equilibria_and_families, equilibria_on_leaf, equilibria_on_level, Equilibria,
+        EquilibriaError, Family, Found, Leaf, NumericStability, OnLeaf, OnLeafError, STARTS,
     };
     /// The verdict with the eigenvalues: [`analyse`]'s exact analysis and the roots of its
     /// characteristic polynomial (or of a rounded matrix's).
@@ -162,6 +162,10 @@ pub mod stability {
 /// `spec-files`).
 #[cfg(feature = "spec-files")]
 pub use lie_spec as spec_file;
+
+#[cfg(feature = "serde")]
+pub mod documents;
+
 /// Declares Lie algebras, central extensions and Lie–Poisson systems in the spec language,
 /// checked at compile time: every item of the spec language, with doc comments and
 /// `pub`/`pub(crate)`. Generated code names paths through this crate, under whatever name your

@@ -33,6 +33,7 @@ mod error;
 mod print;
 mod resolve;
 mod token;
+pub mod verdict;
 
 pub use ast::{MAX_DIGITS, MAX_NESTING};
 pub use error::{Diagnostic, LoadError, Location};

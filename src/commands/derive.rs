@@ -17,7 +17,7 @@ pub struct Extras {
 }
 
 /// The version of the JSON documents `lie derive` and `lie casimirs` write.
-pub const JSON_FORMAT_VERSION: u32 = 1;
+pub const JSON_FORMAT_VERSION: u32 = lie::documents::JSON_FORMAT_VERSION;
 
 /// One JSON document holding one object per system: `{"format_version": 1, "systems": [...]}`.
 pub fn json_document(objects: &[String]) -> String {

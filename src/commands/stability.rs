@@ -7,7 +7,6 @@ use crate::cli::{CohomologyFormat, EquilibriaArgs, StabilityArgs};
 use crate::commands::derive::{with_mass, Extras};
 use crate::error::{invalid, CliError};
 use crate::input::{exact_numbers, load, parse_body, pick_systems};
-use serde::Serialize;
 
 /// The relative rounding of a body's masses: 2⁻⁵⁰ (a few units in the last place of the closed
 /// forms and conformal maps, computed in `f64`), plus the panel method's error estimate relative
@@ -361,171 +360,22 @@ fn text(
 
 /// `lie stability --format json`.
 fn json(name: &str, mu: &[Rational], r: &Stability) -> String {
-    #[derive(Serialize)]
-    struct Document<'a> {
-        format_version: u32,
-        system: &'a str,
-        #[serde(flatten)]
-        point: StabilityFields<'a>,
-    }
-    let doc = Document {
-        format_version: crate::commands::derive::JSON_FORMAT_VERSION,
-        system: name,
-        point: StabilityFields::of(mu, r),
-    };
+    let doc = lie::documents::StabilityDocument::of(name, mu, r);
     format!("{}\n", crate::json::to_string(&doc))
-}
-
-/// Exact numbers as JSON strings (`"1/2"`).
-fn strings(v: &[Rational]) -> Vec<String> {
-    v.iter().map(Rational::to_string).collect()
-}
-
-/// The energy–Casimir test of a point, as JSON.
-#[derive(Serialize)]
-struct EnergyCasimirFields {
-    multipliers: Option<Vec<String>>,
-    free_multipliers: usize,
-    space_dimension: usize,
-    energy_squared: bool,
-    second_variation: &'static str,
-}
-
-/// The higher-order test of a point, as JSON.
-#[derive(Serialize)]
-struct HigherOrderFields {
-    order: u32,
-    extremum: &'static str,
-}
-
-/// One point judged exactly, as JSON (the fields of `lie stability`'s document after the system,
-/// and of each exact point of `lie equilibria`).
-#[derive(Serialize)]
-struct StabilityFields<'a> {
-    point: Vec<String>,
-    exact: bool,
-    method: &'static str,
-    equilibrium: bool,
-    residual: Vec<String>,
-    data_rounding: Option<String>,
-    residual_tolerance: Option<Vec<String>>,
-    leaf_dimension: usize,
-    generic_rank: usize,
-    singular: bool,
-    characteristic_polynomial: Option<String>,
-    semisimple: Option<bool>,
-    eigenvalues: Option<Vec<[f64; 2]>>,
-    growth: Option<f64>,
-    energy_casimir: Option<EnergyCasimirFields>,
-    higher_order: Option<HigherOrderFields>,
-    verdict: &'static str,
-    reason: &'a str,
-}
-
-impl<'a> StabilityFields<'a> {
-    fn of(mu: &[Rational], r: &'a Stability) -> Self {
-        let a = &r.analysis;
-        StabilityFields {
-            point: strings(mu),
-            exact: true,
-            method: "exact",
-            equilibrium: a.is_equilibrium(),
-            residual: strings(&a.residual),
-            data_rounding: a.rounding.as_ref().map(Rational::to_string),
-            residual_tolerance: a.rounding.as_ref().map(|_| strings(&a.residual_tolerance)),
-            leaf_dimension: a.leaf_dimension,
-            generic_rank: a.generic_rank,
-            singular: a.is_singular(),
-            characteristic_polynomial: a
-                .spectrum
-                .as_ref()
-                .map(|s| s.characteristic.display_sympy("lambda_")),
-            semisimple: a.spectrum.as_ref().map(|s| s.semisimple),
-            eigenvalues: (!r.beyond_f64)
-                .then(|| r.eigenvalues.iter().map(|&(re, im)| [re, im]).collect()),
-            growth: (!r.beyond_f64).then(|| r.growth()),
-            energy_casimir: a.energy_casimir.as_ref().map(|e| EnergyCasimirFields {
-                multipliers: e.multipliers.as_ref().map(|m| strings(m)),
-                free_multipliers: e.free,
-                space_dimension: e.space_dimension,
-                energy_squared: e.energy_squared,
-                second_variation: e.second_variation.as_str(),
-            }),
-            higher_order: a.higher_order.as_ref().map(|h| HigherOrderFields {
-                order: h.order,
-                extremum: match h.extremum {
-                    lie::stability::Extremum::Minimum => "minimum",
-                    lie::stability::Extremum::Maximum => "maximum",
-                    lie::stability::Extremum::Saddle => "saddle",
-                    lie::stability::Extremum::Undecided => "undecided",
-                },
-            }),
-            verdict: r.verdict.as_str(),
-            reason: &a.reason,
-        }
-    }
-}
-
-/// The numeric test of a point found only in floating point, as JSON.
-#[derive(Serialize)]
-struct NumericSecondVariation {
-    multipliers: Vec<f64>,
-    second_variation: &'static str,
-}
-
-/// One point found only numerically, as JSON.
-#[derive(Serialize)]
-struct NumericFields {
-    point: Vec<f64>,
-    exact: bool,
-    method: &'static str,
-    equilibrium: bool,
-    residual: f64,
-    leaf_dimension: usize,
-    eigenvalues: Vec<[f64; 2]>,
-    energy_casimir: NumericSecondVariation,
-    verdict: &'static str,
-}
-
-impl NumericFields {
-    fn of(mu: &[f64], r: &lie::stability::NumericStability) -> Self {
-        NumericFields {
-            point: mu.to_vec(),
-            exact: false,
-            method: "numeric",
-            equilibrium: true,
-            residual: r.residual,
-            leaf_dimension: r.leaf_dimension,
-            eigenvalues: r.eigenvalues.iter().map(|&(a, b)| [a, b]).collect(),
-            energy_casimir: NumericSecondVariation {
-                multipliers: r.multipliers.clone(),
-                second_variation: r.second_variation.as_str(),
-            },
-            verdict: r.verdict.as_str(),
-        }
-    }
 }
 
 /// What `lie equilibria` found on a leaf: the points, the lines, the leaf's Casimirs and
 /// values, and whether every point was verified exactly.
 struct FoundOnLeaf<'a> {
-    found: &'a [lie::stability::Found],
-    families: &'a [lie::stability::Family],
+    on: &'a lie::stability::OnLeaf,
     gens: &'a [lie::Polynomial],
-    levels: &'a [Rational],
-    exact: bool,
 }
 
 /// `lie equilibria`'s text.
 fn equilibria_text(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> String {
     use lie::stability::Found;
-    let FoundOnLeaf {
-        found,
-        families,
-        gens,
-        levels,
-        exact,
-    } = *f;
+    let (found, families, gens) = (&f.on.found.points, &f.on.found.families, f.gens);
+    let (levels, exact) = (&f.on.levels, f.on.exact);
     let s_name = name;
     let vars = lie::render::styled_vars(coords, lie::render::Style::Text);
     let show =
@@ -599,133 +449,8 @@ fn equilibria_text(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> St
 
 /// `lie equilibria`'s JSON document.
 fn equilibria_json(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> String {
-    use lie::stability::Found;
-    #[derive(Serialize)]
-    #[serde(untagged)]
-    enum Point<'a> {
-        Exact(StabilityFields<'a>),
-        Numeric(NumericFields),
-    }
-    #[derive(Serialize)]
-    struct Line<'a> {
-        dimension: usize,
-        point: Vec<String>,
-        tangent: Vec<String>,
-        at_point: StabilityFields<'a>,
-    }
-    #[derive(Serialize)]
-    struct Leaf {
-        casimirs: Vec<String>,
-        values: Vec<String>,
-    }
-    #[derive(Serialize)]
-    struct Document<'a> {
-        format_version: u32,
-        system: &'a str,
-        leaf: Leaf,
-        symbols: crate::json::Ordered<&'static str>,
-        method: &'static str,
-        equilibria: Vec<Point<'a>>,
-        families: Vec<Line<'a>>,
-    }
-    let v = lie::render::styled_vars(coords, lie::render::Style::Sympy);
-    let doc = Document {
-        format_version: crate::commands::derive::JSON_FORMAT_VERSION,
-        system: name,
-        leaf: Leaf {
-            casimirs: f
-                .gens
-                .iter()
-                .map(|c| lie::render::render_polynomial(c, lie::render::Style::Sympy, &v))
-                .collect(),
-            values: strings(f.levels),
-        },
-        symbols: crate::json::Ordered(
-            lie::render::symbol_kinds(coords)
-                .into_iter()
-                .take(coords.dual.len())
-                .collect(),
-        ),
-        method: if f.exact { "exact" } else { "numeric" },
-        equilibria: f
-            .found
-            .iter()
-            .map(|p| match p {
-                Found::Exact(mu, r) => Point::Exact(StabilityFields::of(mu, r)),
-                Found::Numeric(mu, r) => Point::Numeric(NumericFields::of(mu, r)),
-            })
-            .collect(),
-        families: f
-            .families
-            .iter()
-            .map(|l| Line {
-                dimension: 1,
-                point: strings(&l.point),
-                tangent: strings(&l.tangent),
-                at_point: StabilityFields::of(&l.point, &l.stability),
-            })
-            .collect(),
-    };
+    let doc = lie::documents::EquilibriaDocument::of(name, coords, f.gens, f.on);
     format!("{}\n", crate::json::to_string(&doc))
-}
-
-/// The equilibria on the leaf: through `--at`, only those on leaves of its dimension (the level
-/// set of the Casimirs may hold other, smaller leaves, or, without Casimirs, be all of g*), and a
-/// point leaf is its own only equilibrium.
-#[allow(clippy::too_many_arguments, clippy::type_complexity)]
-fn search(
-    s: &lie::spec_file::SystemModel,
-    eq: &lie::Equations,
-    all: &[lie::Polynomial],
-    gens: &[lie::Polynomial],
-    at: Option<&str>,
-    levels: &[Rational],
-    p: &[Rational],
-    scale: f64,
-) -> Result<(Vec<lie::stability::Found>, Vec<lie::stability::Family>), CliError> {
-    use lie::stability::Found;
-    let lf: Vec<f64> = levels.iter().map(Rational::to_f64).collect();
-    let at_leaf = match at {
-        Some(text) => {
-            let mu = exact_numbers("--at", text)?;
-            let a = lie::stability::stability(&s.tensor, eq, all, &[], &mu, p)?;
-            Some((mu, a))
-        }
-        None => None,
-    };
-    Ok(match &at_leaf {
-        Some((mu, a)) if a.analysis.leaf_dimension == 0 => {
-            if a.analysis.is_equilibrium() {
-                (
-                    vec![Found::Exact(mu.clone(), Box::new(a.clone()))],
-                    Vec::new(),
-                )
-            } else {
-                (Vec::new(), Vec::new())
-            }
-        }
-        _ => {
-            let e = lie::stability::equilibria_and_families(
-                &s.tensor,
-                eq,
-                gens,
-                &lf,
-                Some(levels),
-                p,
-                scale,
-            )?;
-            let (mut found, mut families) = (e.points, e.families);
-            if let Some((_, a)) = &at_leaf {
-                let r = a.analysis.leaf_dimension;
-                found.retain(|f| match f {
-                    Found::Exact(_, st) => st.analysis.leaf_dimension == r,
-                    Found::Numeric(_, st) => st.leaf_dimension == r,
-                });
-                families.retain(|f| f.stability.analysis.leaf_dimension == r);
-            }
-            (found, families)
-        }
-    })
 }
 
 /// Runs `lie equilibria`.
@@ -745,7 +470,6 @@ pub fn equilibria(a: &EquilibriaArgs) -> Result<String, CliError> {
         body: a.body.clone(),
         standalone: false,
     };
-    use lie::stability::Found;
     let model = load(file)?;
     let mut s = pick_systems(&model, Some(system))?.remove(0);
     if matches!(s.hamiltonian, Hamiltonian::Kinetic)
@@ -759,77 +483,40 @@ pub fn equilibria(a: &EquilibriaArgs) -> Result<String, CliError> {
     let all = casimirs_at(&s, &p, degree)?;
     let gens = lie::casimir_generators(&all, &coords, degree);
     let n = coords.dual.len();
-    let layout = |mu: &[Rational]| {
-        let mut v = mu.to_vec();
-        v.extend_from_slice(&p);
-        v.resize(
-            n + coords.parameters.len() + coords.gradient.len(),
-            Rational::ZERO,
-        );
-        v
-    };
-    let (levels, scale): (Vec<Rational>, f64) = match (at, casimir) {
+    let (leaf, at_point);
+    match (at, casimir) {
         (Some(at), _) => {
-            let mu = exact_numbers("--at", at)?;
-            if mu.len() != n {
+            at_point = exact_numbers("--at", at)?;
+            if at_point.len() != n {
                 return Err(invalid(format!(
                     "--at has {} values but `{}` has {n} coordinates ({})",
-                    mu.len(),
+                    at_point.len(),
                     s.name,
                     coords.dual.join(", ")
                 )));
             }
-            let pt = layout(&mu);
-            let lv = gens
-                .iter()
-                .map(|c| {
-                    c.eval(&pt)
-                        .ok_or_else(|| invalid("a parameter in a denominator is 0"))
-                })
-                .collect::<Result<Vec<_>, _>>()?;
-            let scale = mu.iter().map(|x| x.to_f64().abs()).fold(1.0, f64::max);
-            (lv, scale)
+            leaf = lie::stability::Leaf::Through(&at_point);
         }
         (None, Some(c)) => {
-            let lv = exact_numbers("--casimir", c)?;
-            if lv.len() != gens.len() {
+            at_point = exact_numbers("--casimir", c)?;
+            if at_point.len() != gens.len() {
                 return Err(invalid(format!(
                     "--casimir has {} values but `{}` has {} generating Casimir{} of degree ≤ {degree} (see lie casimirs)",
-                    lv.len(),
+                    at_point.len(),
                     s.name,
                     gens.len(),
                     if gens.len() == 1 { "" } else { "s" }
                 )));
             }
-            let scale = lv
-                .iter()
-                .map(|x| x.to_f64().abs().sqrt())
-                .fold(1.0, f64::max);
-            (lv, scale)
+            leaf = lie::stability::Leaf::Levels(&at_point);
         }
         (None, None) => return Err(invalid("give the leaf with --at or --casimir")),
     };
     let eq = s.equations();
-    // A parameter in a denominator set to 0: the same refusal as `lie stability`'s.
-    if eq
-        .denominator_parameters()
-        .iter()
-        .any(|&r| p.get(r).is_some_and(Rational::is_zero))
-    {
-        return Err(invalid(
-            lie::stability::StabilityError::Undefined.to_string(),
-        ));
-    }
-    let (found, families) = search(&s, &eq, &all, &gens, at, &levels, &p, scale)?;
-    // Exact when every equilibrium found was verified exactly (and some was found).
-    let exact = !(found.is_empty() && families.is_empty())
-        && found.iter().all(|f| matches!(f, Found::Exact(..)));
+    let on = lie::stability::equilibria_on_leaf(&s.tensor, &eq, &all, &gens, leaf, &p)?;
     let found = FoundOnLeaf {
-        found: &found,
-        families: &families,
+        on: &on,
         gens: &gens,
-        levels: &levels,
-        exact,
     };
     Ok(match format {
         CohomologyFormat::Text => equilibria_text(&s.name, &coords, &found),

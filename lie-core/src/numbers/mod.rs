@@ -8,4 +8,5 @@ pub mod linalg;
 pub(crate) mod poly;
 pub mod random;
 pub(crate) mod rational;
+pub mod read;
 pub mod upoly;

@@ -39,7 +39,7 @@ mod section;
 pub use decimate::Decimate;
 pub use error::{SimError, StartCause, Warning, Words};
 pub use lyapunov::{Lyapunov, MAX_INTERVALS};
-pub use run::{EnsembleRun, Start};
+pub use run::{DynField, EnsembleRun, Start};
 pub use section::{Crossing, Direction, MAX_CROSSINGS};
 
 /// The integration method.

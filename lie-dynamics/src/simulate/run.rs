@@ -652,3 +652,124 @@ pub(super) fn ensemble<const N: usize>(
         starts.iter().map(one).collect()
     }
 }
+
+/// A request's vector field compiled as a run compiles it (its parameters and mass checked
+/// and folded in), for a dimension known only at run time: what a caller outside Rust's const
+/// generics evaluates, such as an integrator of another language.
+pub struct DynField {
+    dim: usize,
+    rhs: Evaluation,
+    jacobian: Evaluation,
+}
+
+/// A compiled evaluation from μ into an output slice.
+type Evaluation = Box<dyn Fn(&[f64], &mut [f64]) + Send + Sync>;
+
+impl std::fmt::Debug for DynField {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "DynField {{ dim: {} }}", self.dim)
+    }
+}
+
+impl DynField {
+    /// The dimension of μ.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// `dμ/dt` at `mu` (of length [`DynField::dim`]) into `out` (of the same length).
+    ///
+    /// # Panics
+    /// When `mu` or `out` is not of length [`DynField::dim`].
+    pub fn rhs(&self, mu: &[f64], out: &mut [f64]) {
+        assert!(
+            mu.len() == self.dim && out.len() == self.dim,
+            "μ has the field's dimension"
+        );
+        (self.rhs)(mu, out)
+    }
+
+    /// The Jacobian `∂f_i/∂μ_k` at `mu`, row by row, into `out` (of length `dim²`).
+    ///
+    /// # Panics
+    /// When `mu` is not of length `dim` or `out` of length `dim²`.
+    pub fn jacobian(&self, mu: &[f64], out: &mut [f64]) {
+        assert!(
+            mu.len() == self.dim && out.len() == self.dim * self.dim,
+            "μ has the field's dimension"
+        );
+        (self.jacobian)(mu, out)
+    }
+}
+
+fn dyn_field<const N: usize>(o: &Simulation) -> Result<DynField, SimError> {
+    let eq = lie_core::Equations::derive(&o.tensor, &o.hamiltonian);
+    let params = parameters(o)?;
+    let mass = mass::<N>(o)?;
+    let f = CompiledField::<N>::new(&eq, &params, mass.as_ref()).map_err(SimError::Field)?;
+    let g = f.clone();
+    Ok(DynField {
+        dim: N,
+        rhs: Box::new(move |mu, out| {
+            let mu: [f64; N] = std::array::from_fn(|i| mu[i]);
+            out.copy_from_slice(&f.rhs(&mu));
+        }),
+        jacobian: Box::new(move |mu, out| {
+            let mu: [f64; N] = std::array::from_fn(|i| mu[i]);
+            for (row, r) in out.chunks_mut(N).zip(g.jacobian(&mu)) {
+                row.copy_from_slice(&r);
+            }
+        }),
+    })
+}
+
+impl Simulation {
+    /// The request's vector field, compiled once (the start, the times and the method are not
+    /// read): the parameters and the mass are checked as a run checks them.
+    pub fn field(&self) -> Result<DynField, SimError> {
+        let n = self.tensor.dim();
+        macro_rules! dispatch {
+            ($($k:literal),*) => {
+                match n {
+                    $($k => dyn_field::<$k>(self),)*
+                    _ => Err(SimError::Dimension { system: self.name.clone(), dimension: n }),
+                }
+            };
+        }
+        dispatch!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
+    }
+}
+
+#[cfg(test)]
+mod field_tests {
+    use super::*;
+    use lie_core::{families, PoissonTensor, Sign};
+
+    #[test]
+    fn the_run_time_field_is_the_compiled_one() {
+        let g = families::so3();
+        let names = vec!["m1".to_string(), "m2".into(), "m3".into()];
+        let tensor = PoissonTensor::lie_poisson(&g, Sign::Minus, names).unwrap();
+        let mut o = Simulation::new("Body", tensor, Hamiltonian::Kinetic);
+        assert!(matches!(o.field(), Err(SimError::NeedsMass)));
+        o.mass = Mass::Values(vec![1.0, 2.0, 3.0]);
+        let f = o.field().unwrap();
+        let mu = [1.0, 0.5, -2.0];
+        let mut out = [0.0; 3];
+        f.rhs(&mu, &mut out);
+        // Euler's equations ṁ = m × I⁻¹m for the minus bracket.
+        let w = [1.0, 0.25, -2.0 / 3.0];
+        let want = [
+            mu[1] * w[2] - mu[2] * w[1],
+            mu[2] * w[0] - mu[0] * w[2],
+            mu[0] * w[1] - mu[1] * w[0],
+        ];
+        for i in 0..3 {
+            assert!((out[i] - want[i]).abs() < 1e-15, "{out:?} vs {want:?}");
+        }
+        let mut j = [0.0; 9];
+        f.jacobian(&mu, &mut j);
+        // ∂ṁ₁/∂m₂ = w₃ − m₃/I₂ = -2/3 + 1.
+        assert!((j[1] - (-2.0 / 3.0 + 1.0)).abs() < 1e-15, "{j:?}");
+    }
+}

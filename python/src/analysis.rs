@@ -1,0 +1,154 @@
+//! Stability and equilibria: the facade's analyses, their documents the command's
+//! (`lie::documents`), serialised as JSON text for the Python package to read.
+
+use lie::spec_file::SystemModel;
+use lie::stability::{equilibria_on_leaf, stability_within, Leaf, StabilityError};
+use lie::Hamiltonian;
+use pyo3::prelude::*;
+
+use crate::{error, exact, exact_params};
+
+/// A kinetic system needs its mass matrix before it can be analysed.
+fn polynomial(s: &SystemModel) -> PyResult<()> {
+    if matches!(s.hamiltonian, Hamiltonian::Kinetic) {
+        return Err(error(format!(
+            "`{}` has a kinetic Hamiltonian: give its mass matrix with mass=[...] (the diagonal or all entries)",
+            s.name
+        )));
+    }
+    Ok(())
+}
+
+/// The Casimirs up to `degree` of the tensor at the parameter values `p`.
+fn casimirs_at(
+    s: &SystemModel,
+    p: &[lie::Rational],
+    degree: u32,
+) -> PyResult<Vec<lie::Polynomial>> {
+    s.tensor
+        .at_parameters(p)
+        .ok_or_else(|| error("a parameter in a denominator is 0"))?
+        .casimirs(degree)
+        .map_err(|e| error(format!("in `{}`: {e}", s.name)))
+}
+
+fn json<T: serde::Serialize>(doc: &T) -> String {
+    serde_json::to_string(doc).expect("the documents serialise (no map has a non-string key)")
+}
+
+/// `lie stability`'s document of the point `at`.
+pub(crate) fn stability(
+    py: Python<'_>,
+    s: &SystemModel,
+    at: &[String],
+    params: &[(String, String)],
+    conserved: &[String],
+    degree: u32,
+) -> PyResult<String> {
+    polynomial(s)?;
+    let coords = s.tensor.coordinates().clone();
+    let mu = exact("at", at)?;
+    if mu.len() != coords.dual.len() {
+        return Err(error(format!(
+            "at has {} values but `{}` has {} coordinates ({})",
+            mu.len(),
+            s.name,
+            coords.dual.len(),
+            coords.dual.join(", ")
+        )));
+    }
+    let p = exact_params(params, &coords.parameters)?;
+    let mut names = coords.dual.clone();
+    names.extend(coords.parameters.iter().cloned());
+    let js = conserved
+        .iter()
+        .map(|text| {
+            lie::spec_file::parse_polynomial(text, &names).map_err(|e| {
+                error(format!(
+                    "conserved `{text}`: {}; write a polynomial in {}",
+                    e.to_string().trim_end(),
+                    names.join(", ")
+                ))
+            })
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let (casimirs, r) = py.detach(|| -> PyResult<_> {
+        let casimirs = casimirs_at(s, &p, degree)?;
+        let eq = s.equations();
+        let r = stability_within(&s.tensor, &eq, &casimirs, &js, &mu, &p, None);
+        Ok((casimirs, r))
+    })?;
+    let _ = casimirs;
+    let r = r.map_err(|e| match e {
+        StabilityError::NotConserved { index, rate } => {
+            let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
+            error(format!(
+                "conserved `{}` is not a first integral of `{}`: {{J, H}} = {} at these parameter values, not 0",
+                conserved[index],
+                s.name,
+                lie::render::render_polynomial(&rate, lie::render::Style::Text, &vars)
+            ))
+        }
+        e => error(e.to_string()),
+    })?;
+    Ok(json(&lie::documents::StabilityDocument::of(
+        &s.name, &mu, &r,
+    )))
+}
+
+/// `lie equilibria`'s document of the leaf through `at` or at the Casimirs' values `casimir`.
+pub(crate) fn equilibria(
+    py: Python<'_>,
+    s: &SystemModel,
+    at: Option<&[String]>,
+    casimir: Option<&[String]>,
+    params: &[(String, String)],
+    degree: u32,
+) -> PyResult<String> {
+    polynomial(s)?;
+    let coords = s.tensor.coordinates().clone();
+    let n = coords.dual.len();
+    let p = exact_params(params, &coords.parameters)?;
+    let all = py.detach(|| casimirs_at(s, &p, degree))?;
+    let gens = lie::casimir_generators(&all, &coords, degree);
+    let values = match (at, casimir) {
+        (Some(_), Some(_)) => return Err(error("give the leaf by at or by casimir, not both")),
+        (Some(a), None) => {
+            let v = exact("at", a)?;
+            if v.len() != n {
+                return Err(error(format!(
+                    "at has {} values but `{}` has {n} coordinates ({})",
+                    v.len(),
+                    s.name,
+                    coords.dual.join(", ")
+                )));
+            }
+            v
+        }
+        (None, Some(c)) => {
+            let v = exact("casimir", c)?;
+            if v.len() != gens.len() {
+                return Err(error(format!(
+                    "casimir has {} values but `{}` has {} generating Casimir{} of degree ≤ {degree} (see casimirs)",
+                    v.len(),
+                    s.name,
+                    gens.len(),
+                    if gens.len() == 1 { "" } else { "s" }
+                )));
+            }
+            v
+        }
+        (None, None) => return Err(error("give the leaf with at=[...] or casimir=[...]")),
+    };
+    let leaf = if at.is_some() {
+        Leaf::Through(&values)
+    } else {
+        Leaf::Levels(&values)
+    };
+    let on = py
+        .detach(|| equilibria_on_leaf(&s.tensor, &s.equations(), &all, &gens, leaf, &p))
+        .map_err(|e| error(e.to_string()))?;
+    Ok(json(&lie::documents::EquilibriaDocument::of(
+        &s.name, &coords, &gens, &on,
+    )))
+}
