@@ -220,10 +220,11 @@ class System:
         return self._spec._native.latex(self.name, m)
 
     def _repr_latex_(self):
-        body = self.latex().strip()
-        if body.startswith("\\begin") or body.startswith("$"):
-            return body
-        return f"$$\n{body}\n$$"
+        """The equations as display math for a notebook: the ``aligned`` block of ``latex()``
+        between ``$$`` (MathJax's delimiters), without its comment line."""
+        lines = [line for line in self.latex().splitlines()
+                 if not line.startswith("%") and line.strip() not in ("\\[", "\\]")]
+        return "$$\n" + "\n".join(lines).strip() + "\n$$"
 
     def _analysis(self, doc):
         """A document's exact numbers as Fractions and its expressions as SymPy's."""
@@ -294,6 +295,8 @@ class System:
         The interpreter is released while it runs."""
         import numpy as np
 
+        if isinstance(every, bool) or not isinstance(every, numbers.Integral) or every < 1:
+            raise LieError(f"every must be a whole number ≥ 1 (keep every n-th step), got {every!r}")
         mass_values, body_values = self._masses(mass, body)
         columns, rows, data, warnings = self._spec._native.simulate(
             self.name,

@@ -114,31 +114,13 @@ pub(crate) fn exact_params(
 /// The exact mass matrix of `mass` (the diagonal or all entries row by row).
 fn exact_mass(values: &[String], n: usize) -> PyResult<Matrix> {
     let v = exact("mass", values)?;
-    let entries: Vec<Rational> = if v.len() == n {
-        (0..n * n)
-            .map(|k| {
-                if k / n == k % n {
-                    v[k / n].clone()
-                } else {
-                    Rational::ZERO
-                }
-            })
-            .collect()
-    } else if v.len() == n * n {
-        v
-    } else {
-        return Err(error(format!(
+    Matrix::square_from_entries(&v, n).ok_or_else(|| {
+        error(format!(
             "mass has {} values; give the {n} diagonal entries or all {} entries row by row",
             v.len(),
             n * n
-        )));
-    };
-    Matrix::from_rows(
-        (0..n)
-            .map(|i| entries[i * n..(i + 1) * n].to_vec())
-            .collect(),
-    )
-    .ok_or_else(|| error("mass: the rows are not of one length"))
+        ))
+    })
 }
 
 impl Spec {

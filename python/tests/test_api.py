@@ -159,7 +159,8 @@ def test_latex_is_the_commands_and_a_notebook_shows_it(lie):
     top = lm.load(TOP).system("HeavyTop")
     assert top.latex() == lie("derive", TOP, "--format", "latex")
     shown = top._repr_latex_()
-    assert "\\dot" in shown and shown.count("$$") in (0, 2)
+    assert shown.startswith("$$\n\\begin{aligned}") and shown.endswith("\\end{aligned}\n$$")
+    assert "%" not in shown and "\\[" not in shown and shown.count("\\dot") == 6
 
 
 def test_an_algebra_is_the_commands(lie):
@@ -227,6 +228,10 @@ def test_a_run_with_its_pose_and_a_body(lie):
     assert np.array_equal(table[:, 4:7], r["pose"])
     with pytest.raises(lm.LieError, match="kinetic"):
         circ.simulate([0.1, 1, 0], t_end=1, dt=0.1, params={"Gamma": 1})
+    with pytest.raises(lm.LieError, match="every must be a whole number"):
+        circ.simulate([0.1, 1, 0], t_end=1, dt=0.1, params={"Gamma": 1}, mass=[1, 2, 3], every=0)
+    with pytest.raises(lm.LieError, match="t_end must be a non-negative number, got -1"):
+        circ.simulate([0.1, 1, 0], t_end=-1, dt=0.1, params={"Gamma": 1}, mass=[1, 2, 3])
     with pytest.raises(lm.LieError, match="method `euler` is not one of"):
         circ.simulate([0.1, 1, 0], t_end=1, dt=0.1, method="euler", params={"Gamma": 1}, mass=[1, 2, 3])
 

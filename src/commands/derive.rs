@@ -44,28 +44,7 @@ pub fn latex_document(body: &str) -> String {
 /// n-dimensional system.
 pub fn exact_mass(x: &Extras, n: usize) -> Result<Option<Matrix>, CliError> {
     let entries: Vec<Rational> = match (&x.mass, &x.body) {
-        (Some(m), _) => {
-            let v = exact_numbers("--mass", m)?;
-            if v.len() == n {
-                (0..n * n)
-                    .map(|k| {
-                        if k / n == k % n {
-                            v[k / n].clone()
-                        } else {
-                            Rational::ZERO
-                        }
-                    })
-                    .collect()
-            } else if v.len() == n * n {
-                v
-            } else {
-                return Err(invalid(format!(
-                    "--mass has {} values; give the {n} diagonal entries or all {} entries row by row",
-                    v.len(),
-                    n * n
-                )));
-            }
-        }
+        (Some(m), _) => exact_numbers("--mass", m)?,
         (None, Some(b)) => {
             if n != 3 {
                 return Err(invalid(
@@ -82,10 +61,15 @@ pub fn exact_mass(x: &Extras, n: usize) -> Result<Option<Matrix>, CliError> {
         }
         (None, None) => return Ok(None),
     };
-    let rows = (0..n)
-        .map(|i| entries[i * n..(i + 1) * n].to_vec())
-        .collect();
-    Ok(Matrix::from_rows(rows))
+    Matrix::square_from_entries(&entries, n)
+        .map(Some)
+        .ok_or_else(|| {
+            invalid(format!(
+                "--mass has {} values; give the {n} diagonal entries or all {} entries row by row",
+                entries.len(),
+                n * n
+            ))
+        })
 }
 
 /// Makes the kinetic Hamiltonian of `s` the polynomial ½ μᵀ M⁻¹ μ of the exact mass matrix of

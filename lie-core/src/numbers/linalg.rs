@@ -730,6 +730,22 @@ impl Matrix {
         })
     }
 
+    /// The `n × n` matrix of `entries`: its `n` diagonal entries, or all `n²` row by row (as a
+    /// mass matrix is given); `None` for any other count.
+    pub fn square_from_entries(entries: &[Rational], n: usize) -> Option<Matrix> {
+        if entries.len() == n * n {
+            return Some(Matrix::from_data(n, n, entries.to_vec()));
+        }
+        if entries.len() != n {
+            return None;
+        }
+        let mut m = Matrix::zeros(n, n);
+        for (i, v) in entries.iter().enumerate() {
+            m.data[i * n + i] = v.clone();
+        }
+        Some(m)
+    }
+
     /// A matrix from integer rows (a convenience for tests and families).
     pub fn from_i64(rows: &[&[i64]]) -> Option<Matrix> {
         Matrix::from_rows(
