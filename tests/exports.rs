@@ -71,16 +71,21 @@ fn simulated_end(args: &[&str]) -> Vec<f64> {
 }
 
 /// Integrates the module's `rhs` with `solve_ivp` (DOP853, tight tolerances) from `mu0` with
-/// `params` (in the order of `parameters`) to `t_end`; prints the end state.
+/// `params` (in the order of `parameters`) to `t_end`; prints the end state. A kinetic system's
+/// velocities are solved from M V = μ numerically at each evaluation, as its module says.
 fn integrate_module(module: &str, mu0: &str, params: &str, t_end: f64) -> Option<Vec<f64>> {
     let script = format!(
         "{module}\n\
+import numpy as np\n\
 from sympy import lambdify\n\
 from scipy.integrate import solve_ivp\n\
-f = lambdify(coordinates + parameters, rhs, 'math')\n\
 p = [{params}]\n\
 assert len(p) == len(parameters), (len(p), parameters)\n\
-sol = solve_ivp(lambda t, y: f(*y, *p), (0.0, {t_end}), [{mu0}], method='DOP853', rtol=1e-12, atol=1e-12)\n\
+vel = globals().get('velocities', [])\n\
+f = lambdify(coordinates + vel + parameters, rhs, 'math')\n\
+M = np.array(lambdify(parameters, mass, 'numpy')(*p), dtype=float) if vel else None\n\
+fun = (lambda t, y: f(*y, *np.linalg.solve(M, y), *p)) if vel else (lambda t, y: f(*y, *p))\n\
+sol = solve_ivp(fun, (0.0, {t_end}), [{mu0}], method='DOP853', rtol=1e-12, atol=1e-12)\n\
 assert sol.success, sol.message\n\
 print(','.join(repr(float(x)) for x in sol.y[:, -1]))\n"
     );
@@ -301,16 +306,81 @@ fn builtins_and_mass_entries_do_not_capture_user_names() {
 import sympy
 names = [str(p) for p in parameters]
 assert len(set(names)) == len(names), names
-f = sympy.lambdify(coordinates + parameters, rhs)
-# Γ = 2, M = diag(1, 2, 4): dPx/dt = Py Ω − Γ Vy at μ = (1, 0, 4), Ω = Vy = 1: 4 − 2 = 2.
-print([str(c) for c in coordinates], names[0], f(1, 0, 4, 2, 1, 0, 0, 2, 0, 4))
+f = sympy.lambdify(coordinates + velocities + parameters, rhs)
+# Γ = 2, M = diag(1, 2, 4): dPx/dt = Py Ω − Γ Vy at μ = (1, 0, 4), V = M⁻¹ μ = (1, 0, 1): 4 − 2.
+print([str(c) for c in coordinates], names[0], f(1, 0, 4, 1, 0, 1, 2, 1, 0, 0, 2, 0, 4))
+V = velocity_solution()
+g = sympy.lambdify(coordinates + parameters, [e.xreplace(V) for e in rhs])
+print(g(1, 0, 4, 2, 1, 0, 0, 2, 0, 4), H.xreplace(V).subs(dict(zip(parameters, [2, 1, 0, 0, 2, 0, 4]))).subs(dict(zip(coordinates, [1, 0, 4]))))
 "
     );
     if let Some(out) = python(&script) {
         assert_eq!(
             out.trim(),
-            "['dict', 'zip', 'list'] mass_11 [0.0, 2.0, -0.0]"
+            "['dict', 'zip', 'list'] mass_11 [0, 2, 0]\n[0.0, 2.0, 0.0] 5/2"
         );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A kinetic system of dimension 6 (Kirchhoff's se(3) with a full symmetric mass matrix): the
+/// module inverts nothing on import (it took seconds to import at 5, beyond ten at 6), and its
+/// equations in the velocities, with V solved numerically, equal at a point the equations that
+/// `lie derive --mass` expands exactly in the coordinates (and its `momenta` give μ back, its H is
+/// ½ μ·V).
+#[test]
+fn a_kinetic_module_solves_no_mass_matrix_on_import() {
+    let dir = std::env::temp_dir().join(format!("lie-exports-k6-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("k6.lie");
+    std::fs::write(
+        &path,
+        "algebra Se3 = semidirect(so(3), standard) { basis e1, e2, e3, f1, f2, f3; dual M1, M2, M3, P1, P2, P3; }\n\
+         system K on Se3 { hamiltonian kinetic; }\n",
+    )
+    .unwrap();
+    let path = path.to_str().unwrap();
+    let (code, module, err) = lie(&["derive", path, "--format", "sympy"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!module.contains(".inv(") && !module.contains("LUsolve(Matrix(coordinates))\nH"));
+    // A symmetric positive definite mass matrix with every entry nonzero: A Aᵀ + 6 I.
+    let a = |i: usize, j: usize| ((i + 1) * (j + 2) % 7 + 1) as i64;
+    let m: Vec<i64> = (0..36)
+        .map(|k| (0..6).map(|l| a(k / 6, l) * a(k % 6, l)).sum::<i64>() + 6 * i64::from(k % 7 == 0))
+        .collect();
+    let entries: Vec<String> = m.iter().map(|x| x.to_string()).collect();
+    let (code, expanded, err) = lie(&[
+        "derive",
+        path,
+        "--mass",
+        &entries.join(","),
+        "--format",
+        "sympy",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let script = format!(
+        r#"
+import numpy as np
+import sympy
+ns, ex = {{}}, {{}}
+exec({module:?}, ns)
+exec({expanded:?}, ex)
+c, v, p = ns["coordinates"], ns["velocities"], ns["parameters"]
+assert len(c) == len(v) == 6 and len(p) == 21 and ex["parameters"] == [], (c, v, p)
+M = np.array({m:?}, dtype=float).reshape(6, 6)
+values = [M[i, j] for i in range(6) for j in range(i, 6)]
+mu = np.array([0.3, -1.2, 0.7, 2.0, -0.4, 1.1])
+assert np.allclose(np.array(sympy.lambdify(p, ns["mass"])(*values), dtype=float), M)
+V = np.linalg.solve(M, mu)
+numeric = np.array(sympy.lambdify(c + v + p, ns["rhs"])(*mu, *V, *values))
+closed = np.array(sympy.lambdify(ex["coordinates"], ex["rhs"])(*mu))
+print(np.max(np.abs(numeric - closed)) < 1e-12 * np.max(np.abs(closed)),
+      abs(sympy.lambdify(c + v, ns["H"])(*mu, *V) - sympy.lambdify(c, ex["H"])(*mu)) < 1e-12,
+      np.allclose(sympy.lambdify(v + p, ns["momenta"])(*V, *values), mu, rtol=1e-12, atol=0))
+"#
+    );
+    if let Some(out) = python(&script) {
+        assert_eq!(out.trim(), "True True True");
     }
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -444,8 +514,9 @@ ns = {{}}
 exec({module:?}, ns)
 byname = {{str(x): x for x in ns["coordinates"] + ns["parameters"]}}
 to_mod = {{loc[k]: byname[k] for k in loc if k in byname}}
-diff = [simplify(e.subs(to_mod, simultaneous=True) - r) for e, r in zip(eqs, ns["rhs"])]
-print(diff, simplify(H.subs(to_mod, simultaneous=True) - ns["H"]))
+closed = ns["velocity_solution"]()
+diff = [simplify(e.subs(to_mod, simultaneous=True) - r.xreplace(closed)) for e, r in zip(eqs, ns["rhs"])]
+print(diff, simplify(H.subs(to_mod, simultaneous=True) - ns["H"].xreplace(closed)))
 "#
     );
     if let Some(out) = python(&script) {

@@ -801,8 +801,8 @@ mod exports {
             .is_ok_and(|s| s.success())
     }
 
-    /// Each module executes, and each system's `rhs` lambdifies in its coordinates and
-    /// parameters and evaluates at a point (a division by zero there is the point's, not the
+    /// Each module executes, and each system's `rhs` lambdifies in its coordinates (velocities,
+    /// for a kinetic system) and parameters and evaluates at a point (a division by zero there is the point's, not the
     /// module's, fault). Prints `{"ok": n, "slow": n, "bad": [[k, why], …]}`.
     const SYMPY_ORACLE: &str = r#"
 import json, signal, sys, types
@@ -821,7 +821,7 @@ for k, path in json.load(open(sys.argv[1])):
         systems = ns.get("systems")
         systems = list(systems.values()) if isinstance(systems, dict) else [types.SimpleNamespace(**ns)]
         for s in systems:
-            args = list(s.coordinates) + list(s.parameters)
+            args = list(s.coordinates) + list(getattr(s, "velocities", [])) + list(s.parameters)
             f = sympy.lambdify(args, list(s.rhs))
             point = [1 + (0.6180339887 * (i + 1)) % 1 for i in range(len(args))]
             try:

@@ -223,7 +223,6 @@ const PYTHON_IMPORTS: &[&str] = &[
     "parameters",
     "equations",
     "mass",
-    "_velocity",
     "casimirs",
 ];
 
@@ -267,15 +266,17 @@ pub(super) const SYMPY_MODULE_NAMES: &[&str] = &[
     "H",
     "Matrix",
     "Rational",
-    "_velocity",
     "coordinates",
     "dict",
     "equations",
     "list",
     "mass",
+    "momenta",
     "parameters",
     "rhs",
     "symbols",
+    "velocities",
+    "velocity_solution",
     "zip",
 ];
 

@@ -31,13 +31,17 @@ impl Equations {
     }
 
     /// The SymPy module of the equations: `coordinates` and `parameters` (lists of symbols), `H`,
-    /// and `rhs`, a closed ODE `d/dt coordinates = rhs` in the coordinates and parameters that
-    /// `lambdify(coordinates + parameters, rhs)` takes (and `equations`, the same as a dict).
+    /// and `rhs`, the ODE `d/dt coordinates = rhs`, for a polynomial Hamiltonian closed in the
+    /// coordinates and parameters that `lambdify(coordinates + parameters, rhs)` takes (and
+    /// `equations`, the same as a dict).
     ///
-    /// For a kinetic Hamiltonian, whose equations are in the velocities `∂H/∂μ`, the entries of
-    /// the symmetric mass matrix are symbols `mass_ij` (i ≤ j) listed in `parameters`, and the
-    /// velocities are bound to `M⁻¹ μ`, which SymPy inverts when the module is imported. With a
-    /// numeric mass matrix, make the Hamiltonian a polynomial first
+    /// For a kinetic Hamiltonian, whose equations are in the velocities `V = ∂H/∂μ`, the entries
+    /// of the symmetric mass matrix are symbols `mass_ij` (i ≤ j) listed in `parameters`, the
+    /// velocities are symbols of their own (`velocities`, tied to the coordinates by
+    /// `momenta = M V`), `rhs` and `H = ½ μ·V` are written in them, and `velocity_solution()`
+    /// gives `V = M⁻¹ μ` by SymPy's LU solve for those who want the equations in the coordinates
+    /// alone: nothing is inverted on import, so the module loads at once whatever the dimension.
+    /// With a numeric mass matrix, make the Hamiltonian a polynomial first
     /// ([`crate::Hamiltonian::kinetic_polynomial`]), as `lie derive --mass` does.
     pub(super) fn sympy_module(&self, name: &str) -> String {
         let c = self.coordinates();
@@ -78,6 +82,9 @@ impl Equations {
         declare(&mut out, dual, &c.dual);
         declare(&mut out, params, &c.parameters);
         let mass_syms: Vec<String> = names[names.len() - mass.len()..].to_vec();
+        if kinetic {
+            declare(&mut out, grad, &c.gradient);
+        }
         declare(&mut out, masses, &mass_syms);
         let _ = writeln!(out);
         let _ = writeln!(out, "coordinates = [{}]", dual.join(", "));
@@ -100,16 +107,36 @@ impl Equations {
                 })
                 .collect();
             let _ = writeln!(out);
-            let _ = writeln!(out, "# The mass matrix M (symmetric) and H = ½ μᵀ M⁻¹ μ.");
+            for line in [
+                "# The mass matrix M (symmetric) and the velocities V = ∂H/∂μ = M⁻¹ μ, symbols of their own",
+                "# tied to the coordinates by μ = M V (`momenta`). rhs and H are written in them: integrate",
+                "# `lambdify(coordinates + velocities + parameters, rhs)` with V solved from M V = μ numerically,",
+                "# or substitute `velocity_solution()` for rhs in the coordinates alone (SymPy's LU solve, whose",
+                "# expressions grow quickly with the dimension).",
+            ] {
+                let _ = writeln!(out, "{line}");
+            }
             let _ = writeln!(out, "mass = Matrix([{}])", rows.join(", "));
-            let _ = writeln!(out, "_velocity = mass.inv() * Matrix(coordinates)");
-            let _ = writeln!(out, "H = (Matrix(coordinates).T * _velocity)[0, 0] / 2");
+            let _ = writeln!(out, "velocities = [{}]", grad.join(", "));
+            let _ = writeln!(out, "momenta = list(mass * Matrix(velocities))");
+            let half: Vec<String> = dual
+                .iter()
+                .zip(grad)
+                .map(|(m, v)| format!("{m}*{v}"))
+                .collect();
+            let _ = writeln!(out, "H = Rational(1, 2)*({})", half.join(" + "));
+            let _ = writeln!(out);
+            let _ = writeln!(out);
+            let _ = writeln!(out, "def velocity_solution():");
             let _ = writeln!(
                 out,
-                "# The velocities ∂H/∂μ = M⁻¹ μ, in which the equations are written."
+                "    \"\"\"{{V: (M⁻¹ μ)_i}}: `e.xreplace(velocity_solution())` is e in the coordinates and parameters.\"\"\""
             );
-            let comma = if grad.len() == 1 { "," } else { "" };
-            let _ = writeln!(out, "{}{comma} = list(_velocity)", grad.join(", "));
+            let _ = writeln!(
+                out,
+                "    return dict(zip(velocities, mass.LUsolve(Matrix(coordinates))))"
+            );
+            let _ = writeln!(out);
         } else if let crate::Hamiltonian::Polynomial(h) = self.hamiltonian() {
             let _ = writeln!(out, "H = {}", exact(h));
         }
@@ -225,7 +252,7 @@ pub fn sympy_systems(systems: &[(&str, &Equations)]) -> String {
         let _ = writeln!(out, "    _names = dict(locals())");
         let _ = writeln!(
             out,
-            "    helpers = (\"_names\", \"_velocity\", \"Matrix\", \"Rational\", \"symbols\")"
+            "    helpers = (\"_names\", \"Matrix\", \"Rational\", \"symbols\")"
         );
         let _ = writeln!(
             out,
