@@ -622,12 +622,50 @@ impl DrawingBackend for Shown<'_> {
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         self.0.draw_rect(upper_left, bottom_right, style, fill)
     }
+    /// A line wider than a pixel is drawn segment by segment, each its own quadrilateral with a
+    /// disc at every joint: plotters makes one polygon of the whole path, whose inner corner at a
+    /// sharp turn lies far along the turn (a thinned series turns almost back on itself in every
+    /// pixel column, and those corners streaked the whole image).
     fn draw_path<S: plotters_backend::BackendStyle, I: IntoIterator<Item = BackendCoord>>(
         &mut self,
         path: I,
         style: &S,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.0.draw_path(path, style)
+        let width = style.stroke_width();
+        let color = style.color();
+        if width <= 1 || color.alpha == 0.0 {
+            return self.0.draw_path(path, style);
+        }
+        let points: Vec<BackendCoord> = path.into_iter().collect();
+        let r = f64::from(width) / 2.0;
+        for pair in points.windows(2) {
+            let (a, b) = (pair[0], pair[1]);
+            let (dx, dy) = (f64::from(b.0 - a.0), f64::from(b.1 - a.1));
+            let length = dx.hypot(dy);
+            if length == 0.0 {
+                continue;
+            }
+            let (nx, ny) = (-dy / length * r, dx / length * r);
+            let corner = |p: BackendCoord, side: f64| {
+                (
+                    (f64::from(p.0) + side * nx).round() as i32,
+                    (f64::from(p.1) + side * ny).round() as i32,
+                )
+            };
+            let quad = [
+                corner(a, 1.0),
+                corner(b, 1.0),
+                corner(b, -1.0),
+                corner(a, -1.0),
+            ];
+            self.0.fill_polygon(quad, &color)?;
+        }
+        if points.len() > 2 {
+            for p in &points[1..points.len() - 1] {
+                self.0.draw_circle(*p, width / 2, &color, true)?;
+            }
+        }
+        Ok(())
     }
     fn draw_circle<S: plotters_backend::BackendStyle>(
         &mut self,
@@ -1425,6 +1463,45 @@ pub fn write_section(dir: &Path, f: &SectionFigure) -> Result<Vec<PathBuf>, Stri
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A wide zig-zag, as a thinned series draws in every pixel column: each painted pixel lies
+    /// within the line's half-width of the path's box. plotters' own polygon of the whole path
+    /// paints far outside it (asserted too, so the test shows what it guards against).
+    #[test]
+    fn a_wide_line_turning_back_on_itself_stays_by_its_path() {
+        let (w, h) = (200u32, 200u32);
+        let path: Vec<BackendCoord> = (0..40)
+            .map(|i| (60 + i / 2, if i % 2 == 0 { 90 } else { 110 }))
+            .collect();
+        let style = ShapeStyle::from(&BLACK).stroke_width(4);
+        let outside = |buf: &[u8]| {
+            (0..w as i32 * h as i32)
+                .filter(|k| buf[3 * *k as usize] < 128)
+                .filter(|k| {
+                    let (x, y) = (k % w as i32, k / w as i32);
+                    !(56..=84).contains(&x) || !(86..=114).contains(&y)
+                })
+                .count()
+        };
+        let mut ours = vec![255u8; (3 * w * h) as usize];
+        {
+            let mut b = Shown(BitMapBackend::with_buffer(&mut ours, (w, h)));
+            b.draw_path(path.clone(), &style).unwrap();
+            b.present().unwrap();
+        }
+        let mut theirs = vec![255u8; (3 * w * h) as usize];
+        {
+            let mut b = BitMapBackend::with_buffer(&mut theirs, (w, h));
+            b.draw_path(path.clone(), &style).unwrap();
+            b.present().unwrap();
+        }
+        assert_eq!(outside(&ours), 0);
+        assert!(outside(&theirs) > 100, "{}", outside(&theirs));
+        // And the line is drawn: every vertex is painted.
+        assert!(path
+            .iter()
+            .all(|&(x, y)| ours[3 * (y as usize * w as usize + x as usize)] < 128));
+    }
 
     #[test]
     fn the_built_in_font_measures_every_style_and_the_figures_symbols() {

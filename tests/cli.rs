@@ -431,24 +431,32 @@ fn help_texts_describe_their_own_options() {
 #[test]
 fn a_long_run_is_drawn_from_a_bounded_number_of_points() {
     let dir = std::env::temp_dir().join(format!("lie-long-plot-{}", std::process::id()));
-    let (code, _, err) = lie(&[
-        "plot",
+    let run = [
         "examples/specs/so3.lie",
         "--system",
         "RigidBody",
         "--mu0",
         "0.3,1,0.2",
         "--t-end",
-        "200",
+        "2000",
         "--dt",
         "0.001",
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
+        "--method",
+        "rk4",
+    ];
+    let (code, _, err) = lie(&[&["plot"], &run[..], &["--out", dir.to_str().unwrap()]].concat());
     assert_eq!(code, 0, "{err}");
-    // 200 001 samples; each series is drawn from the least and greatest of each of 2000
-    // intervals of time (and its first and last point): the SVG's longest line has at most
-    // 4002 points, where it had every sample.
+    // The same run's 2 000 001 rows are more than `lie simulate` writes; a figure keeps the
+    // few it draws, so it takes any length.
+    let (code, _, err) = lie(&[&["simulate"], &run[..]].concat());
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("2.000001e6 rows; the limit is 1000000"),
+        "{err}"
+    );
+    // Each series is drawn from the least and greatest of each of 2000 intervals of time (and
+    // its first and last point): the SVG's longest line has at most 4002 points, where it had
+    // every sample.
     let svg = std::fs::read_to_string(dir.join("coordinates.svg")).unwrap();
     let longest = svg
         .split("points=\"")

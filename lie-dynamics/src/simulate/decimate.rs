@@ -99,6 +99,10 @@ impl Sink for Decimate {
         ControlFlow::Continue(())
     }
 
+    fn max_rows(&self) -> Option<usize> {
+        None
+    }
+
     fn sample(&mut self, _: &Trajectory, s: &Sample) -> ControlFlow<()> {
         let index = self.interval_of(s.t);
         if self.open.as_ref().is_some_and(|o| o.index != index) {

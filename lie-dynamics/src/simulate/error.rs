@@ -7,7 +7,7 @@ use std::fmt;
 use crate::field::FieldError;
 use crate::integrate::{IntegrateError, NewtonFailure};
 
-use super::{Method, MAX_DOPRI_STEPS, MAX_DRIFT, MAX_INTERVALS, MAX_ROWS};
+use super::{Method, MAX_DOPRI_STEPS, MAX_DRIFT, MAX_INTERVALS};
 
 /// The words a message uses for the fields of the request.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -104,10 +104,17 @@ pub enum SimError {
         /// `t_end / dt`.
         steps: f64,
     },
-    /// More than [`MAX_ROWS`] rows would be kept.
+    /// A section crossed its level more than [`super::MAX_CROSSINGS`] times.
+    TooManyCrossings {
+        /// The time of the crossing past the limit.
+        t: f64,
+    },
+    /// More rows would be kept than the sink takes ([`super::MAX_ROWS`] for one that collects them).
     TooManyRows {
         /// The rows the run would keep.
         rows: f64,
+        /// The most the sink takes.
+        limit: usize,
         /// The least `every` that keeps the run within the limit.
         every: u64,
     },
@@ -288,8 +295,13 @@ impl SimError {
                 "{} = {steps:e} steps; the limit is 10⁹, take a larger {dt}",
                 w.pick("t_end / dt", "t-end / dt")
             ),
-            SimError::TooManyRows { rows, every } => format!(
-                "the output would have {rows:e} rows; the limit is {MAX_ROWS}: keep every k-th \
+            SimError::TooManyCrossings { t } => format!(
+                "the section has more than {} crossings by t = {t}; take a shorter {}",
+                super::MAX_CROSSINGS,
+                w.pick("t_end", "--t-end")
+            ),
+            SimError::TooManyRows { rows, limit, every } => format!(
+                "the output would have {rows:e} rows; the limit is {limit}: keep every k-th \
                  step with {} {every} or more",
                 w.pick("every =", "--every")
             ),

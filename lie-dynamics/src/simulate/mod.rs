@@ -201,6 +201,7 @@ impl Simulation {
     /// Runs the simulation, handing each kept sample to `sink` as it is made; returns the layout
     /// (a trajectory with no samples).
     pub fn run_into(&self, sink: &mut dyn Sink) -> Result<Trajectory, SimError> {
+        run::rows(self, run::steps(self)?, sink.max_rows())?;
         let n = self.tensor.dim();
         if self.pose && n == 3 && on_se2(&self.tensor) {
             return pose::run_se2(self, sink);
@@ -386,6 +387,12 @@ pub trait Sink {
     fn sample(&mut self, layout: &Trajectory, s: &Sample) -> ControlFlow<()>;
     /// A warning about the run.
     fn warning(&mut self, warning: &Warning);
+    /// The most samples this sink keeps ([`MAX_ROWS`], so a longer run is refused before it
+    /// starts with the `every` that fits); `None` for a sink whose memory does not grow with the
+    /// run, as [`Decimate`]'s does not.
+    fn max_rows(&self) -> Option<usize> {
+        Some(MAX_ROWS)
+    }
 }
 
 /// Collects the samples and the warnings.

@@ -90,14 +90,25 @@ pub(super) fn steps(o: &Simulation) -> Result<usize, SimError> {
     if steps > 1e9 {
         return Err(SimError::TooManySteps { steps });
     }
+    Ok(steps as usize)
+}
+
+/// The rows a run of `steps` steps keeps (every `o.every`-th, and the start) within `limit`, when
+/// there is one (a sink that collects them has [`MAX_ROWS`]).
+pub(super) fn rows(o: &Simulation, steps: usize, limit: Option<usize>) -> Result<(), SimError> {
+    let Some(limit) = limit else {
+        return Ok(());
+    };
+    let steps = steps as f64;
     let rows = (steps / o.every.max(1) as f64).ceil() + 1.0;
-    if rows > MAX_ROWS as f64 {
+    if rows > limit as f64 {
         return Err(SimError::TooManyRows {
             rows,
-            every: (steps / MAX_ROWS as f64).ceil() as u64 + 1,
+            limit,
+            every: (steps / limit as f64).ceil() as u64 + 1,
         });
     }
-    Ok(steps as usize)
+    Ok(())
 }
 
 /// The parameters' values in the system's order, each given once.
@@ -611,7 +622,7 @@ impl<const N: usize> Shared<N> {
         start: &Start,
     ) -> Result<(Simulation, Prepared<N>), SimError> {
         let o = start.request(o);
-        steps(&o)?;
+        rows(&o, steps(&o)?, Some(MAX_ROWS))?;
         let p = match &self.common {
             Some(common) if start.params.is_empty() => Prepared {
                 mu0: std::array::from_fn(|i| start.mu0[i]),

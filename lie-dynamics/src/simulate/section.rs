@@ -191,10 +191,7 @@ fn crossings<const N: usize>(
                 point: point.to_vec(),
             });
             if out.len() > MAX_CROSSINGS {
-                return Err(SimError::TooManyRows {
-                    rows: out.len() as f64,
-                    every: 1,
-                });
+                return Err(SimError::TooManyCrossings { t: t + s });
             }
         }
         t += step;
