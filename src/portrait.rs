@@ -9,7 +9,7 @@ use lie::{Hamiltonian, Rational};
 
 use crate::cli::SimArgs;
 use crate::commands::derive::{with_mass, Extras};
-use crate::commands::stability::{casimirs_at, exact_params};
+use crate::commands::stability::exact_params;
 use crate::error::{invalid, CliError};
 use crate::input::{exact_numbers, load, pick_systems};
 
@@ -92,7 +92,7 @@ pub fn portrait_of(
             s.name
         )));
     }
-    let all = casimirs_at(s, params, 2)?;
+    let all = s.casimirs_at(params, 2).map_err(invalid)?;
     let gens = lie::casimir_generators(&all, &coords, 2);
     let [cas] = gens.as_slice() else {
         return Err(invalid(format!(

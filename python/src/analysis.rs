@@ -19,19 +19,6 @@ fn polynomial(s: &SystemModel) -> PyResult<()> {
     Ok(())
 }
 
-/// The Casimirs up to `degree` of the tensor at the parameter values `p`.
-fn casimirs_at(
-    s: &SystemModel,
-    p: &[lie::Rational],
-    degree: u32,
-) -> PyResult<Vec<lie::Polynomial>> {
-    s.tensor
-        .at_parameters(p)
-        .ok_or_else(|| error("a parameter in a denominator is 0"))?
-        .casimirs(degree)
-        .map_err(|e| error(format!("in `{}`: {e}", s.name)))
-}
-
 fn json<T: serde::Serialize>(doc: &T) -> String {
     serde_json::to_string(doc).expect("the documents serialise (no map has a non-string key)")
 }
@@ -58,36 +45,17 @@ pub(crate) fn stability(
         )));
     }
     let p = exact_params(params, &coords.parameters)?;
-    let mut names = coords.dual.clone();
-    names.extend(coords.parameters.iter().cloned());
-    let js = conserved
-        .iter()
-        .map(|text| {
-            lie::spec_file::parse_polynomial(text, &names).map_err(|e| {
-                error(format!(
-                    "conserved `{text}`: {}; write a polynomial in {}",
-                    e.to_string().trim_end(),
-                    names.join(", ")
-                ))
-            })
-        })
-        .collect::<PyResult<Vec<_>>>()?;
-    let (casimirs, r) = py.detach(|| -> PyResult<_> {
-        let casimirs = casimirs_at(s, &p, degree)?;
+    let js = s.conserved(conserved, "conserved").map_err(error)?;
+    let r = py.detach(|| -> PyResult<_> {
+        let casimirs = s.casimirs_at(&p, degree).map_err(error)?;
         let eq = s.equations();
-        let r = stability_within(&s.tensor, &eq, &casimirs, &js, &mu, &p, None);
-        Ok((casimirs, r))
+        Ok(stability_within(
+            &s.tensor, &eq, &casimirs, &js, &mu, &p, None,
+        ))
     })?;
-    let _ = casimirs;
     let r = r.map_err(|e| match e {
         StabilityError::NotConserved { index, rate } => {
-            let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
-            error(format!(
-                "conserved `{}` is not a first integral of `{}`: {{J, H}} = {} at these parameter values, not 0",
-                conserved[index],
-                s.name,
-                lie::render::render_polynomial(&rate, lie::render::Style::Text, &vars)
-            ))
+            error(s.not_conserved("conserved", &conserved[index], &rate))
         }
         e => error(e.to_string()),
     })?;
@@ -109,7 +77,7 @@ pub(crate) fn equilibria(
     let coords = s.tensor.coordinates().clone();
     let n = coords.dual.len();
     let p = exact_params(params, &coords.parameters)?;
-    let all = py.detach(|| casimirs_at(s, &p, degree))?;
+    let all = py.detach(|| s.casimirs_at(&p, degree)).map_err(error)?;
     let gens = lie::casimir_generators(&all, &coords, degree);
     let values = match (at, casimir) {
         (Some(_), Some(_)) => return Err(error("give the leaf by at or by casimir, not both")),

@@ -296,16 +296,19 @@ impl Spec {
     ) -> PyResult<(Vec<String>, Vec<String>)> {
         let s = self.system_model(name, None)?;
         let coords = s.tensor.coordinates().clone();
-        let tensor = match &params {
-            Some(p) => s
-                .tensor
-                .at_parameters(&exact_params(p, &coords.parameters)?)
-                .ok_or_else(|| error("a parameter in a denominator is 0"))?,
-            None => s.tensor.clone(),
-        };
+        let p = params
+            .as_ref()
+            .map(|p| exact_params(p, &coords.parameters))
+            .transpose()?;
         let all = py
-            .detach(|| tensor.casimirs(degree))
-            .map_err(|e| error(format!("in `{}`: {e}", s.name)))?;
+            .detach(|| match &p {
+                Some(p) => s.casimirs_at(p, degree),
+                None => s
+                    .tensor
+                    .casimirs(degree)
+                    .map_err(|e| format!("in `{}`: {e}", s.name)),
+            })
+            .map_err(error)?;
         let gens = lie::casimir_generators(&all, &coords, degree);
         let v = lie::render::styled_vars(&coords, lie::render::Style::Sympy);
         let show =

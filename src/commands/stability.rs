@@ -25,21 +25,6 @@ fn body_rounding(body: &str) -> Result<Rational, CliError> {
     })
 }
 
-/// The Casimirs up to `degree` of `s` at the parameter values `p`: the tensor is taken at those
-/// values first, so the degree counts the coordinates alone (a family's `m1^2 + eps*m2^2 + m3^2`
-/// is quadratic) and a value where more Casimirs exist finds them.
-pub fn casimirs_at(
-    s: &lie::spec_file::SystemModel,
-    p: &[Rational],
-    degree: u32,
-) -> Result<Vec<lie::Polynomial>, CliError> {
-    s.tensor
-        .at_parameters(p)
-        .ok_or_else(|| invalid("a parameter in a denominator is 0"))?
-        .casimirs(degree)
-        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))
-}
-
 /// Reads `NAME=VALUE` pairs exactly, in the order of `names`; every parameter must be given once.
 pub fn exact_params(given: &[String], names: &[String]) -> Result<Vec<Rational>, CliError> {
     let mut pairs: Vec<(String, Rational)> = Vec::new();
@@ -95,27 +80,6 @@ fn number(x: f64) -> String {
     }
 }
 
-/// Reads each `--conserved` expression as a polynomial in the coordinates and parameters.
-fn conserved_quantities(
-    given: &[String],
-    coords: &lie::Coordinates,
-) -> Result<Vec<lie::Polynomial>, CliError> {
-    let mut names = coords.dual.clone();
-    names.extend(coords.parameters.iter().cloned());
-    given
-        .iter()
-        .map(|text| {
-            lie::spec_file::parse_polynomial(text, &names).map_err(|e| {
-                invalid(format!(
-                    "--conserved `{text}`: {}; write a polynomial in {}",
-                    e.to_string().trim_end(),
-                    names.join(", ")
-                ))
-            })
-        })
-        .collect()
-}
-
 /// Runs `lie stability`.
 pub fn stability(a: &StabilityArgs) -> Result<String, CliError> {
     let StabilityArgs {
@@ -168,10 +132,9 @@ pub fn stability(a: &StabilityArgs) -> Result<String, CliError> {
         )));
     }
     let p = exact_params(params, &coords.parameters)?;
-    let casimirs = casimirs_at(&s, &p, degree)?;
-    let js = conserved_quantities(conserved, &coords)?;
+    let casimirs = s.casimirs_at(&p, degree).map_err(invalid)?;
+    let js = s.conserved(conserved, "--conserved").map_err(invalid)?;
     let eq = s.equations();
-    let vars = lie::render::styled_vars(&coords, lie::render::Style::Text);
     let rounding = match &extras.body {
         Some(b) => Some(body_rounding(b)?),
         None => None,
@@ -186,12 +149,9 @@ pub fn stability(a: &StabilityArgs) -> Result<String, CliError> {
         rounding.as_ref(),
     )
     .map_err(|e| match e {
-        lie::stability::StabilityError::NotConserved { index, rate } => invalid(format!(
-            "--conserved `{}` is not a first integral of `{}`: {{J, H}} = {} at these parameter values, not 0",
-            conserved[index],
-            s.name,
-            lie::render::render_polynomial(&rate, lie::render::Style::Text, &vars)
-        )),
+        lie::stability::StabilityError::NotConserved { index, rate } => {
+            invalid(s.not_conserved("--conserved", &conserved[index], &rate))
+        }
         e => CliError::Stability(e),
     })?;
     let integrals: Vec<lie::Polynomial> = casimirs.iter().chain(&js).cloned().collect();
@@ -480,7 +440,7 @@ pub fn equilibria(a: &EquilibriaArgs) -> Result<String, CliError> {
     }
     let coords = s.tensor.coordinates().clone();
     let p = exact_params(params, &coords.parameters)?;
-    let all = casimirs_at(&s, &p, degree)?;
+    let all = s.casimirs_at(&p, degree).map_err(invalid)?;
     let gens = lie::casimir_generators(&all, &coords, degree);
     let n = coords.dual.len();
     let (leaf, at_point);

@@ -130,6 +130,50 @@ impl SystemModel {
     pub fn fits_f64(&self) -> bool {
         self.equations().fits_f64()
     }
+
+    /// The Casimirs up to `degree` of the tensor at the parameter values `p` (in the order of
+    /// its parameters): those of the algebra there, so the degree counts the coordinates alone.
+    /// The error is a message: a parameter in a denominator is 0, or the search's own.
+    pub fn casimirs_at(&self, p: &[Rational], degree: u32) -> Result<Vec<Polynomial>, String> {
+        self.tensor
+            .at_parameters(p)
+            .ok_or_else(|| "a parameter in a denominator is 0".to_string())?
+            .casimirs(degree)
+            .map_err(|e| format!("in `{}`: {e}", self.name))
+    }
+
+    /// Reads the quantities a user says are conserved (polynomials in the coordinates and
+    /// parameters, as [`parse_polynomial`] reads them); `given` names where they were given
+    /// (`--conserved`) in the message of one that does not read.
+    pub fn conserved(&self, texts: &[String], given: &str) -> Result<Vec<Polynomial>, String> {
+        let c = self.tensor.coordinates();
+        let mut names = c.dual.clone();
+        names.extend(c.parameters.iter().cloned());
+        texts
+            .iter()
+            .map(|text| {
+                parse_polynomial(text, &names).map_err(|e| {
+                    format!(
+                        "{given} `{text}`: {}; write a polynomial in {}",
+                        e.to_string().trim_end(),
+                        names.join(", ")
+                    )
+                })
+            })
+            .collect()
+    }
+
+    /// The message for a quantity `text`, given as conserved (in `given`), whose rate of change
+    /// {J, H} is `rate`, not 0.
+    pub fn not_conserved(&self, given: &str, text: &str, rate: &Polynomial) -> String {
+        use lie_core::render::{render_polynomial, styled_vars, Style};
+        let vars = styled_vars(self.tensor.coordinates(), Style::Text);
+        format!(
+            "{given} `{text}` is not a first integral of `{}`: {{J, H}} = {} at these parameter values, not 0",
+            self.name,
+            render_polynomial(rate, Style::Text, &vars)
+        )
+    }
 }
 
 /// Everything a spec declares, checked.
