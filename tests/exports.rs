@@ -891,3 +891,25 @@ print(out)
         );
     }
 }
+
+/// The README's LaTeX example is what `lie derive --format latex` prints for the circulation
+/// system, Greek names as LaTeX's letters.
+#[test]
+fn the_readmes_latex_example_is_the_commands_output() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let open = readme.find("```latex\n").expect("the README shows LaTeX") + "```latex\n".len();
+    let close = readme[open..].find("```").unwrap();
+    let (code, out, err) = lie(&[
+        "derive",
+        "examples/specs/circulation.lie",
+        "--format",
+        "latex",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(&readme[open..open + close], out);
+    assert!(
+        out.contains("\\Gamma V_{y}") && out.contains("\\dot{\\Pi}"),
+        "{out}"
+    );
+}
