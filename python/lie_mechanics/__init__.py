@@ -326,6 +326,69 @@ class System:
             "warnings": list(warnings),
         }
 
+    def section(self, mu0, where, t_end, dt=None, direction="up", params=None, mass=None,
+                body=None, atol=1e-12, rtol=1e-12):
+        """The crossings of the level ``where`` (``"EXPR=VALUE"``, polynomials in the
+        coordinates and parameters) by the run from ``mu0`` to ``t_end``, in ``direction``
+        (``"up"``, ``"down"`` or ``"both"``), as ``lie section`` finds them: each the root of the
+        level along one Dormand–Prince step (at ``atol``, ``rtol``; steps of at most ``dt``,
+        ``t_end / 100`` by default). Returns ``{"t", "points"}``: ``t`` a 1-D array, ``points`` one
+        row per crossing and one column per coordinate. The interpreter is released while it
+        runs."""
+        import numpy as np
+
+        mass_values, body_values = self._masses(mass, body)
+        rows, data = self._spec._native.section(
+            self.name,
+            _numbers_text(mu0, "mu0"),
+            str(where),
+            _number_text(t_end, "t_end"),
+            None if dt is None else _number_text(dt, "dt"),
+            str(direction),
+            _params_text(params),
+            mass_values,
+            body_values,
+            float(atol),
+            float(rtol),
+        )
+        table = np.frombuffer(data, dtype=np.float64).reshape(rows, 1 + len(self.coordinates))
+        return {"t": table[:, 0], "points": table[:, 1:]}
+
+    def lyapunov(self, mu0, t_end, interval=1, method="dop853", dt=None, params=None, mass=None,
+                 body=None, atol=1e-10, rtol=1e-10):
+        """The largest Lyapunov exponent of the run from ``mu0`` to ``t_end``, as ``lie
+        lyapunov`` estimates it: Benettin's method on the tangent equation with the exact
+        Jacobian, renormalized every ``interval``, integrated by ``method`` (``dop853``,
+        ``dopri`` at ``atol`` and ``rtol``, or ``rk4`` with steps ``dt``, ``interval / 100`` by
+        default). Returns ``{"exponent", "spread", "t", "estimates"}``: the final estimate, the
+        least and greatest estimate over the second half of the run, and the estimate at each
+        renormalization time (1-D arrays)."""
+        import numpy as np
+
+        mass_values, body_values = self._masses(mass, body)
+        times, estimates = self._spec._native.lyapunov(
+            self.name,
+            _numbers_text(mu0, "mu0"),
+            _number_text(t_end, "t_end"),
+            _number_text(interval, "interval"),
+            str(method),
+            None if dt is None else _number_text(dt, "dt"),
+            _params_text(params),
+            mass_values,
+            body_values,
+            float(atol),
+            float(rtol),
+        )
+        t = np.asarray(times, dtype=np.float64)
+        e = np.asarray(estimates, dtype=np.float64)
+        late = e[t >= t[-1] / 2] if len(t) else e
+        return {
+            "exponent": float(e[-1]) if len(e) else float("nan"),
+            "spread": (float(late.min()), float(late.max())) if len(late) else None,
+            "t": t,
+            "estimates": e,
+        }
+
     def _masses(self, mass, body_shape):
         if mass is not None and body_shape is not None:
             raise LieError("give mass or body, not both")

@@ -70,6 +70,11 @@ fn load(py: Python<'_>, text: &str, file: &str) -> PyResult<Spec> {
     }
 }
 
+/// A time or step in the command's number syntax, as f64; `what` names it in the message.
+fn read_time(what: &str, v: &str) -> PyResult<f64> {
+    lie::exact::read::read_f64(v).map_err(|e| error(format!("{what}: {e}")))
+}
+
 /// Exact numbers from the command's number syntax (`1.5`, `3/2`, `2e-3`), `what` naming them.
 pub(crate) fn exact(what: &str, values: &[String]) -> PyResult<Vec<Rational>> {
     values
@@ -357,12 +362,9 @@ impl Spec {
                 )))
             }
         };
-        let f = |what: &str, v: &str| {
-            lie::exact::read::read_f64(v).map_err(|e| error(format!("{what}: {e}")))
-        };
         let o = Simulation {
-            t_end: f("t_end", &t_end)?,
-            dt: f("dt", &dt)?,
+            t_end: read_time("t_end", &t_end)?,
+            dt: read_time("dt", &dt)?,
             method,
             every: every.max(1),
             tol: (atol, rtol),
@@ -380,6 +382,127 @@ impl Spec {
         }
         let bytes: Vec<u8> = sink.values.iter().flat_map(|x| x.to_ne_bytes()).collect();
         Ok((columns, sink.rows, PyByteArray::new(py, &bytes), warnings))
+    }
+
+    /// `lie section`: the crossings of the level `level` (`EXPR=VALUE`) by the run from `mu0`
+    /// to `t_end` (adaptive Dormand–Prince at `atol`, `rtol`, steps of at most `dt`) in
+    /// `direction` (`up`, `down`, `both`): the number of crossings and their `t, μ` rows as one
+    /// flat buffer of f64.
+    #[pyo3(signature = (name, mu0, level, t_end, dt, direction, params, mass=None, body=None, atol=1e-12, rtol=1e-12))]
+    #[allow(clippy::too_many_arguments)]
+    fn section<'py>(
+        &self,
+        py: Python<'py>,
+        name: &str,
+        mu0: Vec<String>,
+        level: &str,
+        t_end: String,
+        dt: Option<String>,
+        direction: &str,
+        params: Vec<(String, String)>,
+        mass: Option<Vec<String>>,
+        body: Option<Vec<String>>,
+        atol: f64,
+        rtol: f64,
+    ) -> PyResult<(usize, Bound<'py, PyByteArray>)> {
+        use lie::dynamics::simulate::Direction;
+        let o = self.request(name, &mu0, &params, mass, body)?;
+        let direction = match direction {
+            "up" => Direction::Up,
+            "down" => Direction::Down,
+            "both" => Direction::Both,
+            d => {
+                return Err(error(format!(
+                    "direction `{d}` is not one of up, down, both"
+                )))
+            }
+        };
+        let t_end = read_time("t_end", &t_end)?;
+        if dt.is_none() && !(t_end.is_finite() && t_end > 0.0) {
+            return Err(error(format!(
+                "t_end must be a positive number, got {t_end}"
+            )));
+        }
+        let dt = match dt {
+            Some(dt) => read_time("dt", &dt)?,
+            None => t_end / 100.0,
+        };
+        let g =
+            lie::spec_file::parse_level(level, o.tensor.coordinates(), "where").map_err(error)?;
+        let o = Simulation {
+            t_end,
+            dt,
+            method: Method::Dopri,
+            tol: (atol, rtol),
+            pose: false,
+            ..o
+        };
+        let crossings = py
+            .detach(|| o.section(&g, direction))
+            .map_err(|e| error(e.to_string()))?;
+        let bytes: Vec<u8> = crossings
+            .iter()
+            .flat_map(|c| std::iter::once(c.t).chain(c.point.iter().copied()))
+            .flat_map(f64::to_ne_bytes)
+            .collect();
+        Ok((crossings.len(), PyByteArray::new(py, &bytes)))
+    }
+
+    /// `lie lyapunov`: the largest Lyapunov exponent of the run from `mu0` to `t_end` by
+    /// Benettin's method, renormalized every `interval`: the times of the renormalizations and
+    /// the estimate at each.
+    #[pyo3(signature = (name, mu0, t_end, interval, method, dt, params, mass=None, body=None, atol=1e-10, rtol=1e-10))]
+    #[allow(clippy::too_many_arguments)]
+    fn lyapunov(
+        &self,
+        py: Python<'_>,
+        name: &str,
+        mu0: Vec<String>,
+        t_end: String,
+        interval: String,
+        method: &str,
+        dt: Option<String>,
+        params: Vec<(String, String)>,
+        mass: Option<Vec<String>>,
+        body: Option<Vec<String>>,
+        atol: f64,
+        rtol: f64,
+    ) -> PyResult<(Vec<f64>, Vec<f64>)> {
+        let o = self.request(name, &mu0, &params, mass, body)?;
+        let method = match method {
+            "rk4" => Method::Rk4,
+            "dopri" => Method::Dopri,
+            "dop853" => Method::Dop853,
+            m => {
+                return Err(error(format!(
+                    "method `{m}` is not one of rk4, dopri, dop853 (the tangent equation of the implicit methods would need the field's second derivatives)"
+                )))
+            }
+        };
+        let interval = read_time("interval", &interval)?;
+        if !(interval.is_finite() && interval > 0.0) {
+            return Err(error(format!(
+                "interval must be a positive number, got {interval}"
+            )));
+        }
+        let adaptive = method != Method::Rk4;
+        let dt = match dt {
+            Some(dt) => read_time("dt", &dt)?,
+            None if adaptive => interval,
+            None => interval / 100.0,
+        };
+        let o = Simulation {
+            t_end: read_time("t_end", &t_end)?,
+            dt,
+            method,
+            tol: (atol, rtol),
+            pose: false,
+            ..o
+        };
+        let l = py
+            .detach(|| o.lyapunov(interval))
+            .map_err(|e| error(e.to_string()))?;
+        Ok((l.times, l.estimates))
     }
 
     /// The system's vector field compiled at `params` (and `mass`), for SciPy's `solve_ivp`.

@@ -236,6 +236,37 @@ def test_a_run_with_its_pose_and_a_body(lie):
         circ.simulate([0.1, 1, 0], t_end=1, dt=0.1, method="euler", params={"Gamma": 1}, mass=[1, 2, 3])
 
 
+def test_sections_and_lyapunov_exponents_are_the_commands(lie):
+    body = lm.load(BODY).system("RigidBody")
+    r = body.section([0.3, 1, 0.2], where="m2=0", t_end=200, direction="both")
+    csv = lie("section", BODY, "--system", "RigidBody", "--mu0", "0.3,1,0.2", "--where", "m2=0",
+              "--direction", "both", "--t-end", 200, "--format", "csv")
+    table = np.array([[float(x) for x in line.split(",")] for line in csv.splitlines()[1:]])
+    assert r["t"].shape == (len(table),) and r["points"].shape == (len(table), 3)
+    assert len(table) > 10
+    assert np.array_equal(np.column_stack([r["t"], r["points"]]), table)
+    # A second way: each crossing lies on the level, and in the direction asked for only the
+    # upward ones remain, where the compiled field says m2 grows.
+    assert np.max(np.abs(r["points"][:, 1])) < 1e-12
+    up = body.section([0.3, 1, 0.2], where="m2=0", t_end=200, direction="up")
+    f = body.rhs()
+    assert all(f(0, p)[1] > 0 for p in up["points"]) and len(up["t"]) < len(r["t"])
+    assert set(up["t"]) <= set(r["t"])
+    with pytest.raises(lm.LieError, match="write EXPR=VALUE, like m1=0"):
+        body.section([0.3, 1, 0.2], where="m2", t_end=10)
+    with pytest.raises(lm.LieError, match="direction `sideways` is not one of up, down, both"):
+        body.section([0.3, 1, 0.2], where="m2=0", t_end=10, direction="sideways")
+
+    l = body.lyapunov([0.3, 1, 0.2], t_end=20, interval=1)
+    doc = json.loads(lie("lyapunov", BODY, "--system", "RigidBody", "--mu0", "0.3,1,0.2",
+                         "--t-end", 20, "--interval", 1, "--format", "json"))
+    assert l["exponent"] == doc["exponent"] and list(l["spread"]) == doc["spread"]
+    assert list(l["t"]) == [c["t"] for c in doc["convergence"]]
+    assert list(l["estimates"]) == [c["estimate"] for c in doc["convergence"]]
+    with pytest.raises(lm.LieError, match="method `midpoint` is not one of rk4, dopri, dop853"):
+        body.lyapunov([0.3, 1, 0.2], t_end=20, method="midpoint")
+
+
 def test_the_compiled_field_serves_solve_ivp(lie):
     from scipy.integrate import solve_ivp
 

@@ -321,25 +321,7 @@ pub fn section(a: &SectionArgs) -> Result<String, CliError> {
     };
     let (opts, _) = sim_options(&run)?;
     let coords = opts.tensor.coordinates().clone();
-    let (lhs, rhs) = a.level.split_once('=').ok_or_else(|| {
-        invalid(format!(
-            "--where `{}`: write EXPR=VALUE, like {}=0",
-            a.level, coords.dual[0]
-        ))
-    })?;
-    let mut names = coords.dual.clone();
-    names.extend(coords.parameters.iter().cloned());
-    let read = |text: &str| {
-        lie::spec_file::parse_polynomial(text, &names).map_err(|e| {
-            invalid(format!(
-                "--where `{}`: {}; write a polynomial in {}",
-                a.level,
-                e.to_string().trim_end(),
-                names.join(", ")
-            ))
-        })
-    };
-    let g = &read(lhs)? - &read(rhs)?;
+    let g = lie::spec_file::parse_level(&a.level, &coords, "--where").map_err(invalid)?;
     let direction = match a.direction {
         SectionDirection::Up => lie::dynamics::simulate::Direction::Up,
         SectionDirection::Down => lie::dynamics::simulate::Direction::Down,

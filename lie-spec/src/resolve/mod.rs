@@ -347,6 +347,34 @@ pub fn resolve(spec: &Spec) -> Result<Model, Vec<SpecError>> {
     }
 }
 
+/// Reads a level set `EXPR=VALUE` (each side a polynomial in the coordinates and parameters of
+/// `c`) as the polynomial `EXPR − VALUE`, whose zeros it is; `given` names where it was given
+/// (`--where`) in the message when it does not read.
+pub fn parse_level(
+    text: &str,
+    c: &lie_core::Coordinates,
+    given: &str,
+) -> Result<Polynomial, String> {
+    let (lhs, rhs) = text.split_once('=').ok_or_else(|| {
+        format!(
+            "{given} `{text}`: write EXPR=VALUE, like {}=0",
+            c.dual.first().map_or("x", String::as_str)
+        )
+    })?;
+    let mut names = c.dual.clone();
+    names.extend(c.parameters.iter().cloned());
+    let read = |side: &str| {
+        parse_polynomial(side, &names).map_err(|e| {
+            format!(
+                "{given} `{text}`: {}; write a polynomial in {}",
+                e.to_string().trim_end(),
+                names.join(", ")
+            )
+        })
+    };
+    Ok(&read(lhs)? - &read(rhs)?)
+}
+
 /// Parses a polynomial in the named variables (variable `i` is `names[i]`), in the grammar of a
 /// Hamiltonian: `+ - * /` by numbers and products of variables (a Laurent polynomial: any variable
 /// may stand in a denominator here), `^` or `**` for powers, rationals as `p/q`. This reads back
