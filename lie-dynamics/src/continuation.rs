@@ -818,3 +818,110 @@ pub fn exact_value(
     }
     best.map(|(_, v)| v)
 }
+
+/// The generating Casimirs a branch of `tensor` follows: those of degree ≤ 2, and for a family
+/// its parameters' count more (a family's `m1² + eps·m2² + m3²` has degree 3 in its variables).
+pub fn branch_casimirs(tensor: &PoissonTensor) -> Result<Vec<Polynomial>, lie_core::CasimirError> {
+    let extra = tensor.family().map_or(0, |f| f.parameters().len() as u32);
+    let all = tensor.casimirs(2 + extra)?;
+    Ok(lie_core::casimir_generators(
+        &all,
+        tensor.coordinates(),
+        2 + extra,
+    ))
+}
+
+/// The exact value of each bifurcation of `b` ([`exact_value`], in the order of
+/// `b.bifurcations`) where the branch's point does not move but in the varied coordinate, from
+/// the branch's start `mu` and parameter values `params` exactly; `None` for every bifurcation
+/// of a branch whose point moves.
+pub fn exact_values(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    casimirs: &[Polynomial],
+    mu: &[Rational],
+    params: &[Rational],
+    vary: Vary,
+    b: &Branch,
+) -> Vec<Option<ExactValue>> {
+    let Some(first) = b.points.first().map(|p| &p.point) else {
+        return b.bifurcations.iter().map(|_| None).collect();
+    };
+    let still = |i: usize| {
+        b.points
+            .iter()
+            .all(|p| (p.point[i] - first[i]).abs() <= 1e-12 * first[i].abs().max(1.0))
+    };
+    if !(0..tensor.dim()).all(|i| vary == Vary::Coordinate(i) || still(i)) {
+        return b.bifurcations.iter().map(|_| None).collect();
+    }
+    b.bifurcations
+        .iter()
+        .map(|f| exact_value(tensor, eq, casimirs, mu, params, vary, f.value))
+        .collect()
+}
+
+/// An exact value written out: the root and the factor it is a root of, as text and in SymPy's
+/// syntax, and the varied quantity's name in the SymPy strings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WrittenValue {
+    /// The root, like `(-8 + √(432))/(46)`.
+    pub text: String,
+    /// The factor, like `23·I2² + 8·I2 − 4`.
+    pub factor_text: String,
+    /// The root in SymPy's syntax, like `(-8 + (432)**(1/2))/(46)` (no function a name of the
+    /// system could shadow).
+    pub sympy: String,
+    /// The factor in SymPy's syntax.
+    pub factor_sympy: String,
+    /// The varied quantity's name in the SymPy strings.
+    pub symbol: String,
+}
+
+impl ExactValue {
+    /// The value written with the names of `c` and the varied quantity named `name` (the
+    /// factor's variable for a coordinate comes after the layout's names).
+    pub fn written(&self, c: &lie_core::Coordinates, name: &str) -> WrittenValue {
+        use lie_core::render::{render_polynomial, styled_names, Style};
+        let mut names: Vec<String> = c.dual.clone();
+        names.extend(c.parameters.iter().cloned());
+        names.extend(c.gradient.iter().cloned());
+        names.push(name.to_string());
+        let render = |style: Style| {
+            let vars = styled_names(&names, style);
+            let num =
+                |r: &Rational| render_polynomial(&Polynomial::constant(r.clone()), style, &vars);
+            let root = match &self.root {
+                ExactRoot::Rational(r) => num(r),
+                ExactRoot::Quadratic { a, b, disc, sign } => {
+                    // SymPy's form names no function, so no name of the system can shadow it:
+                    // (432)**(1/2) (sympify reads 1/2 as a Rational).
+                    let root = if style == Style::Sympy {
+                        format!("({})**(1/2)", num(disc))
+                    } else {
+                        format!("√({})", num(disc))
+                    };
+                    format!(
+                        "({} {} {root})/({})",
+                        num(&-b.clone()),
+                        if *sign > 0 { "+" } else { "-" },
+                        num(&(Rational::integer(2) * a.clone()))
+                    )
+                }
+            };
+            (root, render_polynomial(&self.factor, style, &vars))
+        };
+        let (text, factor_text) = render(Style::Text);
+        let (sympy, factor_sympy) = render(Style::Sympy);
+        let symbol = styled_names(&names, Style::Sympy)
+            .pop()
+            .expect("the varied name");
+        WrittenValue {
+            text,
+            factor_text,
+            sympy,
+            factor_sympy,
+            symbol,
+        }
+    }
+}

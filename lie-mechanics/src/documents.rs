@@ -1,6 +1,7 @@
 //! The JSON documents of the analyses, as serialisable types (feature `serde`): the fields of an
 //! exactly judged point (`lie stability --format json`), of a point found in floating point, and
-//! the equilibria on a leaf (`lie equilibria --format json`). The `lie` command writes them in
+//! the equilibria on a leaf (`lie equilibria --format json`), a branch (`lie continue --format
+//! json`). The `lie` command writes them in
 //! its one-line layout; the Python package reads the same documents, so the keys are one set.
 
 use serde::ser::{SerializeMap, Serializer};
@@ -308,6 +309,111 @@ impl<'a> EquilibriaDocument<'a> {
                     tangent: strings(&l.tangent),
                     at_point: StabilityFields::of(&l.point, &l.stability),
                 })
+                .collect(),
+        }
+    }
+}
+
+/// A point of a branch in [`BranchDocument`].
+#[derive(Clone, Debug, Serialize)]
+pub struct BranchPointFields<'a> {
+    /// The varied quantity's value.
+    pub value: f64,
+    /// The equilibrium.
+    pub point: &'a [f64],
+    /// Its verdict.
+    pub verdict: &'static str,
+    /// The eigenvalues on the leaf, `[re, im]`.
+    pub eigenvalues: Vec<[f64; 2]>,
+}
+
+/// A bifurcation in [`BranchDocument`].
+#[derive(Clone, Debug, Serialize)]
+pub struct BifurcationFields<'a> {
+    /// Where it was located.
+    pub value: f64,
+    /// The value exactly, in SymPy's syntax, where the branch's point does not move.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub exact: Option<&'a str>,
+    /// The factor of the conditions it is a root of, in SymPy's syntax.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub factor: Option<&'a str>,
+    /// Its kind.
+    pub kind: &'static str,
+    /// The equilibrium there.
+    pub point: &'a [f64],
+}
+
+/// `lie continue --format json`.
+#[derive(Clone, Debug, Serialize)]
+pub struct BranchDocument<'a> {
+    /// [`JSON_FORMAT_VERSION`].
+    pub format_version: u32,
+    /// The system's name.
+    pub system: &'a str,
+    /// The varied parameter or coordinate.
+    pub parameter: &'a str,
+    /// Whether the branch reached the end of its range.
+    pub complete: bool,
+    /// Where a denominator of the equations vanishes, if the branch stopped before it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub undefined_at: Option<f64>,
+    /// The points.
+    pub branch: Vec<BranchPointFields<'a>>,
+    /// The bifurcations.
+    pub bifurcations: Vec<BifurcationFields<'a>>,
+    /// The names the exact values' strings use, and what each is.
+    #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub symbols: std::collections::BTreeMap<&'a str, &'static str>,
+}
+
+impl<'a> BranchDocument<'a> {
+    /// The document of the branch `b` in `parameter` (a parameter when `is_parameter`, else a
+    /// coordinate), with the exact value of each bifurcation where there is one.
+    pub fn of(
+        system: &'a str,
+        parameter: &'a str,
+        is_parameter: bool,
+        b: &'a crate::stability::Branch,
+        exact: &'a [Option<crate::stability::WrittenValue>],
+    ) -> Self {
+        let kind = if is_parameter {
+            "parameter"
+        } else {
+            "coordinate"
+        };
+        BranchDocument {
+            format_version: JSON_FORMAT_VERSION,
+            system,
+            parameter,
+            complete: b.complete,
+            undefined_at: b.undefined,
+            branch: b
+                .points
+                .iter()
+                .map(|p| BranchPointFields {
+                    value: p.value,
+                    point: &p.point,
+                    verdict: p.verdict.as_str(),
+                    eigenvalues: p.eigenvalues.iter().map(|(a, b)| [*a, *b]).collect(),
+                })
+                .collect(),
+            bifurcations: b
+                .bifurcations
+                .iter()
+                .zip(exact)
+                .map(|(f, e)| BifurcationFields {
+                    value: f.value,
+                    exact: e.as_ref().map(|e| e.sympy.as_str()),
+                    factor: e.as_ref().map(|e| e.factor_sympy.as_str()),
+                    kind: f.kind.as_str(),
+                    point: &f.point,
+                })
+                .collect(),
+            symbols: exact
+                .iter()
+                .flatten()
+                .map(|e| (e.symbol.as_str(), kind))
                 .collect(),
         }
     }

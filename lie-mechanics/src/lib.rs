@@ -144,8 +144,8 @@ pub mod stability {
     /// Branches of equilibria through a parameter or a coordinate, and where their verdict
     /// changes.
     pub use lie_dynamics::continuation::{
-        exact_value, follow, Bifurcation, Branch, BranchPoint, ContinuationError, ExactRoot,
-        ExactValue, Kind, Request, Vary, MAX_POINTS,
+        branch_casimirs, exact_value, exact_values, follow, Bifurcation, Branch, BranchPoint,
+        ContinuationError, ExactRoot, ExactValue, Kind, Request, Vary, WrittenValue, MAX_POINTS,
     };
     /// Equilibria on a level set of the Casimirs, found numerically and verified.
     pub use lie_dynamics::equilibria::{

@@ -1,9 +1,11 @@
 //! `lie continue`: a branch of equilibria through a parameter or a coordinate, its verdicts and
 //! its bifurcations, as text, JSON and a diagram.
 
-use lie::dynamics::continuation::{follow, Branch, Request, Vary};
+use lie::documents::BranchDocument;
+use lie::stability::{
+    branch_casimirs, exact_values as exact_values_of, follow, Branch, Request, Vary, WrittenValue,
+};
 use lie::Hamiltonian;
-use serde::Serialize;
 
 use crate::cli::{CohomologyFormat, ContinueArgs};
 use crate::commands::derive::{with_mass, Extras};
@@ -132,45 +134,23 @@ pub fn continuation(a: &ContinueArgs) -> Result<String, CliError> {
     }
     Ok(match a.format {
         CohomologyFormat::Text => text(&s.name, name, &c.dual, &branch, &exact),
-        CohomologyFormat::Json => json(&s.name, name, &branch, &exact),
+        CohomologyFormat::Json => json(&s.name, name, vary, &branch, &exact),
     })
 }
 
-/// A bifurcation's exact value and its factor, in text and in SymPy's syntax.
-struct Exact {
-    text: String,
-    factor_text: String,
-    sympy: String,
-    factor_sympy: String,
-    /// The varied quantity's name in the SymPy strings, and what it is.
-    symbol: (String, &'static str),
-}
-
 /// The exact value of each bifurcation where the branch's point does not move but in the
-/// varied coordinate (`lie::stability::exact_value`), the values of `--at` and `--param` read
-/// exactly.
+/// varied coordinate (`lie::stability::exact_values`), the values of `--at` and `--param` read
+/// exactly, written with the varied quantity named `name`.
 fn exact_values(
     s: &lie::spec_file::SystemModel,
     a: &ContinueArgs,
     name: &str,
     vary: Vary,
     b: &Branch,
-) -> Result<Vec<Option<Exact>>, CliError> {
-    use lie::render::{render_polynomial, styled_names, Style};
-    let none = || Ok(b.bifurcations.iter().map(|_| None).collect());
+) -> Result<Vec<Option<WrittenValue>>, CliError> {
     let c = s.tensor.coordinates();
-    let n = c.dual.len();
-    let first = &b.points[0].point;
-    let still = |i: usize| {
-        b.points
-            .iter()
-            .all(|p| (p.point[i] - first[i]).abs() <= 1e-12 * first[i].abs().max(1.0))
-    };
-    if !(0..n).all(|i| vary == Vary::Coordinate(i) || still(i)) {
-        return none();
-    }
     let Ok(mu) = crate::input::exact_numbers("--at", &a.at) else {
-        return none();
+        return Ok(b.bifurcations.iter().map(|_| None).collect());
     };
     let mut params = vec![lie::Rational::ZERO; c.parameters.len()];
     for p in &a.params {
@@ -184,75 +164,19 @@ fn exact_values(
         }
     }
     let casimirs = casimirs_of(s)?;
-    let mut names: Vec<String> = c.dual.clone();
-    names.extend(c.parameters.iter().cloned());
-    names.extend(c.gradient.iter().cloned());
-    names.push(name.to_string());
-    let eq = s.equations();
-    Ok(b.bifurcations
-        .iter()
-        .map(|f| {
-            let v = lie::stability::exact_value(
-                &s.tensor, &eq, &casimirs, &mu, &params, vary, f.value,
-            )?;
-            let render = |style: Style| {
-                let vars = styled_names(&names, style);
-                let root = match &v.root {
-                    lie::stability::ExactRoot::Rational(r) => {
-                        render_polynomial(&lie::Polynomial::constant(r.clone()), style, &vars)
-                    }
-                    lie::stability::ExactRoot::Quadratic { a, b, disc, sign } => {
-                        let num = |r: &lie::Rational| {
-                            render_polynomial(&lie::Polynomial::constant(r.clone()), style, &vars)
-                        };
-                        // SymPy's form names no function, so no name of the system can
-                        // shadow it: 432**(1/2) (sympify reads 1/2 as a Rational).
-                        let root = if style == Style::Sympy {
-                            format!("({})**(1/2)", num(disc))
-                        } else {
-                            format!("√({})", num(disc))
-                        };
-                        format!(
-                            "({} {} {root})/({})",
-                            num(&-b.clone()),
-                            if *sign > 0 { "+" } else { "-" },
-                            num(&(lie::Rational::integer(2) * a.clone()))
-                        )
-                    }
-                };
-                (root, render_polynomial(&v.factor, style, &vars))
-            };
-            let (text, factor_text) = render(Style::Text);
-            let (sympy, factor_sympy) = render(Style::Sympy);
-            let symbol = styled_names(&names, Style::Sympy)
-                .pop()
-                .expect("the varied name");
-            let kind = match vary {
-                Vary::Parameter(_) => "parameter",
-                Vary::Coordinate(_) => "coordinate",
-            };
-            Some(Exact {
-                text,
-                factor_text,
-                sympy,
-                factor_sympy,
-                symbol: (symbol, kind),
-            })
-        })
-        .collect())
+    Ok(
+        exact_values_of(&s.tensor, &s.equations(), &casimirs, &mu, &params, vary, b)
+            .into_iter()
+            .map(|v| v.map(|v| v.written(c, name)))
+            .collect(),
+    )
 }
 
-/// The generating Casimirs of degree ≤ 2 (and the family's parameters' degree).
+/// The generating Casimirs a branch follows (`lie::stability::branch_casimirs`).
 pub(crate) fn casimirs_of(
     s: &lie::spec_file::SystemModel,
 ) -> Result<Vec<lie::Polynomial>, CliError> {
-    let c = s.tensor.coordinates();
-    let extra = s.tensor.family().map_or(0, |f| f.parameters().len() as u32);
-    let all = s
-        .tensor
-        .casimirs(2 + extra)
-        .map_err(|e| invalid(format!("in `{}`: {e}", s.name)))?;
-    Ok(lie::casimir_generators(&all, c, 2 + extra))
+    branch_casimirs(&s.tensor).map_err(|e| invalid(format!("in `{}`: {e}", s.name)))
 }
 
 /// The branch of `s` (its mass matrix given) from `mu0` with parameter values `params`, varying
@@ -304,7 +228,7 @@ fn text(
     name: &str,
     coords: &[String],
     b: &Branch,
-    exact: &[Option<Exact>],
+    exact: &[Option<WrittenValue>],
 ) -> String {
     let first = b.points.first().map_or(0.0, |p| p.value);
     let last = b.points.last().map_or(0.0, |p| p.value);
@@ -363,71 +287,13 @@ fn text(
     out
 }
 
-fn json(system: &str, name: &str, b: &Branch, exact: &[Option<Exact>]) -> String {
-    #[derive(Serialize)]
-    struct Point<'a> {
-        value: f64,
-        point: &'a [f64],
-        verdict: &'static str,
-        eigenvalues: Vec<[f64; 2]>,
-    }
-    #[derive(Serialize)]
-    struct Bif<'a> {
-        value: f64,
-        #[serde(skip_serializing_if = "Option::is_none")]
-        exact: Option<&'a str>,
-        #[serde(skip_serializing_if = "Option::is_none")]
-        factor: Option<&'a str>,
-        kind: &'static str,
-        point: &'a [f64],
-    }
-    #[derive(Serialize)]
-    struct Document<'a> {
-        format_version: u32,
-        system: &'a str,
-        parameter: &'a str,
-        complete: bool,
-        #[serde(skip_serializing_if = "Option::is_none")]
-        undefined_at: Option<f64>,
-        branch: Vec<Point<'a>>,
-        bifurcations: Vec<Bif<'a>>,
-        /// The names the exact values' strings use, and what each is.
-        #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
-        symbols: std::collections::BTreeMap<&'a str, &'static str>,
-    }
-    let doc = Document {
-        symbols: exact
-            .iter()
-            .flatten()
-            .map(|e| (e.symbol.0.as_str(), e.symbol.1))
-            .collect(),
-        format_version: crate::commands::derive::JSON_FORMAT_VERSION,
-        system,
-        parameter: name,
-        complete: b.complete,
-        undefined_at: b.undefined,
-        branch: b
-            .points
-            .iter()
-            .map(|p| Point {
-                value: p.value,
-                point: &p.point,
-                verdict: p.verdict.as_str(),
-                eigenvalues: p.eigenvalues.iter().map(|(a, b)| [*a, *b]).collect(),
-            })
-            .collect(),
-        bifurcations: b
-            .bifurcations
-            .iter()
-            .zip(exact)
-            .map(|(f, e)| Bif {
-                value: f.value,
-                exact: e.as_ref().map(|e| e.sympy.as_str()),
-                factor: e.as_ref().map(|e| e.factor_sympy.as_str()),
-                kind: f.kind.as_str(),
-                point: &f.point,
-            })
-            .collect(),
-    };
+fn json(
+    system: &str,
+    name: &str,
+    vary: Vary,
+    b: &Branch,
+    exact: &[Option<WrittenValue>],
+) -> String {
+    let doc = BranchDocument::of(system, name, matches!(vary, Vary::Parameter(_)), b, exact);
     format!("{}\n", crate::json::to_string(&doc))
 }
