@@ -1,8 +1,8 @@
 //! The JSON documents of the analyses, as serialisable types (feature `serde`): the fields of an
-//! exactly judged point (`lie stability --format json`), of a point found in floating point, and
-//! the equilibria on a leaf (`lie equilibria --format json`), a branch (`lie continue --format
-//! json`). The `lie` command writes them in
-//! its one-line layout; the Python package reads the same documents, so the keys are one set.
+//! exactly judged point (`lie stability --format json`), of a point found in floating point, the
+//! equilibria on a leaf (`lie equilibria --format json`) and a branch of equilibria (`lie continue
+//! --format json`). The `lie` command writes them in its one-line layout; the Python package reads
+//! the same documents, so the keys are one set.
 
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;

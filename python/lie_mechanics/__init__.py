@@ -284,6 +284,32 @@ class System:
         )
         return self._analysis(json.loads(doc))
 
+    def branch(self, at, vary, to, params=None, steps=100, mass=None):
+        """The branch of equilibria through ``at`` as ``vary`` (a parameter, from its value in
+        ``params``, or a coordinate, from its value in ``at``) goes to ``to``, followed by
+        pseudo-arclength continuation with every point judged, as ``lie continue --format json``
+        writes it: ``complete``, ``undefined_at``, ``branch`` (``value``, ``point``, ``verdict``,
+        ``eigenvalues`` at each point) and ``bifurcations`` (``value``, ``kind``, ``point``, and
+        where the branch's point does not move, ``exact``, the value as a SymPy number, and
+        ``factor``, the factor of the conditions it is a root of). The interpreter is released
+        while it runs."""
+        doc = json.loads(self._spec._native.branch(
+            self.name,
+            _numbers_text(at, "at"),
+            str(vary),
+            _number_text(to, "to"),
+            int(steps),
+            _params_text(params),
+            None if mass is None else _numbers_text(mass, "mass"),
+        ))
+        sp = _sympy()
+        names = {k: sp.Symbol(k) for k in doc.get("symbols", {})}
+        for b in doc["bifurcations"]:
+            if "exact" in b:
+                b["exact"] = sp.sympify(b["exact"], locals=names)
+                b["factor"] = sp.sympify(b["factor"], locals=names)
+        return doc
+
     def simulate(self, mu0, t_end, dt, method="midpoint", params=None, mass=None, body=None,
                  every=1, atol=1e-10, rtol=1e-10, pose=True):
         """Integrates the system from ``mu0`` to ``t_end`` by ``method`` (``rk4``, ``dopri``,

@@ -1,4 +1,4 @@
-//! Stability and equilibria: the facade's analyses, their documents the command's
+//! Stability, equilibria and branches: the facade's analyses, their documents the command's
 //! (`lie::documents`), serialised as JSON text for the Python package to read.
 
 use lie::spec_file::SystemModel;
@@ -118,5 +118,94 @@ pub(crate) fn equilibria(
         .map_err(|e| error(e.to_string()))?;
     Ok(json(&lie::documents::EquilibriaDocument::of(
         &s.name, &coords, &gens, &on,
+    )))
+}
+
+/// `lie continue`'s document of the branch from `at` varying `vary` to `to`.
+pub(crate) fn branch(
+    py: Python<'_>,
+    s: &SystemModel,
+    at: &[String],
+    vary: &str,
+    to: &str,
+    steps: usize,
+    params: &[(String, String)],
+) -> PyResult<String> {
+    use lie::stability::{branch_casimirs, exact_values, follow, Request, Vary};
+    polynomial(s)?;
+    let c = s.tensor.coordinates().clone();
+    let varied = if let Some(r) = c.parameters.iter().position(|p| p == vary) {
+        Vary::Parameter(r)
+    } else if let Some(j) = c.dual.iter().position(|p| p == vary) {
+        Vary::Coordinate(j)
+    } else {
+        return Err(error(format!(
+            "vary `{vary}` is not a parameter or a coordinate of `{}`; its parameters are {}, its coordinates {}",
+            s.name,
+            if c.parameters.is_empty() {
+                "none".to_string()
+            } else {
+                c.parameters.join(", ")
+            },
+            c.dual.join(", ")
+        )));
+    };
+    if !(1..=100_000).contains(&steps) {
+        return Err(error(format!(
+            "steps must be from 1 to 100000, got {steps}"
+        )));
+    }
+    let mu = exact("at", at)?;
+    if mu.len() != c.dual.len() {
+        return Err(error(format!(
+            "at has {} values but `{}` has {} coordinates ({})",
+            mu.len(),
+            s.name,
+            c.dual.len(),
+            c.dual.join(", ")
+        )));
+    }
+    let p = exact_params(params, &c.parameters)?;
+    let f64s = |what: &str, v: &[String]| {
+        v.iter()
+            .map(|x| lie::exact::read::read_f64(x).map_err(|e| error(format!("{what}: {e}"))))
+            .collect::<PyResult<Vec<f64>>>()
+    };
+    let mu0 = f64s("at", at)?;
+    let mut order = vec![String::new(); c.parameters.len()];
+    for (n, v) in params {
+        if let Some(r) = c.parameters.iter().position(|q| q == n) {
+            order[r] = v.clone();
+        }
+    }
+    let values = f64s("params", &order)?;
+    let to = lie::exact::read::read_f64(to).map_err(|e| error(format!("to: {e}")))?;
+    let (branch, exact) = py.detach(|| -> PyResult<_> {
+        let casimirs =
+            branch_casimirs(&s.tensor).map_err(|e| error(format!("in `{}`: {e}", s.name)))?;
+        let eq = s.equations();
+        let branch = follow(&Request {
+            tensor: &s.tensor,
+            eq: &eq,
+            casimirs: &casimirs,
+            params: values,
+            mu0,
+            vary: varied,
+            to,
+            steps,
+        })
+        .map_err(|e| error(format!("at: {e}")))?;
+        let exact: Vec<_> = exact_values(&s.tensor, &eq, &casimirs, &mu, &p, varied, &branch)
+            .into_iter()
+            .map(|v| v.map(|v| v.written(&c, vary)))
+            .collect();
+        Ok((branch, exact))
+    })?;
+    Ok(json(&lie::documents::BranchDocument::of(
+        &s.name,
+        vary,
+        matches!(varied, Vary::Parameter(_)),
+        &branch,
+        &exact,
     )))
 }

@@ -555,6 +555,26 @@ impl Spec {
         let s = self.system_model(name, mass.as_deref())?;
         analysis::equilibria(py, &s, at.as_deref(), casimir.as_deref(), &params, degree)
     }
+
+    /// The branch of equilibria from `at` varying `vary` (a parameter, starting at its value in
+    /// `params`, or a coordinate, starting at its value in `at`) to `to` in about `steps` steps,
+    /// as `lie continue --format json` writes it: JSON text.
+    #[pyo3(signature = (name, at, vary, to, steps, params, mass=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn branch(
+        &self,
+        py: Python<'_>,
+        name: &str,
+        at: Vec<String>,
+        vary: &str,
+        to: String,
+        steps: usize,
+        params: Vec<(String, String)>,
+        mass: Option<Vec<String>>,
+    ) -> PyResult<String> {
+        let s = self.system_model(name, mass.as_deref())?;
+        analysis::branch(py, &s, &at, vary, &to, steps, &params)
+    }
 }
 
 impl Spec {

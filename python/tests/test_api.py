@@ -267,6 +267,34 @@ def test_sections_and_lyapunov_exponents_are_the_commands(lie):
         body.lyapunov([0.3, 1, 0.2], t_end=20, method="midpoint")
 
 
+def test_a_branch_is_the_commands_with_its_exact_bifurcations(lie):
+    top = lm.load(TOP).system("HeavyTop")
+    params = {**TOP_PARAMS, "I2": 1}
+    got = top.branch([0, 0, 1, 0, 0, 1], vary="I2", to=0, params=params)
+    flags = params_flags({k: v for k, v in TOP_PARAMS.items() if k != "I2"})
+    doc = json.loads(lie("continue", TOP, "--system", "HeavyTop", "--at", "0,0,1,0,0,1",
+                         "--vary", "I2=1..0", *flags, "--format", "json"))
+    assert list(got) == list(doc)
+    for key in ("complete", "undefined_at", "branch", "symbols"):
+        assert got[key] == doc[key], key
+    assert [(b["value"], b["kind"], b["point"]) for b in got["bifurcations"]] == \
+        [(b["value"], b["kind"], b["point"]) for b in doc["bifurcations"]]
+    # The exact values as SymPy numbers: the collision at (−4 + 6√3)/23, the zero eigenvalue at
+    # 1/4, each a root of its factor and within 10⁻⁹ of where the branch located it.
+    I2 = sympy.Symbol("I2")
+    exact = {b["kind"].split(" ")[0]: b for b in got["bifurcations"]}
+    assert sympy.simplify(exact["collision"]["exact"] - (-4 + 6 * sympy.sqrt(3)) / 23) == 0
+    assert exact["zero"]["exact"] == sympy.Rational(1, 4)
+    for b in got["bifurcations"]:
+        assert sympy.simplify(b["factor"].subs(I2, b["exact"])) == 0
+        assert abs(float(b["exact"]) - b["value"]) < 1e-9
+    # A branch through a coordinate: the sleeping top's Hamiltonian–Hopf point at M3 = 2.
+    sleeping = top.branch([0, 0, 1, 0, 0, 1], vary="M3", to=3, params=TOP_PARAMS)
+    assert [b["exact"] for b in sleeping["bifurcations"]] == [2]
+    with pytest.raises(lm.LieError, match="vary `q` is not a parameter or a coordinate"):
+        top.branch([0, 0, 1, 0, 0, 1], vary="q", to=1, params=TOP_PARAMS)
+
+
 def test_the_compiled_field_serves_solve_ivp(lie):
     from scipy.integrate import solve_ivp
 
