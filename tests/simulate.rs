@@ -896,3 +896,66 @@ system Spins on Chain {
         );
     }
 }
+
+/// A level or a conserved quantity that does not read is refused with what is wrong in it (a
+/// name that is no coordinate or parameter, a missing `=`) and what would be right, and no word
+/// of a spec file's Hamiltonian.
+#[test]
+fn a_level_or_a_conserved_quantity_that_does_not_read_says_why() {
+    let lie = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_lie"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        (out.status.code(), String::from_utf8(out.stderr).unwrap())
+    };
+    let section = |level: &str| {
+        lie(&[
+            "section",
+            "examples/specs/so3.lie",
+            "--system",
+            "RigidBody",
+            "--mu0",
+            "0.3,1,0.2",
+            "--t-end",
+            "10",
+            "--where",
+            level,
+        ])
+    };
+    for (level, want) in [
+        (
+            "m2=q",
+            "error: --where `m2=q`: `q` is not one of its variables; write a polynomial in m1, m2, m3\n",
+        ),
+        ("m2", "error: --where `m2`: write EXPR=VALUE, like m1=0\n"),
+        (
+            "m2=(m1",
+            "error: --where `m2=(m1`: this `(` is not closed; close it with `)`; write a polynomial in m1, m2, m3\n",
+        ),
+        (
+            "m2=m1 +",
+            "error: --where `m2=m1 +`: expected a term (a number, a coordinate or `(`…`)`); write a polynomial in m1, m2, m3\n",
+        ),
+    ] {
+        let (code, err) = section(level);
+        assert_eq!(code, Some(1), "{level}");
+        assert_eq!(err, want, "{level}");
+    }
+    let (code, err) = lie(&[
+        "stability",
+        "examples/specs/so3.lie",
+        "--system",
+        "RigidBody",
+        "--at",
+        "0,0,1",
+        "--conserved",
+        "m1^2 + z",
+    ]);
+    assert_eq!(code, Some(1));
+    assert_eq!(
+        err,
+        "error: --conserved `m1^2 + z`: `z` is not one of its variables; write a polynomial in m1, m2, m3\n"
+    );
+}

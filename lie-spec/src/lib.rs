@@ -39,9 +39,9 @@ pub use ast::{MAX_DIGITS, MAX_NESTING};
 pub use error::{Diagnostic, LoadError, Location};
 pub use print::{print_algebra, print_family};
 pub use resolve::{
-    implicit_family_system, implicit_system, parse_level, parse_polynomial, resolve, AlgebraModel,
-    ExtensionModel, FamilyModel, Model, SpecError, SystemModel, MAX_DEGREE, MAX_EXPANSION_WORK,
-    MAX_TERMS,
+    expression_error, implicit_family_system, implicit_system, parse_level, parse_polynomial,
+    resolve, AlgebraModel, ExtensionModel, FamilyModel, Model, SpecError, SystemModel, MAX_DEGREE,
+    MAX_EXPANSION_WORK, MAX_TERMS,
 };
 pub use token::{Ident, Span};
 

@@ -103,7 +103,7 @@ fn parse(a: &StabilityArgs, s: &SystemModel) -> Result<Parsed, CliError> {
             invalid(format!(
                 "{what} `{text}`: {}; write a polynomial in numbers, the parameters and names of \
                  the point's own",
-                e.to_string().trim_end()
+                lie::spec_file::expression_error(&e)
             ))
         })
     };

@@ -155,7 +155,7 @@ impl SystemModel {
                 parse_polynomial(text, &names).map_err(|e| {
                     format!(
                         "{given} `{text}`: {}; write a polynomial in {}",
-                        e.to_string().trim_end(),
+                        expression_error(&e),
                         names.join(", ")
                     )
                 })
@@ -367,12 +367,46 @@ pub fn parse_level(
         parse_polynomial(side, &names).map_err(|e| {
             format!(
                 "{given} `{text}`: {}; write a polynomial in {}",
-                e.to_string().trim_end(),
+                expression_error(&e),
                 names.join(", ")
             )
         })
     };
     Ok(&read(lhs)? - &read(rhs)?)
+}
+
+/// An error for each name in `e` that is none of `vars`.
+fn unknown_names(e: &Expr, vars: &BTreeMap<String, usize>, errs: &mut Vec<SpecError>) {
+    match e {
+        Expr::Num(..) => {}
+        Expr::Var(id) => {
+            if !vars.contains_key(&id.to_string()) {
+                errs.push(SpecError::new(
+                    id.span(),
+                    format!("`{id}` is not one of its variables"),
+                ));
+            }
+        }
+        Expr::Neg(a) | Expr::Pow(a, ..) => unknown_names(a, vars, errs),
+        Expr::Sum(first, rest) => {
+            unknown_names(first, vars, errs);
+            rest.iter().for_each(|(_, x)| unknown_names(x, vars, errs));
+        }
+        Expr::Product(first, rest) => {
+            unknown_names(first, vars, errs);
+            rest.iter().for_each(|(_, x)| unknown_names(x, vars, errs));
+        }
+    }
+}
+
+/// What is wrong with an expression [`parse_polynomial`] refused: its errors' messages, joined
+/// (without the headline and the positions a spec file's errors have).
+pub fn expression_error(e: &crate::LoadError) -> String {
+    e.errors()
+        .iter()
+        .map(|d| d.message.trim_end().to_string())
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 
 /// Parses a polynomial in the named variables (variable `i` is `names[i]`), in the grammar of a
@@ -393,6 +427,10 @@ pub fn parse_polynomial(text: &str, names: &[String]) -> Result<Polynomial, crat
         .map(|(i, n)| (n.clone(), i))
         .collect();
     let mut errs = Vec::new();
+    unknown_names(&e.0, &vars, &mut errs);
+    if !errs.is_empty() {
+        return Err(crate::LoadError::invalid(&errs));
+    }
     match poly_of(&e.0, &vars, &|_| true, &names.join(", "), &mut errs, &mut 0) {
         Some(p) if errs.is_empty() => Ok(p),
         _ => Err(crate::LoadError::invalid(&errs)),

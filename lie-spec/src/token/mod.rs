@@ -336,6 +336,27 @@ pub(crate) fn lex(text: &str) -> Result<Lexed, SpecError> {
             format!("`r#{word}` cannot be a raw name (`self`, `Self`, `super`, `crate` and `_` cannot be raw); choose another name")
         } else if rest.starts_with('"') || rest.starts_with("/*") {
             "this string or comment is not closed; close it (`\"` or `*/`)".to_string()
+        } else if let Some((open, close)) = [('(', ')'), ('[', ']'), ('{', '}')]
+            .into_iter()
+            .find(|(o, c)| rest.starts_with(*o) || rest.starts_with(*c))
+        {
+            if rest.starts_with(open) {
+                format!("this `{open}` is not closed; close it with `{close}`")
+            } else {
+                match open_before(text, at) {
+                    Some(o) => {
+                        let c = match o {
+                            '(' => ')',
+                            '[' => ']',
+                            _ => '}',
+                        };
+                        format!("this `{close}` does not match the `{o}` still open before it; close the `{o}` with `{c}` first, or remove this `{close}`")
+                    }
+                    None => format!(
+                        "this `{close}` closes nothing; remove it, or open it with `{open}`"
+                    ),
+                }
+            }
         } else {
             format!(
                 "the text here cannot be read as tokens{}; write names, numbers and the punctuation of the spec language",
@@ -352,6 +373,43 @@ pub(crate) fn lex(text: &str) -> Result<Lexed, SpecError> {
     let mut out = Lexed::default();
     convert(ts, true, &mut out);
     Ok(out)
+}
+
+/// The innermost bracket still open before `at` in `text` (comments and strings skipped), if
+/// any: what a closing bracket there does not match.
+fn open_before(text: &str, at: Location) -> Option<char> {
+    let mut open: Vec<char> = Vec::new();
+    for (k, line) in text.lines().enumerate() {
+        let line_no = k as u32 + 1;
+        if line_no > at.line {
+            break;
+        }
+        let chars: Vec<char> = line.chars().collect();
+        let end = if line_no == at.line {
+            (at.column as usize).min(chars.len())
+        } else {
+            chars.len()
+        };
+        let mut i = 0;
+        while i < end {
+            match chars[i] {
+                '/' if chars.get(i + 1) == Some(&'/') => break,
+                '"' => {
+                    i += 1;
+                    while i < end && chars[i] != '"' {
+                        i += if chars[i] == '\\' { 2 } else { 1 };
+                    }
+                }
+                c @ ('(' | '[' | '{') => open.push(c),
+                ')' | ']' | '}' => {
+                    open.pop();
+                }
+                _ => {}
+            }
+            i += 1;
+        }
+    }
+    open.pop()
 }
 
 /// The tokens of a macro's input.

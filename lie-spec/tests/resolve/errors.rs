@@ -30,6 +30,37 @@ fn the_lexer_refuses_an_inexact_number() {
 }
 
 #[test]
+fn the_lexer_says_which_bracket_is_not_closed_or_closes_nothing() {
+    assert_eq!(
+        error("algebra X { basis a, b; [a, b] = b;\n"),
+        (
+            1,
+            10,
+            "this `{` is not closed; close it with `}`".to_string()
+        )
+    );
+    assert_eq!(
+        error("algebra X { basis a, b; [a, b] = b; } )"),
+        (
+            1,
+            38,
+            "this `)` closes nothing; remove it, or open it with `(`".to_string()
+        )
+    );
+    // A closing bracket inside another pair, whatever brackets a comment or string holds.
+    assert_eq!(
+        error("/// [0, 1) and \"(\"\nalgebra X { basis a, b; [a, b] = (b; }"),
+        (
+            2,
+            37,
+            "this `}` does not match the `(` still open before it; close the `(` with `)` first, \
+             or remove this `}`"
+                .to_string()
+        )
+    );
+}
+
+#[test]
 fn the_grammar_names_the_items_it_expects() {
     let (line, column, m) = error("algebr X { basis a, b; }");
     assert_eq!((line, column), (1, 0));
