@@ -514,6 +514,34 @@ fn an_ensemble_is_its_runs_one_by_one() {
     let (code, _, err) = lie(&["--ensemble", file.to_str().unwrap(), "--format", "json"]);
     assert_eq!(code, 1);
     assert!(err.contains("drop --format json"), "{err}");
+    // The runs' rows together stay within the limit, refused before any runs: three runs of 10⁶
+    // steps need every 4th (3 × 250 001 rows; every 3rd would keep 3 × 333 335).
+    std::fs::write(&file, format!("M1,M2,M3,G1,G2,G3\n{}\n", starts.join("\n"))).unwrap();
+    let long = |every: &str| {
+        heavy_top(&[
+            "--t-end",
+            "10000",
+            "--dt",
+            "0.01",
+            "--every",
+            every,
+            "--method",
+            "rk4",
+            "--no-pose",
+            "--ensemble",
+            file.to_str().unwrap(),
+        ])
+    };
+    let (code, _, err) = long("3");
+    assert_eq!(code, 1);
+    assert_eq!(
+        err,
+        "error: the output would have 1.000005e6 rows; the limit is 1000000: keep every k-th step \
+         with --every 4 or more\n"
+    );
+    let (code, out, err) = long("4");
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out.lines().count(), 1 + 3 * 250_001);
     std::fs::remove_dir_all(&dir).ok();
 }
 

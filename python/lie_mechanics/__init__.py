@@ -338,6 +338,11 @@ class System:
             float(rtol),
             bool(pose),
         )
+        return self._run(columns, rows, data, warnings)
+
+    def _run(self, columns, rows, data, warnings):
+        import numpy as np
+
         table = np.frombuffer(data, dtype=np.float64).reshape(rows, len(columns))
         n = len(self.coordinates)
         h = columns.index("H")
@@ -351,6 +356,39 @@ class System:
             "casimir_names": columns[h + 1:],
             "warnings": list(warnings),
         }
+
+    def ensemble(self, starts, t_end, dt, method="midpoint", params=None, start_params=None,
+                 mass=None, body=None, every=1, atol=1e-10, rtol=1e-10, pose=True):
+        """Runs from each of ``starts`` (one initial momentum per row, like ``lie simulate
+        --ensemble``), the system derived and compiled once and the runs sharing every core;
+        ``start_params``, one dict per start, gives parameter values of its own over ``params``.
+        Returns one dict per start, as ``simulate`` returns it. The rows of all the runs together
+        stay within ``lie simulate``'s limit (10⁶; keep every n-th step with ``every``)."""
+        if isinstance(every, bool) or not isinstance(every, numbers.Integral) or every < 1:
+            raise LieError(f"every must be a whole number ≥ 1 (keep every n-th step), got {every!r}")
+        if isinstance(starts, (str, bytes)) or not hasattr(starts, "__iter__"):
+            raise LieError(f"starts: give a list of initial momenta, not {starts!r}")
+        rows = [_numbers_text(s, f"starts[{k}]") for k, s in enumerate(starts)]
+        own = None
+        if start_params is not None:
+            own = [_params_text(p) for p in start_params]
+        mass_values, body_values = self._masses(mass, body)
+        columns, runs = self._spec._native.ensemble(
+            self.name,
+            rows,
+            own,
+            _number_text(t_end, "t_end"),
+            _number_text(dt, "dt"),
+            str(method),
+            _params_text(params),
+            mass_values,
+            body_values,
+            int(every),
+            float(atol),
+            float(rtol),
+            bool(pose),
+        )
+        return [self._run(columns, n, data, warnings) for n, data, warnings in runs]
 
     def section(self, mu0, where, t_end, dt=None, direction="up", params=None, mass=None,
                 body=None, atol=1e-12, rtol=1e-12):

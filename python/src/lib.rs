@@ -8,7 +8,7 @@
 use std::ops::ControlFlow;
 
 use lie::dynamics::simulate::{
-    DynField, Mass, Method, Sample, Simulation, Sink, Trajectory, Warning,
+    DynField, Mass, Method, Sample, Simulation, Sink, Start, Trajectory, Warning,
 };
 use lie::exact::read::read_number;
 use lie::spec_file::{Model, SystemModel};
@@ -68,6 +68,22 @@ fn load(py: Python<'_>, text: &str, file: &str) -> PyResult<Spec> {
             Err(err)
         }
     }
+}
+
+/// The integration method named `name`.
+fn method_named(name: &str) -> PyResult<Method> {
+    Ok(match name {
+        "rk4" => Method::Rk4,
+        "dopri" => Method::Dopri,
+        "dop853" => Method::Dop853,
+        "midpoint" => Method::Midpoint,
+        "splitting" => Method::Splitting,
+        m => {
+            return Err(error(format!(
+                "method `{m}` is not one of rk4, dopri, dop853, midpoint, splitting"
+            )))
+        }
+    })
 }
 
 /// A time or step in the command's number syntax, as f64; `what` names it in the message.
@@ -350,22 +366,10 @@ impl Spec {
         Bound<'py, PyList>,
     )> {
         let o = self.request(name, &mu0, &params, mass, body)?;
-        let method = match method {
-            "rk4" => Method::Rk4,
-            "dopri" => Method::Dopri,
-            "dop853" => Method::Dop853,
-            "midpoint" => Method::Midpoint,
-            "splitting" => Method::Splitting,
-            m => {
-                return Err(error(format!(
-                    "method `{m}` is not one of rk4, dopri, dop853, midpoint, splitting"
-                )))
-            }
-        };
         let o = Simulation {
             t_end: read_time("t_end", &t_end)?,
             dt: read_time("dt", &dt)?,
-            method,
+            method: method_named(method)?,
             every: every.max(1),
             tol: (atol, rtol),
             pose,
@@ -503,6 +507,99 @@ impl Spec {
             .detach(|| o.lyapunov(interval))
             .map_err(|e| error(e.to_string()))?;
         Ok((l.times, l.estimates))
+    }
+
+    /// `lie simulate --ensemble`: the run from each of `starts` (an initial momentum each, and
+    /// parameter values of its own in `start_params` where given), the system derived and
+    /// compiled once and the runs on every core; each run as [`Spec::simulate`] gives it.
+    #[pyo3(signature = (name, starts, start_params, t_end, dt, method, params, mass, body, every, atol, rtol, pose))]
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    fn ensemble<'py>(
+        &self,
+        py: Python<'py>,
+        name: &str,
+        starts: Vec<Vec<String>>,
+        start_params: Option<Vec<Vec<(String, String)>>>,
+        t_end: String,
+        dt: String,
+        method: &str,
+        params: Vec<(String, String)>,
+        mass: Option<Vec<String>>,
+        body: Option<Vec<String>>,
+        every: usize,
+        atol: f64,
+        rtol: f64,
+        pose: bool,
+    ) -> PyResult<(
+        Vec<String>,
+        Vec<(usize, Bound<'py, PyByteArray>, Bound<'py, PyList>)>,
+    )> {
+        let o = self.request(name, &[], &params, mass, body)?;
+        let o = Simulation {
+            t_end: read_time("t_end", &t_end)?,
+            dt: read_time("dt", &dt)?,
+            method: method_named(method)?,
+            every: every.max(1),
+            tol: (atol, rtol),
+            pose,
+            ..o
+        };
+        if let Some(p) = &start_params {
+            if p.len() != starts.len() {
+                return Err(error(format!(
+                    "start_params has {} entries for {} starts; give one per start",
+                    p.len(),
+                    starts.len()
+                )));
+            }
+        }
+        let names = &o.tensor.coordinates().parameters;
+        let starts: Vec<Start> = starts
+            .iter()
+            .enumerate()
+            .map(|(k, mu)| {
+                let mu0 = mu
+                    .iter()
+                    .enumerate()
+                    .map(|(i, v)| read_time(&format!("starts[{k}][{i}]"), v))
+                    .collect::<PyResult<Vec<f64>>>()?;
+                let own = start_params.as_ref().map_or(&[][..], |p| &p[k][..]);
+                let params = own
+                    .iter()
+                    .map(|(n, v)| {
+                        if !names.contains(n) {
+                            return Err(error(format!(
+                                "start_params[{k}]: `{n}` is not a parameter; the parameters are {}",
+                                names.join(", ")
+                            )));
+                        }
+                        Ok((n.clone(), read_time(&format!("start_params[{k}][{n:?}]"), v)?))
+                    })
+                    .collect::<PyResult<Vec<_>>>()?;
+                Ok(Start { mu0, params })
+            })
+            .collect::<PyResult<_>>()?;
+        o.check_ensemble_rows(starts.len())
+            .map_err(|e| error(e.to_string()))?;
+        let runs = py.detach(|| o.run_ensemble_of(&starts));
+        let mut columns = Vec::new();
+        let mut out = Vec::with_capacity(runs.len());
+        for (k, r) in runs.into_iter().enumerate() {
+            let (t, warnings) = r.map_err(|e| error(format!("run {k}: {e}")))?;
+            columns = t.columns();
+            let values: Vec<u8> = t
+                .samples
+                .iter()
+                .flat_map(|s| t.row(s))
+                .flat_map(f64::to_ne_bytes)
+                .collect();
+            let w = PyList::empty(py);
+            for x in &warnings {
+                w.append(x.to_string())?;
+            }
+            out.push((t.samples.len(), PyByteArray::new(py, &values), w));
+        }
+        Ok((columns, out))
     }
 
     /// The system's vector field compiled at `params` (and `mass`), for SciPy's `solve_ivp`.

@@ -295,6 +295,34 @@ def test_a_branch_is_the_commands_with_its_exact_bifurcations(lie):
         top.branch([0, 0, 1, 0, 0, 1], vary="q", to=1, params=TOP_PARAMS)
 
 
+def test_an_ensemble_is_the_commands_run_by_run(lie, tmp_path):
+    top = lm.load(TOP).system("HeavyTop")
+    starts = [[0.1, 0.2, 3.0, 0.0, 0.6, 0.8], [0.3, 0.0, 2.0, 0.0, 0.0, 1.0], [0, 0.5, 1, 0.6, 0, 0.8]]
+    runs = top.ensemble(starts, t_end=10, dt=0.01, method="rk4", params=TOP_PARAMS, every=10,
+                        start_params=[{}, {"g": 2}, {}])
+    assert len(runs) == 3 and all(r["states"].shape == (101, 6) for r in runs)
+    # Each run equals the same run alone, from the command and from simulate.
+    for k, (mu0, g) in enumerate(zip(starts, [1, 2, 1])):
+        alone = top.simulate(mu0, t_end=10, dt=0.01, method="rk4", params={**TOP_PARAMS, "g": g},
+                             every=10)
+        assert all(np.array_equal(runs[k][key], alone[key])
+                   for key in ("t", "states", "pose", "energy", "casimirs")), k
+    csv = tmp_path / "starts.csv"
+    csv.write_text("M1,M2,M3,G1,G2,G3\n" + "\n".join(",".join(map(repr, s)) for s in starts) + "\n")
+    out = lie("simulate", TOP, "--system", "HeavyTop", "--ensemble", csv, "--t-end", 10,
+              "--dt", 0.01, "--method", "rk4", "--every", 10, *params_flags(TOP_PARAMS))
+    table = np.array([[float(x) for x in line.split(",")] for line in out.splitlines()[1:]])
+    for k in (0, 2):
+        mine = table[table[:, 0] == k + 1][:, 1:]
+        r = runs[k]
+        assert np.array_equal(mine, np.column_stack([r["t"], r["states"], r["pose"], r["energy"],
+                                                     r["casimirs"]])), k
+    with pytest.raises(lm.LieError, match="the limit is 1000000: keep every k-th step with every = 4 or more"):
+        top.ensemble(starts, t_end=10000, dt=0.01, params=TOP_PARAMS)
+    with pytest.raises(lm.LieError, match="run 1: .*6 coordinates"):
+        top.ensemble([starts[0], [1, 2]], t_end=1, dt=0.1, params=TOP_PARAMS)
+
+
 def test_the_compiled_field_serves_solve_ivp(lie):
     from scipy.integrate import solve_ivp
 

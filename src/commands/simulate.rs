@@ -249,15 +249,7 @@ fn ensemble(
     }
     let (starts, at) = read_starts(opts, file)?;
     // The rows of every run together stay within the one run's limit.
-    let per_run = ((opts.t_end / opts.dt).ceil() / opts.every.max(1) as f64).ceil() + 1.0;
-    let total = per_run * starts.len() as f64;
-    if total > crate::simulate::MAX_ROWS as f64 {
-        return Err(invalid(format!(
-            "{} runs of {per_run} rows each make {total} rows, over the limit of {}; keep every K-th step with --every",
-            starts.len(),
-            crate::simulate::MAX_ROWS
-        )));
-    }
+    opts.check_ensemble_rows(starts.len())?;
     let runs = opts.run_ensemble_of(&starts);
     let mut w = std::io::BufWriter::new(out);
     let mut header_written = false;

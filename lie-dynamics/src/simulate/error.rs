@@ -104,6 +104,12 @@ pub enum SimError {
         /// `t_end / dt`.
         steps: f64,
     },
+    /// An ensemble of more runs than [`super::MAX_ROWS`] rows hold, two each (the start and the
+    /// end).
+    TooManyRuns {
+        /// The runs asked for.
+        runs: usize,
+    },
     /// A section crossed its level more than [`super::MAX_CROSSINGS`] times.
     TooManyCrossings {
         /// The time of the crossing past the limit.
@@ -294,6 +300,12 @@ impl SimError {
             SimError::TooManySteps { steps } => format!(
                 "{} = {steps:e} steps; the limit is 10⁹, take a larger {dt}",
                 w.pick("t_end / dt", "t-end / dt")
+            ),
+            SimError::TooManyRuns { runs } => format!(
+                "{runs} runs keep at least {} rows together, over the limit of {}; run fewer \
+                 at a time",
+                2 * runs,
+                super::MAX_ROWS
             ),
             SimError::TooManyCrossings { t } => format!(
                 "the section has more than {} crossings by t = {t}; take a shorter {}",

@@ -164,6 +164,30 @@ impl Simulation {
         Ok((t, warnings))
     }
 
+    /// Checks that `runs` runs of this request keep at most [`MAX_ROWS`] rows together, as an
+    /// ensemble collected in memory must; the error gives the `every` that fits.
+    pub fn check_ensemble_rows(&self, runs: usize) -> Result<(), SimError> {
+        // A step or an end that is no number is each run's to refuse, with its own message.
+        if !(self.dt.is_finite() && self.dt > 0.0 && self.t_end.is_finite() && self.t_end >= 0.0) {
+            return Ok(());
+        }
+        let steps = (self.t_end / self.dt).ceil();
+        let rows = ((steps / self.every.max(1) as f64).ceil() + 1.0) * runs as f64;
+        if rows <= MAX_ROWS as f64 {
+            return Ok(());
+        }
+        // Each run keeps its start and ⌈steps / every⌉ more rows.
+        let room = (MAX_ROWS / runs.max(1)).saturating_sub(1);
+        if room == 0 {
+            return Err(SimError::TooManyRuns { runs });
+        }
+        Err(SimError::TooManyRows {
+            rows,
+            limit: MAX_ROWS,
+            every: (steps / room as f64).ceil() as u64,
+        })
+    }
+
     /// Runs the simulation from each of `starts` (one initial momentum each, in place of
     /// [`Simulation::mu0`]), the system derived, its Casimirs found and its field compiled once;
     /// with the crate's `parallel` feature, the runs share every core. The runs come back in the
