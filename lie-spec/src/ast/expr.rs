@@ -374,6 +374,12 @@ pub(super) fn parse_unary(input: &mut Cursor, depth: usize) -> Result<Expr> {
     let base = parse_atom(input, depth)?;
     let e = if input.peek_punct('^') {
         let caret = input.punct('^')?;
+        if input.peek_lit().is_none() {
+            return Err(err(
+                input.span(),
+                "expected an exponent after `^`: an integer from 0 to 64, like `x^2`",
+            ));
+        }
         let (e, espan) = parse_int(input)?;
         let exp = e
             .numer_string()

@@ -61,6 +61,23 @@ fn the_lexer_says_which_bracket_is_not_closed_or_closes_nothing() {
 }
 
 #[test]
+fn an_exponent_that_is_no_integer_is_named_an_exponent() {
+    for (h, column) in [("x^y", 30), ("x^", 30), ("x^(2)", 30), ("x^-1", 30)] {
+        let text = format!("algebra A {{ basis a, b; dual x, y; [a, b] = b; }}\nsystem S on A {{ hamiltonian {h}; }}");
+        let (line, col, m) = error(&text);
+        assert_eq!((line, col), (2, column), "{h}");
+        assert_eq!(
+            m, "expected an exponent after `^`: an integer from 0 to 64, like `x^2`",
+            "{h}"
+        );
+    }
+    let (_, _, m) = error(
+        "algebra A { basis a, b; dual x, y; [a, b] = b; }\nsystem S on A { hamiltonian x^65; }",
+    );
+    assert_eq!(m, "exponents must be integers from 0 to 64");
+}
+
+#[test]
 fn the_grammar_names_the_items_it_expects() {
     let (line, column, m) = error("algebr X { basis a, b; }");
     assert_eq!((line, column), (1, 0));
