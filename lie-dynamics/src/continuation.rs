@@ -32,6 +32,29 @@ pub enum Vary {
     Coordinate(usize),
 }
 
+impl Vary {
+    /// The parameter or else the coordinate of `c` named `name`; the error (of the system
+    /// `system`) lists the names there are.
+    pub fn named(c: &lie_core::Coordinates, name: &str, system: &str) -> Result<Vary, String> {
+        if let Some(r) = c.parameters.iter().position(|p| p == name) {
+            return Ok(Vary::Parameter(r));
+        }
+        if let Some(j) = c.dual.iter().position(|p| p == name) {
+            return Ok(Vary::Coordinate(j));
+        }
+        Err(format!(
+            "`{name}` is not a parameter or a coordinate of `{system}`; its parameters are {}, \
+             its coordinates {}",
+            if c.parameters.is_empty() {
+                "none".to_string()
+            } else {
+                c.parameters.join(", ")
+            },
+            c.dual.join(", ")
+        ))
+    }
+}
+
 /// What kind of point a bifurcation is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {

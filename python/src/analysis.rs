@@ -134,22 +134,7 @@ pub(crate) fn branch(
     use lie::stability::{branch_casimirs, exact_values, follow, Request, Vary};
     polynomial(s)?;
     let c = s.tensor.coordinates().clone();
-    let varied = if let Some(r) = c.parameters.iter().position(|p| p == vary) {
-        Vary::Parameter(r)
-    } else if let Some(j) = c.dual.iter().position(|p| p == vary) {
-        Vary::Coordinate(j)
-    } else {
-        return Err(error(format!(
-            "vary `{vary}` is not a parameter or a coordinate of `{}`; its parameters are {}, its coordinates {}",
-            s.name,
-            if c.parameters.is_empty() {
-                "none".to_string()
-            } else {
-                c.parameters.join(", ")
-            },
-            c.dual.join(", ")
-        )));
-    };
+    let varied = Vary::named(&c, vary, &s.name).map_err(|e| error(format!("vary: {e}")))?;
     if !(1..=100_000).contains(&steps) {
         return Err(error(format!(
             "steps must be from 1 to 100000, got {steps}"

@@ -473,23 +473,16 @@ impl Spec {
         rtol: f64,
     ) -> PyResult<(Vec<f64>, Vec<f64>)> {
         let o = self.request(name, &mu0, &params, mass, body)?;
-        let method = match method {
-            "rk4" => Method::Rk4,
-            "dopri" => Method::Dopri,
-            "dop853" => Method::Dop853,
-            m => {
-                return Err(error(format!(
-                    "method `{m}` is not one of rk4, dopri, dop853 (the tangent equation of the implicit methods would need the field's second derivatives)"
-                )))
-            }
-        };
+        // The implicit methods are the library's to refuse (their tangent equation would need
+        // the field's second derivatives).
+        let method = method_named(method)?;
         let interval = read_time("interval", &interval)?;
         if !(interval.is_finite() && interval > 0.0) {
             return Err(error(format!(
                 "interval must be a positive number, got {interval}"
             )));
         }
-        let adaptive = method != Method::Rk4;
+        let adaptive = matches!(method, Method::Dopri | Method::Dop853);
         let dt = match dt {
             Some(dt) => read_time("dt", &dt)?,
             None if adaptive => interval,

@@ -263,7 +263,7 @@ def test_sections_and_lyapunov_exponents_are_the_commands(lie):
     assert l["exponent"] == doc["exponent"] and list(l["spread"]) == doc["spread"]
     assert list(l["t"]) == [c["t"] for c in doc["convergence"]]
     assert list(l["estimates"]) == [c["estimate"] for c in doc["convergence"]]
-    with pytest.raises(lm.LieError, match="method `midpoint` is not one of rk4, dopri, dop853"):
+    with pytest.raises(lm.LieError, match="rk4, dopri or dop853 .*; midpoint is not one of them"):
         body.lyapunov([0.3, 1, 0.2], t_end=20, method="midpoint")
 
 
@@ -291,7 +291,7 @@ def test_a_branch_is_the_commands_with_its_exact_bifurcations(lie):
     # A branch through a coordinate: the sleeping top's Hamiltonian–Hopf point at M3 = 2.
     sleeping = top.branch([0, 0, 1, 0, 0, 1], vary="M3", to=3, params=TOP_PARAMS)
     assert [b["exact"] for b in sleeping["bifurcations"]] == [2]
-    with pytest.raises(lm.LieError, match="vary `q` is not a parameter or a coordinate"):
+    with pytest.raises(lm.LieError, match="vary: `q` is not a parameter or a coordinate of `HeavyTop`"):
         top.branch([0, 0, 1, 0, 0, 1], vary="q", to=1, params=TOP_PARAMS)
 
 

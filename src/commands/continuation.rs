@@ -44,23 +44,8 @@ pub fn continuation(a: &ContinueArgs) -> Result<String, CliError> {
     })?;
     let from = numbers(&format!("--vary {name}"), from)?[0];
     let to = numbers(&format!("--vary {name}"), to)?[0];
-    let vary = if let Some(r) = c.parameters.iter().position(|p| p == name) {
-        Vary::Parameter(r)
-    } else if let Some(j) = c.dual.iter().position(|p| p == name) {
-        Vary::Coordinate(j)
-    } else {
-        return Err(invalid(format!(
-            "--vary {name}: not a parameter or a coordinate of `{}`; its parameters are {}, its \
-             coordinates {}",
-            s.name,
-            if c.parameters.is_empty() {
-                "none".to_string()
-            } else {
-                c.parameters.join(", ")
-            },
-            c.dual.join(", ")
-        )));
-    };
+    let vary =
+        Vary::named(&c, name, &s.name).map_err(|e| invalid(format!("--vary {name}: {e}")))?;
     let mu0 = numbers("--at", &a.at)?;
     if mu0.len() != c.dual.len() {
         return Err(invalid(format!(
