@@ -157,6 +157,23 @@ pub mod stability {
     pub use lie_dynamics::stability::{
         eigenvalues, polynomial_roots, stability, stability_within, Stability, GROWTH_TOLERANCE,
     };
+
+    /// The relative rounding of a planar body's mass matrix computed in floating point, for
+    /// [`stability_within`]: 2⁻⁵⁰ for the f64 arithmetic, plus the panel method's error estimate
+    /// relative to the largest entry where the added mass came from panels.
+    #[cfg(feature = "bodies")]
+    pub fn mass_rounding(masses: &lie_bodies::BodyMasses) -> crate::Rational {
+        let total = masses.total();
+        let largest = total.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
+        let estimate = masses.error.map_or(0.0, |e| {
+            e.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs())) / largest.max(f64::MIN_POSITIVE)
+        });
+        let base = crate::Rational::from(2).pow(50).recip().expect("non-zero");
+        match crate::Rational::from_f64(estimate) {
+            Some(r) if r > crate::Rational::ZERO => &base + &r,
+            _ => base,
+        }
+    }
 }
 /// The spec language at run time: parse and check spec text into a `Model` (`lie-spec`; feature
 /// `spec-files`).

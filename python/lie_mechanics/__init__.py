@@ -256,11 +256,14 @@ class System:
             return doc
         return point(doc)
 
-    def stability(self, at, params=None, conserved=(), degree=2, mass=None):
+    def stability(self, at, params=None, conserved=(), degree=2, mass=None, body=None):
         """The exact verdict on the point ``at``, as ``lie stability --format json``'s document:
         ``verdict``, ``eigenvalues`` as ``[re, im]`` pairs, ``growth``, ``energy_casimir``, …;
         exact numbers as Fractions. ``conserved`` lists first integrals beside the Casimirs
-        (polynomials in the coordinates and parameters, as text)."""
+        (polynomials in the coordinates and parameters, as text). A kinetic system takes its
+        mass matrix exactly (``mass``) or from a planar ``body`` (``"ellipse:1,0.5"``, as ``lie
+        stability --body``: the masses as floating point computes them, the verdict allowing for
+        their rounding)."""
         doc = self._spec._native.stability(
             self.name,
             _numbers_text(at, "at"),
@@ -268,12 +271,14 @@ class System:
             [str(c) for c in conserved],
             int(degree),
             None if mass is None else _numbers_text(mass, "mass"),
+            None if body is None else _shape(body),
         )
         return self._analysis(json.loads(doc))
 
-    def equilibria(self, at=None, casimir=None, params=None, degree=2, mass=None):
+    def equilibria(self, at=None, casimir=None, params=None, degree=2, mass=None, body=None):
         """The equilibria on the leaf through ``at`` or where the generating Casimirs take the
-        values ``casimir``, as ``lie equilibria --format json``'s document."""
+        values ``casimir``, as ``lie equilibria --format json``'s document (a kinetic system's
+        masses from ``mass`` or ``body``, as for ``stability``)."""
         doc = self._spec._native.equilibria(
             self.name,
             None if at is None else _numbers_text(at, "at"),
@@ -281,6 +286,7 @@ class System:
             _params_text(params),
             int(degree),
             None if mass is None else _numbers_text(mass, "mass"),
+            None if body is None else _shape(body),
         )
         return self._analysis(json.loads(doc))
 
@@ -501,19 +507,27 @@ def body(shape, *values, rho=1, body_density=None):
     panel method's estimate, or ``None``)."""
     import numpy as np
 
-    kind = str(shape)
-    if ":" in kind and not values:
-        kind, rest = kind.split(":", 1)
-        values = tuple(v for v in rest.split(",") if v.strip())
-    if kind == "polygon" and len(values) == 1 and not isinstance(values[0], (str, numbers.Real)):
-        values = tuple(c for point in values[0] for c in point)
-    nums = [_native_f64(v, f"body {kind}") for v in values]
+    kind, nums = _shape(shape, *values)
     d = _native.body(kind, nums, float(rho), None if body_density is None else float(body_density))
     for key in ("added_mass", "body_mass", "mass_matrix", "conformal_centre"):
         d[key] = np.array(d[key], dtype=np.float64)
     if d["error"] is not None:
         d["error"] = np.array(d["error"], dtype=np.float64)
     return d
+
+
+def _shape(shape, *values):
+    """A body's shape as the native layer takes it: its kind and its numbers, from
+    ``"ellipse:1,0.5"``, ``("ellipse", 1, 0.5)`` or ``shape, *values``."""
+    if isinstance(shape, (tuple, list)) and not values:
+        shape, values = shape[0], tuple(shape[1:])
+    kind = str(shape)
+    if ":" in kind and not values:
+        kind, rest = kind.split(":", 1)
+        values = tuple(v for v in rest.split(",") if v.strip())
+    if kind == "polygon" and len(values) == 1 and not isinstance(values[0], (str, numbers.Real)):
+        values = tuple(c for point in values[0] for c in point)
+    return kind, [_native_f64(v, f"body {kind}") for v in values]
 
 
 def _native_f64(value, what):

@@ -31,6 +31,7 @@ pub(crate) fn stability(
     params: &[(String, String)],
     conserved: &[String],
     degree: u32,
+    rounding: Option<&lie::Rational>,
 ) -> PyResult<String> {
     polynomial(s)?;
     let coords = s.tensor.coordinates().clone();
@@ -50,7 +51,7 @@ pub(crate) fn stability(
         let casimirs = s.casimirs_at(&p, degree).map_err(error)?;
         let eq = s.equations();
         Ok(stability_within(
-            &s.tensor, &eq, &casimirs, &js, &mu, &p, None,
+            &s.tensor, &eq, &casimirs, &js, &mu, &p, rounding,
         ))
     })?;
     let r = r.map_err(|e| match e {

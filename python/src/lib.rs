@@ -613,7 +613,7 @@ impl Spec {
     }
 
     /// The exact analysis of a point, as `lie stability --format json`'s fields: JSON text.
-    #[pyo3(signature = (name, at, params, conserved, degree, mass=None))]
+    #[pyo3(signature = (name, at, params, conserved, degree, mass=None, body=None))]
     #[allow(clippy::too_many_arguments)]
     fn stability(
         &self,
@@ -624,13 +624,15 @@ impl Spec {
         conserved: Vec<String>,
         degree: u32,
         mass: Option<Vec<String>>,
+        body: Option<(String, Vec<f64>)>,
     ) -> PyResult<String> {
+        let (mass, rounding) = body_mass(py, mass, body)?;
         let s = self.system_model(name, mass.as_deref())?;
-        analysis::stability(py, &s, &at, &params, &conserved, degree)
+        analysis::stability(py, &s, &at, &params, &conserved, degree, rounding.as_ref())
     }
 
     /// The equilibria on a leaf, as `lie equilibria --format json` writes them: JSON text.
-    #[pyo3(signature = (name, at, casimir, params, degree, mass=None))]
+    #[pyo3(signature = (name, at, casimir, params, degree, mass=None, body=None))]
     #[allow(clippy::too_many_arguments)]
     fn equilibria(
         &self,
@@ -641,7 +643,9 @@ impl Spec {
         params: Vec<(String, String)>,
         degree: u32,
         mass: Option<Vec<String>>,
+        body: Option<(String, Vec<f64>)>,
     ) -> PyResult<String> {
+        let (mass, _) = body_mass(py, mass, body)?;
         let s = self.system_model(name, mass.as_deref())?;
         analysis::equilibria(py, &s, at.as_deref(), casimir.as_deref(), &params, degree)
     }
@@ -784,18 +788,31 @@ impl Rhs {
     }
 }
 
-/// The masses of a planar body: `(added, body, total, conformal_centre, area, mass, inertia,
-/// method, error)`, matrices row by row in the basis (Ω, Vx, Vy).
-#[pyfunction]
-#[pyo3(signature = (kind, values, rho=1.0, body_density=None))]
+/// The mass matrix's entries (each the shortest decimal of its f64, read exactly, as the
+/// command reads a body's masses) and their relative rounding, from `mass` or a body `(kind,
+/// values)` in a fluid and of a density of 1.
 #[allow(clippy::type_complexity)]
-fn body<'py>(
-    py: Python<'py>,
-    kind: &str,
-    values: Vec<f64>,
-    rho: f64,
-    body_density: Option<f64>,
-) -> PyResult<Bound<'py, PyDict>> {
+fn body_mass(
+    py: Python<'_>,
+    mass: Option<Vec<String>>,
+    body: Option<(String, Vec<f64>)>,
+) -> PyResult<(Option<Vec<String>>, Option<Rational>)> {
+    let Some((kind, values)) = body else {
+        return Ok((mass, None));
+    };
+    if mass.is_some() {
+        return Err(error("give mass or body, not both"));
+    }
+    let shape = shape_of(&kind, &values)?;
+    let m = py
+        .detach(|| shape.masses(1.0, 1.0))
+        .map_err(|e| error(e.to_string()))?;
+    let entries = m.total().iter().flatten().map(|x| format!("{x}")).collect();
+    Ok((Some(entries), Some(lie::stability::mass_rounding(&m))))
+}
+
+/// The shape `kind` with its numbers `values`, as `lie body` reads them.
+fn shape_of(kind: &str, values: &[f64]) -> PyResult<lie::body::Shape> {
     use lie::body::Shape;
     let want = |n: usize, what: &str| -> PyResult<()> {
         if values.len() == n {
@@ -807,7 +824,7 @@ fn body<'py>(
             )))
         }
     };
-    let shape = match kind {
+    Ok(match kind {
         "circle" => {
             want(1, "r")?;
             Shape::Circle { r: values[0] }
@@ -852,7 +869,22 @@ fn body<'py>(
             "body `{k}` is not one of circle, ellipse, plate, joukowski, karman-trefftz, polygon"
         )))
         }
-    };
+    })
+}
+
+/// The masses of a planar body: `(added, body, total, conformal_centre, area, mass, inertia,
+/// method, error)`, matrices row by row in the basis (Ω, Vx, Vy).
+#[pyfunction]
+#[pyo3(signature = (kind, values, rho=1.0, body_density=None))]
+#[allow(clippy::type_complexity)]
+fn body<'py>(
+    py: Python<'py>,
+    kind: &str,
+    values: Vec<f64>,
+    rho: f64,
+    body_density: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let shape = shape_of(kind, &values)?;
     let m = py
         .detach(|| shape.masses(rho, body_density.unwrap_or(rho)))
         .map_err(|e| error(e.to_string()))?;

@@ -323,6 +323,25 @@ def test_an_ensemble_is_the_commands_run_by_run(lie, tmp_path):
         top.ensemble([starts[0], [1, 2]], t_end=1, dt=0.1, params=TOP_PARAMS)
 
 
+def test_stability_and_equilibria_take_a_body_as_the_command_does(lie):
+    circ = lm.load(SPECS / "circulation.lie").system("Circulation")
+    args = ("stability", SPECS / "circulation.lie", "--system", "Circulation", "--param", "Gamma=1",
+            "--body", "ellipse:1,0.5", "--format", "json")
+    # Pure rotations below and between the two thresholds, and a translation.
+    for at in ([0.1, 0, 0], [0.2, 0, 0], [0, 1, 0]):
+        got = circ.stability(at, params={"Gamma": 1}, body="ellipse:1,0.5")
+        want = circ._analysis(json.loads(lie(*args[:-4], "--at", ",".join(map(str, at)), *args[-4:])))
+        assert got == want, at
+    assert circ.stability([0.2, 0, 0], params={"Gamma": 1}, body=("ellipse", 1, 0.5))["verdict"] == "unstable"
+    eq = circ.equilibria(at=[0.1, 0, 0], params={"Gamma": 1}, body="ellipse:1,0.5")
+    want = json.loads(lie("equilibria", SPECS / "circulation.lie", "--system", "Circulation",
+                          "--param", "Gamma=1", "--body", "ellipse:1,0.5", "--at", "0.1,0,0",
+                          "--format", "json"))
+    assert eq == circ._analysis(want)
+    with pytest.raises(lm.LieError, match="give mass or body, not both"):
+        circ.stability([0.1, 0, 0], params={"Gamma": 1}, mass=[1, 2, 3], body="ellipse:1,0.5")
+
+
 def test_the_compiled_field_serves_solve_ivp(lie):
     from scipy.integrate import solve_ivp
 

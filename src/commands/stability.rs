@@ -12,17 +12,9 @@ use crate::input::{exact_numbers, load, parse_body, pick_systems};
 /// forms and conformal maps, computed in `f64`), plus the panel method's error estimate relative
 /// to the largest mass where it gives one.
 fn body_rounding(body: &str) -> Result<Rational, CliError> {
-    let masses = parse_body(body)?.masses(1.0, 1.0)?;
-    let total = masses.total();
-    let largest = total.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
-    let estimate = masses.error.map_or(0.0, |e| {
-        e.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs())) / largest.max(f64::MIN_POSITIVE)
-    });
-    let base = Rational::from(2).pow(50).recip().expect("non-zero");
-    Ok(match Rational::from_f64(estimate) {
-        Some(r) if r > Rational::ZERO => &base + &r,
-        _ => base,
-    })
+    Ok(lie::stability::mass_rounding(
+        &parse_body(body)?.masses(1.0, 1.0)?,
+    ))
 }
 
 /// Reads `NAME=VALUE` pairs exactly, in the order of `names`; every parameter must be given once.
