@@ -147,19 +147,9 @@ impl SystemModel {
     /// (`--conserved`) in the message of one that does not read.
     pub fn conserved(&self, texts: &[String], given: &str) -> Result<Vec<Polynomial>, String> {
         let c = self.tensor.coordinates();
-        let mut names = c.dual.clone();
-        names.extend(c.parameters.iter().cloned());
         texts
             .iter()
-            .map(|text| {
-                parse_polynomial(text, &names).map_err(|e| {
-                    format!(
-                        "{given} `{text}`: {}; write a polynomial in {}",
-                        expression_error(&e),
-                        names.join(", ")
-                    )
-                })
-            })
+            .map(|text| read_in(c, text, text, given))
             .collect()
     }
 
@@ -361,18 +351,26 @@ pub fn parse_level(
             c.dual.first().map_or("x", String::as_str)
         )
     })?;
+    Ok(&read_in(c, lhs, text, given)? - &read_in(c, rhs, text, given)?)
+}
+
+/// Reads `part` of the text `text` given in `given` as a polynomial in the coordinates and
+/// parameters of `c`; the message says what is wrong and names the variables there are.
+fn read_in(
+    c: &lie_core::Coordinates,
+    part: &str,
+    text: &str,
+    given: &str,
+) -> Result<Polynomial, String> {
     let mut names = c.dual.clone();
     names.extend(c.parameters.iter().cloned());
-    let read = |side: &str| {
-        parse_polynomial(side, &names).map_err(|e| {
-            format!(
-                "{given} `{text}`: {}; write a polynomial in {}",
-                expression_error(&e),
-                names.join(", ")
-            )
-        })
-    };
-    Ok(&read(lhs)? - &read(rhs)?)
+    parse_polynomial(part, &names).map_err(|e| {
+        format!(
+            "{given} `{text}`: {}; write a polynomial in {}",
+            expression_error(&e),
+            names.join(", ")
+        )
+    })
 }
 
 /// An error for each name in `e` that is none of `vars`.

@@ -336,22 +336,15 @@ pub(crate) fn lex(text: &str) -> Result<Lexed, SpecError> {
             format!("`r#{word}` cannot be a raw name (`self`, `Self`, `super`, `crate` and `_` cannot be raw); choose another name")
         } else if rest.starts_with('"') || rest.starts_with("/*") {
             "this string or comment is not closed; close it (`\"` or `*/`)".to_string()
-        } else if let Some((open, close)) = [('(', ')'), ('[', ']'), ('{', '}')]
-            .into_iter()
+        } else if let Some(&(open, close)) = BRACKETS
+            .iter()
             .find(|(o, c)| rest.starts_with(*o) || rest.starts_with(*c))
         {
             if rest.starts_with(open) {
                 format!("this `{open}` is not closed; close it with `{close}`")
             } else {
                 match open_before(text, at) {
-                    Some(o) => {
-                        let c = match o {
-                            '(' => ')',
-                            '[' => ']',
-                            _ => '}',
-                        };
-                        format!("this `{close}` does not match the `{o}` still open before it; close the `{o}` with `{c}` first, or remove this `{close}`")
-                    }
+                    Some((o, c)) => format!("this `{close}` does not match the `{o}` still open before it; close the `{o}` with `{c}` first, or remove this `{close}`"),
                     None => format!(
                         "this `{close}` closes nothing; remove it, or open it with `{open}`"
                     ),
@@ -375,10 +368,13 @@ pub(crate) fn lex(text: &str) -> Result<Lexed, SpecError> {
     Ok(out)
 }
 
-/// The innermost bracket still open before `at` in `text` (comments and strings skipped), if
-/// any: what a closing bracket there does not match.
-fn open_before(text: &str, at: Location) -> Option<char> {
-    let mut open: Vec<char> = Vec::new();
+/// The brackets, each opening one with its closing one.
+const BRACKETS: [(char, char); 3] = [('(', ')'), ('[', ']'), ('{', '}')];
+
+/// The innermost bracket pair still open before `at` in `text` (comments and strings skipped),
+/// if any: what a closing bracket there does not match.
+fn open_before(text: &str, at: Location) -> Option<(char, char)> {
+    let mut open: Vec<(char, char)> = Vec::new();
     for (k, line) in text.lines().enumerate() {
         let line_no = k as u32 + 1;
         if line_no > at.line {
@@ -400,11 +396,13 @@ fn open_before(text: &str, at: Location) -> Option<char> {
                         i += if chars[i] == '\\' { 2 } else { 1 };
                     }
                 }
-                c @ ('(' | '[' | '{') => open.push(c),
-                ')' | ']' | '}' => {
-                    open.pop();
+                c => {
+                    if let Some(&pair) = BRACKETS.iter().find(|(o, _)| *o == c) {
+                        open.push(pair);
+                    } else if BRACKETS.iter().any(|(_, close)| *close == c) {
+                        open.pop();
+                    }
                 }
-                _ => {}
             }
             i += 1;
         }
