@@ -278,14 +278,18 @@ pub enum Command {
     /// eigenvalues, energy_casimir {multipliers, second_variation}, verdict}.
     Equilibria(EquilibriaArgs),
     /// A branch of equilibria followed through a parameter or a coordinate (--vary NAME=A..B) by
-    /// pseudo-arclength continuation from the equilibrium --at: every point judged as `lie
-    /// stability` judges a point in floating point, and the points where the verdict can change
-    /// located on the branch as roots of a test function: a zero eigenvalue (fold or branch
-    /// point), a Hamiltonian–Hopf point (two pairs leave the imaginary axis), a change of
-    /// definiteness of the second variation. JSON {"system", "parameter", "complete",
-    /// "branch": [{"value", "point", "verdict", "eigenvalues"}], "bifurcations": [{"value",
-    /// "kind", "point"}]}, and "undefined_at" where a denominator stops the branch; --out DIR
-    /// draws the diagram.
+    /// pseudo-arclength continuation from the equilibrium --at, past folds, until it leaves the
+    /// range at either end, meets a pole or closes on itself: every point judged as `lie
+    /// stability` judges a point in floating point, the steps kept short where the eigenvalues
+    /// move fast, and every change between two points located: the sign changes of the test
+    /// functions and the changes of the integer invariants (eigenvalues in the right
+    /// half-plane, on the imaginary and the real axis, the inertia of the second variation),
+    /// so a double zero is found. Kinds: "fold", "branch point", "Hamiltonian–Hopf",
+    /// "collision off the axis", "definiteness". JSON {"system", "parameter", "complete",
+    /// "closed", "unlocated": [{"from", "to"}], "branch": [{"value", "point", "verdict",
+    /// "eigenvalues"}], "bifurcations": [{"value", "kind", "point"}]}, and "undefined_at" where
+    /// a denominator stops the branch; "complete" is false where a change of verdict between two
+    /// points could not be located; --out DIR draws the diagram.
     Continue(ContinueArgs),
     /// Print an algebra (typically an extension) as spec text that parses again.
     Extend(ExtendArgs),
@@ -580,7 +584,9 @@ pub struct ContinueArgs {
     /// value).
     #[arg(long, allow_hyphen_values = true)]
     pub vary: String,
-    /// The number of steps the range is first cut into (the step adapts).
+    /// The density of the points: at least this many steps across the range, and at least 64
+    /// (the steps are shorter where the eigenvalues move fast; the bifurcations found do not
+    /// depend on it).
     #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub steps: u32,
     /// A parameter value, like Gamma=1 (repeat for several).

@@ -1075,7 +1075,6 @@ fn draw_branch<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &BranchFigu
 where
     DB::ErrorType: 'static,
 {
-    use lie::dynamics::continuation::Kind;
     root.fill(&WHITE).map_err(err)?;
     let b = f.branch;
     let (x0, x1) = range(b.points.iter().map(|p| p.value));
@@ -1174,12 +1173,7 @@ where
         }
         if label == &labels[0] {
             for bif in &b.bifurcations {
-                let name = match bif.kind {
-                    Kind::ZeroEigenvalue => "zero eigenvalue",
-                    Kind::HamiltonianHopf => "Hamiltonian–Hopf",
-                    Kind::Collision => "collision",
-                    Kind::Definiteness => "definiteness",
-                };
+                let name = bif.kind.as_str();
                 chart
                     .draw_series(std::iter::once(Text::new(
                         format!("{name} at {}", tick(bif.value, xs / 100.0)),

@@ -161,7 +161,7 @@ fn the_main_job_runs_with_no_arguments() {
     // closed-form condition, located to round-off.
     let changes: Vec<f64> = stdout
         .lines()
-        .filter(|l| l.contains("zero eigenvalue") && l.ends_with(" apart)"))
+        .filter(|l| l.contains("branch point") && l.ends_with(" apart)"))
         .map(|l| {
             let gap = l.rsplit(", ").next().unwrap().trim_end_matches(" apart)");
             gap.parse().unwrap()

@@ -1773,7 +1773,8 @@ mod continuation {
             dir.to_str().unwrap(),
         ]);
         // (Γ·I − m1·w)(Γ·I − m2·w) = 0 at w = 1/4 and 1/2 (I = 1, m1 = 2, m2 = 4, Γ = 1).
-        let zeros = values(&doc, "zero eigenvalue");
+        // Branch points: the families of translations branch off there.
+        let zeros = values(&doc, "branch point");
         assert_eq!(zeros.len(), 2, "{doc}");
         assert!(
             (zeros[0] - 0.25).abs() < 1e-10 && (zeros[1] - 0.5).abs() < 1e-10,
@@ -1825,7 +1826,7 @@ mod continuation {
         let doc = branch(&args);
         assert_eq!(doc["complete"], false, "{doc}");
         assert_eq!(doc["undefined_at"], 0.0, "{doc}");
-        let zeros = values(&doc, "zero eigenvalue");
+        let zeros = values(&doc, "branch point");
         assert_eq!(zeros.len(), 1, "{doc}");
         assert!((zeros[0] - 0.25).abs() < 1e-10, "{zeros:?}");
         let meet = values(&doc, "collision");
@@ -1855,6 +1856,219 @@ mod continuation {
         assert!(err.contains("a parameter in a denominator is 0"), "{err}");
     }
 
+    const BIF: &str = "examples/specs/bifurcations.lie";
+
+    /// The branch's points as (value, point, verdict, eigenvalues).
+    type Point = (f64, Vec<f64>, String, Vec<(f64, f64)>);
+
+    fn points(doc: &serde_json::Value) -> Vec<Point> {
+        let floats = |v: &serde_json::Value| -> Vec<f64> {
+            v.as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect()
+        };
+        doc["branch"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| {
+                let ev = p["eigenvalues"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|e| {
+                        let e = floats(e);
+                        (e[0], e[1])
+                    })
+                    .collect();
+                (
+                    p["value"].as_f64().unwrap(),
+                    floats(&p["point"]),
+                    p["verdict"].as_str().unwrap().to_string(),
+                    ev,
+                )
+            })
+            .collect()
+    }
+
+    fn kinds(doc: &serde_json::Value) -> Vec<(String, f64)> {
+        doc["bifurcations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|b| {
+                (
+                    b["kind"].as_str().unwrap().to_string(),
+                    b["value"].as_f64().unwrap(),
+                )
+            })
+            .collect()
+    }
+
+    /// The pure rotations' branch points at w = 1/4 and 1/2 (the roots of (Γ·I − m1·w)(Γ·I −
+    /// m2·w)), the same for 1, 10 and 1000 steps and for ranges a thousand times narrower and
+    /// wider: the step grows only where the eigenvalues move little, so no window is stepped
+    /// over.
+    #[test]
+    fn the_same_changes_are_found_at_any_step_and_range() {
+        let rotations = |range: &str, steps: &str| {
+            let at = format!("{},0,0", range.split("..").next().unwrap());
+            branch(&[
+                "examples/specs/circulation.lie",
+                "--system",
+                "Circulation",
+                "--mass",
+                "1,2,4",
+                "--param",
+                "Gamma=1",
+                "--at",
+                &at,
+                "--vary",
+                &format!("Pi={range}"),
+                "--steps",
+                steps,
+            ])
+        };
+        for (range, roots) in [
+            ("0.05..0.8", &[0.25, 0.5][..]),
+            ("0.2496..0.2504", &[0.25][..]),
+            ("0.05..750", &[0.25, 0.5][..]),
+        ] {
+            for steps in ["1", "10", "1000"] {
+                if steps == "1000" && range == "0.05..750" {
+                    continue;
+                }
+                let doc = rotations(range, steps);
+                assert_eq!(doc["complete"], true, "{range} {steps}");
+                let found = kinds(&doc);
+                assert_eq!(found.len(), roots.len(), "{range} {steps}: {found:?}");
+                for ((kind, value), root) in found.iter().zip(roots) {
+                    assert_eq!(kind, "branch point", "{range} {steps}");
+                    assert!((value - root).abs() < 1e-10, "{range} {steps}: {value}");
+                }
+                assert!(points(&doc).len() > steps.parse::<usize>().unwrap().min(64));
+            }
+        }
+    }
+
+    /// Two pairs of eigenvalues through 0 at once (no test function changes sign there): the
+    /// change of the invariants is located by bisection, a branch point at exactly s = 0, for 1
+    /// and 1000 steps; each point's eigenvalues are ±√s twice, as by hand.
+    #[test]
+    fn a_double_zero_is_found() {
+        for steps in ["1", "1000"] {
+            let doc = branch(&[
+                BIF,
+                "--system",
+                "Twin",
+                "--at",
+                "0,0,0,0,1",
+                "--vary",
+                "s=-1..1",
+                "--steps",
+                steps,
+            ]);
+            assert_eq!(doc["complete"], true);
+            let found = kinds(&doc);
+            assert_eq!(found.len(), 1, "{found:?}");
+            assert_eq!(found[0].0, "branch point");
+            assert!(found[0].1.abs() < 1e-10, "{found:?}");
+            assert_eq!(doc["bifurcations"][0]["exact"], "0", "{doc}");
+            for (s, _, verdict, ev) in points(&doc) {
+                let root = s.abs().sqrt();
+                for (re, im) in &ev {
+                    let (re, im) = if s < 0.0 { (*im, *re) } else { (*re, *im) };
+                    assert!((re.abs() - root).abs() < 1e-9 && im == 0.0, "{s}: {ev:?}");
+                }
+                let stable = if s < 0.0 {
+                    "nonlinearly stable"
+                } else {
+                    "unstable"
+                };
+                if s.abs() > 1e-9 {
+                    assert_eq!(verdict, stable, "{s}");
+                }
+            }
+        }
+    }
+
+    /// The pitchfork's side branch x = √s followed from s = 1 through the fold at s = 0, where
+    /// it meets the trivial branch (a fold and a branch point at once), back out of the range
+    /// at s = 1 on x = −√s; every point on x² = s and nonlinearly stable (3x² − s = 2s > 0).
+    #[test]
+    fn a_branch_is_followed_around_a_fold() {
+        for steps in ["5", "500"] {
+            let doc = branch(&[
+                BIF,
+                "--system",
+                "Pitchfork",
+                "--at",
+                "1,0,1",
+                "--vary",
+                "s=1..-1",
+                "--steps",
+                steps,
+            ]);
+            assert_eq!(doc["complete"], true);
+            let mut found = kinds(&doc);
+            found.sort_by(|a, b| a.0.cmp(&b.0));
+            assert_eq!(found.len(), 2, "{found:?}");
+            assert_eq!(
+                (found[0].0.as_str(), found[1].0.as_str()),
+                ("branch point", "fold")
+            );
+            assert!(found.iter().all(|(_, v)| v.abs() < 1e-9), "{found:?}");
+            let pts = points(&doc);
+            for (s, p, verdict, _) in &pts {
+                assert!((p[0] * p[0] - s).abs() < 1e-9, "{s}: {p:?}");
+                if *s > 1e-8 {
+                    assert_eq!(verdict, "nonlinearly stable", "{s}");
+                }
+            }
+            let last = pts.last().unwrap();
+            assert_eq!(last.0, 1.0);
+            assert!((last.1[0] + 1.0).abs() < 1e-12, "{:?}", last.1);
+        }
+    }
+
+    /// The circle x² + s² = 1 started at its fold s = −1: followed round through the other fold
+    /// at s = 1 and back to its start, "closed"; stable where x > 0 and unstable where x < 0
+    /// (the eigenvalues ±√(−2x)).
+    #[test]
+    fn a_closed_branch_says_closed() {
+        let doc = branch(&[
+            BIF, "--system", "Circle", "--at", "0,0,1", "--vary", "s=-1..2", "--steps", "10",
+        ]);
+        assert_eq!(doc["closed"], true, "{doc}");
+        assert_eq!(doc["complete"], true);
+        let found = kinds(&doc);
+        assert_eq!(found.len(), 2, "{found:?}");
+        assert!(found
+            .iter()
+            .all(|(k, v)| k == "fold" && (v.abs() - 1.0).abs() < 1e-9));
+        let pts = points(&doc);
+        assert_eq!(pts.first().unwrap().1, pts.last().unwrap().1);
+        assert!(pts.iter().any(|p| p.1[0] < -0.9) && pts.iter().any(|p| p.1[0] > 0.9));
+        for (s, p, verdict, ev) in &pts {
+            assert!((p[0] * p[0] + s * s - 1.0).abs() < 1e-9, "{s}: {p:?}");
+            let growth = ev.iter().map(|e| e.0).fold(0.0, f64::max);
+            assert!(
+                (growth - (2.0 * p[0]).min(0.0).abs().sqrt()).abs() < 1e-9,
+                "{p:?}"
+            );
+            if p[0].abs() > 1e-6 {
+                let want = if p[0] > 0.0 {
+                    "nonlinearly stable"
+                } else {
+                    "unstable"
+                };
+                assert_eq!(verdict, want, "{p:?}");
+            }
+        }
+    }
+
     #[test]
     fn a_start_that_is_no_equilibrium_and_a_bad_range_are_refused() {
         for (extra, says) in [
@@ -1867,6 +2081,14 @@ mod continuation {
                 "but the range starts at 2",
             ),
             (&["0,0,1,0,0,1", "--vary", "M3"][..], "write NAME=A..B"),
+            (
+                &["0,0,1,0,0,1", "--vary", "M3=1..1"][..],
+                "the range is empty",
+            ),
+            (
+                &["0,0,1,0,0,1", "--vary", "M3=1..nan"][..],
+                "is not a finite number",
+            ),
             (
                 &["0,0,1,0,0,-1e308", "--vary", "M3=1..3"][..],
                 "beyond the range of floating point",

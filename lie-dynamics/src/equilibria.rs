@@ -571,6 +571,9 @@ pub(crate) struct Tests {
     /// The three before rounding to 0 (the discriminant NaN where there is none), for the
     /// root-finding between two points where a test has opposite signs.
     pub(crate) raw: [f64; 3],
+    /// The inertia of the second variation on the leaf: how many of its eigenvalues are
+    /// negative, within 10⁻⁹ of the largest of 0, and positive.
+    pub(crate) inertia: [usize; 3],
 }
 
 /// The characteristic polynomial `det(λ − A)` of a small matrix in floating point
@@ -594,6 +597,18 @@ pub(crate) fn judged(
     eq: &Equations,
     prob: &Problem,
     x: &[f64],
+) -> Option<(NumericStability, Tests)> {
+    judged_with(tensor, eq, prob, x, true)
+}
+
+/// [`judged`], without the eigenvalues where `eigen` is false (the test functions alone: the
+/// verdict is then not decided and the eigenvalues are empty).
+pub(crate) fn judged_with(
+    tensor: &PoissonTensor,
+    eq: &Equations,
+    prob: &Problem,
+    x: &[f64],
+    eigen: bool,
 ) -> Option<(NumericStability, Tests)> {
     let n = prob.n;
     let at = prob.point(&x[..n]);
@@ -623,16 +638,24 @@ pub(crate) fn judged(
     // The eigenvalues of the floating-point linearization, as the exact roots of the
     // characteristic polynomial of its entries (each an exact dyadic rational): no iteration that
     // can stall (a real Schur form does on a quartet ±a ± bi).
-    let exact = lie_core::Matrix::from_rows(
-        (0..r)
-            .map(|i| {
-                (0..r)
-                    .map(|j| Rational::from_f64(a[(i, j)]))
-                    .collect::<Option<Vec<_>>>()
-            })
-            .collect::<Option<Vec<_>>>()?,
-    )?;
-    let mut ev = crate::stability::eigenvalues(&exact)?;
+    let exact = if !eigen {
+        lie_core::Matrix::from_rows(Vec::new())?
+    } else {
+        lie_core::Matrix::from_rows(
+            (0..r)
+                .map(|i| {
+                    (0..r)
+                        .map(|j| Rational::from_f64(a[(i, j)]))
+                        .collect::<Option<Vec<_>>>()
+                })
+                .collect::<Option<Vec<_>>>()?,
+        )?
+    };
+    let mut ev = if eigen {
+        crate::stability::eigenvalues(&exact)?
+    } else {
+        Vec::new()
+    };
     let scale = ev
         .iter()
         .map(|(x, y)| x.hypot(*y))
@@ -664,6 +687,11 @@ pub(crate) fn judged(
             .eigenvalues;
     let qmax = qe.iter().map(|v| v.abs()).fold(0.0, f64::max);
     let tol = 1e-9 * qmax.max(1e-300);
+    let inertia = [
+        qe.iter().filter(|v| **v < -tol).count(),
+        qe.iter().filter(|v| v.abs() <= tol).count(),
+        qe.iter().filter(|v| **v > tol).count(),
+    ];
     let second_variation = if qe.iter().any(|v| v.abs() <= tol) {
         Definiteness::Degenerate
     } else if qe.iter().all(|v| *v > 0.0) {
@@ -748,6 +776,7 @@ pub(crate) fn judged(
         disc: disc.map(|d| within(d, disc_size)),
         second: within(second_det, size(&second)),
         raw: [det, disc.unwrap_or(f64::NAN), second_det],
+        inertia,
     };
     (ev.iter().all(|(a, b)| a.is_finite() && b.is_finite()) && lams.iter().all(|v| v.is_finite()))
         .then_some((

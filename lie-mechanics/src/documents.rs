@@ -344,6 +344,16 @@ pub struct BifurcationFields<'a> {
     pub point: &'a [f64],
 }
 
+/// Two consecutive points of a branch between which the integer invariants or the verdict
+/// change and the change could not be located, in [`BranchDocument`].
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Unlocated {
+    /// The varied quantity's value at the first.
+    pub from: f64,
+    /// At the second.
+    pub to: f64,
+}
+
 /// `lie continue --format json`.
 #[derive(Clone, Debug, Serialize)]
 pub struct BranchDocument<'a> {
@@ -355,9 +365,13 @@ pub struct BranchDocument<'a> {
     pub parameter: &'a str,
     /// Whether the branch reached the end of its range.
     pub complete: bool,
+    /// Whether the branch closed on itself (its last point is its first).
+    pub closed: bool,
     /// Where a denominator of the equations vanishes, if the branch stopped before it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub undefined_at: Option<f64>,
+    /// The consecutive points between which a change could not be located.
+    pub unlocated: Vec<Unlocated>,
     /// The points.
     pub branch: Vec<BranchPointFields<'a>>,
     /// The bifurcations.
@@ -387,7 +401,13 @@ impl<'a> BranchDocument<'a> {
             system,
             parameter,
             complete: b.complete,
+            closed: b.closed,
             undefined_at: b.undefined,
+            unlocated: b
+                .unlocated
+                .iter()
+                .map(|&(from, to)| Unlocated { from, to })
+                .collect(),
             branch: b
                 .points
                 .iter()

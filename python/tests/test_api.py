@@ -275,16 +275,16 @@ def test_a_branch_is_the_commands_with_its_exact_bifurcations(lie):
     doc = json.loads(lie("continue", TOP, "--system", "HeavyTop", "--at", "0,0,1,0,0,1",
                          "--vary", "I2=1..0", *flags, "--format", "json"))
     assert list(got) == list(doc)
-    for key in ("complete", "undefined_at", "branch", "symbols"):
+    for key in ("complete", "closed", "unlocated", "undefined_at", "branch", "symbols"):
         assert got[key] == doc[key], key
     assert [(b["value"], b["kind"], b["point"]) for b in got["bifurcations"]] == \
         [(b["value"], b["kind"], b["point"]) for b in doc["bifurcations"]]
-    # The exact values as SymPy numbers: the collision at (−4 + 6√3)/23, the zero eigenvalue at
+    # The exact values as SymPy numbers: the collision at (−4 + 6√3)/23, the branch point at
     # 1/4, each a root of its factor and within 10⁻⁹ of where the branch located it.
     I2 = sympy.Symbol("I2")
     exact = {b["kind"].split(" ")[0]: b for b in got["bifurcations"]}
     assert sympy.simplify(exact["collision"]["exact"] - (-4 + 6 * sympy.sqrt(3)) / 23) == 0
-    assert exact["zero"]["exact"] == sympy.Rational(1, 4)
+    assert exact["branch"]["exact"] == sympy.Rational(1, 4)
     for b in got["bifurcations"]:
         assert sympy.simplify(b["factor"].subs(I2, b["exact"])) == 0
         assert abs(float(b["exact"]) - b["value"]) < 1e-9

@@ -44,6 +44,12 @@ pub fn continuation(a: &ContinueArgs) -> Result<String, CliError> {
     })?;
     let from = numbers(&format!("--vary {name}"), from)?[0];
     let to = numbers(&format!("--vary {name}"), to)?[0];
+    if from == to {
+        return Err(invalid(format!(
+            "--vary `{}`: the range is empty, its ends are equal; give A..B with A ≠ B",
+            a.vary
+        )));
+    }
     let vary =
         Vary::named(&c, name, &s.name).map_err(|e| invalid(format!("--vary {name}: {e}")))?;
     let mu0 = numbers("--at", &a.at)?;
@@ -217,24 +223,36 @@ fn text(
 ) -> String {
     let first = b.points.first().map_or(0.0, |p| p.value);
     let last = b.points.last().map_or(0.0, |p| p.value);
+    let ending = if b.closed {
+        "; it closes on itself".to_string()
+    } else if let Some(v) = b.undefined {
+        format!(
+            "; it stops before {name} = {}, where a denominator of the equations vanishes",
+            format_f64(v)
+        )
+    } else if !b.unlocated.is_empty() {
+        format!(
+            "; a change between {} could not be located: not proven complete",
+            b.unlocated
+                .iter()
+                .map(|(a, c)| format!("{name} = {} and {}", format_f64(*a), format_f64(*c)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    } else if !b.complete {
+        "; it did not reach the end of the range (the steps ran out, or the corrector failed)"
+            .to_string()
+    } else if b.points.len() > 1 && first == last {
+        "; it turns back and leaves the range at its start".to_string()
+    } else {
+        String::new()
+    };
     let mut out = format!(
         "system {system}: the branch of equilibria in {name} from {} to {} ({} points; \
-         pseudo-arclength continuation){}\n",
+         pseudo-arclength continuation){ending}\n",
         format_f64(first),
         format_f64(last),
         b.points.len(),
-        if b.complete {
-            String::new()
-        } else if let Some(v) = b.undefined {
-            format!(
-                "; it stops before {name} = {}, where a denominator of the equations vanishes",
-                format_f64(v)
-            )
-        } else {
-            "; it did not reach the end of the range (it turned back at a fold, or the steps \
-             ran out)"
-                .to_string()
-        }
     );
     out.push_str(&format!(
         "  {name}  ({})  verdict  eigenvalues on the leaf\n",
@@ -253,8 +271,13 @@ fn text(
             ));
         }
     }
-    if b.bifurcations.is_empty() {
-        out.push_str("bifurcations: none on the branch\n");
+    if b.bifurcations.is_empty() && b.complete {
+        out.push_str(
+            "bifurcations: none on the branch (every change of the invariants between its \
+             points located)\n",
+        );
+    } else if b.bifurcations.is_empty() {
+        out.push_str("bifurcations: none located on the part followed\n");
     } else {
         out.push_str("bifurcations:\n");
         for (f, e) in b.bifurcations.iter().zip(exact) {
@@ -262,9 +285,10 @@ fn text(
                 format!(" (exactly {}, a root of {})", e.text, e.factor_text)
             });
             out.push_str(&format!(
-                "  {name} = {:.10}{exactly}: {} at ({})\n",
+                "  {name} = {:.10}{exactly}: {} ({}) at ({})\n",
                 f.value,
                 f.kind.as_str(),
+                f.kind.description(),
                 point_text(&f.point)
             ));
         }
