@@ -294,8 +294,11 @@ class System:
         """The branch of equilibria through ``at`` as ``vary`` (a parameter, from its value in
         ``params``, or a coordinate, from its value in ``at``) goes to ``to``, followed by
         pseudo-arclength continuation with every point judged, as ``lie continue --format json``
-        writes it: ``complete``, ``undefined_at``, ``branch`` (``value``, ``point``, ``verdict``,
-        ``eigenvalues`` at each point) and ``bifurcations`` (``value``, ``kind``, ``point``, and
+        writes it: ``complete``, ``closed``, ``unlocated`` (``from``, ``to``: consecutive points
+        between which a change could not be located), ``undefined_at``, ``branch`` (``value``,
+        ``point``, ``verdict``, ``eigenvalues`` at each point) and ``bifurcations`` (``value``,
+        ``kind``: ``fold``, ``branch point``, ``Hamiltonian–Hopf``, ``collision off the axis`` or
+        ``definiteness``, ``point``, and
         where the branch's point does not move, ``exact``, the value as a SymPy number, and
         ``factor``, the factor of the conditions it is a root of). The interpreter is released
         while it runs."""
