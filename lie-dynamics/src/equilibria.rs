@@ -638,10 +638,8 @@ pub(crate) fn judged_with(
     // The eigenvalues of the floating-point linearization, as the exact roots of the
     // characteristic polynomial of its entries (each an exact dyadic rational): no iteration that
     // can stall (a real Schur form does on a quartet ±a ± bi).
-    let exact = if !eigen {
-        lie_core::Matrix::from_rows(Vec::new())?
-    } else {
-        lie_core::Matrix::from_rows(
+    let mut ev = if eigen {
+        let exact = lie_core::Matrix::from_rows(
             (0..r)
                 .map(|i| {
                     (0..r)
@@ -649,9 +647,7 @@ pub(crate) fn judged_with(
                         .collect::<Option<Vec<_>>>()
                 })
                 .collect::<Option<Vec<_>>>()?,
-        )?
-    };
-    let mut ev = if eigen {
+        )?;
         crate::stability::eigenvalues(&exact)?
     } else {
         Vec::new()

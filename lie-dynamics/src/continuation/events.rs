@@ -343,7 +343,7 @@ fn classify(
 ) -> Option<(Vec<Kind>, Option<Invariants>, Option<Invariants>)> {
     let e = &g[0];
     let (ya, yb) = (&samples[e.a].y, &samples[e.b].y);
-    let delta = 1e-5;
+    let mut delta = 1e-5;
     if (e.a == 0 && e.sigma < delta) || (e.b + 1 == samples.len() && e.sigma > 1.0 - delta) {
         return None;
     }
@@ -359,7 +359,6 @@ fn classify(
     // The probes stand clear of the floating-point judgement's tolerance of a zero of the
     // second variation, which a change straddles: 10⁻⁵ of the chord on either side, or up to
     // 10⁻² where the second variation is degenerate there.
-    let mut delta = delta;
     let (before, after) = loop {
         let (Some(before), Some(after)) = (
             probe(sys, e.sigma - delta, e.a),

@@ -10,10 +10,10 @@
 //! Jacobian, a predictor, Newton's corrector on the step's hyperplane), so folds are passed; it
 //! is followed until it leaves the range at either end, meets a pole or closes on itself.
 //!
-//! The steps ([`trace`]) are bounded by the range (at least 64 across it, or `steps`) and by
+//! The steps (`trace.rs`) are bounded by the range (at least 64 across it, or `steps`) and by
 //! how far the eigenvalues of the linearization on the leaf move: no more than a quarter of
 //! their distance to one another and to 0, or 10⁻³ of the spectral radius, so a window of
-//! instability is not stepped over. Between consecutive points ([`events`]) five test
+//! instability is not stepped over. Between consecutive points (`events.rs`) five test
 //! functions are watched, each located where it changes sign by the Illinois method on the
 //! chord (every trial point corrected onto the branch): the determinant of the linearization
 //! on the leaf (an eigenvalue through 0), the varied quantity's entry of the tangent (a fold),
@@ -368,7 +368,6 @@ pub fn follow(req: &Request) -> Result<Branch, ContinuationError> {
         vary: req.vary,
         freed: None,
         dp,
-        probing: false,
     };
     let mut y0: Vec<f64> = req.mu0.clone();
     y0.extend(&lam);

@@ -23,9 +23,6 @@ pub(super) struct System<'a> {
     pub(super) freed: Option<usize>,
     /// `∂/∂p` of ∇H, of each ∇Cᵢ and of each Cᵢ (a parameter varied).
     pub(super) dp: Option<ParameterDerivatives>,
-    /// Whether a point sampled is a probe between two points (where the tangent may be
-    /// undefined: a branch point) rather than a point of the branch.
-    pub(super) probing: bool,
 }
 
 /// The integer invariants of the linearization on the leaf and of the second variation there:
@@ -252,16 +249,18 @@ impl System<'_> {
         y: &DVector<f64>,
         orient: &DVector<f64>,
     ) -> Result<Sample, SampleError> {
-        self.sample_with(y, orient, true)
+        self.sample_with(y, orient, true, false)
     }
 
     /// [`System::sample`], without the eigenvalues (and so the invariants and the verdict)
-    /// where `eigen` is false: the test functions alone, which need no exact arithmetic.
+    /// where `eigen` is false: the test functions alone, which need no exact arithmetic; a
+    /// `probe` between two points may stand where the tangent is undefined.
     fn sample_with(
         &mut self,
         y: &DVector<f64>,
         orient: &DVector<f64>,
         eigen: bool,
+        probe: bool,
     ) -> Result<Sample, SampleError> {
         let (n, k) = (self.n, self.k);
         self.set(y[n + k]);
@@ -277,7 +276,7 @@ impl System<'_> {
         // direction, and the bordered determinant is 0.
         let (t, bordered) = match self.tangent(y.as_slice(), orient) {
             Some(tb) => tb,
-            None if !eigen || self.probing => (orient.normalize(), 0.0),
+            None if probe => (orient.normalize(), 0.0),
             None => return Err(SampleError::Tangent),
         };
         let inv = eigen.then(|| Invariants::of(&s.eigenvalues, &tests));
@@ -305,10 +304,7 @@ impl System<'_> {
         eigen: bool,
     ) -> Option<Sample> {
         let y = self.correct(guess, d)?;
-        self.probing = true;
-        let s = self.sample_with(&y, d, eigen).ok();
-        self.probing = false;
-        s
+        self.sample_with(&y, d, eigen, true).ok()
     }
 }
 
