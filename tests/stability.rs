@@ -2107,3 +2107,80 @@ mod continuation {
         }
     }
 }
+
+/// The free rigid body's equilibria on leaves |m|² = 10⁻²⁰, 1 and 10¹⁰⁰: the same six, the
+/// principal axes scaled to the leaf, each on it, with the verdicts known by hand (the minor and
+/// major axes stable, the intermediate one unstable); a point given with `--at` is among them.
+#[test]
+fn the_equilibria_on_a_leaf_do_not_depend_on_its_scale() {
+    let read = |v: &serde_json::Value| -> f64 {
+        match v {
+            serde_json::Value::String(s) => match s.split_once('/') {
+                Some((a, b)) => a.parse::<f64>().unwrap() / b.parse::<f64>().unwrap(),
+                None => s.parse().unwrap(),
+            },
+            v => v.as_f64().unwrap(),
+        }
+    };
+    for (level, size) in [
+        ("1/100000000000000000000", 1e-20),
+        ("1", 1.0),
+        ("1e100", 1e100),
+    ] {
+        let (code, out, err) = lie(&[
+            "equilibria",
+            "examples/specs/so3.lie",
+            "--system",
+            "RigidBody",
+            "--casimir",
+            level,
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let doc: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let found = doc["equilibria"].as_array().unwrap();
+        assert_eq!(found.len(), 6, "{level}: {doc}");
+        let mut axes = Vec::new();
+        for e in found {
+            let p: Vec<f64> = e["point"].as_array().unwrap().iter().map(read).collect();
+            let norm2: f64 = p.iter().map(|x| x * x).sum();
+            assert!(
+                (norm2 / size - 1.0).abs() < 1e-9,
+                "{level}: {p:?} is not on the leaf"
+            );
+            let r = size.sqrt();
+            let axis = (0..3)
+                .find(|&i| (p[i].abs() / r - 1.0).abs() < 1e-9)
+                .unwrap();
+            assert!(p
+                .iter()
+                .enumerate()
+                .all(|(i, x)| i == axis || x.abs() < 1e-9 * r));
+            let want = if axis == 1 {
+                "unstable"
+            } else {
+                "nonlinearly stable"
+            };
+            assert_eq!(e["verdict"], want, "{level}: {p:?}");
+            axes.push((axis, p[axis] > 0.0));
+        }
+        axes.sort();
+        axes.dedup();
+        assert_eq!(axes.len(), 6, "{level}: {axes:?}");
+    }
+    let (code, out, err) = lie(&[
+        "equilibria",
+        "examples/specs/so3.lie",
+        "--system",
+        "RigidBody",
+        "--at",
+        "0,0,1/10000000000",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("6 equilibria found"), "{out}");
+    assert!(
+        out.contains("(m1, m2, m3) = (0, 0, 1/10000000000): nonlinearly stable"),
+        "{out}"
+    );
+}

@@ -192,7 +192,7 @@ fn damped_newton(
         if !norm.is_finite() {
             return None;
         }
-        if norm < 1e-13 * scale {
+        if holds(&f, &jac, scale, 1e-13) {
             return Some((x, true));
         }
         let lu = if jac.is_square() {
@@ -212,8 +212,17 @@ fn damped_newton(
             t *= 0.5;
         }
     }
-    let (f, _) = system(&x);
-    (f.norm() < 1e-10 * scale).then_some((x, false))
+    let (f, jac) = system(&x);
+    holds(&f, &jac, scale, 1e-10).then_some((x, false))
+}
+
+/// Whether each equation holds to `tol` of its size at a point of size `scale`: `|fᵢ| ≤
+/// tol·‖∇fᵢ‖·scale`, so a leaf at any scale is judged alike (a level of 10⁻²⁰ is not met by a
+/// point where `C − c` is 10⁻¹⁴).
+fn holds(f: &DVector<f64>, jac: &DMatrix<f64>, scale: f64, tol: f64) -> bool {
+    f.iter()
+        .zip(jac.row_iter())
+        .all(|(v, row)| v.is_finite() && v.abs() <= tol * row.norm() * scale)
 }
 
 impl Problem<'_> {
@@ -431,7 +440,11 @@ fn search(
     let pf: Vec<f64> = params.iter().map(Rational::to_f64).collect();
     let prob = Problem::new(tensor, eq, h, casimirs, pf, levels.to_vec());
     let k = casimirs.len();
-    let scale = scale.max(1e-3);
+    let scale = if scale > 0.0 && scale.is_finite() {
+        scale
+    } else {
+        1.0
+    };
     let mut found: Vec<(Vec<f64>, bool)> = Vec::new();
     for s in starts(n + k, STARTS) {
         let x0: Vec<f64> = s
@@ -574,6 +587,8 @@ pub(crate) struct Tests {
     /// The inertia of the second variation on the leaf: how many of its eigenvalues are
     /// negative, within 10⁻⁹ of the largest of 0, and positive.
     pub(crate) inertia: [usize; 3],
+    /// The eigenvalues' scale the verdict's growth tolerance is relative to.
+    pub(crate) scale: f64,
 }
 
 /// The characteristic polynomial `det(λ − A)` of a small matrix in floating point
@@ -652,11 +667,15 @@ pub(crate) fn judged_with(
     } else {
         Vec::new()
     };
+    // The eigenvalues' scale: their largest modulus, and at least the linearization's norm up
+    // to 1 (a point near 0 of a leaf of size 10⁻¹⁰ has eigenvalues of that size, and its
+    // rounding is relative to them).
+    let floor = a.norm().min(1.0);
     let scale = ev
         .iter()
         .map(|(x, y)| x.hypot(*y))
         .fold(0.0, f64::max)
-        .max(1.0);
+        .max(floor);
     for e in &mut ev {
         if e.0.abs() < 1e-12 * scale {
             e.0 = 0.0;
@@ -697,11 +716,7 @@ pub(crate) fn judged_with(
     } else {
         Definiteness::Indefinite
     };
-    let rho = ev
-        .iter()
-        .map(|(a, b)| a.hypot(*b))
-        .fold(0.0, f64::max)
-        .max(1.0);
+    let rho = scale;
     let verdict = if second_variation.is_definite() {
         Verdict::NonlinearlyStable
     } else if ev.iter().any(|(re, _)| *re > GROWTH_TOLERANCE * rho) {
@@ -773,6 +788,7 @@ pub(crate) fn judged_with(
         second: within(second_det, size(&second)),
         raw: [det, disc.unwrap_or(f64::NAN), second_det],
         inertia,
+        scale,
     };
     (ev.iter().all(|(a, b)| a.is_finite() && b.is_finite()) && lams.iter().all(|v| v.is_finite()))
         .then_some((
@@ -837,6 +853,44 @@ impl std::error::Error for OnLeafError {
     }
 }
 
+/// Whether `mu` lies on the line `point + t·tangent`, exactly.
+fn on_line(point: &[Rational], tangent: &[Rational], mu: &[Rational]) -> bool {
+    let d: Vec<Rational> = mu
+        .iter()
+        .zip(point)
+        .map(|(m, p)| m.clone() - p.clone())
+        .collect();
+    // d ∥ tangent: every 2 × 2 minor of (d, tangent) vanishes.
+    (0..d.len()).all(|i| {
+        (i + 1..d.len()).all(|j| {
+            (d[i].clone() * tangent[j].clone() - d[j].clone() * tangent[i].clone()).is_zero()
+        })
+    })
+}
+
+/// The size of the points on the level set `levels` of `gens`: the largest `|ℓᵢ|^(1/dᵢ)`, dᵢ
+/// the degree of the i-th generator in the coordinates (of `n`), over the nonzero levels; 0
+/// where every level is 0 (the search then takes 1).
+fn leaf_scale(gens: &[Polynomial], levels: &[Rational], n: usize) -> f64 {
+    gens.iter()
+        .zip(levels)
+        .filter(|(_, l)| !l.is_zero())
+        .filter_map(|(g, l)| {
+            let d = g
+                .terms()
+                .map(|(m, _)| {
+                    m.factors()
+                        .iter()
+                        .filter(|(v, e)| *v < n && *e > 0)
+                        .map(|(_, e)| *e as f64)
+                        .sum::<f64>()
+                })
+                .fold(0.0, f64::max);
+            (d > 0.0).then(|| l.to_f64().abs().powf(1.0 / d))
+        })
+        .fold(0.0, f64::max)
+}
+
 /// The equilibria of `eq` on a leaf: through a point, where a point leaf is its own only
 /// equilibrium and the search keeps the leaves of the point's dimension, or on the level set of
 /// the generating Casimirs `gens` (`all` every Casimir up to the degree, for the exact
@@ -881,7 +935,7 @@ pub fn equilibria_on_leaf(
                 .ok_or(OnLeafError::Stability(
                     lie_core::stability::StabilityError::Undefined,
                 ))?;
-            let scale = mu.iter().map(|x| x.to_f64().abs()).fold(1.0, f64::max);
+            let scale = mu.iter().map(|x| x.to_f64().abs()).fold(0.0, f64::max);
             let a = stability(tensor, eq, all, &[], mu, params).map_err(OnLeafError::Stability)?;
             (levels, scale, Some((mu, a)))
         }
@@ -889,10 +943,7 @@ pub fn equilibria_on_leaf(
             if l.len() != gens.len() {
                 return Err(OnLeafError::Equilibria(EquilibriaError::Length));
             }
-            let scale = l
-                .iter()
-                .map(|x| x.to_f64().abs().sqrt())
-                .fold(1.0, f64::max);
+            let scale = leaf_scale(gens, l, n);
             (l.to_vec(), scale, None)
         }
     };
@@ -910,7 +961,7 @@ pub fn equilibria_on_leaf(
             let mut e =
                 equilibria_and_families(tensor, eq, gens, &lf, Some(&levels), params, scale)
                     .map_err(OnLeafError::Equilibria)?;
-            if let Some((_, a)) = &at {
+            if let Some((mu, a)) = &at {
                 let r = a.analysis.leaf_dimension;
                 e.points.retain(|f| match f {
                     Found::Exact(_, st) => st.analysis.leaf_dimension == r,
@@ -918,6 +969,35 @@ pub fn equilibria_on_leaf(
                 });
                 e.families
                     .retain(|f| f.stability.analysis.leaf_dimension == r);
+                // The point given is among them where it is an equilibrium, found or not.
+                let listed = e
+                    .points
+                    .iter()
+                    .any(|f| matches!(f, Found::Exact(p, _) if p == mu))
+                    || e.families.iter().any(|f| {
+                        f.stability.analysis.is_equilibrium() && on_line(&f.point, &f.tangent, mu)
+                    });
+                if a.analysis.is_equilibrium() && !listed {
+                    // In place of the same point found in floating point, in the search's
+                    // lexicographic order.
+                    let key: Vec<f64> = mu.iter().map(Rational::to_f64).collect();
+                    e.points.retain(
+                        |f| !matches!(f, Found::Numeric(p, _) if near(p, &key, scale.max(1e-300))),
+                    );
+                    let at = e.points.partition_point(|f| {
+                        let p: Vec<f64> = match f {
+                            Found::Exact(p, _) => p.iter().map(Rational::to_f64).collect(),
+                            Found::Numeric(p, _) => p.clone(),
+                        };
+                        p.iter()
+                            .zip(&key)
+                            .map(|(x, y)| x.total_cmp(y))
+                            .find(|o| o.is_ne())
+                            .is_some_and(|o| o.is_lt())
+                    });
+                    e.points
+                        .insert(at, Found::Exact(mu.to_vec(), Box::new(a.clone())));
+                }
             }
             e
         }

@@ -372,6 +372,9 @@ pub struct BranchDocument<'a> {
     pub undefined_at: Option<f64>,
     /// The consecutive points between which a change could not be located.
     pub unlocated: Vec<Unlocated>,
+    /// The search's resolution ([`crate::stability::RESOLUTION`]): the fraction of the largest
+    /// spectral radius below which an eigenvalue's motion in one step is not bounded further.
+    pub resolution: f64,
     /// The points.
     pub branch: Vec<BranchPointFields<'a>>,
     /// The bifurcations.
@@ -408,6 +411,7 @@ impl<'a> BranchDocument<'a> {
                 .iter()
                 .map(|&(from, to)| Unlocated { from, to })
                 .collect(),
+            resolution: crate::stability::RESOLUTION,
             branch: b
                 .points
                 .iter()

@@ -146,6 +146,7 @@ pub mod stability {
     pub use lie_dynamics::continuation::{
         branch_casimirs, exact_value, exact_values, follow, Bifurcation, Branch, BranchPoint,
         ContinuationError, ExactRoot, ExactValue, Kind, Request, Vary, WrittenValue, MAX_POINTS,
+        RESOLUTION,
     };
     /// Equilibria on a level set of the Casimirs, found numerically and verified.
     pub use lie_dynamics::equilibria::{

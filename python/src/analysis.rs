@@ -132,15 +132,10 @@ pub(crate) fn branch(
     steps: usize,
     params: &[(String, String)],
 ) -> PyResult<String> {
-    use lie::stability::{branch_casimirs, exact_values, follow, Request, Vary};
+    use lie::stability::{branch_casimirs, exact_values, follow, ContinuationError, Request, Vary};
     polynomial(s)?;
     let c = s.tensor.coordinates().clone();
     let varied = Vary::named(&c, vary, &s.name).map_err(|e| error(format!("vary: {e}")))?;
-    if !(1..=100_000).contains(&steps) {
-        return Err(error(format!(
-            "steps must be from 1 to 100000, got {steps}"
-        )));
-    }
     let mu = exact("at", at)?;
     if mu.len() != c.dual.len() {
         return Err(error(format!(
@@ -180,7 +175,13 @@ pub(crate) fn branch(
             to,
             steps,
         })
-        .map_err(|e| error(format!("at: {e}")))?;
+        .map_err(|e| match e {
+            // The range's and the steps' refusals are the library's, said as the command says
+            // them.
+            ContinuationError::EmptyRange => error(format!("to: {e}")),
+            ContinuationError::Steps(_) => error(format!("steps: {e}")),
+            _ => error(format!("at: {e}")),
+        })?;
         let exact: Vec<_> = exact_values(&s.tensor, &eq, &casimirs, &mu, &p, varied, &branch)
             .into_iter()
             .map(|v| v.map(|v| v.written(&c, vary)))

@@ -293,6 +293,11 @@ def test_a_branch_is_the_commands_with_its_exact_bifurcations(lie):
     assert [b["exact"] for b in sleeping["bifurcations"]] == [2]
     with pytest.raises(lm.LieError, match="vary: `q` is not a parameter or a coordinate of `HeavyTop`"):
         top.branch([0, 0, 1, 0, 0, 1], vary="q", to=1, params=TOP_PARAMS)
+    # The library's refusals, as the command says them.
+    with pytest.raises(lm.LieError, match="to: the range is empty: its ends are equal"):
+        top.branch([0, 0, 1, 0, 0, 1], vary="M3", to=1, params=TOP_PARAMS)
+    with pytest.raises(lm.LieError, match="steps: 0 steps: give from 1 to 100000"):
+        top.branch([0, 0, 1, 0, 0, 1], vary="M3", to=3, params=TOP_PARAMS, steps=0)
 
 
 def test_an_ensemble_is_the_commands_run_by_run(lie, tmp_path):

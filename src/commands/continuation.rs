@@ -46,8 +46,9 @@ pub fn continuation(a: &ContinueArgs) -> Result<String, CliError> {
     let to = numbers(&format!("--vary {name}"), to)?[0];
     if from == to {
         return Err(invalid(format!(
-            "--vary `{}`: the range is empty, its ends are equal; give A..B with A ≠ B",
-            a.vary
+            "--vary `{}`: {}",
+            a.vary,
+            lie::stability::ContinuationError::EmptyRange
         )));
     }
     let vary =
@@ -272,10 +273,13 @@ fn text(
         }
     }
     if b.bifurcations.is_empty() && b.complete {
-        out.push_str(
-            "bifurcations: none on the branch (every change of the invariants between its \
-             points located)\n",
-        );
+        out.push_str(&format!(
+            "bifurcations: none found (a search: every change of the eigenvalues' counts and \
+             of the second variation's inertia between its points located, no eigenvalue \
+             moving in a step by more than a quarter of its distance to the others and to 0, \
+             or {} of the largest spectral radius)\n",
+            format_f64(lie::stability::RESOLUTION)
+        ));
     } else if b.bifurcations.is_empty() {
         out.push_str("bifurcations: none located on the part followed\n");
     } else {

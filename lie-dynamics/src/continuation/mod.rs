@@ -260,6 +260,12 @@ impl std::fmt::Display for ContinuationError {
 
 impl std::error::Error for ContinuationError {}
 
+/// The search's resolution: in one step an eigenvalue of the linearization on the leaf moves
+/// by at most a quarter of its distance to the others and to 0, and never needs to move less
+/// than this fraction of the largest spectral radius on the branch so far. A change whose
+/// eigenvalues leave and return within one step by less than that is beyond the search.
+pub const RESOLUTION: f64 = 1e-2;
+
 /// The most points a branch keeps, whatever `steps` says.
 pub const MAX_POINTS: usize = 100_000;
 

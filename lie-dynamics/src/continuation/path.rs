@@ -42,12 +42,7 @@ pub(super) struct Invariants {
 
 impl Invariants {
     fn of(eigenvalues: &[(f64, f64)], tests: &Tests) -> Invariants {
-        let rho = eigenvalues
-            .iter()
-            .map(|(a, b)| a.hypot(*b))
-            .fold(0.0, f64::max)
-            .max(1.0);
-        let tol = GROWTH_TOLERANCE * rho;
+        let tol = GROWTH_TOLERANCE * tests.scale;
         Invariants {
             right: eigenvalues.iter().filter(|(re, _)| *re > tol).count(),
             axis: eigenvalues.iter().filter(|(re, _)| re.abs() <= tol).count(),

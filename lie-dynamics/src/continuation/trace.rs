@@ -5,7 +5,7 @@
 use nalgebra::DVector;
 
 use super::path::{Sample, SampleError, System};
-use super::{ContinuationError, MAX_POINTS};
+use super::{ContinuationError, MAX_POINTS, RESOLUTION};
 
 /// How a branch's trace ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,11 +27,6 @@ pub(super) struct Trace {
     pub(super) samples: Vec<Sample>,
     pub(super) ending: Ending,
 }
-
-/// A step's eigenvalues may move by a quarter of their distance to one another and to 0, and
-/// never need to move less than this fraction of the largest spectral radius on the branch so
-/// far.
-pub(super) const RESOLUTION: f64 = 1e-2;
 
 /// The largest modulus of `ev`.
 fn radius(ev: &[(f64, f64)]) -> f64 {
