@@ -1172,12 +1172,22 @@ where
                 .map_err(err)?;
         }
         if label == &labels[0] {
+            // Changes at one place (a fold that is a branch point) share one label.
+            let mut labelled: Vec<(f64, Vec<&str>)> = Vec::new();
             for bif in &b.bifurcations {
-                let name = bif.kind.as_str();
+                match labelled
+                    .iter_mut()
+                    .find(|(v, _)| (v - bif.value).abs() <= 1e-9 * xs.max(f64::MIN_POSITIVE))
+                {
+                    Some((_, names)) => names.push(bif.kind.as_str()),
+                    None => labelled.push((bif.value, vec![bif.kind.as_str()])),
+                }
+            }
+            for (value, names) in labelled {
                 chart
                     .draw_series(std::iter::once(Text::new(
-                        format!("{name} at {}", tick(bif.value, xs / 100.0)),
-                        (bif.value, y1),
+                        format!("{} at {}", names.join(", "), tick(value, xs / 100.0)),
+                        (value, y1),
                         ("sans-serif", 12 * k).into_font(),
                     )))
                     .map_err(err)?;
