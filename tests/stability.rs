@@ -2069,6 +2069,19 @@ mod continuation {
         }
     }
 
+    /// I2 = 10⁻²⁶ beside I1 = 1: the rounded linearization's eigenvalues are noise (they jump
+    /// between 10¹² real and imaginary however short the step), so the branch stops there and
+    /// says so, not complete, in a bounded time.
+    #[test]
+    fn eigenvalues_the_rounding_cannot_resolve_stop_the_branch() {
+        let mut args = TOP.to_vec();
+        args[6] = "I2=1e-26";
+        args.extend(["0,0,1,0,0,1", "--vary", "M3=1..3", "--steps", "20"]);
+        let doc = branch(&args);
+        assert_eq!(doc["complete"], false, "{doc}");
+        assert!(doc["unresolved_at"].as_f64().is_some(), "{doc}");
+    }
+
     #[test]
     fn a_start_that_is_no_equilibrium_and_a_bad_range_are_refused() {
         for (extra, says) in [

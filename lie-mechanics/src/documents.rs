@@ -372,6 +372,9 @@ pub struct BranchDocument<'a> {
     pub undefined_at: Option<f64>,
     /// The consecutive points between which a change could not be located.
     pub unlocated: Vec<Unlocated>,
+    /// Where the branch stops because its eigenvalues are not resolved in floating point.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unresolved_at: Option<f64>,
     /// The search's resolution ([`crate::stability::RESOLUTION`]): the fraction of the largest
     /// spectral radius below which an eigenvalue's motion in one step is not bounded further.
     pub resolution: f64,
@@ -412,6 +415,7 @@ impl<'a> BranchDocument<'a> {
                 .map(|&(from, to)| Unlocated { from, to })
                 .collect(),
             resolution: crate::stability::RESOLUTION,
+            unresolved_at: b.unresolved,
             branch: b
                 .points
                 .iter()

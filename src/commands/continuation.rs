@@ -231,6 +231,12 @@ fn text(
             "; it stops before {name} = {}, where a denominator of the equations vanishes",
             format_f64(v)
         )
+    } else if let Some(v) = b.unresolved {
+        format!(
+            "; it stops at {name} = {}, where the eigenvalues are not resolved in floating point \
+             (they change by as much however short the step): not proven complete",
+            format_f64(v)
+        )
     } else if !b.unlocated.is_empty() {
         format!(
             "; a change between {} could not be located: not proven complete",

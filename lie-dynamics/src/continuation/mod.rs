@@ -150,8 +150,8 @@ pub struct Branch {
     pub freed: Option<usize>,
     /// Whether the branch was followed to where it leaves the range (at its end, or at its
     /// start after a fold) or closes on itself, with every change between its points located
-    /// (`false`: the steps ran out, the equations are undefined ahead, or a change is
-    /// unlocated).
+    /// (`false`: the steps ran out, the equations are undefined ahead, the eigenvalues are not
+    /// resolved, or a change is unlocated).
     pub complete: bool,
     /// Whether the branch closed on itself: its last point is its first.
     pub closed: bool,
@@ -161,6 +161,10 @@ pub struct Branch {
     /// The values of consecutive points between which the integer invariants or the verdict
     /// change and the change could not be located.
     pub unlocated: Vec<(f64, f64)>,
+    /// The value where the branch stops because the eigenvalues of its points are not resolved
+    /// in floating point (they change by as much however short the step: the linearization is
+    /// too ill-conditioned for its rounding).
+    pub unresolved: Option<f64>,
 }
 
 /// A request for a branch.
@@ -469,6 +473,10 @@ pub fn follow(req: &Request) -> Result<Branch, ContinuationError> {
         closed: ending == trace::Ending::Closed,
         undefined: match ending {
             trace::Ending::Undefined(v) => Some(v),
+            _ => None,
+        },
+        unresolved: match ending {
+            trace::Ending::Unresolved(v) => Some(v),
             _ => None,
         },
         unlocated,

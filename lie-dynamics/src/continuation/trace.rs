@@ -18,6 +18,9 @@ pub(super) enum Ending {
     Closed,
     /// Before the value where a denominator vanishes.
     Undefined(f64),
+    /// At this value, where the eigenvalues are not resolved in floating point: they move by
+    /// as much however short the step.
+    Unresolved(f64),
     /// The steps ran out, or the corrector failed at every step length.
     Stalled,
 }
@@ -68,6 +71,18 @@ pub(super) fn moved_little(a: &[(f64, f64)], b: &[(f64, f64)], rho: f64) -> bool
         })
 }
 
+/// The farthest any eigenvalue of either set is from the nearest of the other.
+fn farthest(a: &[(f64, f64)], b: &[(f64, f64)]) -> f64 {
+    let d = |p: &(f64, f64), q: &(f64, f64)| (p.0 - q.0).hypot(p.1 - q.1);
+    let nearest = |p: &(f64, f64), set: &[(f64, f64)]| {
+        set.iter().map(|q| d(p, q)).fold(f64::INFINITY, f64::min)
+    };
+    a.iter()
+        .map(|p| nearest(p, b))
+        .chain(b.iter().map(|q| nearest(q, a)))
+        .fold(0.0, f64::max)
+}
+
 /// The parameters of one trace.
 pub(super) struct Bounds {
     /// The start of the range.
@@ -111,6 +126,8 @@ pub(super) fn trace(
     let mut samples = vec![first];
     let mut far = 0.0f64;
     let mut ending = Ending::Stalled;
+    // The spectral rejections of the current step and the eigenvalues' motion at the first.
+    let (mut rejected, mut first_motion) = (0usize, None::<f64>);
     while samples.len() < limit && h > h_min {
         let cur = samples.last().expect("the start").clone();
         let guess = &cur.y + &cur.t * h;
@@ -159,9 +176,18 @@ pub(super) fn trace(
         if h > 1e-8 * ds_max
             && !moved_little(&cur.point.eigenvalues, &sample.point.eigenvalues, rho)
         {
+            // A motion that does not shrink with the step is the rounding's, not the branch's.
+            let motion = farthest(&cur.point.eigenvalues, &sample.point.eigenvalues);
+            let first = *first_motion.get_or_insert(motion);
+            rejected += 1;
+            if rejected >= 6 && motion >= 0.5 * first {
+                ending = Ending::Unresolved(cur.y[m]);
+                break;
+            }
             h *= 0.5;
             continue;
         }
+        (rejected, first_motion) = (0, None);
         // Back at the start, ahead within this step and along its line: the branch is closed.
         let step = (&next - &cur.y).norm();
         let back = &samples[0].y - &cur.y;
