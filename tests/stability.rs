@@ -2197,3 +2197,32 @@ fn the_equilibria_on_a_leaf_do_not_depend_on_its_scale() {
         "{out}"
     );
 }
+
+/// Free motion on h5 (ẋᵢ = yᵢ·z, ẏᵢ = 0): its equilibria on the leaf z = 1 are the plane
+/// y1 = y2 = 0, reported once with dimension 2 and its two directions, linearly unstable (a
+/// Jordan block: a perturbation in y drifts x linearly).
+#[test]
+fn a_plane_of_equilibria_has_dimension_two() {
+    let (code, out, err) = lie(&[
+        "equilibria",
+        "examples/specs/bifurcations.lie",
+        "--system",
+        "Drift",
+        "--casimir",
+        "1",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(doc["equilibria"].as_array().unwrap().is_empty(), "{doc}");
+    let fam = &doc["families"][0];
+    assert_eq!(doc["families"].as_array().unwrap().len(), 1, "{doc}");
+    assert_eq!(fam["dimension"], 2, "{doc}");
+    assert_eq!(fam["point"], serde_json::json!(["0", "0", "0", "0", "1"]));
+    assert_eq!(
+        fam["tangents"],
+        serde_json::json!([["1", "0", "0", "0", "0"], ["0", "0", "1", "0", "0"]])
+    );
+    assert_eq!(fam["at_point"]["verdict"], "linearly unstable", "{doc}");
+}

@@ -306,30 +306,30 @@ fn starts(len: usize, count: usize) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// A straight line of equilibria on the level set, verified exactly
-/// ([`lie_core::stability::line_of_equilibria`]).
+/// A flat family of equilibria on the level set — a line, a plane, … — verified exactly
+/// ([`lie_core::stability::flat_of_equilibria`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Family {
     /// Its point nearest the origin.
     pub point: Vec<Rational>,
-    /// Its direction.
-    pub tangent: Vec<Rational>,
+    /// Its directions, independent: as many as its dimension.
+    pub tangents: Vec<Vec<Rational>>,
     /// The verdict at `point`.
     pub stability: Box<Stability>,
 }
 
-/// The equilibria found on a level set: isolated points and straight lines of them.
+/// The equilibria found on a level set: isolated points and flat families of them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Equilibria {
     /// The points not on a family, in lexicographic order.
     pub points: Vec<Found>,
-    /// The lines of equilibria, each listed once with the points found on it left out of
-    /// `points`.
+    /// The flat families of equilibria, each listed once with the points found on it left out
+    /// of `points`.
     pub families: Vec<Family>,
 }
 
-/// [`equilibria_on_level`] with the points that lie on a straight line of equilibria gathered into
-/// that line.
+/// [`equilibria_on_level`] with the points that lie on a flat family of equilibria gathered into
+/// that family.
 pub fn equilibria_and_families(
     tensor: &PoissonTensor,
     eq: &Equations,
@@ -340,18 +340,26 @@ pub fn equilibria_and_families(
     scale: f64,
 ) -> Result<Equilibria, EquilibriaError> {
     let points = search(tensor, eq, casimirs, levels, exact_levels, params, scale)?;
+    let scale = if scale > 0.0 && scale.is_finite() {
+        scale
+    } else {
+        1.0
+    };
     let mut families: Vec<Family> = Vec::new();
     let on = |fam: &Family, mu: &[f64]| -> bool {
         let p: Vec<f64> = fam.point.iter().map(Rational::to_f64).collect();
-        let d: Vec<f64> = fam.tangent.iter().map(Rational::to_f64).collect();
-        let dd: f64 = d.iter().map(|x| x * x).sum();
-        let w: Vec<f64> = mu.iter().zip(&p).map(|(a, b)| a - b).collect();
-        let t = w.iter().zip(&d).map(|(a, b)| a * b).sum::<f64>() / dd;
-        w.iter()
-            .zip(&d)
-            .map(|(a, b)| (a - t * b).abs())
-            .fold(0.0, f64::max)
-            < 1e-6 * scale.max(1e-3)
+        let w = DVector::from_iterator(mu.len(), mu.iter().zip(&p).map(|(a, b)| a - b));
+        let k = DMatrix::from_fn(mu.len(), fam.tangents.len(), |i, j| {
+            fam.tangents[j][i].to_f64()
+        });
+        // The distance from the family: what least squares on its directions leaves.
+        let Some(svd) = svd(k.clone(), true, true) else {
+            return false;
+        };
+        let Ok(t) = svd.solve(&w, 1e-12) else {
+            return false;
+        };
+        (&w - &k * t).amax() < 1e-6 * scale
     };
     for f in &points {
         let Found::Exact(q, _) = f else { continue };
@@ -359,24 +367,18 @@ pub fn equilibria_and_families(
         if families.iter().any(|fam| on(fam, &qf)) {
             continue;
         }
-        let Ok(Some(d)) = lie_core::stability::line_of_equilibria(eq, casimirs, q, params) else {
+        let Ok(Some(d)) = lie_core::stability::flat_of_equilibria(eq, casimirs, q, params) else {
             continue;
         };
-        // The point of the line nearest the origin.
-        let mut qd = Rational::ZERO;
-        let mut dd = Rational::ZERO;
-        for (a, b) in q.iter().zip(&d) {
-            qd.add_mul(a, b);
-            dd.add_mul(b, b);
-        }
-        let t = qd.checked_div(&dd).unwrap_or(Rational::ZERO);
-        let point: Vec<Rational> = q.iter().zip(&d).map(|(a, b)| a - &(&t * b)).collect();
+        let Some(point) = nearest_origin(q, &d) else {
+            continue;
+        };
         let Ok(st) = stability(tensor, eq, casimirs, &[], &point, params) else {
             continue;
         };
         families.push(Family {
             point,
-            tangent: d,
+            tangents: d,
             stability: Box::new(st),
         });
     }
@@ -853,19 +855,60 @@ impl std::error::Error for OnLeafError {
     }
 }
 
-/// Whether `mu` lies on the line `point + t·tangent`, exactly.
-fn on_line(point: &[Rational], tangent: &[Rational], mu: &[Rational]) -> bool {
+/// The point of the flat `q + span(dirs)` nearest the origin, exactly: `q − Σ cᵢ dᵢ` with the
+/// Gram system `G c = (dᵢ·q)` solved (`None` where the directions are dependent).
+fn nearest_origin(q: &[Rational], dirs: &[Vec<Rational>]) -> Option<Vec<Rational>> {
+    let dot = |a: &[Rational], b: &[Rational]| {
+        let mut s = Rational::ZERO;
+        for (x, y) in a.iter().zip(b) {
+            s.add_mul(x, y);
+        }
+        s
+    };
+    let k = dirs.len();
+    let gram = lie_core::Matrix::from_rows(
+        (0..k)
+            .map(|i| (0..k).map(|j| dot(&dirs[i], &dirs[j])).collect())
+            .collect(),
+    )?;
+    let rhs: Vec<Rational> = dirs.iter().map(|d| dot(d, q)).collect();
+    let inv = gram.inverse()?;
+    let c: Vec<Rational> = (0..k)
+        .map(|i| {
+            let mut v = Rational::ZERO;
+            for (j, r) in rhs.iter().enumerate() {
+                v.add_mul(inv.get(i, j), r);
+            }
+            v
+        })
+        .collect();
+    Some(
+        (0..q.len())
+            .map(|j| {
+                let mut v = q[j].clone();
+                for (ci, d) in c.iter().zip(dirs) {
+                    v = &v - &(ci * &d[j]);
+                }
+                v
+            })
+            .collect(),
+    )
+}
+
+/// Whether `mu` lies on the flat `point + span(tangents)`, exactly: `mu − point` adds nothing
+/// to the rank of the directions.
+fn on_flat(point: &[Rational], tangents: &[Vec<Rational>], mu: &[Rational]) -> bool {
     let d: Vec<Rational> = mu
         .iter()
         .zip(point)
         .map(|(m, p)| m.clone() - p.clone())
         .collect();
-    // d ∥ tangent: every 2 × 2 minor of (d, tangent) vanishes.
-    (0..d.len()).all(|i| {
-        (i + 1..d.len()).all(|j| {
-            (d[i].clone() * tangent[j].clone() - d[j].clone() * tangent[i].clone()).is_zero()
-        })
-    })
+    let rank = |rows: &[Vec<Rational>]| {
+        lie_core::Matrix::from_rows(rows.to_vec()).map_or(usize::MAX, |m| m.rank())
+    };
+    let mut with = tangents.to_vec();
+    with.push(d);
+    rank(tangents) == rank(&with)
 }
 
 /// The size of the points on the level set `levels` of `gens`: the largest `|ℓᵢ|^(1/dᵢ)`, dᵢ
@@ -975,7 +1018,7 @@ pub fn equilibria_on_leaf(
                     .iter()
                     .any(|f| matches!(f, Found::Exact(p, _) if p == mu))
                     || e.families.iter().any(|f| {
-                        f.stability.analysis.is_equilibrium() && on_line(&f.point, &f.tangent, mu)
+                        f.stability.analysis.is_equilibrium() && on_flat(&f.point, &f.tangents, mu)
                     });
                 if a.analysis.is_equilibrium() && !listed {
                     // In place of the same point found in floating point, in the search's

@@ -228,15 +228,17 @@ pub enum PointFields<'a> {
     Numeric(NumericFields),
 }
 
-/// A line of equilibria.
+/// A flat family of equilibria: a line, a plane, ….
 #[derive(Clone, Debug, Serialize)]
 pub struct LineFields<'a> {
-    /// 1.
+    /// Its dimension: 1 for a line, 2 for a plane, ….
     pub dimension: usize,
-    /// A point of the line, exactly.
+    /// A point of the family, exactly (its point nearest the origin).
     pub point: Vec<String>,
-    /// Its direction, exactly.
+    /// Its first direction, exactly (a line's direction).
     pub tangent: Vec<String>,
+    /// All its directions, exactly, as many as its dimension.
+    pub tangents: Vec<Vec<String>>,
     /// The analysis at that point.
     pub at_point: StabilityFields<'a>,
 }
@@ -265,7 +267,7 @@ pub struct EquilibriaDocument<'a> {
     pub method: &'static str,
     /// The points.
     pub equilibria: Vec<PointFields<'a>>,
-    /// The lines of equilibria.
+    /// The flat families of equilibria (lines, planes, …).
     pub families: Vec<LineFields<'a>>,
 }
 
@@ -304,9 +306,10 @@ impl<'a> EquilibriaDocument<'a> {
                 .families
                 .iter()
                 .map(|l| LineFields {
-                    dimension: 1,
+                    dimension: l.tangents.len(),
                     point: strings(&l.point),
-                    tangent: strings(&l.tangent),
+                    tangent: strings(&l.tangents[0]),
+                    tangents: l.tangents.iter().map(|d| strings(d)).collect(),
                     at_point: StabilityFields::of(&l.point, &l.stability),
                 })
                 .collect(),

@@ -137,9 +137,9 @@ pub mod stability {
     };
     /// The exact analysis of a point, which decides without floating point where it can.
     pub use lie_core::stability::{
-        analyse, analyse_within, check_conserved, definiteness, line_of_equilibria,
-        with_parameters, Definiteness, EnergyCasimir, Extremum, HigherOrder, PointAnalysis,
-        Spectrum, StabilityError, Verdict, HIGHER_ORDER, MAX_HIGHER_ORDER_LEAF,
+        analyse, analyse_within, check_conserved, definiteness, flat_of_equilibria,
+        line_of_equilibria, with_parameters, Definiteness, EnergyCasimir, Extremum, HigherOrder,
+        PointAnalysis, Spectrum, StabilityError, Verdict, HIGHER_ORDER, MAX_HIGHER_ORDER_LEAF,
     };
     /// Branches of equilibria through a parameter or a coordinate, and where their verdict
     /// changes.

@@ -252,6 +252,7 @@ class System:
             for f in doc["families"]:
                 f["point"] = [Fraction(x) for x in f["point"]]
                 f["tangent"] = [Fraction(x) for x in f["tangent"]]
+                f["tangents"] = [[Fraction(x) for x in d] for d in f["tangents"]]
                 f["at_point"] = point(f["at_point"])
             return doc
         return point(doc)

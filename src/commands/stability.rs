@@ -349,8 +349,8 @@ fn equilibria_text(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> St
         if found.len() == 1 { "um" } else { "a" },
         match families.len() {
             0 => String::new(),
-            1 => " and 1 line of equilibria".to_string(),
-            k => format!(" and {k} lines of equilibria"),
+            1 => " and 1 family of equilibria".to_string(),
+            k => format!(" and {k} families of equilibria"),
         },
         if found.is_empty() && families.is_empty() {
             "the search found none"
@@ -386,11 +386,25 @@ fn equilibria_text(name: &str, coords: &lie::Coordinates, f: &FoundOnLeaf) -> St
         }
     }
     for f in families {
+        let what = match f.tangents.len() {
+            1 => "a line".to_string(),
+            2 => "a plane".to_string(),
+            k => format!("a {k}-dimensional family"),
+        };
+        let span = if f.tangents.len() == 1 {
+            format!("t·({})", list(&f.tangents[0]))
+        } else {
+            f.tangents
+                .iter()
+                .enumerate()
+                .map(|(i, d)| format!("t{}·({})", i + 1, list(d)))
+                .collect::<Vec<_>>()
+                .join(" + ")
+        };
         out.push_str(&format!(
-            "  a line of equilibria, verified exactly: ({}) = ({}) + t·({}); at that point: {} ({})\n",
+            "  {what} of equilibria, verified exactly: ({}) = ({}) + {span}; at that point: {} ({})\n",
             coords.dual.join(", "),
             list(&f.point),
-            list(&f.tangent),
             f.stability.verdict.as_str(),
             f.stability.analysis.reason
         ));

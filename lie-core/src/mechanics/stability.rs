@@ -1434,17 +1434,30 @@ pub fn analyse_within(
 }
 
 /// A straight line of equilibria through the equilibrium `mu` on its level set of `casimirs`:
-/// a direction `d` in the kernel of the Jacobian and of the Casimirs' gradients there (exact)
-/// along which every right-hand side vanishes and every Casimir is constant identically,
-/// `f(μ + t d) ≡ 0`, `C(μ + t d) ≡ C(μ)` as polynomials in `t` (with the parameters at `params`).
-/// `None` when no kernel direction of the basis tried is such a line (an isolated equilibrium,
-/// or a curved family).
+/// the first direction of [`flat_of_equilibria`]. `None` when there is none.
 pub fn line_of_equilibria(
     eq: &Equations,
     casimirs: &[Polynomial],
     mu: &[Rational],
     params: &[Rational],
 ) -> Result<Option<Vec<Rational>>, StabilityError> {
+    Ok(flat_of_equilibria(eq, casimirs, mu, params)?.map(|mut d| d.swap_remove(0)))
+}
+
+/// A flat family of equilibria through the equilibrium `mu` on its level set of `casimirs`:
+/// directions `d₁, …, d_k` in the kernel of the Jacobian and of the Casimirs' gradients there
+/// (exact) on whose span every right-hand side vanishes and every Casimir is constant
+/// identically, `f(μ + Σ tᵢ dᵢ) ≡ 0`, `C(μ + Σ tᵢ dᵢ) ≡ C(μ)` as polynomials in the `tᵢ` (with
+/// the parameters at `params`): the whole kernel where it is such a flat, else the kernel's basis
+/// directions that are each a line, where together they are one, else the first of them.
+/// `None` when no kernel direction of the basis tried is a line (an isolated equilibrium, or a
+/// curved family).
+pub fn flat_of_equilibria(
+    eq: &Equations,
+    casimirs: &[Polynomial],
+    mu: &[Rational],
+    params: &[Rational],
+) -> Result<Option<Vec<Vec<Rational>>>, StabilityError> {
     let c = eq.coordinates();
     let n = mu.len();
     let fixed = |p: &Polynomial| with_parameters(p, c, params).ok_or(StabilityError::Undefined);
@@ -1460,30 +1473,45 @@ pub fn line_of_equilibria(
             .collect::<Result<_, _>>()?;
         rows.insert(sparse_from_dense(&g));
     }
-    // t is variable n (past the coordinates).
-    let t = Polynomial::var(n);
-    for k in rows.kernel() {
-        let d = dense_from_sparse(&k, n);
-        let line = |p: &Polynomial| -> Polynomial {
+    let levels: Vec<Rational> = cas.iter().map(at).collect::<Result<_, _>>()?;
+    // Whether the span of `dirs` through μ is flat: the parameters tᵢ are variables n, n + 1, …
+    // (past the coordinates).
+    let flat = |dirs: &[Vec<Rational>]| -> bool {
+        let on = |p: &Polynomial| -> Polynomial {
             let mut q = p.clone();
             for j in 0..n {
-                let v = &Polynomial::constant(mu[j].clone()) + &t.scale(&d[j]);
+                let mut v = Polynomial::constant(mu[j].clone());
+                for (i, d) in dirs.iter().enumerate() {
+                    v = &v + &Polynomial::var(n + i).scale(&d[j]);
+                }
                 q = q.substitute(j, &v);
             }
             q
         };
-        let flat = rhs.iter().all(|f| line(f).is_zero())
+        rhs.iter().all(|f| on(f).is_zero())
             && cas
                 .iter()
-                .map(|p| Ok((line(p), at(p)?)))
-                .collect::<Result<Vec<_>, StabilityError>>()?
-                .into_iter()
-                .all(|(q, v)| (&q - &Polynomial::constant(v)).is_zero());
-        if flat {
-            return Ok(Some(d));
-        }
+                .zip(&levels)
+                .all(|(p, v)| (&on(p) - &Polynomial::constant(v.clone())).is_zero())
+    };
+    let kernel: Vec<Vec<Rational>> = rows
+        .kernel()
+        .iter()
+        .map(|k| dense_from_sparse(k, n))
+        .collect();
+    if kernel.len() > 1 && flat(&kernel) {
+        return Ok(Some(kernel));
     }
-    Ok(None)
+    let lines: Vec<Vec<Rational>> = kernel
+        .into_iter()
+        .filter(|d| flat(std::slice::from_ref(d)))
+        .collect();
+    Ok(match lines.len() {
+        0 => None,
+        1 => Some(lines),
+        _ if flat(&lines) => Some(lines),
+        _ => Some(vec![lines[0].clone()]),
+    })
 }
 
 /// `∇²H + Σ λ_k ∇²G_k` (just `∇²H` without multipliers).
